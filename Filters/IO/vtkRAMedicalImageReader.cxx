@@ -1,0 +1,666 @@
+#include "vtkRAMedicalImageReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <itkGDCMImageIO.h>
+#include <itkMetaImageIO.h>
+#include <itkNiftiImageIO.h>
+#include <itkNrrdImageIO.h>
+
+#include <gdcmDirectory.h>
+#include <gdcmScanner.h>
+#include <gdcmTag.h>
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+/// Parses a DICOM multi-valued decimal string ("1.5\-20\3") into numbers.
+std::vector<double> ParseDecimals(const char* text)
+{
+  std::vector<double> values;
+  if (!text)
+  {
+    return values;
+  }
+  std::string s(text);
+  std::replace(s.begin(), s.end(), '\\', ' ');
+  std::istringstream in(s);
+  double v;
+  while (in >> v)
+  {
+    values.push_back(v);
+  }
+  return values;
+}
+
+int ToVTKType(itk::IOComponentEnum t)
+{
+  using C = itk::IOComponentEnum;
+  switch (t)
+  {
+    case C::UCHAR:
+      return VTK_UNSIGNED_CHAR;
+    case C::CHAR:
+      return VTK_SIGNED_CHAR;
+    case C::USHORT:
+      return VTK_UNSIGNED_SHORT;
+    case C::SHORT:
+      return VTK_SHORT;
+    case C::UINT:
+      return VTK_UNSIGNED_INT;
+    case C::INT:
+      return VTK_INT;
+    case C::ULONG:
+      return VTK_UNSIGNED_LONG;
+    case C::LONG:
+      return VTK_LONG;
+    case C::ULONGLONG:
+      return VTK_UNSIGNED_LONG_LONG;
+    case C::LONGLONG:
+      return VTK_LONG_LONG;
+    case C::FLOAT:
+      return VTK_FLOAT;
+    case C::DOUBLE:
+      return VTK_DOUBLE;
+    default:
+      return VTK_VOID;
+  }
+}
+
+template<class Dst>
+void CopyConverted(int srcType, const void* src, Dst* dst, size_t n)
+{
+  switch (srcType)
+  {
+    vtkTemplateMacro(std::transform(static_cast<const VTK_TT*>(src),
+      static_cast<const VTK_TT*>(src) + n,
+      dst,
+      [](VTK_TT v) { return static_cast<Dst>(v); }));
+  }
+}
+
+void CopyAnyToAny(int srcType, const void* src, int dstType, void* dst, size_t n)
+{
+  switch (dstType)
+  {
+    vtkTemplateMacro(CopyConverted<VTK_TT>(srcType, src, static_cast<VTK_TT*>(dst), n));
+  }
+}
+
+/// NIfTI readers fill a short read with zeros instead of failing, so a truncated file would load
+/// as a silently clipped volume. True when the (decompressed) file holds the header's voxel offset
+/// plus \a dataBytes.
+bool IsCompleteNifti(const std::string& path, uint64_t dataBytes)
+{
+  gzFile gz = gzopen(path.c_str(), "rb"); // reads plain files too
+  if (!gz)
+  {
+    return false;
+  }
+  unsigned char header[548] = {};
+  const int got = gzread(gz, header, sizeof(header));
+  int32_t sizeofHeader = 0;
+  std::memcpy(&sizeofHeader, header, 4);
+  uint64_t voxOffset = 352;
+  if (got >= 348 && sizeofHeader == 348)
+  {
+    float offset;
+    std::memcpy(&offset, header + 108, 4);
+    voxOffset = std::max<uint64_t>(352, static_cast<uint64_t>(offset));
+  }
+  else if (got >= 540 && sizeofHeader == 540)
+  {
+    int64_t offset;
+    std::memcpy(&offset, header + 168, 8);
+    voxOffset = std::max<int64_t>(544, offset);
+  }
+  const uint64_t expected = voxOffset + dataBytes;
+  const bool compressed = gzdirect(gz) == 0;
+  gzclose(gz);
+
+  std::error_code ec;
+  const uint64_t fileSize = fs::file_size(path, ec);
+  if (ec)
+  {
+    return false;
+  }
+  if (!compressed)
+  {
+    return fileSize >= expected;
+  }
+  // Fast path: a gzip trailer stores the decompressed size modulo 2^32.
+  if (FILE* f = std::fopen(path.c_str(), "rb"))
+  {
+    unsigned char b[4] = {};
+    const bool ok = std::fseek(f, -4, SEEK_END) == 0 && std::fread(b, 1, 4, f) == 4;
+    std::fclose(f);
+    const uint32_t trailer =
+      b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<uint32_t>(b[3]) << 24);
+    if (ok && trailer == static_cast<uint32_t>(expected))
+    {
+      return true;
+    }
+  }
+  // Otherwise (multi-member streams, or a damaged file) decompress and count.
+  gz = gzopen(path.c_str(), "rb");
+  if (!gz)
+  {
+    return false;
+  }
+  std::vector<char> buffer(1 << 20);
+  uint64_t total = 0;
+  int n;
+  while ((n = gzread(gz, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0)
+  {
+    total += static_cast<uint64_t>(n);
+  }
+  int err = Z_OK;
+  gzerror(gz, &err);
+  gzclose(gz);
+  return n == 0 && err == Z_OK && total >= expected;
+}
+
+struct DicomSlice
+{
+  std::string File;
+  Vec3 Position{};
+  double Distance = 0.0; // position along the slice normal
+};
+
+struct DicomSeries
+{
+  std::string UID;
+  std::vector<DicomSlice> Slices;
+  std::vector<double> Orientation; // six direction cosines
+};
+} // namespace
+
+struct vtkRAMedicalImageReader::Internals
+{
+  // What RequestInformation found; RequestData reads exactly this.
+  std::string Key; // FileName + "|" + SeriesInstanceUID it was computed for
+  std::string Kind;
+  std::string Format;
+  std::vector<DicomSeries> Series;
+  int Selected = -1;
+  int Dims[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  double Origin[3] = { 0, 0, 0 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  int ScalarType = VTK_VOID;
+  itk::ImageIOBase::Pointer VolumeIO; // for single-file volumes
+};
+
+vtkStandardNewMacro(vtkRAMedicalImageReader);
+
+vtkRAMedicalImageReader::vtkRAMedicalImageReader()
+  : Impl(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkRAMedicalImageReader::~vtkRAMedicalImageReader() = default;
+
+const char* vtkRAMedicalImageReader::GetInputKind() const
+{
+  return this->Impl->Kind.c_str();
+}
+
+const char* vtkRAMedicalImageReader::GetFormatName() const
+{
+  return this->Impl->Format.c_str();
+}
+
+int vtkRAMedicalImageReader::GetNumberOfSeries() const
+{
+  return static_cast<int>(this->Impl->Series.size());
+}
+
+const char* vtkRAMedicalImageReader::GetSeriesUID(int index) const
+{
+  const auto& s = this->Impl->Series;
+  return (index >= 0 && index < static_cast<int>(s.size())) ? s[index].UID.c_str() : nullptr;
+}
+
+int vtkRAMedicalImageReader::GetSeriesSliceCount(int index) const
+{
+  const auto& s = this->Impl->Series;
+  return (index >= 0 && index < static_cast<int>(s.size()))
+    ? static_cast<int>(s[index].Slices.size())
+    : 0;
+}
+
+const char* vtkRAMedicalImageReader::GetSelectedSeriesUID() const
+{
+  return this->Impl->Selected >= 0 ? this->Impl->Series[this->Impl->Selected].UID.c_str() : "";
+}
+
+int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  Internals& d = *this->Impl;
+  d = Internals();
+  const std::string& path = this->FileName;
+  std::error_code ec;
+  if (path.empty())
+  {
+    vtkErrorMacro("No input file name given.");
+    return 0;
+  }
+  if (!fs::exists(path, ec))
+  {
+    vtkErrorMacro(<< path << ": no such file or folder.");
+    return 0;
+  }
+
+  if (fs::is_directory(path, ec))
+  {
+    d.Kind = "dicom-series";
+    d.Format = "DICOM";
+    gdcm::Directory dir;
+    dir.Load(path, /*recursive=*/true);
+    const gdcm::Tag tagSeries(0x0020, 0x000e), tagPosition(0x0020, 0x0032),
+      tagOrientation(0x0020, 0x0037);
+    gdcm::Scanner scanner;
+    scanner.AddTag(tagSeries);
+    scanner.AddTag(tagPosition);
+    scanner.AddTag(tagOrientation);
+    if (dir.GetFilenames().empty() || !scanner.Scan(dir.GetFilenames()))
+    {
+      vtkErrorMacro(<< path << ": the folder holds no DICOM files.");
+      return 0;
+    }
+    std::map<std::string, DicomSeries> byUID;
+    for (const auto& file : dir.GetFilenames())
+    {
+      // Non-DICOM files, and DICOM objects without a slice position (RTSTRUCT, DICOMDIR,
+      // reports), are not slices of an image series.
+      if (!scanner.IsKey(file.c_str()))
+      {
+        continue;
+      }
+      const auto position = ParseDecimals(scanner.GetValue(file.c_str(), tagPosition));
+      const auto orientation = ParseDecimals(scanner.GetValue(file.c_str(), tagOrientation));
+      if (position.size() != 3 || orientation.size() != 6)
+      {
+        continue;
+      }
+      // Anonymisers may blank the Series Instance UID; such slices form one unnamed series.
+      const char* uid = scanner.GetValue(file.c_str(), tagSeries);
+      std::string key(uid ? uid : "");
+      key.erase(key.find_last_not_of(std::string(" \0", 2)) + 1);
+      DicomSeries& series = byUID[key];
+      series.UID = key;
+      if (series.Orientation.empty())
+      {
+        series.Orientation = orientation;
+      }
+      series.Slices.push_back({ file, { position[0], position[1], position[2] }, 0.0 });
+    }
+    if (byUID.empty())
+    {
+      vtkErrorMacro(<< path << ": the folder holds no DICOM image slices.");
+      return 0;
+    }
+    for (auto& kv : byUID)
+    {
+      d.Series.push_back(std::move(kv.second));
+    }
+    std::stable_sort(d.Series.begin(),
+      d.Series.end(),
+      [](const DicomSeries& a, const DicomSeries& b) { return a.Slices.size() > b.Slices.size(); });
+    if (!this->SeriesInstanceUID.empty())
+    {
+      for (size_t i = 0; i < d.Series.size(); ++i)
+      {
+        if (d.Series[i].UID == this->SeriesInstanceUID)
+        {
+          d.Selected = static_cast<int>(i);
+        }
+      }
+      if (d.Selected < 0)
+      {
+        vtkErrorMacro(<< path << ": no series with UID " << this->SeriesInstanceUID << " (found "
+                      << d.Series.size() << " series).");
+        return 0;
+      }
+    }
+    else
+    {
+      d.Selected = 0;
+      if (d.Series.size() > 1)
+      {
+        vtkWarningMacro(<< path << ": " << d.Series.size() << " series found; reading the largest, "
+                        << (d.Series[0].UID.empty() ? "(no UID)" : d.Series[0].UID) << " ("
+                        << d.Series[0].Slices.size()
+                        << " slices). Choose another by its series UID.");
+      }
+    }
+    DicomSeries& series = d.Series[d.Selected];
+    if (series.Slices.size() < 2)
+    {
+      vtkErrorMacro(<< path << ": series " << series.UID
+                    << " has only one slice; a volume needs at least two.");
+      return 0;
+    }
+    const Vec3 row{ series.Orientation[0], series.Orientation[1], series.Orientation[2] };
+    const Vec3 col{ series.Orientation[3], series.Orientation[4], series.Orientation[5] };
+    Vec3 normal = Cross(row, col);
+    const double nlen = std::sqrt(Dot(normal, normal));
+    if (nlen < 1e-6)
+    {
+      vtkErrorMacro(<< path << ": Image Orientation Patient is degenerate.");
+      return 0;
+    }
+    for (auto& c : normal)
+    {
+      c /= nlen;
+    }
+    for (auto& s : series.Slices)
+    {
+      s.Distance = Dot(s.Position, normal);
+    }
+    std::sort(series.Slices.begin(),
+      series.Slices.end(),
+      [](const DicomSlice& a, const DicomSlice& b) { return a.Distance < b.Distance; });
+    const size_t n = series.Slices.size();
+    double minGap = 1e300, maxGap = 0;
+    for (size_t i = 1; i < n; ++i)
+    {
+      const double gap = series.Slices[i].Distance - series.Slices[i - 1].Distance;
+      minGap = std::min(minGap, gap);
+      maxGap = std::max(maxGap, gap);
+    }
+    if (minGap < 1e-3)
+    {
+      vtkErrorMacro(<< path << ": two slices of series " << series.UID
+                    << " share one position (mixed acquisitions?); select the series to read.");
+      return 0;
+    }
+    const double step = (series.Slices.back().Distance - series.Slices.front().Distance) / (n - 1);
+    if (maxGap - minGap > 0.05 * step)
+    {
+      vtkWarningMacro(<< path << ": uneven slice gaps (" << minGap << " to " << maxGap
+                      << " mm); the volume uses their mean, " << step << " mm.");
+    }
+
+    itk::GDCMImageIO::Pointer io = itk::GDCMImageIO::New();
+    io->SetFileName(series.Slices.front().File);
+    try
+    {
+      io->ReadImageInformation();
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      vtkErrorMacro(<< series.Slices.front().File << ": unreadable DICOM slice ("
+                    << e.GetDescription() << ").");
+      return 0;
+    }
+    d.Dims[0] = static_cast<int>(io->GetDimensions(0));
+    d.Dims[1] = static_cast<int>(io->GetDimensions(1));
+    d.Dims[2] = static_cast<int>(n);
+    d.Spacing[0] = io->GetSpacing(0);
+    d.Spacing[1] = io->GetSpacing(1);
+    d.Spacing[2] = step;
+    for (int r = 0; r < 3; ++r)
+    {
+      d.Origin[r] = series.Slices.front().Position[r];
+      d.Direction[3 * r + 0] = row[r];
+      d.Direction[3 * r + 1] = col[r];
+      d.Direction[3 * r + 2] = normal[r];
+    }
+    d.ScalarType = ToVTKType(io->GetComponentType());
+    if (io->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< path << ": series " << series.UID << " has " << io->GetNumberOfComponents()
+                    << " components per pixel (colour?); a CT or MR volume has one.");
+      return 0;
+    }
+  }
+  else
+  {
+    d.Kind = "volume";
+    std::vector<std::pair<itk::ImageIOBase::Pointer, const char*>> candidates = {
+      { itk::NiftiImageIO::New().GetPointer(), "NIfTI" },
+      { itk::NrrdImageIO::New().GetPointer(), "NRRD" },
+      { itk::MetaImageIO::New().GetPointer(), "MetaImage" },
+      { itk::GDCMImageIO::New().GetPointer(), "DICOM" },
+    };
+    for (auto& c : candidates)
+    {
+      try
+      {
+        if (c.first->CanReadFile(path.c_str()))
+        {
+          d.VolumeIO = c.first;
+          d.Format = c.second;
+          break;
+        }
+      }
+      catch (const itk::ExceptionObject&)
+      {
+        // A reader that throws on probing simply cannot read the file.
+      }
+    }
+    if (!d.VolumeIO)
+    {
+      vtkErrorMacro(<< path << ": not a readable image (not NIfTI, NRRD, MetaImage or DICOM).");
+      return 0;
+    }
+    itk::ImageIOBase* io = d.VolumeIO;
+    io->SetFileName(path);
+    try
+    {
+      io->ReadImageInformation();
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      vtkErrorMacro(<< path << ": corrupt " << d.Format << " header (" << e.GetDescription()
+                    << ").");
+      return 0;
+    }
+    const unsigned nd = io->GetNumberOfDimensions();
+    if (nd < 3)
+    {
+      vtkErrorMacro(<< path << ": a " << nd
+                    << "-D image (one slice); a volume needs at least two.");
+      return 0;
+    }
+    for (unsigned a = 3; a < nd; ++a)
+    {
+      if (io->GetDimensions(a) > 1)
+      {
+        vtkErrorMacro(<< path << ": a " << nd << "-D image series (" << io->GetDimensions(a)
+                      << " volumes); give one 3-D volume.");
+        return 0;
+      }
+    }
+    if (io->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< path << ": " << io->GetNumberOfComponents()
+                    << " components per voxel; expected a scalar image.");
+      return 0;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      d.Dims[a] = static_cast<int>(io->GetDimensions(a));
+      d.Spacing[a] = io->GetSpacing(a);
+      d.Origin[a] = io->GetOrigin(a);
+      const auto axis = io->GetDirection(a);
+      for (int r = 0; r < 3; ++r)
+      {
+        d.Direction[3 * r + a] = axis[r];
+      }
+    }
+    d.ScalarType = ToVTKType(io->GetComponentType());
+    if (d.Format == std::string("NIfTI") && !IsCompleteNifti(path, io->GetImageSizeInBytes()))
+    {
+      vtkErrorMacro(<< path << ": truncated NIfTI file (the voxel data is incomplete).");
+      return 0;
+    }
+    if (d.Dims[2] < 2)
+    {
+      vtkErrorMacro(<< path << ": the volume has one slice; a volume needs at least two.");
+      return 0;
+    }
+  }
+
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(d.Spacing[a] > 0.0) || !std::isfinite(d.Spacing[a]))
+    {
+      vtkErrorMacro(<< path << ": voxel spacing " << d.Spacing[0] << " x " << d.Spacing[1] << " x "
+                    << d.Spacing[2] << " mm is not positive.");
+      return 0;
+    }
+    if (d.Dims[a] < 1)
+    {
+      vtkErrorMacro(<< path << ": the image has no voxels.");
+      return 0;
+    }
+  }
+  if (d.ScalarType == VTK_VOID)
+  {
+    vtkErrorMacro(<< path << ": unsupported voxel type.");
+    return 0;
+  }
+
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6] = { 0, d.Dims[0] - 1, 0, d.Dims[1] - 1, 0, d.Dims[2] - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), d.Spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), d.Origin, 3);
+  outInfo->Set(vtkDataObject::DIRECTION(), d.Direction, 9);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, d.ScalarType, 1);
+  return 1;
+}
+
+int vtkRAMedicalImageReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  Internals& d = *this->Impl;
+  if (d.ScalarType == VTK_VOID)
+  {
+    return 0; // RequestInformation already reported why.
+  }
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->SetExtent(0, d.Dims[0] - 1, 0, d.Dims[1] - 1, 0, d.Dims[2] - 1);
+  output->SetSpacing(d.Spacing);
+  output->SetOrigin(d.Origin);
+  output->SetDirectionMatrix(d.Direction);
+  output->AllocateScalars(d.ScalarType, 1);
+  vtkDataArray* scalars = output->GetPointData()->GetScalars();
+  scalars->SetName("Values");
+  char* dst = static_cast<char*>(scalars->GetVoidPointer(0));
+  const size_t sliceVoxels = static_cast<size_t>(d.Dims[0]) * d.Dims[1];
+  const size_t sliceBytes = sliceVoxels * scalars->GetDataTypeSize();
+
+  if (d.Kind == "volume")
+  {
+    itk::ImageIORegion region(d.VolumeIO->GetNumberOfDimensions());
+    for (unsigned a = 0; a < d.VolumeIO->GetNumberOfDimensions(); ++a)
+    {
+      region.SetIndex(a, 0);
+      region.SetSize(a, d.VolumeIO->GetDimensions(a));
+    }
+    d.VolumeIO->SetIORegion(region);
+    try
+    {
+      d.VolumeIO->Read(dst);
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      vtkErrorMacro(<< this->FileName << ": truncated or corrupt " << d.Format << " voxel data ("
+                    << e.GetDescription() << ").");
+      output->Initialize();
+      return 0;
+    }
+    this->UpdateProgress(1.0);
+    return 1;
+  }
+
+  const DicomSeries& series = d.Series[d.Selected];
+  std::vector<char> buffer;
+  for (size_t k = 0; k < series.Slices.size(); ++k)
+  {
+    const std::string& file = series.Slices[k].File;
+    itk::GDCMImageIO::Pointer io = itk::GDCMImageIO::New();
+    io->SetFileName(file);
+    try
+    {
+      io->ReadImageInformation();
+      if (static_cast<int>(io->GetDimensions(0)) != d.Dims[0] ||
+        static_cast<int>(io->GetDimensions(1)) != d.Dims[1] || io->GetNumberOfComponents() != 1)
+      {
+        vtkErrorMacro(<< file << ": slice is " << io->GetDimensions(0) << " x "
+                      << io->GetDimensions(1) << ", the series is " << d.Dims[0] << " x "
+                      << d.Dims[1] << ".");
+        output->Initialize();
+        return 0;
+      }
+      const int type = ToVTKType(io->GetComponentType());
+      char* sliceDst = dst + k * sliceBytes;
+      if (type == d.ScalarType)
+      {
+        io->Read(sliceDst);
+      }
+      else
+      {
+        // Per-slice rescale values can change the decoded type; convert to the series' type.
+        buffer.resize(io->GetImageSizeInBytes());
+        io->Read(buffer.data());
+        CopyAnyToAny(type, buffer.data(), d.ScalarType, sliceDst, sliceVoxels);
+      }
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      vtkErrorMacro(<< file << ": unreadable DICOM slice (" << e.GetDescription() << ").");
+      output->Initialize();
+      return 0;
+    }
+    this->UpdateProgress(static_cast<double>(k + 1) / series.Slices.size());
+  }
+  return 1;
+}
+
+void vtkRAMedicalImageReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "SeriesInstanceUID: "
+     << (this->SeriesInstanceUID.empty() ? "(largest)" : this->SeriesInstanceUID) << "\n";
+  os << indent << "InputKind: " << this->Impl->Kind << "\n";
+  os << indent << "NumberOfSeries: " << this->Impl->Series.size() << "\n";
+}

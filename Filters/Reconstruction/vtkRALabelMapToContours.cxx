@@ -1,0 +1,275 @@
+#include "vtkRALabelMapToContours.h"
+
+#include "vtkRAMarchingSquares.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+/// Writes the label's mask of one slice into the centre of a zero-padded field; returns its voxels.
+template<class T>
+size_t FillMask(const T* slice, int nx, int ny, double label, float* field, int w, int pad)
+{
+  size_t count = 0;
+  for (int j = 0; j < ny; ++j)
+  {
+    const T* src = slice + static_cast<size_t>(j) * nx;
+    float* dst = field + static_cast<size_t>(j + pad) * w + pad;
+    for (int i = 0; i < nx; ++i)
+    {
+      const bool inside = static_cast<double>(src[i]) == label;
+      dst[i] = inside ? 1.0f : 0.0f;
+      count += inside;
+    }
+  }
+  return count;
+}
+
+/// Separable Gaussian blur of a w x h field in place (tmp: scratch of the same size).
+void Blur(std::vector<float>& field, std::vector<float>& tmp, int w, int h, double sigma)
+{
+  const int r = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<float> kernel(2 * r + 1);
+  double sum = 0.0;
+  for (int t = -r; t <= r; ++t)
+  {
+    kernel[t + r] = static_cast<float>(std::exp(-0.5 * t * t / (sigma * sigma)));
+    sum += kernel[t + r];
+  }
+  for (auto& v : kernel)
+  {
+    v = static_cast<float>(v / sum);
+  }
+  std::fill(tmp.begin(), tmp.end(), 0.0f);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = r; i < w - r; ++i)
+    {
+      const float* src = &field[static_cast<size_t>(j) * w + i - r];
+      float acc = 0.0f;
+      for (int t = 0; t <= 2 * r; ++t)
+      {
+        acc += kernel[t] * src[t];
+      }
+      tmp[static_cast<size_t>(j) * w + i] = acc;
+    }
+  }
+  std::fill(field.begin(), field.end(), 0.0f);
+  for (int j = r; j < h - r; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      float acc = 0.0f;
+      for (int t = 0; t <= 2 * r; ++t)
+      {
+        acc += kernel[t] * tmp[static_cast<size_t>(j - r + t) * w + i];
+      }
+      field[static_cast<size_t>(j) * w + i] = acc;
+    }
+  }
+}
+} // namespace
+
+vtkStandardNewMacro(vtkRALabelMapToContours);
+
+vtkRALabelMapToContours::vtkRALabelMapToContours() = default;
+
+int vtkRALabelMapToContours::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkRALabelMapToContours::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    vtkErrorMacro("The label map has no voxels.");
+    return 0;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The label map has " << scalars->GetNumberOfComponents()
+                                       << " components per voxel; expected one label per voxel.");
+    return 0;
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1,
+            nz = extent[5] - extent[4] + 1;
+  const double sigma = this->SmoothingSigma;
+  const int pad = (sigma > 0 ? static_cast<int>(std::ceil(3.0 * sigma)) : 0) + 1;
+  const int w = nx + 2 * pad, h = ny + 2 * pad;
+  const double label = this->Label;
+  const int type = scalars->GetDataType();
+  const void* base = scalars->GetVoidPointer(0);
+  const size_t sliceVoxels = static_cast<size_t>(nx) * ny;
+  const size_t typeSize = scalars->GetDataTypeSize();
+
+  std::vector<std::vector<vtkRAMarchingSquares::Loop>> loops(nz);
+  std::vector<size_t> counts(nz, 0);
+  // Slices in batches so that progress can be reported from this thread between them.
+  const int batch = std::max(1, nz / 20);
+  for (int k0 = 0; k0 < nz; k0 += batch)
+  {
+    const int k1 = std::min(nz, k0 + batch);
+    vtkSMPTools::For(k0,
+      k1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<float> field(static_cast<size_t>(w) * h), tmp(field.size());
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          std::fill(field.begin(), field.end(), 0.0f);
+          const void* slice = static_cast<const char*>(base) + k * sliceVoxels * typeSize;
+          size_t count = 0;
+          switch (type)
+          {
+            vtkTemplateMacro(
+              count =
+                FillMask(static_cast<const VTK_TT*>(slice), nx, ny, label, field.data(), w, pad));
+          }
+          counts[k] = count;
+          if (count == 0)
+          {
+            continue;
+          }
+          if (sigma > 0)
+          {
+            Blur(field, tmp, w, h, sigma);
+          }
+          loops[k] = vtkRAMarchingSquares::Extract(field.data(), w, h, 0.5);
+        }
+      });
+    this->UpdateProgress(0.9 * k1 / nz);
+  }
+
+  size_t total = 0;
+  for (size_t c : counts)
+  {
+    total += c;
+  }
+  if (total == 0)
+  {
+    std::set<double> present;
+    const vtkIdType n = scalars->GetNumberOfTuples();
+    for (vtkIdType v = 0; v < n && present.size() < 16; ++v)
+    {
+      const double value = scalars->GetComponent(v, 0);
+      if (value != 0)
+      {
+        present.insert(value);
+      }
+    }
+    if (present.empty())
+    {
+      vtkErrorMacro("The label map is empty: every voxel is 0.");
+    }
+    else
+    {
+      std::ostringstream list;
+      for (double v : present)
+      {
+        list << (v == *present.begin() ? "" : ", ") << v;
+      }
+      vtkErrorMacro("Label " << this->Label << " is absent from the label map (labels present: "
+                             << list.str() << (present.size() >= 16 ? ", ..." : "") << ").");
+    }
+    return 0;
+  }
+
+  double m[16];
+  vtkMatrix4x4::DeepCopy(m, image->GetIndexToPhysicalMatrix());
+  const double* d = image->GetDirectionMatrix()->GetData();
+  double normal[3] = {
+    d[3] * d[7] - d[6] * d[4], d[6] * d[1] - d[0] * d[7], d[0] * d[4] - d[3] * d[1]
+  };
+  const double len =
+    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  for (double& c : normal)
+  {
+    c /= len;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> sliceIndex;
+  sliceIndex->SetName("SliceIndex");
+  vtkNew<vtkDoubleArray> slicePosition;
+  slicePosition->SetName("SlicePosition");
+  for (int k = 0; k < nz; ++k)
+  {
+    for (const auto& loop : loops[k])
+    {
+      const vtkIdType first = points->GetNumberOfPoints();
+      lines->InsertNextCell(static_cast<vtkIdType>(loop.size() + 1));
+      double position = 0.0;
+      for (const auto& p : loop)
+      {
+        const double ijk[3] = {
+          p[0] - pad + extent[0], p[1] - pad + extent[2], static_cast<double>(k + extent[4])
+        };
+        double xyz[3];
+        for (int r = 0; r < 3; ++r)
+        {
+          xyz[r] = m[4 * r] * ijk[0] + m[4 * r + 1] * ijk[1] + m[4 * r + 2] * ijk[2] + m[4 * r + 3];
+        }
+        position = xyz[0] * normal[0] + xyz[1] * normal[1] + xyz[2] * normal[2];
+        lines->InsertCellPoint(points->InsertNextPoint(xyz));
+      }
+      lines->InsertCellPoint(first);
+      sliceIndex->InsertNextValue(k + extent[4]);
+      slicePosition->InsertNextValue(position);
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(sliceIndex);
+  output->GetCellData()->AddArray(slicePosition);
+  vtkNew<vtkDoubleArray> normalArray;
+  normalArray->SetName("SliceNormal");
+  normalArray->SetNumberOfComponents(3);
+  normalArray->InsertNextTuple(normal);
+  output->GetFieldData()->AddArray(normalArray);
+  vtkNew<vtkIntArray> labelArray;
+  labelArray->SetName("Label");
+  labelArray->InsertNextValue(this->Label);
+  output->GetFieldData()->AddArray(labelArray);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRALabelMapToContours::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Label: " << this->Label << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+}

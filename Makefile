@@ -1,0 +1,54 @@
+# RapidAnatomy, for people: `make demo` and `make test` on a fresh Debian 12 machine.
+# Both install the Debian packages that are missing (and say which), configure, build and run.
+
+BUILD     ?= build
+BUILDTYPE ?= Release
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+PREFIX    ?= /usr/local
+DEMO_DIR  ?= demo-output
+
+# Everything the build, the tests and the demo need, by Debian package name.
+PACKAGES := cmake make g++ pkg-config ccache \
+  libvtk9-dev python3-vtk9 libinsighttoolkit5-dev libgdcm-dev libgdcm-tools zlib1g-dev \
+  libcli11-dev nlohmann-json3-dev libgtest-dev
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+CCACHE := $(shell command -v ccache 2>/dev/null)
+
+.PHONY: all deps configure build test demo install format clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing missing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILDTYPE) -DCMAKE_INSTALL_PREFIX=$(PREFIX) \
+	  $(if $(CCACHE),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
+
+install: build
+	cmake --install $(BUILD)
+
+format:
+	find Filters Modules Rendering Testing -name '*.h' -o -name '*.cxx' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(DEMO_DIR)

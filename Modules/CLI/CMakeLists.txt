@@ -1,0 +1,18 @@
+add_executable(rapid-anatomy
+  main.cxx
+  RACommand.cxx
+  RACommandInfo.cxx
+  RACommandContours.cxx
+  RACommandPhantom.cxx
+  RACommandDemo.cxx)
+target_link_libraries(rapid-anatomy PRIVATE
+  RapidAnatomy::FiltersIO
+  RapidAnatomy::FiltersPhantom
+  RapidAnatomy::FiltersReconstruction
+  VTK::CommonCore
+  VTK::CommonDataModel
+  CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(rapid-anatomy PRIVATE
+  RAPIDANATOMY_VERSION="${PROJECT_VERSION}")
+install(TARGETS rapid-anatomy RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

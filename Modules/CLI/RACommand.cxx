@@ -1,0 +1,252 @@
+#include "RACommand.h"
+
+#include "vtkRAAtomicFile.h"
+#include "vtkRALabelMapToContours.h"
+#include "vtkRAMedicalImageReader.h"
+#include "vtkRAMedicalImageWriter.h"
+#include "vtkRAMeshWriter.h"
+#include "vtkRARTStructReader.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <unistd.h>
+
+namespace ra
+{
+namespace
+{
+/// vtkErrorMacro text is "ERROR: In file.cxx, line N\nvtkClass (0x...): message\n\n"; users need
+/// only the message.
+std::string CleanMessage(const char* text)
+{
+  std::string s = text ? text : "";
+  const auto marker = s.find("): ");
+  if (marker != std::string::npos)
+  {
+    s = s.substr(marker + 3);
+  }
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+  {
+    s.pop_back();
+  }
+  return s;
+}
+
+class Monitor : public vtkCommand
+{
+public:
+  static Monitor* New() { return new Monitor; }
+
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    if (event == vtkCommand::ErrorEvent)
+    {
+      if (this->Error.empty())
+      {
+        this->Error = CleanMessage(static_cast<const char*>(data));
+      }
+    }
+    else if (event == vtkCommand::WarningEvent)
+    {
+      std::cerr << "rapid-anatomy: warning: " << CleanMessage(static_cast<const char*>(data))
+                << "\n";
+    }
+    else if (event == vtkCommand::ProgressEvent && this->Terminal)
+    {
+      const double progress = *static_cast<double*>(data);
+      const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+      if (elapsed > 1.0)
+      {
+        const int width = 30, filled = static_cast<int>(progress * width + 0.5);
+        std::fprintf(stderr,
+          "\r%-24.24s [%s%s] %3d%%",
+          this->What.c_str(),
+          std::string(filled, '#').c_str(),
+          std::string(width - filled, '.').c_str(),
+          static_cast<int>(progress * 100 + 0.5));
+        this->Drawn = true;
+      }
+    }
+  }
+
+  void Finish()
+  {
+    if (this->Drawn)
+    {
+      std::fprintf(stderr, "\r%60s\r", "");
+    }
+  }
+
+  std::string What;
+  std::string Error;
+  bool Terminal = ::isatty(STDERR_FILENO) != 0;
+  bool Drawn = false;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+} // namespace
+
+void Execute(vtkAlgorithm* algorithm, const std::string& what)
+{
+  vtkNew<Monitor> monitor;
+  monitor->What = what;
+  const unsigned long events[] = {
+    vtkCommand::ErrorEvent, vtkCommand::WarningEvent, vtkCommand::ProgressEvent
+  };
+  unsigned long tags[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    tags[i] = algorithm->AddObserver(events[i], monitor);
+  }
+  algorithm->Update();
+  monitor->Finish();
+  for (unsigned long tag : tags)
+  {
+    algorithm->RemoveObserver(tag);
+  }
+  if (!monitor->Error.empty())
+  {
+    throw CommandError(monitor->Error);
+  }
+  if (algorithm->GetNumberOfOutputPorts() > 0 && !algorithm->GetOutputDataObject(0))
+  {
+    throw CommandError(what + " produced no output");
+  }
+}
+
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, const std::string& seriesUID)
+{
+  vtkNew<vtkRAMedicalImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetSeriesInstanceUID(seriesUID.c_str());
+  Execute(reader, "reading image");
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  if (!image->GetPointData()->GetScalars())
+  {
+    throw CommandError(path + ": no image was read");
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
+  int label,
+  double smoothingSigma,
+  const std::string& source)
+{
+  vtkNew<vtkRALabelMapToContours> contours;
+  contours->SetInputData(labels);
+  contours->SetLabel(label);
+  contours->SetSmoothingSigma(smoothingSigma);
+  try
+  {
+    Execute(contours, "extracting contours");
+  }
+  catch (const CommandError& e)
+  {
+    throw CommandError(source + ": " + e.what());
+  }
+  return contours->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> ContoursFromRTStruct(const std::string& path, const std::string& roi)
+{
+  vtkNew<vtkRARTStructReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetROIName(roi.c_str());
+  Execute(reader, "reading RT structures");
+  return reader->GetOutput();
+}
+
+void CheckOutputFile(const std::string& path)
+{
+  const std::string problem = vtkRAAtomicFile(path).CheckWritable();
+  if (!problem.empty())
+  {
+    throw CommandError(path + ": " + problem);
+  }
+}
+
+void MakeDirectory(const std::string& dir)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir, ec))
+  {
+    throw CommandError(dir + ": cannot create the output folder");
+  }
+}
+
+void WriteMesh(vtkPolyData* mesh, const std::string& path)
+{
+  vtkNew<vtkRAMeshWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(mesh);
+  Execute(writer, "writing mesh");
+}
+
+void WriteImage(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkRAMedicalImageWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  Execute(writer, "writing image");
+}
+
+void WriteJSON(const nlohmann::json& value, const std::string& path)
+{
+  vtkRAAtomicFile file(path);
+  const std::string problem = file.CheckWritable();
+  if (!problem.empty())
+  {
+    throw CommandError(path + ": " + problem);
+  }
+  {
+    std::ofstream out(file.GetTemporaryPath());
+    out << value.dump(2) << "\n";
+    if (!out)
+    {
+      throw CommandError(path + ": write failed");
+    }
+  }
+  std::string error;
+  if (!file.Commit(error))
+  {
+    throw CommandError(path + ": " + error);
+  }
+}
+
+nlohmann::json DescribeImage(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* spacing = image->GetSpacing();
+  const double* origin = image->GetOrigin();
+  const double* d = image->GetDirectionMatrix()->GetData();
+  double range[2] = { 0, 0 };
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (scalars)
+  {
+    scalars->GetRange(range);
+  }
+  return { { "dimensions", { dims[0], dims[1], dims[2] } },
+    { "spacing", { spacing[0], spacing[1], spacing[2] } },
+    { "origin", { origin[0], origin[1], origin[2] } },
+    { "direction", std::vector<double>(d, d + 9) },
+    { "coordinate_system", "LPS" },
+    { "scalar_type", scalars ? scalars->GetDataTypeAsString() : "none" },
+    { "value_range", { range[0], range[1] } } };
+}
+}

@@ -1,0 +1,83 @@
+// Shared plumbing of the rapid-anatomy subcommands: running VTK algorithms with a progress bar and
+// their errors turned into one-line messages, and reading/writing through the IO module.
+#ifndef RACommand_h
+#define RACommand_h
+
+#include "vtkSmartPointer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+class vtkAlgorithm;
+class vtkImageData;
+class vtkPolyData;
+namespace CLI
+{
+class App;
+}
+
+namespace ra
+{
+/// A failure the user can act on: printed as "rapid-anatomy: error: <what>", exit status 1.
+class CommandError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Updates \a algorithm; draws a progress bar on stderr (a terminal only) when it runs past a
+/// second, prints its warnings, and throws CommandError with its first error message.
+void Execute(vtkAlgorithm* algorithm, const std::string& what);
+
+/// Reads an image (DICOM folder or file) with vtkRAMedicalImageReader.
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, const std::string& seriesUID = "");
+
+/// One label of a label map as planar contours (vtkRALabelMapToContours).
+vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
+  int label,
+  double smoothingSigma,
+  const std::string& source);
+
+/// One ROI of an RT Structure Set as planar contours (vtkRARTStructReader).
+vtkSmartPointer<vtkPolyData> ContoursFromRTStruct(const std::string& path, const std::string& roi);
+
+void WriteMesh(vtkPolyData* mesh, const std::string& path);
+void WriteImage(vtkImageData* image, const std::string& path);
+void WriteJSON(const nlohmann::json& value, const std::string& path);
+
+/// Fails early, before any work, when \a path cannot be written (folder missing, read-only).
+void CheckOutputFile(const std::string& path);
+/// Creates \a dir (and parents) if needed; throws when it cannot.
+void MakeDirectory(const std::string& dir);
+
+/// Geometry of an image as JSON: dimensions, spacing, origin, direction, value range.
+nlohmann::json DescribeImage(vtkImageData* image);
+
+/// Sampling of the synthetic phantom (vtkRAAbdominalPhantomSource).
+struct PhantomOptions
+{
+  int Slices = 60;
+  double SliceSpacing = 3.0;
+  int Size = 256;
+  double PixelSpacing = 1.5;
+  unsigned int Seed = 1;
+  double Noise = 12.0;
+};
+
+/// Generates the phantom and writes DIR/ct.nii.gz, DIR/labels.nii.gz and DIR/labels.json;
+/// returns the CT and the label map.
+std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> WritePhantom(
+  const PhantomOptions& options,
+  const std::string& dir);
+
+/// Subcommand registration, one per file.
+void AddInfoCommand(CLI::App& app);
+void AddContoursCommand(CLI::App& app);
+void AddPhantomCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
+}
+
+#endif

@@ -1,0 +1,79 @@
+// rapid-anatomy: patient-specific anatomical models from CT, on the command line.
+#include "RACommand.h"
+
+#include "vtkLogger.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace
+{
+/// Messages from VTK objects nobody observes (executives, internal filters) reach stderr in the
+/// tool's own one-line form; the executive's echo of a failed request is dropped because the
+/// failing algorithm has already said why.
+class QuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static QuietOutputWindow* New();
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override
+  {
+    std::string s = text ? text : "";
+    if (s.find("returned failure for request") != std::string::npos)
+    {
+      return;
+    }
+    const auto marker = s.find("): ");
+    if (marker != std::string::npos)
+    {
+      s = s.substr(marker + 3);
+    }
+    while (!s.empty() && s.back() == '\n')
+    {
+      s.pop_back();
+    }
+    std::cerr << "rapid-anatomy: vtk: " << s << "\n";
+  }
+  // VTK 9 sends these through its colourful logger by default; keep them one line each.
+  void DisplayErrorText(const char* text) override { this->DisplayText(text); }
+  void DisplayWarningText(const char* text) override { this->DisplayText(text); }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayText(text); }
+  void DisplayDebugText(const char*) override {}
+};
+vtkStandardNewMacro(QuietOutputWindow);
+}
+
+int main(int argc, char** argv)
+{
+  // All VTK messages go through QuietOutputWindow; the logger would print them a second time.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<QuietOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
+
+  CLI::App app(
+    "RapidAnatomy: CT scans and contours to watertight, VR-ready organ models", "rapid-anatomy");
+  app.set_version_flag("--version", RAPIDANATOMY_VERSION);
+  app.require_subcommand(1);
+  ra::AddInfoCommand(app);
+  ra::AddContoursCommand(app);
+  ra::AddPhantomCommand(app);
+  ra::AddDemoCommand(app);
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    return app.exit(e);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "rapid-anatomy: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
