@@ -34,10 +34,11 @@ endif ()
 
 # Third-party libraries are found once, here, and linked PRIVATE by the modules that use them, so
 # none of their types reach a public header.
-find_package(VTK 9.1 REQUIRED COMPONENTS
+set(RAPIDANATOMY_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonMisc
   FiltersCore FiltersGeneral ImagingCore ImagingGeneral
-  IOXML IOGeometry IOPLY IOLegacy)
+  IOCore IOXML IOGeometry IOPLY IOLegacy)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta)
 find_package(GDCM REQUIRED)
@@ -68,6 +69,13 @@ vtk_module_build(
   VERSION "${PROJECT_VERSION}"
   SOVERSION "0"
   TEST_DIRECTORY_NAME "Testing")
+
+# A package file for find_package(RapidAnatomy), in the build tree and installed.
+set(rapidanatomy_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/rapidanatomy")
+configure_file(cmake/RapidAnatomyConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${rapidanatomy_cmake_dir}/RapidAnatomyConfig.cmake" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${rapidanatomy_cmake_dir}/RapidAnatomyConfig.cmake"
+  DESTINATION "${rapidanatomy_cmake_dir}")
 
 add_subdirectory(Modules)
 if (BUILD_TESTING)

@@ -1,1 +1,77 @@
-# shared test helpers
+# Command-line tests: the tool run as users run it, with its exit status, messages and files.
+set(ra "$<TARGET_FILE:rapid-anatomy>")
+set(check "${CMAKE_CURRENT_SOURCE_DIR}/cli-test.sh")
+set(work "${CMAKE_BINARY_DIR}/Testing/Temporary/cli")
+set(data "${RAPIDANATOMY_DATA_DIR}")
+
+function (ra_cli_test name)
+  add_test(NAME "CLI.${name}" COMMAND ${check} ${ARGN})
+  set_tests_properties("CLI.${name}" PROPERTIES LABELS cli)
+endfunction ()
+
+ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
+foreach (sub IN ITEMS info contours phantom demo)
+  ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
+endforeach ()
+ra_cli_test(NoSubcommand --fail -- ${ra})
+ra_cli_test(Phantom
+  --present "${work}/phantom/ct.nii.gz" --present "${work}/phantom/labels.nii.gz"
+  -- ${ra} phantom --output "${work}/phantom" --size 64 --slices 12 --spacing 5)
+ra_cli_test(InfoPhantom
+  --json "d['dimensions'] == [64, 64, 12] and d['spacing'][2] == 5.0 and d['coordinate_system'] == 'LPS'"
+  -- ${ra} info "${work}/phantom/ct.nii.gz")
+set_tests_properties(CLI.InfoPhantom PROPERTIES DEPENDS CLI.Phantom)
+ra_cli_test(Demo
+  --stdout "demo-output|Demo outputs"
+  --present "${work}/demo/liver/contours.vtp" --present "${work}/demo/gallbladder/contours.vtp"
+  --present "${work}/demo/report.json"
+  -- ${ra} demo --output "${work}/demo")
+ra_cli_test(MissingPath --fail --stderr "no-such-file.nii.gz: no such file"
+  --absent "${work}/missing.vtp"
+  -- ${ra} contours --labels "${work}/no-such-file.nii.gz" --label 1 --output "${work}/missing.vtp")
+ra_cli_test(OutputFolderMissing --fail --stderr "does not exist"
+  -- ${ra} contours --labels "${work}/phantom/labels.nii.gz" --output "${work}/nowhere/c.vtp")
+set_tests_properties(CLI.OutputFolderMissing PROPERTIES DEPENDS CLI.Phantom)
+
+if (RAPIDANATOMY_HAVE_DATA)
+  set(bad "${work}/bad")
+  add_test(NAME CLI.MakeBadInputs COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/make-bad-inputs.sh" "${bad}" "${data}")
+  set_tests_properties(CLI.MakeBadInputs PROPERTIES FIXTURES_SETUP bad_inputs LABELS cli)
+  set(res "${bad}/results")
+
+  # Issue 2's bad inputs, each through the command a user would run; none may leave a file.
+  function (ra_bad_contours name message)
+    ra_cli_test(Bad.${name} --fail --stderr "${message}" --absent "${res}/${name}.vtp"
+      -- ${ra} contours ${ARGN} --output "${res}/${name}.vtp")
+    set_tests_properties(CLI.Bad.${name} PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  endfunction ()
+  ra_bad_contours(EmptyFolder "no DICOM" --labels "${bad}/empty-folder")
+  ra_bad_contours(TruncatedNifti "truncated NIfTI" --labels "${bad}/truncated.nii.gz")
+  ra_bad_contours(TextFileAsNifti "not a readable image" --labels "${bad}/text.nii.gz")
+  ra_bad_contours(OneSliceSeries "only one slice" --labels "${bad}/one-slice")
+  ra_bad_contours(ZeroSpacing "not positive" --labels "${bad}/zero-spacing.mhd")
+  ra_bad_contours(NegativeSpacing "not positive" --labels "${bad}/negative-spacing.mhd")
+  ra_bad_contours(EmptyLabelMap "label map is empty" --labels "${bad}/empty.mhd")
+  ra_bad_contours(AbsentLabel "Label 9 is absent.*labels present: 1"
+    --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 9)
+  ra_bad_contours(ROIWithoutContours "'Areola' has no closed planar contours"
+    --rtstruct "${data}/dicompyler-breast-rtss/rtss.dcm" --roi Areola)
+  ra_bad_contours(UnknownROI "no ROI named 'Pancreas'"
+    --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Pancreas)
+  ra_cli_test(Bad.InfoMissing --fail --stderr "no such file" -- ${ra} info "${bad}/nothing-here")
+  set_tests_properties(CLI.Bad.InfoMissing PROPERTIES FIXTURES_REQUIRED bad_inputs)
+
+  ra_cli_test(InfoDicomSeries
+    --json "d['kind'] == 'dicom-series' and d['spacing'][2] == 2.0 and d['dimensions'] == [512, 512, 20] and abs(d['origin'][2] + 804.5) < 1e-3 and d['value_range'][0] == -1024"
+    -- ${ra} info "${data}/totalseg-abdomen-dicom/series")
+  ra_cli_test(InfoNifti
+    --json "d['format'] == 'NIfTI' and d['direction'][0] == -1.0 and d['direction'][4] == -1.0 and d['scalar_type'] == 'unsigned char'"
+    -- ${ra} info "${data}/totalseg-abdomen-3mm/liver.nii.gz")
+  ra_cli_test(InfoRTStruct
+    --json "[(r['name'], r['contours'], r['slices']) for r in d['rois'] if r['name'] == 'Bowel_sm_planCT'] == [('Bowel_sm_planCT', 98, 36)]"
+    -- ${ra} info "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm")
+  ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
+    -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
+  ra_cli_test(ContoursBowel --stderr "wrote 98 contours" --present "${work}/bowel-contours.vtp"
+    -- ${ra} contours --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/bowel-contours.vtp")
+endif ()

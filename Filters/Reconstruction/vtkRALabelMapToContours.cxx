@@ -28,6 +28,9 @@
 
 namespace
 {
+/// How far from the iso value a pixel's field is kept on its own side of the mask.
+constexpr float TopologyMargin = 0.05f;
+
 /// Writes the label's mask of one slice into the centre of a zero-padded field; returns its voxels.
 template<class T>
 size_t FillMask(const T* slice, int nx, int ny, double label, float* field, int w, int pad)
@@ -144,7 +147,7 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
       k1,
       [&](vtkIdType begin, vtkIdType end)
       {
-        std::vector<float> field(static_cast<size_t>(w) * h), tmp(field.size());
+        std::vector<float> field(static_cast<size_t>(w) * h), tmp(field.size()), mask;
         for (vtkIdType k = begin; k < end; ++k)
         {
           std::fill(field.begin(), field.end(), 0.0f);
@@ -163,7 +166,16 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
           }
           if (sigma > 0)
           {
+            // The blur only moves crossings along grid edges: clamping it back to the mask's
+            // side of the iso value at every pixel keeps the mask's topology exactly (no lost
+            // one-pixel islands, no closed one-pixel gaps) while the boundary becomes sub-voxel.
+            mask = field;
             Blur(field, tmp, w, h, sigma);
+            for (size_t n = 0; n < field.size(); ++n)
+            {
+              field[n] = mask[n] > 0.5f ? std::max(field[n], 0.5f + TopologyMargin)
+                                        : std::min(field[n], 0.5f - TopologyMargin);
+            }
           }
           loops[k] = vtkRAMarchingSquares::Extract(field.data(), w, h, 0.5);
         }

@@ -6,8 +6,9 @@
  * each other" on each image plane. This filter makes exactly that from a label map: for every
  * slice along the image's third axis it takes the label's mask, smooths it slightly (a Gaussian of
  * SmoothingSigma pixels, so that contours are sub-voxel instead of staircase) and extracts the 0.5
- * iso-line with oriented marching squares (vtkRAMarchingSquares). Outer boundaries and holes both
- * appear, islands are kept, and slices without the label produce nothing.
+ * iso-line (topology-preserving, see SmoothingSigma) with oriented marching squares
+ * (vtkRAMarchingSquares). Outer boundaries and holes both appear, islands are kept, and slices
+ * without the label produce nothing.
  *
  * Output: closed vtkPolyLine cells (last id repeats the first) in patient millimetres, through the
  * image's origin, spacing and direction matrix. Material lies to the left of each loop seen from
@@ -38,8 +39,9 @@ public:
 
   ///@{
   /// Standard deviation, in pixels, of the in-plane Gaussian applied to the mask before contouring;
-  /// 0 contours the raw mask (45-degree corner cuts). Default 0.5: sub-voxel boundaries that keep
-  /// two-voxel islands and one-voxel gaps.
+  /// 0 contours the raw mask (45-degree corner cuts). The smoothed field is clamped to the mask's
+  /// side of the iso value at every pixel, so smoothing moves the boundary within a pixel but never
+  /// changes which pixel centres are inside: one-pixel islands and gaps survive. Default 0.7.
   vtkSetClampMacro(SmoothingSigma, double, 0.0, 5.0);
   vtkGetMacro(SmoothingSigma, double);
   ///@}
@@ -52,7 +54,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Label = 1;
-  double SmoothingSigma = 0.5;
+  double SmoothingSigma = 0.7;
 
 private:
   vtkRALabelMapToContours(const vtkRALabelMapToContours&) = delete;

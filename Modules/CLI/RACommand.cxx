@@ -141,6 +141,11 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, const std::stri
   return image;
 }
 
+double DefaultContourSmoothing()
+{
+  return vtkNew<vtkRALabelMapToContours>()->GetSmoothingSigma();
+}
+
 vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
   int label,
   double smoothingSigma,

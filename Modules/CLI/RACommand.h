@@ -35,6 +35,9 @@ void Execute(vtkAlgorithm* algorithm, const std::string& what);
 /// Reads an image (DICOM folder or file) with vtkRAMedicalImageReader.
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, const std::string& seriesUID = "");
 
+/// vtkRALabelMapToContours' own default smoothing, so the CLI never restates it.
+double DefaultContourSmoothing();
+
 /// One label of a label map as planar contours (vtkRALabelMapToContours).
 vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
   int label,

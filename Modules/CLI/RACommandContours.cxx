@@ -22,7 +22,7 @@ struct ContoursOptions
   std::string RTStruct;
   std::string ROI;
   std::string Output;
-  double Smoothing = 0.5;
+  double Smoothing = DefaultContourSmoothing();
 };
 } // namespace
 

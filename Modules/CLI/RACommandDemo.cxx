@@ -35,8 +35,8 @@ void AddDemoCommand(CLI::App& app)
         const std::string organDir = *dir + "/" + name;
         MakeDirectory(organDir);
         const auto t0 = Clock::now();
-        vtkSmartPointer<vtkPolyData> contours =
-          ContoursFromLabelMap(images.second, label, 0.5, *dir + "/phantom/labels.nii.gz");
+        vtkSmartPointer<vtkPolyData> contours = ContoursFromLabelMap(
+          images.second, label, DefaultContourSmoothing(), *dir + "/phantom/labels.nii.gz");
         const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
         WriteMesh(contours, organDir + "/contours.vtp");
         organs.push_back({ { "organ", name },

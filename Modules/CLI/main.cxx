@@ -68,7 +68,12 @@ int main(int argc, char** argv)
   }
   catch (const CLI::ParseError& e)
   {
-    return app.exit(e);
+    if (e.get_exit_code() == 0)
+    {
+      return app.exit(e); // --help, --version
+    }
+    std::cerr << "rapid-anatomy: error: " << e.what() << " (see 'rapid-anatomy --help')\n";
+    return 2;
   }
   catch (const std::exception& e)
   {
