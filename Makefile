@@ -45,7 +45,7 @@ demo: build
 	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
 
 install: build
-	cmake --install $(BUILD)
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 format:
 	find Filters Modules Rendering Testing -name '*.h' -o -name '*.cxx' | xargs clang-format -i
