@@ -43,6 +43,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta)
 find_package(GDCM REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 if (BUILD_TESTING)

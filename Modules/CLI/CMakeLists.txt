@@ -4,11 +4,17 @@ add_executable(rapid-anatomy
   RACommandInfo.cxx
   RACommandContours.cxx
   RACommandPhantom.cxx
-  RACommandDemo.cxx)
+  RACommandDemo.cxx
+  RACommandSurface.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersReconstruction
+  RapidAnatomy::FiltersMeshProcessing
+  VTK::IOXML
+  VTK::IOGeometry
+  VTK::IOPLY
+  VTK::IOLegacy
   VTK::CommonCore
   VTK::CommonDataModel
   CLI11::CLI11

@@ -4,6 +4,7 @@
 #include "vtkRALabelMapToContours.h"
 #include "vtkRAMedicalImageReader.h"
 #include "vtkRAMedicalImageWriter.h"
+#include "vtkRAMeshQuality.h"
 #include "vtkRAMeshWriter.h"
 #include "vtkRARTStructReader.h"
 
@@ -13,8 +14,13 @@
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <chrono>
 #include <cstdio>
@@ -192,6 +198,85 @@ void MakeDirectory(const std::string& dir)
   {
     throw CommandError(dir + ": cannot create the output folder");
   }
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw CommandError(path + ": no such file");
+  }
+  const std::string ext = vtkRAAtomicFile::GetExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    throw CommandError(
+      path + ": unsupported mesh extension '" + ext + "' (use .vtp, .vtk, .stl, .ply or .obj)");
+  }
+  try
+  {
+    Execute(reader, "reading mesh");
+  }
+  catch (const CommandError& e)
+  {
+    throw CommandError(path + ": " + e.what());
+  }
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    throw CommandError(path + ": not a readable mesh (no points)");
+  }
+  return mesh;
+}
+
+nlohmann::json DescribeMesh(vtkPolyData* mesh)
+{
+  vtkNew<vtkRAMeshQuality> quality;
+  quality->SetInputData(mesh);
+  Execute(quality, "measuring mesh");
+  return { { "vertices", quality->GetNumberOfVertices() },
+    { "faces", quality->GetNumberOfTriangles() },
+    { "min_angle", quality->GetMinimumAngle() },
+    { "max_angle", quality->GetMaximumAngle() },
+    { "watertight", quality->GetWatertight() },
+    { "manifold", quality->GetNonManifoldEdges() == 0 },
+    { "consistently_oriented", quality->GetConsistentlyOriented() },
+    { "self_intersections", quality->GetSelfIntersections() },
+    { "genus", quality->GetGenus() },
+    { "components", quality->GetNumberOfComponents() },
+    { "volume_ml", quality->GetVolume() / 1000.0 },
+    { "area_mm2", quality->GetArea() } };
 }
 
 void WriteMesh(vtkPolyData* mesh, const std::string& path)

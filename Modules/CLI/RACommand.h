@@ -47,6 +47,18 @@ vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
 /// One ROI of an RT Structure Set as planar contours (vtkRARTStructReader).
 vtkSmartPointer<vtkPolyData> ContoursFromRTStruct(const std::string& path, const std::string& roi);
 
+/// Reads a mesh or contours: .vtp, .vtk, .stl, .ply, .obj.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
+
+/// Planar contours to a surface (vtkRAPlanarContoursToSurface); 0 spacing = automatic.
+vtkSmartPointer<vtkPolyData> ReconstructSurface(vtkPolyData* contours,
+  double pointSpacing,
+  const std::string& source);
+
+/// The report.json figures of a mesh stage: vertices, faces, angles, watertight,
+/// self-intersections.
+nlohmann::json DescribeMesh(vtkPolyData* mesh);
+
 void WriteMesh(vtkPolyData* mesh, const std::string& path);
 void WriteImage(vtkImageData* image, const std::string& path);
 void WriteJSON(const nlohmann::json& value, const std::string& path);
@@ -81,6 +93,7 @@ void AddInfoCommand(CLI::App& app);
 void AddContoursCommand(CLI::App& app);
 void AddPhantomCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
+void AddSurfaceCommand(CLI::App& app);
 }
 
 #endif

@@ -1,0 +1,4 @@
+vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
+  CLASSES vtkRAMeshQuality)
+# CGAL (self-intersection test) stays inside the .cxx file.
+vtk_module_link(RapidAnatomy::FiltersMeshProcessing PRIVATE CGAL::CGAL)

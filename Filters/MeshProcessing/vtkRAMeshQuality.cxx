@@ -1,0 +1,239 @@
+#include "vtkRAMeshQuality.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    while (this->Parent[x] != x)
+    {
+      x = this->Parent[x] = this->Parent[this->Parent[x]];
+    }
+    return x;
+  }
+  void Join(vtkIdType a, vtkIdType b) { this->Parent[this->Find(a)] = this->Find(b); }
+};
+} // namespace
+
+vtkStandardNewMacro(vtkRAMeshQuality);
+
+int vtkRAMeshQuality::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->ShallowCopy(input);
+  vtkPoints* points = input->GetPoints();
+  vtkCellArray* polys = input->GetPolys();
+  if (!points || !polys || polys->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The mesh has no triangles.");
+    return 0;
+  }
+  this->NumberOfTriangles = polys->GetNumberOfCells();
+  this->NumberOfVertices = 0;
+
+  vtkNew<vtkDoubleArray> minAngle, maxAngle, aspect;
+  minAngle->SetName("MinAngle");
+  maxAngle->SetName("MaxAngle");
+  aspect->SetName("AspectRatio");
+  minAngle->SetNumberOfTuples(this->NumberOfTriangles);
+  maxAngle->SetNumberOfTuples(this->NumberOfTriangles);
+  aspect->SetNumberOfTuples(this->NumberOfTriangles);
+
+  std::vector<std::array<vtkIdType, 3>> tris;
+  tris.reserve(this->NumberOfTriangles);
+  std::vector<char> used(points->GetNumberOfPoints(), 0);
+  this->MinimumAngle = 180.0;
+  this->MaximumAngle = 0.0;
+  this->DegenerateTriangles = 0;
+  this->Volume = 0.0;
+  this->Area = 0.0;
+  const vtkIdType* ids;
+  vtkIdType npts;
+  vtkIdType c = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++c)
+  {
+    if (npts != 3)
+    {
+      vtkErrorMacro("Cell " << c << " has " << npts << " points; the mesh must be triangles.");
+      return 0;
+    }
+    tris.push_back({ ids[0], ids[1], ids[2] });
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      points->GetPoint(ids[k], p[k]);
+      used[ids[k]] = 1;
+    }
+    double len[3], angle[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      len[k] = std::sqrt(vtkMath::Distance2BetweenPoints(p[(k + 1) % 3], p[(k + 2) % 3]));
+    }
+    double e1[3], e2[3], n[3];
+    vtkMath::Subtract(p[1], p[0], e1);
+    vtkMath::Subtract(p[2], p[0], e2);
+    vtkMath::Cross(e1, e2, n);
+    const double area = 0.5 * vtkMath::Norm(n);
+    this->Area += area;
+    this->Volume += vtkMath::Dot(p[0], n) / 6.0;
+    if (area <= 1e-14 * (len[0] * len[0] + len[1] * len[1] + len[2] * len[2]))
+    {
+      ++this->DegenerateTriangles;
+      minAngle->SetValue(c, 0.0);
+      maxAngle->SetValue(c, 180.0);
+      aspect->SetValue(c, VTK_DOUBLE_MAX);
+      this->MinimumAngle = 0.0;
+      this->MaximumAngle = 180.0;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      // Angle at vertex k, opposite edge k (law of cosines, clamped).
+      const double a = len[(k + 1) % 3], b = len[(k + 2) % 3];
+      const double cosA = (a * a + b * b - len[k] * len[k]) / (2 * a * b);
+      angle[k] = vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, cosA))));
+    }
+    const double lo = std::min({ angle[0], angle[1], angle[2] });
+    const double hi = std::max({ angle[0], angle[1], angle[2] });
+    minAngle->SetValue(c, lo);
+    maxAngle->SetValue(c, hi);
+    const double longest = std::max({ len[0], len[1], len[2] });
+    aspect->SetValue(c, longest * (len[0] + len[1] + len[2]) / (4.0 * std::sqrt(3.0) * area));
+    this->MinimumAngle = std::min(this->MinimumAngle, lo);
+    this->MaximumAngle = std::max(this->MaximumAngle, hi);
+  }
+  this->NumberOfVertices = std::count(used.begin(), used.end(), 1);
+
+  // Edge use: each undirected edge should be used exactly twice, once in each direction.
+  std::unordered_map<uint64_t, std::pair<int, int>> edges; // (forward uses, backward uses)
+  edges.reserve(tris.size() * 2);
+  DisjointSets components(points->GetNumberOfPoints());
+  for (const auto& t : tris)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = t[k], b = t[(k + 1) % 3];
+      const uint64_t key =
+        a < b ? (static_cast<uint64_t>(a) << 32 | b) : (static_cast<uint64_t>(b) << 32 | a);
+      auto& use = edges[key];
+      (a < b ? use.first : use.second)++;
+      components.Join(a, b);
+    }
+  }
+  this->BoundaryEdges = this->NonManifoldEdges = this->InconsistentEdges = 0;
+  for (const auto& kv : edges)
+  {
+    const int total = kv.second.first + kv.second.second;
+    this->BoundaryEdges += total == 1;
+    this->NonManifoldEdges += total > 2;
+    this->InconsistentEdges += total == 2 && kv.second.first != 1;
+  }
+  std::vector<char> root(points->GetNumberOfPoints(), 0);
+  this->NumberOfComponents = 0;
+  for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+  {
+    if (used[v] && !root[components.Find(v)])
+    {
+      root[components.Find(v)] = 1;
+      ++this->NumberOfComponents;
+    }
+  }
+  // Euler characteristic of closed orientable surfaces: V - E + F = 2 (C - g).
+  const long chi = static_cast<long>(this->NumberOfVertices) - static_cast<long>(edges.size()) +
+    static_cast<long>(tris.size());
+  this->Genus = static_cast<int>((2L * this->NumberOfComponents - chi) / 2);
+
+  this->SelfIntersections = -1;
+  if (this->ComputeSelfIntersections && this->GetWatertight() && this->GetConsistentlyOriented())
+  {
+    Mesh mesh;
+    std::vector<Mesh::Vertex_index> vi(points->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+    {
+      double x[3];
+      points->GetPoint(v, x);
+      vi[v] = mesh.add_vertex(K::Point_3(x[0], x[1], x[2]));
+    }
+    bool valid = true;
+    for (const auto& t : tris)
+    {
+      valid = valid && mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) != Mesh::null_face();
+    }
+    if (valid)
+    {
+      std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+      CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
+      this->SelfIntersections = static_cast<vtkIdType>(pairs.size());
+    }
+  }
+
+  output->GetCellData()->AddArray(minAngle);
+  output->GetCellData()->AddArray(maxAngle);
+  output->GetCellData()->AddArray(aspect);
+  auto addField = [&](const char* name, double value)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addField("MinimumAngle", this->MinimumAngle);
+  addField("MaximumAngle", this->MaximumAngle);
+  addField("Watertight", this->GetWatertight());
+  addField("ConsistentlyOriented", this->GetConsistentlyOriented());
+  addField("SelfIntersections", static_cast<double>(this->SelfIntersections));
+  addField("Genus", this->Genus);
+  addField("Volume", this->Volume);
+  addField("Area", this->Area);
+  return 1;
+}
+
+void vtkRAMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ComputeSelfIntersections: " << this->ComputeSelfIntersections << "\n";
+  os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
+  os << indent << "AngleRange: [" << this->MinimumAngle << ", " << this->MaximumAngle << "]\n";
+  os << indent << "BoundaryEdges: " << this->BoundaryEdges << "\n";
+  os << indent << "NonManifoldEdges: " << this->NonManifoldEdges << "\n";
+  os << indent << "InconsistentEdges: " << this->InconsistentEdges << "\n";
+  os << indent << "SelfIntersections: " << this->SelfIntersections << "\n";
+  os << indent << "Genus: " << this->Genus << "\n";
+  os << indent << "Volume: " << this->Volume << "\n";
+}

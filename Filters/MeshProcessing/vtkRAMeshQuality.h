@@ -1,0 +1,80 @@
+/**
+ * \class vtkRAMeshQuality
+ * \brief Validity and shape measures of a triangle mesh: what the paper's Table 1 reports (angle
+ * range) and what the pipeline promises (watertight, 2-manifold, consistently oriented, free of
+ * self-intersections).
+ *
+ * The output is the input mesh with cell data "MinAngle", "MaxAngle" (degrees) and "AspectRatio"
+ * (1 for an equilateral triangle), and the summary below as getters and as field data of the
+ * same names. Self-intersections are counted with CGAL (pairs of faces that intersect other than
+ * along their shared edge or vertex) when the mesh is a valid 2-manifold; otherwise the count is
+ * -1 (not computed).
+ */
+#ifndef vtkRAMeshQuality_h
+#define vtkRAMeshQuality_h
+
+#include "RapidAnatomyFiltersMeshProcessingModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class RAPIDANATOMYFILTERSMESHPROCESSING_EXPORT vtkRAMeshQuality : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRAMeshQuality* New();
+  vtkTypeMacro(vtkRAMeshQuality, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Count self-intersections (the costly part). Default on.
+  vtkSetMacro(ComputeSelfIntersections, bool);
+  vtkGetMacro(ComputeSelfIntersections, bool);
+  vtkBooleanMacro(ComputeSelfIntersections, bool);
+  ///@}
+
+  ///@{
+  /// Summary of the last update.
+  vtkGetMacro(NumberOfTriangles, vtkIdType);
+  vtkGetMacro(NumberOfVertices, vtkIdType);
+  vtkGetMacro(MinimumAngle, double);
+  vtkGetMacro(MaximumAngle, double);
+  vtkGetMacro(BoundaryEdges, vtkIdType);
+  vtkGetMacro(NonManifoldEdges, vtkIdType);
+  vtkGetMacro(InconsistentEdges, vtkIdType);
+  vtkGetMacro(DegenerateTriangles, vtkIdType);
+  vtkGetMacro(SelfIntersections, vtkIdType);
+  vtkGetMacro(NumberOfComponents, int);
+  vtkGetMacro(Genus, int);
+  vtkGetMacro(Volume, double);
+  vtkGetMacro(Area, double);
+  /// No boundary and no non-manifold edge.
+  bool GetWatertight() const { return this->BoundaryEdges == 0 && this->NonManifoldEdges == 0; }
+  /// Every edge is used once in each direction.
+  bool GetConsistentlyOriented() const { return this->InconsistentEdges == 0; }
+  ///@}
+
+protected:
+  vtkRAMeshQuality() = default;
+  ~vtkRAMeshQuality() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool ComputeSelfIntersections = true;
+  vtkIdType NumberOfTriangles = 0;
+  vtkIdType NumberOfVertices = 0;
+  double MinimumAngle = 0.0;
+  double MaximumAngle = 0.0;
+  vtkIdType BoundaryEdges = 0;
+  vtkIdType NonManifoldEdges = 0;
+  vtkIdType InconsistentEdges = 0;
+  vtkIdType DegenerateTriangles = 0;
+  vtkIdType SelfIntersections = -1;
+  int NumberOfComponents = 0;
+  int Genus = 0;
+  double Volume = 0.0;
+  double Area = 0.0;
+
+private:
+  vtkRAMeshQuality(const vtkRAMeshQuality&) = delete;
+  void operator=(const vtkRAMeshQuality&) = delete;
+};
+
+#endif

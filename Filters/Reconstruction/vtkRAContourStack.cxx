@@ -1,0 +1,537 @@
+#include "vtkRAContourStack.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P2 = vtkRAContourStack::Point2;
+using Loop = vtkRAContourStack::Loop;
+
+K::Point_2 ToCGAL(const P2& p)
+{
+  return K::Point_2(p[0], p[1]);
+}
+
+double Distance(const P2& a, const P2& b)
+{
+  return std::hypot(a[0] - b[0], a[1] - b[1]);
+}
+
+void Normalize(double v[3])
+{
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int i = 0; i < 3; ++i)
+  {
+    v[i] /= n;
+  }
+}
+
+double Perimeter(const std::vector<P2>& p)
+{
+  double len = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+  {
+    len += Distance(p[i], p[(i + 1) % p.size()]);
+  }
+  return len;
+}
+
+/// Removes consecutive duplicates (including the closing repeat).
+void RemoveDuplicates(std::vector<P2>& p, double tolerance)
+{
+  std::vector<P2> out;
+  for (const P2& q : p)
+  {
+    if (out.empty() || Distance(out.back(), q) > tolerance)
+    {
+      out.push_back(q);
+    }
+  }
+  while (out.size() > 1 && Distance(out.front(), out.back()) <= tolerance)
+  {
+    out.pop_back();
+  }
+  p.swap(out);
+}
+
+/// Interior angle test for spikes: removes vertices whose two edges fold back onto each other.
+void PruneSpikes(std::vector<P2>& p, double spikeAngleDeg)
+{
+  const double cosLimit = std::cos(spikeAngleDeg * M_PI / 180.0);
+  bool changed = true;
+  while (changed && p.size() > 3)
+  {
+    changed = false;
+    for (size_t i = 0; i < p.size() && p.size() > 3; ++i)
+    {
+      const P2& a = p[(i + p.size() - 1) % p.size()];
+      const P2& b = p[i];
+      const P2& c = p[(i + 1) % p.size()];
+      const double ux = a[0] - b[0], uy = a[1] - b[1], vx = c[0] - b[0], vy = c[1] - b[1];
+      const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+      if (lu == 0 || lv == 0 || (ux * vx + uy * vy) / (lu * lv) > cosLimit)
+      {
+        p.erase(p.begin() + static_cast<long>(i));
+        changed = true;
+      }
+    }
+  }
+}
+
+/// Equal-arc-length resampling to about \a spacing between vertices.
+std::vector<P2> Resample(const std::vector<P2>& p, double spacing)
+{
+  const size_t m = p.size();
+  std::vector<double> arc(m + 1, 0.0); // arc length at vertex i (arc[m]: back at vertex 0)
+  for (size_t i = 0; i < m; ++i)
+  {
+    arc[i + 1] = arc[i] + Distance(p[i], p[(i + 1) % m]);
+  }
+  const size_t n = std::max<size_t>(3, static_cast<size_t>(std::lround(arc[m] / spacing)));
+  const double step = arc[m] / n;
+  std::vector<P2> out;
+  out.reserve(n);
+  size_t e = 0;
+  for (size_t k = 0; k < n; ++k)
+  {
+    const double s = k * step;
+    while (e + 1 < m && arc[e + 1] < s)
+    {
+      ++e;
+    }
+    const double len = arc[e + 1] - arc[e];
+    const double t = len > 0 ? std::min(1.0, std::max(0.0, (s - arc[e]) / len)) : 0.0;
+    const P2& a = p[e];
+    const P2& b = p[(e + 1) % m];
+    out.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+  }
+  return out;
+}
+
+bool SegmentsMeet(const P2& a, const P2& b, const P2& c, const P2& d)
+{
+  const auto pa = ToCGAL(a), pb = ToCGAL(b), pc = ToCGAL(c), pd = ToCGAL(d);
+  const auto o1 = CGAL::orientation(pa, pb, pc), o2 = CGAL::orientation(pa, pb, pd);
+  const auto o3 = CGAL::orientation(pc, pd, pa), o4 = CGAL::orientation(pc, pd, pb);
+  if (o1 != o2 && o3 != o4)
+  {
+    return true; // proper crossing or an endpoint on the other segment
+  }
+  if (o1 == CGAL::COLLINEAR && o2 == CGAL::COLLINEAR)
+  {
+    // Collinear: they meet when their extents overlap.
+    auto between = [](const K::Point_2& p, const K::Point_2& q, const K::Point_2& r)
+    { return CGAL::collinear_are_ordered_along_line(p, r, q); };
+    return between(pa, pb, pc) || between(pa, pb, pd) || between(pc, pd, pa) || between(pc, pd, pb);
+  }
+  return false;
+}
+} // namespace
+
+double vtkRAContourStack::SignedArea2(const std::vector<Point2>& p)
+{
+  double a = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+  {
+    const Point2& u = p[i];
+    const Point2& v = p[(i + 1) % p.size()];
+    a += u[0] * v[1] - v[0] * u[1];
+  }
+  return a;
+}
+
+int vtkRAContourStack::CountIntersections(const std::vector<Loop>& loops)
+{
+  struct Segment
+  {
+    size_t Loop, Index;
+  };
+  std::vector<Segment> segments;
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 }, total = 0.0;
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const auto& p = loops[l].Points;
+    for (size_t i = 0; i < p.size(); ++i)
+    {
+      segments.push_back({ l, i });
+      total += Distance(p[i], p[(i + 1) % p.size()]);
+      for (int a = 0; a < 2; ++a)
+      {
+        lo[a] = std::min(lo[a], p[i][a]);
+        hi[a] = std::max(hi[a], p[i][a]);
+      }
+    }
+  }
+  if (segments.empty())
+  {
+    return 0;
+  }
+  // A uniform grid of about two segments per cell keeps this near-linear.
+  const double cell = std::max(1e-9, 2.0 * total / segments.size());
+  const long nx = static_cast<long>((hi[0] - lo[0]) / cell) + 1;
+  std::unordered_map<long, std::vector<size_t>> grid;
+  auto point = [&](const Segment& s, size_t k) -> const P2&
+  {
+    const auto& p = loops[s.Loop].Points;
+    return p[(s.Index + k) % p.size()];
+  };
+  for (size_t s = 0; s < segments.size(); ++s)
+  {
+    const P2& a = point(segments[s], 0);
+    const P2& b = point(segments[s], 1);
+    const long x0 = static_cast<long>((std::min(a[0], b[0]) - lo[0]) / cell);
+    const long x1 = static_cast<long>((std::max(a[0], b[0]) - lo[0]) / cell);
+    const long y0 = static_cast<long>((std::min(a[1], b[1]) - lo[1]) / cell);
+    const long y1 = static_cast<long>((std::max(a[1], b[1]) - lo[1]) / cell);
+    for (long y = y0; y <= y1; ++y)
+    {
+      for (long x = x0; x <= x1; ++x)
+      {
+        grid[y * nx + x].push_back(s);
+      }
+    }
+  }
+  std::vector<std::pair<size_t, size_t>> hits;
+  for (const auto& kv : grid)
+  {
+    const auto& list = kv.second;
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      for (size_t j = i + 1; j < list.size(); ++j)
+      {
+        const Segment& s = segments[list[i]];
+        const Segment& t = segments[list[j]];
+        if (s.Loop == t.Loop)
+        {
+          const size_t n = loops[s.Loop].Points.size();
+          const size_t d = (t.Index + n - s.Index) % n;
+          if (d == 1 || d == n - 1 || d == 0)
+          {
+            continue; // neighbours share a vertex
+          }
+        }
+        if (SegmentsMeet(point(s, 0), point(s, 1), point(t, 0), point(t, 1)))
+        {
+          hits.emplace_back(std::min(list[i], list[j]), std::max(list[i], list[j]));
+        }
+      }
+    }
+  }
+  std::sort(hits.begin(), hits.end());
+  return static_cast<int>(std::unique(hits.begin(), hits.end()) - hits.begin());
+}
+
+void vtkRAContourStack::ToWorld(double x, double y, double h, double out[3]) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = x * this->U[i] + y * this->V[i] + h * this->N[i];
+  }
+}
+
+bool vtkRAContourStack::Build(vtkPolyData* contours,
+  double sliceTolerance,
+  std::string& error,
+  std::vector<std::string>& warnings)
+{
+  this->Slices.clear();
+  if (!contours || contours->GetNumberOfLines() == 0)
+  {
+    error = "no contours in the input (it needs closed polylines)";
+    return false;
+  }
+  // Gather the loops in 3-D first; the normal may have to be estimated from them.
+  std::vector<std::vector<std::array<double, 3>>> loops3;
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* lines = contours->GetLines();
+  lines->InitTraversal();
+  int open = 0, tooSmall = 0;
+  while (lines->GetNextCell(ids))
+  {
+    vtkIdType n = ids->GetNumberOfIds();
+    if (n > 1 && ids->GetId(0) == ids->GetId(n - 1))
+    {
+      --n;
+    }
+    else if (n > 1)
+    {
+      double a[3], b[3];
+      contours->GetPoint(ids->GetId(0), a);
+      contours->GetPoint(ids->GetId(n - 1), b);
+      if (std::sqrt(vtkMath::Distance2BetweenPoints(a, b)) > 1e-6)
+      {
+        ++open; // closed implicitly: planar contours are loops by definition
+      }
+    }
+    if (n < 3)
+    {
+      ++tooSmall;
+      continue;
+    }
+    std::vector<std::array<double, 3>> loop(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      contours->GetPoint(ids->GetId(i), loop[i].data());
+    }
+    loops3.push_back(std::move(loop));
+  }
+  if (tooSmall)
+  {
+    warnings.push_back(std::to_string(tooSmall) + " contours with fewer than 3 points skipped");
+  }
+  if (open)
+  {
+    warnings.push_back(std::to_string(open) +
+      " contours were not closed (last point differs from the first); they were closed");
+  }
+  if (loops3.empty())
+  {
+    error = "no contour has three or more points";
+    return false;
+  }
+
+  vtkDataArray* normalArray = contours->GetFieldData()->GetArray("SliceNormal");
+  if (normalArray && normalArray->GetNumberOfComponents() == 3 &&
+    normalArray->GetNumberOfTuples() > 0)
+  {
+    normalArray->GetTuple(0, this->N);
+  }
+  else
+  {
+    double sum[3] = { 0, 0, 0 }, ref[3] = { 0, 0, 0 };
+    for (const auto& l : loops3)
+    {
+      double n[3] = { 0, 0, 0 };
+      for (size_t i = 0; i < l.size(); ++i)
+      {
+        const auto& a = l[i];
+        const auto& b = l[(i + 1) % l.size()];
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      }
+      if (ref[0] == 0 && ref[1] == 0 && ref[2] == 0)
+      {
+        std::copy(n, n + 3, ref);
+      }
+      const double sign = vtkMath::Dot(n, ref) < 0 ? -1.0 : 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[k] += sign * n[k];
+      }
+    }
+    std::copy(sum, sum + 3, this->N);
+  }
+  if (vtkMath::Norm(this->N) < 1e-12)
+  {
+    error = "the contours span no plane (collinear points only)";
+    return false;
+  }
+  Normalize(this->N);
+  // U: the world axis least aligned with N, made orthogonal; V = N x U (right-handed frame).
+  double axis[3] = { 0, 0, 0 };
+  int least = 0;
+  for (int k = 1; k < 3; ++k)
+  {
+    if (std::fabs(this->N[k]) < std::fabs(this->N[least]))
+    {
+      least = k;
+    }
+  }
+  axis[least] = 1.0;
+  vtkMath::Cross(this->N, axis, this->V);
+  Normalize(this->V);
+  vtkMath::Cross(this->V, this->N, this->U);
+  Normalize(this->U);
+
+  struct Flat
+  {
+    double Height;
+    std::vector<P2> Points;
+  };
+  std::vector<Flat> flats;
+  std::vector<double> edges;
+  double worstOffPlane = 0.0;
+  for (const auto& l : loops3)
+  {
+    Flat f;
+    double mean = 0.0;
+    for (const auto& p : l)
+    {
+      mean += vtkMath::Dot(p.data(), this->N);
+    }
+    f.Height = mean / l.size();
+    for (size_t i = 0; i < l.size(); ++i)
+    {
+      const auto& p = l[i];
+      worstOffPlane =
+        std::max(worstOffPlane, std::fabs(vtkMath::Dot(p.data(), this->N) - f.Height));
+      f.Points.push_back({ vtkMath::Dot(p.data(), this->U), vtkMath::Dot(p.data(), this->V) });
+      edges.push_back(
+        std::sqrt(vtkMath::Distance2BetweenPoints(p.data(), l[(i + 1) % l.size()].data())));
+    }
+    flats.push_back(std::move(f));
+  }
+  if (worstOffPlane > 0.1)
+  {
+    std::ostringstream w;
+    w << "contour points lie up to " << worstOffPlane
+      << " mm off their slice plane; they are projected onto it";
+    warnings.push_back(w.str());
+  }
+  std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+  this->MedianEdgeLength = std::max(1e-6, edges[edges.size() / 2]);
+
+  std::sort(
+    flats.begin(), flats.end(), [](const Flat& a, const Flat& b) { return a.Height < b.Height; });
+  for (auto& f : flats)
+  {
+    if (this->Slices.empty() || f.Height - this->Slices.back().Height > sliceTolerance)
+    {
+      this->Slices.push_back(Slice());
+      this->Slices.back().Height = f.Height;
+    }
+    Loop loop;
+    loop.Points = std::move(f.Points);
+    this->Slices.back().Loops.push_back(std::move(loop));
+  }
+  return true;
+}
+
+bool vtkRAContourStack::Prepare(const Options& o,
+  std::string& error,
+  std::vector<std::string>& warnings)
+{
+  const double minArea = o.MinimumArea > 0 ? o.MinimumArea : 0.25 * o.Spacing * o.Spacing;
+  int noise = 0, refined = 0;
+  for (size_t s = 0; s < this->Slices.size(); ++s)
+  {
+    Slice& slice = this->Slices[s];
+    std::vector<Loop> cleaned;
+    for (Loop& loop : slice.Loops)
+    {
+      double size = 0.0;
+      for (const P2& p : loop.Points)
+      {
+        size = std::max(size, std::max(std::fabs(p[0]), std::fabs(p[1])));
+      }
+      RemoveDuplicates(loop.Points, 1e-9 * std::max(1.0, size));
+      PruneSpikes(loop.Points, o.SpikeAngle);
+      if (loop.Points.size() < 3 || 0.5 * std::fabs(SignedArea2(loop.Points)) < minArea)
+      {
+        ++noise;
+        continue;
+      }
+      cleaned.push_back(std::move(loop));
+    }
+    if (cleaned.empty())
+    {
+      slice.Loops.clear();
+      continue;
+    }
+    if (CountIntersections(cleaned) > 0)
+    {
+      std::ostringstream e;
+      e << "the contours of the slice at " << slice.Height
+        << " mm cross or touch each other or themselves";
+      error = e.str();
+      return false;
+    }
+    // Nesting by point location; a vertex of a valid loop is never on another loop.
+    for (size_t i = 0; i < cleaned.size(); ++i)
+    {
+      int depth = 0;
+      const K::Point_2 probe = ToCGAL(cleaned[i].Points[0]);
+      for (size_t j = 0; j < cleaned.size(); ++j)
+      {
+        if (i == j)
+        {
+          continue;
+        }
+        std::vector<K::Point_2> poly;
+        poly.reserve(cleaned[j].Points.size());
+        for (const P2& p : cleaned[j].Points)
+        {
+          poly.push_back(ToCGAL(p));
+        }
+        if (CGAL::bounded_side_2(poly.begin(), poly.end(), probe, K()) == CGAL::ON_BOUNDED_SIDE)
+        {
+          ++depth;
+        }
+      }
+      cleaned[i].Depth = depth;
+      const bool ccw = SignedArea2(cleaned[i].Points) > 0;
+      if (ccw != (depth % 2 == 0))
+      {
+        std::reverse(cleaned[i].Points.begin(), cleaned[i].Points.end());
+      }
+    }
+    // Re-spacing, made finer where contours run closer than the spacing.
+    bool done = false;
+    for (double factor : { 1.0, 0.5, 0.25 })
+    {
+      std::vector<Loop> resampled = cleaned;
+      for (size_t i = 0; i < resampled.size(); ++i)
+      {
+        resampled[i].Points = Resample(cleaned[i].Points, o.Spacing * factor);
+        if (SignedArea2(resampled[i].Points) * SignedArea2(cleaned[i].Points) <= 0)
+        {
+          resampled[i].Points.clear(); // too small to keep its shape at this spacing
+        }
+      }
+      bool valid =
+        std::all_of(
+          resampled.begin(), resampled.end(), [](const Loop& l) { return l.Points.size() >= 3; }) &&
+        CountIntersections(resampled) == 0;
+      if (valid)
+      {
+        slice.Loops = std::move(resampled);
+        done = true;
+        refined += factor < 1.0;
+        break;
+      }
+    }
+    if (!done)
+    {
+      slice.Loops = std::move(cleaned);
+      ++refined;
+    }
+  }
+  if (noise)
+  {
+    warnings.push_back(std::to_string(noise) + " contours dropped as noise (area below " +
+      std::to_string(minArea) + " mm^2 or spikes only)");
+  }
+  if (refined)
+  {
+    warnings.push_back(std::to_string(refined) +
+      " slices have contours closer than the point spacing; they were re-spaced more finely");
+  }
+  this->Slices.erase(
+    std::remove_if(
+      this->Slices.begin(), this->Slices.end(), [](const Slice& s) { return s.Loops.empty(); }),
+    this->Slices.end());
+  if (this->Slices.empty())
+  {
+    error = "no contour is left after pruning";
+    return false;
+  }
+  return true;
+}

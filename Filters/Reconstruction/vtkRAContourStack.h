@@ -1,0 +1,93 @@
+/**
+ * \class vtkRAContourStack
+ * \brief Data preparation of paper §4.1: planar contours grouped into slices, rotated onto the xy
+ * plane, cleaned, pruned, nested and oriented, and re-spaced.
+ *
+ * Steps, in order, per slice:
+ * 1. Rotation onto xy: an orthonormal frame (U, V, N) with N the slice normal (field data
+ *    "SliceNormal", else the mean Newell normal); a contour point p becomes
+ *    (p·U, p·V) at height p·N. Contours whose heights agree to SliceTolerance form one slice.
+ * 2. Cleaning: duplicate consecutive points (closer than 1e-6 of the contour's size) and the
+ *    repeated closing point are removed.
+ * 3. Pruning (the stated criterion): a vertex whose interior angle is below SpikeAngle is a spike
+ *    or the tip of a keyhole channel and is removed, repeatedly, which also collapses zero-width
+ *    keyholes; afterwards a loop whose area is below MinimumArea (noise) is dropped.
+ * 4. Nesting by CGAL point location (CGAL::bounded_side_2): a loop's depth is the number of loops
+ * of its slice that contain it. Orientation by depth: even depth counter-clockwise (material on the
+ *    left), odd depth clockwise, alternating.
+ * 5. Re-spacing: each loop is resampled at equal arc length so that consecutive vertices are about
+ *    Spacing apart (at least three vertices).
+ * 6. Validation: no two edges of a slice may cross or touch. A slice that re-spacing made invalid
+ *    (contours closer than the spacing) is re-spaced at half and a quarter of the spacing, then
+ *    kept at its cleaned input vertices; an input slice that is itself invalid is reported.
+ *
+ * Internal to the reconstruction filter (not wrapped).
+ */
+#ifndef vtkRAContourStack_h
+#define vtkRAContourStack_h
+
+#include "RapidAnatomyFiltersReconstructionModule.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+class RAPIDANATOMYFILTERSRECONSTRUCTION_EXPORT vtkRAContourStack
+{
+public:
+  using Point2 = std::array<double, 2>;
+
+  struct Loop
+  {
+    std::vector<Point2> Points;
+    std::vector<int> Ids; ///< mesh vertex ids, assigned by the caller
+    int Depth = 0;
+  };
+
+  struct Slice
+  {
+    double Height = 0.0;
+    std::vector<Loop> Loops;
+  };
+
+  struct Options
+  {
+    double Spacing = 1.0;         ///< P_spacing, mm
+    double SpikeAngle = 12.0;     ///< degrees
+    double MinimumArea = 0.0;     ///< mm^2; 0 means 0.25 * Spacing^2
+    double SliceTolerance = 0.01; ///< mm
+  };
+
+  /// Reads closed polylines; false with \a error when there is nothing usable.
+  bool Build(vtkPolyData* contours,
+    double sliceTolerance,
+    std::string& error,
+    std::vector<std::string>& warnings);
+
+  /// Steps 2-6 above. False with \a error when a slice's input contours cross.
+  bool Prepare(const Options& options, std::string& error, std::vector<std::string>& warnings);
+
+  /// The median edge length of the input contours (the automatic P_spacing).
+  double GetMedianEdgeLength() const { return this->MedianEdgeLength; }
+
+  /// Patient coordinates of (x, y) at height h.
+  void ToWorld(double x, double y, double h, double out[3]) const;
+
+  /// Number of pairs of edges of one slice that cross or touch (0 for a valid slice).
+  static int CountIntersections(const std::vector<Loop>& loops);
+
+  /// Twice the signed area (positive: counter-clockwise).
+  static double SignedArea2(const std::vector<Point2>& p);
+
+  std::vector<Slice> Slices; ///< sorted by increasing height
+  double U[3] = { 1, 0, 0 };
+  double V[3] = { 0, 1, 0 };
+  double N[3] = { 0, 0, 1 };
+
+private:
+  double MedianEdgeLength = 1.0;
+};
+
+#endif

@@ -1,0 +1,189 @@
+#include "vtkRAPlanarContoursToSurface.h"
+
+#include "vtkRAContourStack.h"
+#include "vtkRASlicePairTriangulator.h"
+
+#include "vtkCellArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkRAPlanarContoursToSurface);
+
+int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  vtkRAContourStack stack;
+  std::string error;
+  std::vector<std::string> warnings;
+  if (!stack.Build(input, this->SliceTolerance, error, warnings))
+  {
+    vtkErrorMacro("Cannot reconstruct: " << error << ".");
+    return 0;
+  }
+  vtkRAContourStack::Options options;
+  options.Spacing = this->PointSpacing > 0 ? this->PointSpacing : stack.GetMedianEdgeLength();
+  options.SpikeAngle = this->SpikeAngle;
+  options.MinimumArea = this->MinimumContourArea;
+  options.SliceTolerance = this->SliceTolerance;
+  this->EffectivePointSpacing = options.Spacing;
+  if (!stack.Prepare(options, error, warnings))
+  {
+    vtkErrorMacro("Cannot reconstruct: " << error << ".");
+    return 0;
+  }
+  for (const std::string& w : warnings)
+  {
+    vtkWarningMacro(<< w << ".");
+  }
+  this->UpdateProgress(0.1);
+
+  auto& slices = stack.Slices;
+  const int n = static_cast<int>(slices.size());
+  // Meeting points of adjacent slices become vertices of both contours. Inserting them moves
+  // edges by rounding errors, which can create new contacts with the other neighbour: repeat until
+  // none is left.
+  // Closer than this, two points are one: it turns near-degenerate contacts into exact ones.
+  const double tolerance = 1e-5 * options.Spacing;
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    vtkRASlicePairTriangulator::SnapVertices(slices[i].Loops, slices[i + 1].Loops, tolerance);
+  }
+  bool settled = false;
+  for (int round = 0; round < 16 && !settled; ++round)
+  {
+    std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> insertions(n);
+    settled = true;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
+      vtkRASlicePairTriangulator::FindContacts(
+        slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
+      settled = settled && lower.empty() && upper.empty();
+      insertions[i].insert(insertions[i].end(), lower.begin(), lower.end());
+      insertions[i + 1].insert(insertions[i + 1].end(), upper.begin(), upper.end());
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, insertions[i]);
+    }
+  }
+  if (!settled)
+  {
+    vtkErrorMacro("Cannot reconstruct: contact points between adjacent slices do not settle.");
+    return 0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int i = 0; i < n; ++i)
+  {
+    for (auto& loop : slices[i].Loops)
+    {
+      loop.Ids.resize(loop.Points.size());
+      for (size_t k = 0; k < loop.Points.size(); ++k)
+      {
+        double x[3];
+        stack.ToWorld(loop.Points[k][0], loop.Points[k][1], slices[i].Height, x);
+        loop.Ids[k] = static_cast<int>(points->InsertNextPoint(x));
+      }
+    }
+  }
+  this->UpdateProgress(0.2);
+
+  // Pair p joins slice p-1 (below) and slice p; pairs 0 and n are the caps.
+  const double single =
+    this->SingleSliceThickness > 0 ? this->SingleSliceThickness : 2.0 * options.Spacing;
+  auto gapBelow = [&](int i)
+  {
+    return i > 0 ? slices[i].Height - slices[i - 1].Height
+                 : (n > 1 ? slices[1].Height - slices[0].Height : single);
+  };
+  auto gapAbove = [&](int i)
+  {
+    return i + 1 < n ? slices[i + 1].Height - slices[i].Height
+                     : (n > 1 ? slices[n - 1].Height - slices[n - 2].Height : single);
+  };
+  const std::vector<vtkRAContourStack::Loop> none;
+  std::vector<vtkRASlicePairTriangulator::Result> results(n + 1);
+  std::vector<std::string> errors(n + 1);
+  std::vector<char> ok(n + 1, 1);
+  vtkSMPTools::For(0,
+    n + 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        const auto& lower = p > 0 ? slices[p - 1].Loops : none;
+        const auto& upper = p < n ? slices[p].Loops : none;
+        const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - gapBelow(0);
+        const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + gapAbove(n - 1);
+        ok[p] = vtkRASlicePairTriangulator::Triangulate(
+          lower, zLower, upper, zUpper, options.Spacing, results[p], errors[p]);
+      }
+    });
+  for (int p = 0; p <= n; ++p)
+  {
+    if (!ok[p])
+    {
+      std::ostringstream where;
+      if (p > 0 && p < n)
+      {
+        where << "between the slices at " << slices[p - 1].Height << " and " << slices[p].Height
+              << " mm";
+      }
+      else
+      {
+        where << "at the cap of the slice at " << slices[p > 0 ? n - 1 : 0].Height << " mm";
+      }
+      vtkErrorMacro("Cannot reconstruct " << where.str() << ": " << errors[p] << ".");
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.9);
+
+  vtkNew<vtkCellArray> polys;
+  for (const auto& r : results)
+  {
+    const vtkIdType base = points->GetNumberOfPoints();
+    for (const auto& s : r.Steiner)
+    {
+      double x[3];
+      stack.ToWorld(s[0], s[1], s[2], x);
+      points->InsertNextPoint(x);
+    }
+    for (const auto& t : r.Triangles)
+    {
+      vtkIdType ids[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        ids[k] = t[k] >= 0 ? t[k] : base + (-t[k] - 1);
+      }
+      polys->InsertNextCell(3, ids);
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAPlanarContoursToSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PointSpacing: " << this->PointSpacing
+     << (this->PointSpacing > 0 ? "" : " (auto)") << "\n";
+  os << indent << "SliceTolerance: " << this->SliceTolerance << "\n";
+  os << indent << "SpikeAngle: " << this->SpikeAngle << "\n";
+  os << indent << "MinimumContourArea: " << this->MinimumContourArea << "\n";
+  os << indent << "SingleSliceThickness: " << this->SingleSliceThickness << "\n";
+}

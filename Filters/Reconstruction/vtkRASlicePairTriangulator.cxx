@@ -1,0 +1,953 @@
+#include "vtkRASlicePairTriangulator.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_plus_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P2 = vtkRAContourStack::Point2;
+using Loops = vtkRASlicePairTriangulator::Loops;
+
+struct VertexInfo
+{
+  int Index = -1;   // order of creation, for edge keys
+  int A = -1;       // mesh id as a vertex of the lower contour
+  int B = -1;       // mesh id as a vertex of the upper contour
+  int Steiner = -1; // index into Result::Steiner
+};
+
+enum Status : int
+{
+  Unknown = -1,
+  InA = 1,
+  InB = 2
+};
+
+struct FaceInfo
+{
+  int Status = Unknown;
+  int Region = -1;
+  int Lift[3] = { -1, -1, -1 }; // per corner, for vertices on both contours
+};
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+// Crossings are made vertices beforehand (FindContacts), so no constraint intersection may need
+// a constructed point; CGAL throws if one does, instead of silently adding a vertex that the
+// neighbouring slice pair would not share.
+using Itag = CGAL::No_constraint_intersection_requiring_constructions_tag;
+using CDT =
+  CGAL::Constrained_triangulation_plus_2<CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>>;
+using VH = CDT::Vertex_handle;
+using FH = CDT::Face_handle;
+
+/// Which contours an edge of the triangulation belongs to, and their directions (material on the
+/// left), as seen from the endpoint with the smaller index.
+struct EdgeFlags
+{
+  bool A = false, AForward = false, B = false, BForward = false;
+};
+
+uint64_t Key(VH u, VH w)
+{
+  const uint64_t a = static_cast<uint32_t>(u->info().Index);
+  const uint64_t b = static_cast<uint32_t>(w->info().Index);
+  return a < b ? (a << 32 | b) : (b << 32 | a);
+}
+
+bool IsS(int status)
+{
+  return status == InA || status == InB;
+}
+
+double SegmentDistance(const P2& p, const P2& a, const P2& b)
+{
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+double Cross(const P2& o, const P2& a, const P2& b)
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+class PairMesher
+{
+public:
+  PairMesher(double zA, double zB, double spacing, vtkRASlicePairTriangulator::Result& result)
+    : ZA(zA)
+    , ZB(zB)
+    , Spacing(spacing)
+    , Out(result)
+  {
+  }
+
+  bool Run(const Loops& lower, const Loops& upper, std::string& error)
+  {
+    try
+    {
+      this->InsertContours(lower, true);
+      this->InsertContours(upper, false);
+      this->CollectEdgeFlags();
+      this->Classify();
+      this->AddChordalAxisPoints();
+      this->Classify();
+      this->CollectRegionBoundaries();
+      this->ElevateSteinerPoints();
+      this->LiftSharedVertices();
+      this->Emit();
+    }
+    catch (const std::exception& e)
+    {
+      if (getenv("RA_DEBUG"))
+      {
+        // brute-force report of meeting segments
+        auto all = [](const Loops& L, int tag, std::vector<std::tuple<P2, P2, int>>& out)
+        {
+          for (auto& l : L)
+            for (size_t i = 0; i < l.Points.size(); ++i)
+              out.emplace_back(l.Points[i], l.Points[(i + 1) % l.Points.size()], tag);
+        };
+        std::vector<std::tuple<P2, P2, int>> segs;
+        all(lower, 0, segs);
+        all(upper, 1, segs);
+        for (size_t i = 0; i < segs.size(); ++i)
+          for (size_t j = i + 1; j < segs.size(); ++j)
+          {
+            auto [a0, a1, ta] = segs[i];
+            auto [b0, b1, tb] = segs[j];
+            K::Point_2 pa0(a0[0], a0[1]), pa1(a1[0], a1[1]), pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
+            if (pa0 == pb0 || pa0 == pb1 || pa1 == pb0 || pa1 == pb1)
+              continue;
+            if (CGAL::do_intersect(K::Segment_2(pa0, pa1), K::Segment_2(pb0, pb1)))
+              fprintf(stderr,
+                "meet %d %d: (%.17g %.17g)-(%.17g %.17g) x (%.17g %.17g)-(%.17g %.17g)\n",
+                ta,
+                tb,
+                a0[0],
+                a0[1],
+                a1[0],
+                a1[1],
+                b0[0],
+                b0[1],
+                b1[0],
+                b1[1]);
+          }
+      }
+      error = std::string("contours of adjacent slices meet in a way that needs a new vertex (") +
+        e.what() + ")";
+      return false;
+    }
+    return true;
+  }
+
+private:
+  struct Segment
+  {
+    P2 A, B;
+  };
+  struct Region
+  {
+    std::vector<Segment> Lower, Upper; // boundary edges acting as A (height zA) and as B (zB)
+    double MaxLower = 0.0, MaxUpper = 0.0;
+  };
+
+  void InsertContours(const Loops& loops, bool lower)
+  {
+    for (const auto& loop : loops)
+    {
+      std::vector<VH> vh(loop.Points.size());
+      for (size_t i = 0; i < loop.Points.size(); ++i)
+      {
+        vh[i] = this->Cdt.insert(K::Point_2(loop.Points[i][0], loop.Points[i][1]));
+        VertexInfo& info = vh[i]->info();
+        if (info.Index < 0)
+        {
+          info.Index = this->NextIndex++;
+        }
+        int& id = lower ? info.A : info.B;
+        if (id >= 0 && id != loop.Ids[i])
+        {
+          throw std::runtime_error("two vertices of one slice coincide");
+        }
+        id = loop.Ids[i];
+      }
+      for (size_t i = 0; i < vh.size(); ++i)
+      {
+        const auto cid = this->Cdt.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
+        this->ConstraintIsLower[cid] = lower;
+      }
+    }
+  }
+
+  void CollectEdgeFlags()
+  {
+    for (auto sc = this->Cdt.subconstraints_begin(); sc != this->Cdt.subconstraints_end(); ++sc)
+    {
+      const VH u = sc->first.first, w = sc->first.second;
+      const bool uLow = u->info().Index < w->info().Index;
+      EdgeFlags& flags = this->Flags[Key(u, w)];
+      for (auto ctx = this->Cdt.contexts_begin(u, w); ctx != this->Cdt.contexts_end(u, w); ++ctx)
+      {
+        // The constraint runs from *current to the next vertex: is that from the lower index?
+        auto it = ctx->current();
+        const VH first = *it;
+        const bool forward = (first == u) == uLow;
+        if (this->ConstraintIsLower.at(ctx->id()))
+        {
+          flags.A = true;
+          flags.AForward = forward;
+        }
+        else
+        {
+          flags.B = true;
+          flags.BForward = forward;
+        }
+      }
+    }
+  }
+
+  const EdgeFlags* FlagsOf(VH u, VH w) const
+  {
+    auto it = this->Flags.find(Key(u, w));
+    return it == this->Flags.end() ? nullptr : &it->second;
+  }
+
+  const EdgeFlags* FlagsOf(FH f, int i) const
+  {
+    return this->FlagsOf(f->vertex(CDT::ccw(i)), f->vertex(CDT::cw(i)));
+  }
+
+  /// Flood fill from outside, toggling A / B membership across their constraints; then regions.
+  void Classify()
+  {
+    for (auto f = this->Cdt.all_faces_begin(); f != this->Cdt.all_faces_end(); ++f)
+    {
+      f->info().Status = Unknown;
+      f->info().Region = -1;
+      std::fill(f->info().Lift, f->info().Lift + 3, -1);
+    }
+    std::queue<FH> queue;
+    FH start = this->Cdt.infinite_face();
+    start->info().Status = 0;
+    queue.push(start);
+    while (!queue.empty())
+    {
+      FH f = queue.front();
+      queue.pop();
+      for (int i = 0; i < 3; ++i)
+      {
+        FH g = f->neighbor(i);
+        if (g->info().Status != Unknown)
+        {
+          continue;
+        }
+        int status = f->info().Status;
+        if (const EdgeFlags* e = this->FlagsOf(f, i))
+        {
+          status ^= (e->A ? InA : 0) | (e->B ? InB : 0);
+        }
+        g->info().Status = status;
+        queue.push(g);
+      }
+    }
+    this->Regions.clear();
+    for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
+    {
+      if (!IsS(f->info().Status) || f->info().Region >= 0)
+      {
+        continue;
+      }
+      const int r = static_cast<int>(this->Regions.size());
+      this->Regions.emplace_back();
+      std::queue<FH> q;
+      f->info().Region = r;
+      q.push(f);
+      while (!q.empty())
+      {
+        FH g = q.front();
+        q.pop();
+        for (int i = 0; i < 3; ++i)
+        {
+          FH h = g->neighbor(i);
+          if (!this->Cdt.is_infinite(h) && h->info().Region < 0 && !this->FlagsOf(g, i) &&
+            h->info().Status == g->info().Status)
+          {
+            h->info().Region = r;
+            q.push(h);
+          }
+        }
+      }
+    }
+  }
+
+  static P2 XY(VH v) { return { v->point().x(), v->point().y() }; }
+
+  /// 0: only on the lower contour, 1: only on the upper, 2: on both, 3: Steiner.
+  static int Kind(VH v)
+  {
+    if (v->info().Steiner >= 0)
+    {
+      return 3;
+    }
+    return v->info().A >= 0 ? (v->info().B >= 0 ? 2 : 0) : 1;
+  }
+
+  /// Paper §4.4: Steiner points on the chordal axis of the remaining regions.
+  void AddChordalAxisPoints()
+  {
+    std::vector<P2> points;
+    const double longChord = 3.0 * this->Spacing;
+    for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
+    {
+      if (!IsS(f->info().Status))
+      {
+        continue;
+      }
+      int chords = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        FH g = f->neighbor(i);
+        if (this->FlagsOf(f, i) || this->Cdt.is_infinite(g) || g->info().Region != f->info().Region)
+        {
+          continue;
+        }
+        ++chords;
+        if (&*g < &*f)
+        {
+          continue; // each chord once
+        }
+        const VH p = f->vertex(CDT::ccw(i)), q = f->vertex(CDT::cw(i));
+        const int kp = Kind(p), kq = Kind(q);
+        const bool acrossSlices = (kp == 0 && kq == 1) || (kp == 1 && kq == 0);
+        const P2 a = XY(p), b = XY(q);
+        if (!acrossSlices || std::hypot(a[0] - b[0], a[1] - b[1]) > longChord)
+        {
+          points.push_back({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) });
+        }
+      }
+      if (chords == 3)
+      {
+        // A junction triangle: the chordal axis branches at its centre.
+        const P2 a = XY(f->vertex(0)), b = XY(f->vertex(1)), c = XY(f->vertex(2));
+        points.push_back({ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0 });
+      }
+    }
+    for (const P2& p : points)
+    {
+      VH v = this->Cdt.insert(K::Point_2(p[0], p[1]));
+      if (v->info().Index >= 0)
+      {
+        continue; // fell on an existing vertex
+      }
+      v->info().Index = this->NextIndex++;
+      v->info().Steiner = static_cast<int>(this->Out.Steiner.size());
+      this->Out.Steiner.push_back({ p[0], p[1], 0.0 });
+    }
+  }
+
+  /// The level (0: lower contour, 1: upper) at which a constrained edge bounds faces of \a status.
+  static int EdgeLevel(const EdgeFlags& e, int status)
+  {
+    if (e.A && !e.B)
+    {
+      return 0;
+    }
+    if (e.B && !e.A)
+    {
+      return 1;
+    }
+    // On both contours with opposite directions: it is the lower contour's edge for the side
+    // inside the lower slice, the upper contour's for the other.
+    return status == InA ? 0 : 1;
+  }
+
+  void CollectRegionBoundaries()
+  {
+    for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
+    {
+      if (!IsS(f->info().Status))
+      {
+        continue;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        if (const EdgeFlags* e = this->FlagsOf(f, i))
+        {
+          Region& r = this->Regions[f->info().Region];
+          const Segment s{ XY(f->vertex(CDT::ccw(i))), XY(f->vertex(CDT::cw(i))) };
+          (EdgeLevel(*e, f->info().Status) == 0 ? r.Lower : r.Upper).push_back(s);
+        }
+      }
+    }
+  }
+
+  static double NearestDistance(const P2& p, const std::vector<Segment>& segments)
+  {
+    double d = 1e300;
+    for (const Segment& s : segments)
+    {
+      d = std::min(d, SegmentDistance(p, s.A, s.B));
+    }
+    return d;
+  }
+
+  double Height(const P2& p, int region, bool updateMax)
+  {
+    Region& r = this->Regions[region];
+    const double gap = this->ZB - this->ZA;
+    if (!r.Lower.empty() && !r.Upper.empty())
+    {
+      const double dA = NearestDistance(p, r.Lower), dB = NearestDistance(p, r.Upper);
+      return this->ZA + gap * (dA + dB > 0 ? dA / (dA + dB) : 0.5);
+    }
+    // One slice only: a dome half the gap high, elliptic in the normalised distance.
+    const bool lower = !r.Lower.empty();
+    const double d = NearestDistance(p, lower ? r.Lower : r.Upper);
+    double& dmax = lower ? r.MaxLower : r.MaxUpper;
+    if (updateMax)
+    {
+      dmax = std::max(dmax, d);
+      return 0.0;
+    }
+    const double t = dmax > 0 ? std::min(1.0, d / dmax) : 1.0;
+    const double rise = 0.5 * gap * std::sqrt(t * (2.0 - t));
+    return lower ? this->ZA + rise : this->ZB - rise;
+  }
+
+  int RegionOf(VH v) const
+  {
+    auto fc = this->Cdt.incident_faces(v), done = fc;
+    do
+    {
+      if (!this->Cdt.is_infinite(fc) && IsS(fc->info().Status))
+      {
+        return fc->info().Region;
+      }
+    } while (++fc != done);
+    return -1;
+  }
+
+  void ElevateSteinerPoints()
+  {
+    std::vector<std::pair<VH, int>> steiner;
+    for (auto v = this->Cdt.finite_vertices_begin(); v != this->Cdt.finite_vertices_end(); ++v)
+    {
+      if (v->info().Steiner >= 0)
+      {
+        steiner.emplace_back(v, this->RegionOf(v));
+      }
+    }
+    for (auto& s : steiner)
+    {
+      if (s.second >= 0)
+      {
+        this->Height(XY(s.first), s.second, true);
+      }
+    }
+    for (auto& s : steiner)
+    {
+      auto& out = this->Out.Steiner[s.first->info().Steiner];
+      out[2] =
+        s.second >= 0 ? this->Height(XY(s.first), s.second, false) : 0.5 * (this->ZA + this->ZB);
+    }
+  }
+
+  /// A vertex on both contours is two mesh vertices; around it, each sector of region faces
+  /// between two constrained edges takes the lower or the upper one, switching once where its
+  /// bounding edges belong to different slices.
+  void LiftSharedVertices()
+  {
+    for (auto v = this->Cdt.finite_vertices_begin(); v != this->Cdt.finite_vertices_end(); ++v)
+    {
+      if (Kind(v) != 2)
+      {
+        continue;
+      }
+      std::vector<FH> faces;
+      auto fc = this->Cdt.incident_faces(v), done = fc;
+      do
+      {
+        faces.push_back(fc);
+      } while (++fc != done);
+      const size_t m = faces.size();
+      // Edge k lies between faces[k] and faces[k+1].
+      std::vector<const EdgeFlags*> edge(m);
+      std::vector<size_t> constrained;
+      for (size_t k = 0; k < m; ++k)
+      {
+        FH f = faces[k];
+        const int i = f->index(v);
+        edge[k] = this->FlagsOf(v, f->vertex(CDT::cw(i)));
+        if (edge[k])
+        {
+          constrained.push_back(k);
+        }
+      }
+      for (size_t j = 0; j < constrained.size(); ++j)
+      {
+        const size_t c0 = constrained[j];
+        const size_t c1 = constrained[(j + 1) % constrained.size()];
+        const size_t count = (c1 + m - c0) % m == 0 ? m : (c1 + m - c0) % m;
+        FH first = faces[(c0 + 1) % m];
+        if (this->Cdt.is_infinite(first) || !IsS(first->info().Status))
+        {
+          continue;
+        }
+        const int status = first->info().Status;
+        const int ls = EdgeLevel(*edge[c0], status), le = EdgeLevel(*edge[c1], status);
+        for (size_t t = 0; t < count; ++t)
+        {
+          FH f = faces[(c0 + 1 + t) % m];
+          const int level = ls == le ? ls : (count >= 2 ? (t < count / 2 ? ls : le) : ls);
+          f->info().Lift[f->index(v)] = level == 0 ? v->info().A : v->info().B;
+        }
+      }
+    }
+  }
+
+  int Lift(FH f, int i) const
+  {
+    const VH v = f->vertex(i);
+    switch (Kind(v))
+    {
+      case 0:
+        return v->info().A;
+      case 1:
+        return v->info().B;
+      case 3:
+        return -(v->info().Steiner + 1);
+      default:
+        return f->info().Lift[i] >= 0 ? f->info().Lift[i] : v->info().A;
+    }
+  }
+
+  /// Height level of a lifted id at a face corner: 0 lower, 1 upper, 2 Steiner.
+  static int LevelOf(VH v, int id)
+  {
+    if (id < 0)
+    {
+      return 2;
+    }
+    return id == v->info().A ? 0 : 1;
+  }
+
+  void AddTriangle(int a, int b, int c)
+  {
+    if (a != b && b != c && a != c)
+    {
+      this->Out.Triangles.push_back({ a, b, c });
+    }
+  }
+
+  /// The polygon [y0, x0, x1, y1] without repeated corners, as triangles.
+  void AddWall(int y0, int x0, int x1, int y1)
+  {
+    if (x0 == x1 && y0 == y1)
+    {
+      return;
+    }
+    if (x0 == x1)
+    {
+      this->AddTriangle(y0, x0, y1);
+    }
+    else if (y0 == y1)
+    {
+      this->AddTriangle(y0, x0, x1);
+    }
+    else
+    {
+      this->AddTriangle(y0, x0, x1);
+      this->AddTriangle(y0, x1, y1);
+    }
+  }
+
+  void Emit()
+  {
+    for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
+    {
+      const int status = f->info().Status;
+      if (!IsS(status))
+      {
+        continue;
+      }
+      // Material below (inside the lower slice only): the normal points up, counter-clockwise.
+      const bool ccw = status == InA;
+      int id[3], level[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        id[i] = this->Lift(f, i);
+        level[i] = LevelOf(f->vertex(i), id[i]);
+      }
+      const int order[3] = { 0, ccw ? 1 : 2, ccw ? 2 : 1 };
+      if (level[0] != 2 && level[0] == level[1] && level[1] == level[2])
+      {
+        // Flat: all three corners on one slice. Lift its centre so it cannot lie in the plane of
+        // a triangle of the neighbouring slice pair.
+        P2 c{ 0, 0 };
+        for (int i = 0; i < 3; ++i)
+        {
+          c[0] += f->vertex(i)->point().x() / 3.0;
+          c[1] += f->vertex(i)->point().y() / 3.0;
+        }
+        const int s = -(static_cast<int>(this->Out.Steiner.size()) + 1);
+        this->Out.Steiner.push_back({ c[0], c[1], this->Height(c, f->info().Region, false) });
+        for (int e = 0; e < 3; ++e)
+        {
+          this->AddTriangle(id[order[e]], id[order[(e + 1) % 3]], s);
+        }
+      }
+      else
+      {
+        this->AddTriangle(id[order[0]], id[order[1]], id[order[2]]);
+      }
+      // Walls where this face's lift of an edge differs from its neighbour's or its contour's.
+      for (int i = 0; i < 3; ++i)
+      {
+        const int ip = CDT::ccw(i), iq = CDT::cw(i); // edge ip -> iq is counter-clockwise
+        const int ix = ccw ? ip : iq, iy = ccw ? iq : ip;
+        const VH vx = f->vertex(ix), vy = f->vertex(iy);
+        const int xf = id[ix], yf = id[iy];
+        int xg, yg;
+        if (const EdgeFlags* e = this->FlagsOf(f, i))
+        {
+          const int lv = EdgeLevel(*e, status);
+          xg = lv == 0 ? vx->info().A : vx->info().B;
+          yg = lv == 0 ? vy->info().A : vy->info().B;
+        }
+        else
+        {
+          FH g = f->neighbor(i);
+          if (this->Cdt.is_infinite(g) || !IsS(g->info().Status) || &*g < &*f)
+          {
+            continue; // the neighbour emits this pair's wall, once
+          }
+          xg = this->Lift(g, g->index(vx));
+          yg = this->Lift(g, g->index(vy));
+        }
+        this->AddWall(yf, xf, xg, yg);
+      }
+    }
+    // Edges on both contours with the same direction: a vertical quad, the solid's straight side.
+    for (const auto& kv : this->Flags)
+    {
+      const EdgeFlags& e = kv.second;
+      if (!(e.A && e.B && e.AForward == e.BForward))
+      {
+        continue;
+      }
+      VH u = this->ByIndex(static_cast<int>(kv.first >> 32));
+      VH w = this->ByIndex(static_cast<int>(kv.first & 0xffffffffu));
+      if (!e.AForward)
+      {
+        std::swap(u, w);
+      }
+      this->AddWall(u->info().B, u->info().A, w->info().A, w->info().B);
+    }
+  }
+
+  VH ByIndex(int index)
+  {
+    if (this->IndexToVertex.empty())
+    {
+      for (auto v = this->Cdt.finite_vertices_begin(); v != this->Cdt.finite_vertices_end(); ++v)
+      {
+        this->IndexToVertex[v->info().Index] = v;
+      }
+    }
+    return this->IndexToVertex.at(index);
+  }
+
+  CDT Cdt;
+  double ZA, ZB, Spacing;
+  vtkRASlicePairTriangulator::Result& Out;
+  int NextIndex = 0;
+  std::map<CDT::Constraint_id, bool> ConstraintIsLower;
+  std::unordered_map<uint64_t, EdgeFlags> Flags;
+  std::vector<Region> Regions;
+  std::unordered_map<int, VH> IndexToVertex;
+};
+} // namespace
+
+namespace
+{
+/// Uniform grid over segments of a set of loops, for near-linear contact queries.
+class SegmentGrid
+{
+public:
+  struct Seg
+  {
+    size_t Loop, Edge;
+  };
+
+  SegmentGrid(const Loops& loops, double margin)
+    : Margin(margin)
+  {
+    double total = 0;
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      const auto& p = loops[l].Points;
+      for (size_t i = 0; i < p.size(); ++i)
+      {
+        this->Segs.push_back({ l, i });
+        const P2& a = p[i];
+        const P2& b = p[(i + 1) % p.size()];
+        total += std::hypot(b[0] - a[0], b[1] - a[1]);
+        for (int k = 0; k < 2; ++k)
+        {
+          this->Lo[k] = std::min(this->Lo[k], std::min(a[k], b[k]));
+          this->Hi[k] = std::max(this->Hi[k], std::max(a[k], b[k]));
+        }
+      }
+    }
+    if (this->Segs.empty())
+    {
+      return;
+    }
+    this->Cell = std::max(1e-9, 2.0 * total / this->Segs.size());
+    this->Nx = static_cast<long>((this->Hi[0] - this->Lo[0]) / this->Cell) + 1;
+    this->Ny = static_cast<long>((this->Hi[1] - this->Lo[1]) / this->Cell) + 1;
+    for (size_t j = 0; j < this->Segs.size(); ++j)
+    {
+      const auto& p = loops[this->Segs[j].Loop].Points;
+      long r[4];
+      this->Range(p[this->Segs[j].Edge], p[(this->Segs[j].Edge + 1) % p.size()], r);
+      for (long y = r[2]; y <= r[3]; ++y)
+        for (long x = r[0]; x <= r[1]; ++x)
+          this->Cells[y * this->Nx + x].push_back(j);
+    }
+  }
+
+  /// Segments whose cells the box of (a, b), grown by the margin, touches.
+  void Query(const P2& a, const P2& b, std::vector<size_t>& out) const
+  {
+    out.clear();
+    if (this->Segs.empty())
+    {
+      return;
+    }
+    long r[4];
+    this->Range(a, b, r);
+    for (long y = r[2]; y <= r[3]; ++y)
+      for (long x = r[0]; x <= r[1]; ++x)
+      {
+        auto it = this->Cells.find(y * this->Nx + x);
+        if (it != this->Cells.end())
+          out.insert(out.end(), it->second.begin(), it->second.end());
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
+  std::vector<Seg> Segs;
+
+private:
+  void Range(const P2& a, const P2& b, long r[4]) const
+  {
+    auto clampX = [&](double v) {
+      return std::min(
+        this->Nx - 1, std::max(0L, static_cast<long>((v - this->Lo[0]) / this->Cell)));
+    };
+    auto clampY = [&](double v) {
+      return std::min(
+        this->Ny - 1, std::max(0L, static_cast<long>((v - this->Lo[1]) / this->Cell)));
+    };
+    r[0] = clampX(std::min(a[0], b[0]) - this->Margin);
+    r[1] = clampX(std::max(a[0], b[0]) + this->Margin);
+    r[2] = clampY(std::min(a[1], b[1]) - this->Margin);
+    r[3] = clampY(std::max(a[1], b[1]) + this->Margin);
+  }
+
+  double Margin;
+  double Lo[2] = { 1e300, 1e300 }, Hi[2] = { -1e300, -1e300 };
+  double Cell = 1.0;
+  long Nx = 1, Ny = 1;
+  std::unordered_map<long, std::vector<size_t>> Cells;
+};
+
+double Param(const P2& a, const P2& b, const P2& p)
+{
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  return ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy);
+}
+} // namespace
+
+void vtkRASlicePairTriangulator::SnapVertices(const Loops& lower, Loops& upper, double tolerance)
+{
+  // Vertices of the upper slice within the tolerance of a lower vertex take its coordinates, so
+  // that near-coincidences become exact shared vertices instead of slivers.
+  std::unordered_map<long long, std::vector<P2>> grid;
+  const double cell = std::max(tolerance * 4, 1e-12);
+  auto key = [cell](double x, double y)
+  {
+    return (static_cast<long long>(std::floor(x / cell)) << 32) ^
+      static_cast<long long>(std::floor(y / cell) + 2147483648.0);
+  };
+  for (const auto& l : lower)
+    for (const P2& p : l.Points)
+      grid[key(p[0], p[1])].push_back(p);
+  for (auto& l : upper)
+    for (P2& p : l.Points)
+    {
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          auto it = grid.find(key(p[0] + dx * cell, p[1] + dy * cell));
+          if (it == grid.end())
+            continue;
+          for (const P2& q : it->second)
+            if (q != p && std::hypot(q[0] - p[0], q[1] - p[1]) < tolerance)
+              p = q;
+        }
+    }
+}
+
+void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
+  const Loops& upper,
+  double tolerance,
+  std::vector<Insertion>& intoLower,
+  std::vector<Insertion>& intoUpper)
+{
+  const SegmentGrid gridUpper(upper, tolerance), gridLower(lower, tolerance);
+  std::vector<size_t> candidates;
+  auto ends = [](const Loops& loops, const SegmentGrid::Seg& s, P2& a, P2& b)
+  {
+    const auto& p = loops[s.Loop].Points;
+    a = p[s.Edge];
+    b = p[(s.Edge + 1) % p.size()];
+  };
+  // 1. A vertex of one slice within the tolerance of the other's edge (away from its ends)
+  //    becomes a vertex of that edge too.
+  auto vertexOnEdges =
+    [&](const Loops& from, const Loops& onto, const SegmentGrid& grid, std::vector<Insertion>& into)
+  {
+    for (const auto& l : from)
+      for (const P2& v : l.Points)
+      {
+        grid.Query(v, v, candidates);
+        for (size_t j : candidates)
+        {
+          P2 a, b;
+          ends(onto, grid.Segs[j], a, b);
+          if (v == a || v == b || std::hypot(v[0] - a[0], v[1] - a[1]) < tolerance ||
+            std::hypot(v[0] - b[0], v[1] - b[1]) < tolerance ||
+            SegmentDistance(v, a, b) >= tolerance)
+          {
+            continue;
+          }
+          const double t = Param(a, b, v);
+          if (t > 0 && t < 1)
+          {
+            into.push_back({ grid.Segs[j].Loop, grid.Segs[j].Edge, t, v });
+          }
+        }
+      }
+  };
+  vertexOnEdges(upper, lower, gridLower, intoLower);
+  vertexOnEdges(lower, upper, gridUpper, intoUpper);
+  if (!intoLower.empty() || !intoUpper.empty())
+  {
+    return; // crossings are looked for once the touching vertices are shared
+  }
+  // 2. Proper crossings, far from every endpoint: one new point, the same in both contours.
+  for (const auto& s : gridLower.Segs)
+  {
+    P2 a0, a1;
+    ends(lower, s, a0, a1);
+    gridUpper.Query(a0, a1, candidates);
+    const K::Point_2 pa0(a0[0], a0[1]), pa1(a1[0], a1[1]);
+    for (size_t j : candidates)
+    {
+      P2 b0, b1;
+      ends(upper, gridUpper.Segs[j], b0, b1);
+      const K::Point_2 pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
+      const auto o1 = CGAL::orientation(pa0, pa1, pb0), o2 = CGAL::orientation(pa0, pa1, pb1);
+      const auto o3 = CGAL::orientation(pb0, pb1, pa0), o4 = CGAL::orientation(pb0, pb1, pa1);
+      if (!(o1 * o2 < 0 && o3 * o4 < 0))
+      {
+        continue;
+      }
+      const double d =
+        Cross({ 0, 0 }, { a1[0] - a0[0], a1[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] });
+      const double t =
+        Cross({ 0, 0 }, { b0[0] - a0[0], b0[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] }) / d;
+      const P2 x{ a0[0] + t * (a1[0] - a0[0]), a0[1] + t * (a1[1] - a0[1]) };
+      bool nearEnd = false;
+      for (const P2* e : { &a0, &a1, &b0, &b1 })
+      {
+        nearEnd = nearEnd || std::hypot(x[0] - (*e)[0], x[1] - (*e)[1]) < tolerance;
+      }
+      if (nearEnd)
+      {
+        continue; // a near-touching vertex: the vertex-on-edge pass shares it instead
+      }
+      intoLower.push_back({ s.Loop, s.Edge, t, x });
+      intoUpper.push_back({ gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });
+    }
+  }
+}
+
+void vtkRASlicePairTriangulator::ApplyInsertions(Loops& loops, std::vector<Insertion> insertions)
+{
+  std::sort(insertions.begin(),
+    insertions.end(),
+    [](const Insertion& a, const Insertion& b) {
+      return a.Loop != b.Loop ? a.Loop < b.Loop : (a.Edge != b.Edge ? a.Edge < b.Edge : a.T < b.T);
+    });
+  size_t k = 0;
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    if (k >= insertions.size() || insertions[k].Loop != l)
+    {
+      continue;
+    }
+    const auto& old = loops[l].Points;
+    std::vector<P2> points;
+    points.reserve(old.size() + 8);
+    for (size_t e = 0; e < old.size(); ++e)
+    {
+      points.push_back(old[e]);
+      for (; k < insertions.size() && insertions[k].Loop == l && insertions[k].Edge == e; ++k)
+      {
+        const P2& x = insertions[k].Point;
+        if (x != points.back() && x != old[(e + 1) % old.size()])
+        {
+          points.push_back(x);
+        }
+      }
+    }
+    loops[l].Points = std::move(points);
+    loops[l].Ids.clear();
+  }
+}
+
+bool vtkRASlicePairTriangulator::Triangulate(const Loops& lower,
+  double lowerHeight,
+  const Loops& upper,
+  double upperHeight,
+  double spacing,
+  Result& result,
+  std::string& error)
+{
+  result = Result();
+  PairMesher mesher(lowerHeight, upperHeight, spacing, result);
+  return mesher.Run(lower, upper, error);
+}
