@@ -71,6 +71,43 @@ void RemoveDuplicates(std::vector<P2>& p, double tolerance)
   p.swap(out);
 }
 
+/// Keyholes: planning systems join a hole to its outer contour by a zero-width channel, walked
+/// once in each direction. Each pair of exactly reversed edges splits the loop in two, repeatedly.
+void SplitKeyholes(std::vector<std::vector<P2>>& loops)
+{
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    bool split = true;
+    while (split)
+    {
+      split = false;
+      std::vector<P2>& p = loops[l];
+      const size_t n = p.size();
+      std::map<std::pair<P2, P2>, size_t> edges;
+      for (size_t i = 0; i < n && !split; ++i)
+      {
+        const P2& a = p[i];
+        const P2& b = p[(i + 1) % n];
+        auto it = edges.find({ b, a });
+        if (it == edges.end())
+        {
+          edges[{ a, b }] = i;
+          continue;
+        }
+        // Edge "first" runs b -> a and edge "second" a -> b: the loop between them is the hole.
+        const size_t first = it->second, second = i; // p[first] = b, p[first+1] = a
+        std::vector<P2> inner(
+          p.begin() + static_cast<long>(first) + 1, p.begin() + static_cast<long>(second));
+        std::vector<P2> outer(p.begin() + static_cast<long>(second) + 1, p.end());
+        outer.insert(outer.end(), p.begin(), p.begin() + static_cast<long>(first));
+        p = std::move(outer);
+        loops.push_back(std::move(inner));
+        split = true;
+      }
+    }
+  }
+}
+
 /// Interior angle test for spikes: removes vertices whose two edges fold back onto each other.
 void PruneSpikes(std::vector<P2>& p, double spikeAngleDeg)
 {
@@ -345,6 +382,17 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
     return false;
   }
   Normalize(this->N);
+  // An axis-aligned normal is made exact, so that contours drawn on a pixel grid keep their
+  // exactly collinear edges in the slice frame (rounding would make them cross at random).
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::fabs(std::fabs(this->N[k]) - 1.0) < 1e-9)
+    {
+      const double sign = this->N[k] < 0 ? -1.0 : 1.0;
+      this->N[0] = this->N[1] = this->N[2] = 0.0;
+      this->N[k] = sign;
+    }
+  }
   // U: the world axis least aligned with N, made orthogonal; V = N x U (right-handed frame).
   double axis[3] = { 0, 0, 0 };
   int least = 0;
@@ -424,6 +472,20 @@ bool vtkRAContourStack::Prepare(const Options& o,
   for (size_t s = 0; s < this->Slices.size(); ++s)
   {
     Slice& slice = this->Slices[s];
+    std::vector<std::vector<P2>> raw;
+    for (Loop& loop : slice.Loops)
+    {
+      RemoveDuplicates(loop.Points, 0.0);
+      raw.push_back(std::move(loop.Points));
+    }
+    SplitKeyholes(raw);
+    slice.Loops.clear();
+    for (auto& points : raw)
+    {
+      Loop loop;
+      loop.Points = std::move(points);
+      slice.Loops.push_back(std::move(loop));
+    }
     std::vector<Loop> cleaned;
     for (Loop& loop : slice.Loops)
     {

@@ -59,13 +59,21 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   {
     vtkRASlicePairTriangulator::SnapVertices(slices[i].Loops, slices[i + 1].Loops, tolerance);
   }
+  // A contact inserted into one slice can lie on an edge of its other neighbour (contours drawn on
+  // one pixel grid share lines across many slices), so contacts propagate along the stack until
+  // every pair is settled; only pairs next to a changed slice are looked at again.
+  std::vector<char> changed(n, 1);
   bool settled = false;
-  for (int round = 0; round < 16 && !settled; ++round)
+  for (int round = 0; round < n + 32 && !settled; ++round)
   {
     std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> insertions(n);
     settled = true;
     for (int i = 0; i + 1 < n; ++i)
     {
+      if (!changed[i] && !changed[i + 1])
+      {
+        continue;
+      }
       std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
       vtkRASlicePairTriangulator::FindContacts(
         slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
@@ -75,6 +83,7 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
     }
     for (int i = 0; i < n; ++i)
     {
+      changed[i] = !insertions[i].empty();
       vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, insertions[i]);
     }
   }

@@ -117,41 +117,6 @@ public:
     }
     catch (const std::exception& e)
     {
-      if (getenv("RA_DEBUG"))
-      {
-        // brute-force report of meeting segments
-        auto all = [](const Loops& L, int tag, std::vector<std::tuple<P2, P2, int>>& out)
-        {
-          for (auto& l : L)
-            for (size_t i = 0; i < l.Points.size(); ++i)
-              out.emplace_back(l.Points[i], l.Points[(i + 1) % l.Points.size()], tag);
-        };
-        std::vector<std::tuple<P2, P2, int>> segs;
-        all(lower, 0, segs);
-        all(upper, 1, segs);
-        for (size_t i = 0; i < segs.size(); ++i)
-          for (size_t j = i + 1; j < segs.size(); ++j)
-          {
-            auto [a0, a1, ta] = segs[i];
-            auto [b0, b1, tb] = segs[j];
-            K::Point_2 pa0(a0[0], a0[1]), pa1(a1[0], a1[1]), pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
-            if (pa0 == pb0 || pa0 == pb1 || pa1 == pb0 || pa1 == pb1)
-              continue;
-            if (CGAL::do_intersect(K::Segment_2(pa0, pa1), K::Segment_2(pb0, pb1)))
-              fprintf(stderr,
-                "meet %d %d: (%.17g %.17g)-(%.17g %.17g) x (%.17g %.17g)-(%.17g %.17g)\n",
-                ta,
-                tb,
-                a0[0],
-                a0[1],
-                a1[0],
-                a1[1],
-                b0[0],
-                b0[1],
-                b1[0],
-                b1[1]);
-          }
-      }
       error = std::string("contours of adjacent slices meet in a way that needs a new vertex (") +
         e.what() + ")";
       return false;
