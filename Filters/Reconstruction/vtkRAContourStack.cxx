@@ -496,6 +496,13 @@ bool vtkRAContourStack::Prepare(const Options& o,
       }
       RemoveDuplicates(loop.Points, 1e-9 * std::max(1.0, size));
       PruneSpikes(loop.Points, o.SpikeAngle);
+      if (loop.Points.size() >= 4 && CountIntersections({ loop }) > 0)
+      {
+        std::ostringstream e;
+        e << "a contour of the slice at " << slice.Height << " mm crosses or touches itself";
+        error = e.str();
+        return false;
+      }
       if (loop.Points.size() < 3 || 0.5 * std::fabs(SignedArea2(loop.Points)) < minArea)
       {
         ++noise;

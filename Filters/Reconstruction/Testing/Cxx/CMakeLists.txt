@@ -1,6 +1,9 @@
 rapidanatomy_add_gtest(TestFiltersReconstruction
-  SOURCES TestLabelMapToContours.cxx
-  LIBRARIES RapidAnatomy::FiltersReconstruction VTK::CommonDataModel)
+  SOURCES TestLabelMapToContours.cxx TestPlanarContoursToSurface.cxx
+  LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersMeshProcessing
+    VTK::CommonDataModel VTK::CommonMath)
 rapidanatomy_add_gtest(TestFiltersReconstructionData NEEDS_DATA
-  SOURCES TestLabelMapToContoursData.cxx
-  LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersIO VTK::CommonDataModel)
+  SOURCES TestLabelMapToContoursData.cxx TestPlanarContoursToSurfaceData.cxx
+  LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersIO
+    RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::CommonTransforms
+    VTK::FiltersGeneral VTK::FiltersCore VTK::ImagingStencil VTK::CommonExecutionModel)

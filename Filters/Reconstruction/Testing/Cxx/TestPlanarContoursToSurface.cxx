@@ -1,0 +1,198 @@
+// vtkRAPlanarContoursToSurface on synthetic stacks whose answer is known: tubes (holes), branching,
+// appearing and vanishing contours, crossing and identical contours, uneven and single slices,
+// oblique planes, and the bad inputs of issue 3.
+#include "RAContourChecks.h"
+#include "RASurfaceChecks.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkMath.h"
+
+namespace
+{
+using Shape = std::vector<std::array<double, 2>>;
+
+Shape Circle(double cx, double cy, double r, int n = 48, bool clockwise = false)
+{
+  Shape s;
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = 2 * M_PI * i / n * (clockwise ? -1 : 1);
+    s.push_back({ cx + r * std::cos(a), cy + r * std::sin(a) });
+  }
+  return s;
+}
+
+/// A stack of slices; each slice a list of loops, at the given heights along \a normal.
+vtkSmartPointer<vtkPolyData> Stack(const std::vector<std::vector<Shape>>& slices,
+  const std::vector<double>& heights,
+  const double normal[3] = nullptr)
+{
+  double n[3] = { 0, 0, 1 }, u[3] = { 1, 0, 0 }, v[3] = { 0, 1, 0 };
+  if (normal)
+  {
+    std::copy(normal, normal + 3, n);
+    vtkMath::Normalize(n);
+    vtkMath::Perpendiculars(n, u, v, 0.0);
+  }
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (size_t s = 0; s < slices.size(); ++s)
+  {
+    for (const Shape& loop : slices[s])
+    {
+      const vtkIdType first = points->GetNumberOfPoints();
+      lines->InsertNextCell(static_cast<vtkIdType>(loop.size() + 1));
+      for (const auto& p : loop)
+      {
+        double x[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[0] * u[k] + p[1] * v[k] + heights[s] * n[k];
+        }
+        lines->InsertCellPoint(points->InsertNextPoint(x));
+      }
+      lines->InsertCellPoint(first);
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetLines(lines);
+  if (normal)
+  {
+    vtkNew<vtkDoubleArray> na;
+    na->SetName("SliceNormal");
+    na->SetNumberOfComponents(3);
+    na->InsertNextTuple(n);
+    pd->GetFieldData()->AddArray(na);
+  }
+  return pd;
+}
+
+std::vector<double> Heights(int n, double gap = 3.0)
+{
+  std::vector<double> h;
+  for (int i = 0; i < n; ++i)
+  {
+    h.push_back(i * gap);
+  }
+  return h;
+}
+} // namespace
+
+TEST(PlanarContoursToSurface, CylinderIsClosedAndKeepsItsCrossSections)
+{
+  std::vector<std::vector<Shape>> slices(6, { Circle(0, 0, 20) });
+  auto r = ratest::Reconstruct(Stack(slices, Heights(6)), 2.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  ratest::ExpectValidClosedSurface(r.Surface, "cylinder", 0);
+  // Every re-spaced contour vertex is a mesh vertex: each slice height carries a full ring.
+  for (double h : Heights(6))
+  {
+    int onSlice = 0;
+    for (vtkIdType p = 0; p < r.Surface->GetNumberOfPoints(); ++p)
+    {
+      onSlice += std::fabs(r.Surface->GetPoint(p)[2] - h) < 1e-9;
+    }
+    EXPECT_GE(onSlice, static_cast<int>(2 * M_PI * 20 / 2.0) - 1) << "height " << h;
+  }
+  // Domed caps stay within half a gap of the end slices.
+  double bounds[6];
+  r.Surface->GetBounds(bounds);
+  EXPECT_NEAR(bounds[4], -1.5, 0.05);
+  EXPECT_NEAR(bounds[5], 15.0 + 1.5, 0.05);
+}
+
+TEST(PlanarContoursToSurface, TubeWithHoleHasGenusOne)
+{
+  std::vector<std::vector<Shape>> slices(5, { Circle(0, 0, 20), Circle(0, 0, 8, 24) });
+  auto r = ratest::Reconstruct(Stack(slices, Heights(5)), 2.0);
+  ASSERT_TRUE(r.Errors.empty());
+  ratest::ExpectValidClosedSurface(r.Surface, "tube", 1);
+}
+
+TEST(PlanarContoursToSurface, BranchingOneAboveTwo)
+{
+  std::vector<std::vector<Shape>> slices = { { Circle(-12, 0, 8), Circle(12, 0, 8) },
+    { Circle(-11, 0, 9), Circle(11, 0, 9) },
+    { Circle(0, 0, 22) },
+    { Circle(0, 0, 20) } };
+  auto r = ratest::Reconstruct(Stack(slices, Heights(4)), 1.5);
+  ASSERT_TRUE(r.Errors.empty());
+  ratest::ExpectValidClosedSurface(r.Surface, "branching", 0);
+  // And the reverse: two above one, with a contour that vanishes mid-stack.
+  std::vector<std::vector<Shape>> reverse = { { Circle(0, 0, 20) },
+    { Circle(-11, 0, 9), Circle(11, 0, 9), Circle(0, 25, 3) },
+    { Circle(-12, 0, 8), Circle(12, 0, 8) } };
+  auto r2 = ratest::Reconstruct(Stack(reverse, Heights(3)), 1.5);
+  ASSERT_TRUE(r2.Errors.empty());
+  ratest::ExpectValidClosedSurface(r2.Surface, "reverse branching", 0);
+}
+
+TEST(PlanarContoursToSurface, CrossingAndIdenticalContours)
+{
+  // Shifted circles cross in xy; identical ones give vertical walls; a square shares edges.
+  Shape square = {
+    { -10, -10 }, { 0, -10 }, { 10, -10 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { -10, 10 }, { -10, 0 }
+  };
+  std::vector<std::vector<Shape>> slices = { { Circle(0, 0, 15) },
+    { Circle(6, 3, 15) },
+    { Circle(6, 3, 15) },
+    { square },
+    { square },
+    { Circle(0, 0, 9) } };
+  auto r = ratest::Reconstruct(Stack(slices, Heights(6)), 2.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  ratest::ExpectValidClosedSurface(r.Surface, "crossing", 0);
+}
+
+TEST(PlanarContoursToSurface, UnevenGapsSingleSliceAndObliquePlanes)
+{
+  std::vector<std::vector<Shape>> slices(4, { Circle(0, 0, 10) });
+  auto uneven = ratest::Reconstruct(Stack(slices, { 0.0, 1.0, 4.5, 5.0 }), 1.0);
+  ASSERT_TRUE(uneven.Errors.empty());
+  ratest::ExpectValidClosedSurface(uneven.Surface, "uneven gaps", 0);
+
+  auto slab = ratest::Reconstruct(Stack({ { Circle(0, 0, 10) } }, { 7.0 }), 1.0);
+  ASSERT_TRUE(slab.Errors.empty());
+  ratest::ExpectValidClosedSurface(slab.Surface, "single slice: a thin closed slab", 0);
+
+  const double oblique[3] = { 0.3, -0.2, 0.93 };
+  auto tilted = ratest::Reconstruct(
+    Stack({ { Circle(0, 0, 10) }, { Circle(2, 1, 12) }, { Circle(1, 0, 6) } }, Heights(3), oblique),
+    1.0);
+  ASSERT_TRUE(tilted.Errors.empty());
+  ratest::ExpectValidClosedSurface(tilted.Surface, "oblique slices", 0);
+}
+
+TEST(PlanarContoursToSurface, BadInputs)
+{
+  // A figure of eight crosses itself: an error naming the slice, no mesh.
+  Shape eight = { { -10, -5 }, { 10, 5 }, { 10, -5 }, { -10, 5 } };
+  auto crossed = ratest::Reconstruct(Stack({ { Circle(0, 0, 10) }, { eight } }, Heights(2)), 1.0);
+  ASSERT_FALSE(crossed.Errors.empty());
+  EXPECT_NE(crossed.Errors[0].find("crosses or touches itself"), std::string::npos)
+    << crossed.Errors[0];
+  EXPECT_NE(crossed.Errors[0].find("slice at 3"), std::string::npos) << crossed.Errors[0];
+
+  // Two points: skipped with a warning; the rest still reconstructs.
+  auto few = ratest::Reconstruct(
+    Stack({ { Circle(0, 0, 10) }, { Circle(0, 0, 10), { { 1, 1 }, { 2, 2 } } } }, Heights(2)), 1.0);
+  ASSERT_TRUE(few.Errors.empty());
+  ASSERT_FALSE(few.Warnings.empty());
+  EXPECT_NE(few.Warnings[0].find("fewer than 3 points"), std::string::npos);
+  ratest::ExpectValidClosedSurface(few.Surface, "after skipping a 2-point contour", 0);
+
+  // Nothing at all.
+  vtkNew<vtkPolyData> empty;
+  auto none = ratest::Reconstruct(empty);
+  ASSERT_FALSE(none.Errors.empty());
+  EXPECT_NE(none.Errors[0].find("no contours"), std::string::npos);
+
+  // Touching contours on one slice.
+  Shape left = { { -10, 0 }, { 0, -5 }, { 0, 5 } }, right = { { 0, -5 }, { 10, 0 }, { 0, 5 } };
+  auto touching = ratest::Reconstruct(Stack({ { left, right } }, { 0.0 }), 1.0);
+  ASSERT_FALSE(touching.Errors.empty());
+  EXPECT_NE(touching.Errors[0].find("cross or touch each other"), std::string::npos)
+    << touching.Errors[0];
+}
