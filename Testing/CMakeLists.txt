@@ -10,7 +10,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info contours phantom demo)
+foreach (sub IN ITEMS info contours phantom surface build demo)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -22,7 +22,8 @@ ra_cli_test(InfoPhantom
   -- ${ra} info "${work}/phantom/ct.nii.gz")
 set_tests_properties(CLI.InfoPhantom PROPERTIES DEPENDS CLI.Phantom)
 ra_cli_test(Demo
-  --stdout "demo-output|Demo outputs"
+  --stdout "Demo outputs"
+  --present "${work}/demo/liver/model.vtp" --present "${work}/demo/gallbladder/model.stl"
   --present "${work}/demo/liver/contours.vtp" --present "${work}/demo/gallbladder/contours.vtp"
   --present "${work}/demo/report.json"
   -- ${ra} demo --output "${work}/demo")
@@ -58,6 +59,20 @@ if (RAPIDANATOMY_HAVE_DATA)
     --rtstruct "${data}/dicompyler-breast-rtss/rtss.dcm" --roi Areola)
   ra_bad_contours(UnknownROI "no ROI named 'Pancreas'"
     --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Pancreas)
+  # Issue 3's bad contours, through the surface command.
+  ra_cli_test(Bad.SelfCrossingContour --fail --stderr "crosses or touches itself" --absent "${res}/figure8.vtp"
+    -- ${ra} surface --contours "${bad}/figure8.vtk" --output "${res}/figure8.vtp")
+  ra_cli_test(SingleSliceSlab --json "d['watertight'] and d['self_intersections'] == 0"
+    --present "${res}/single.vtp" -- ${ra} surface --contours "${bad}/single.vtk" --output "${res}/single.vtp")
+  ra_cli_test(OpenAndShortContours --stderr "not closed.*closed|fewer than 3 points"
+    --json "d['watertight'] and d['self_intersections'] == 0"
+    -- ${ra} surface --contours "${bad}/open.vtk" --output "${res}/open.vtp")
+  ra_cli_test(Bad.SurfaceMissingInput --fail --stderr "no such file" --absent "${res}/none.vtp"
+    -- ${ra} surface --contours "${bad}/none.vtp" --output "${res}/none.vtp")
+  foreach (t IN ITEMS Bad.SelfCrossingContour SingleSliceSlab OpenAndShortContours Bad.SurfaceMissingInput)
+    set_tests_properties(CLI.${t} PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  endforeach ()
+
   ra_cli_test(Bad.InfoMissing --fail --stderr "no such file" -- ${ra} info "${bad}/nothing-here")
   set_tests_properties(CLI.Bad.InfoMissing PROPERTIES FIXTURES_REQUIRED bad_inputs)
 
@@ -70,6 +85,16 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(InfoRTStruct
     --json "[(r['name'], r['contours'], r['slices']) for r in d['rois'] if r['name'] == 'Bowel_sm_planCT'] == [('Bowel_sm_planCT', 98, 36)]"
     -- ${ra} info "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm")
+  ra_cli_test(BuildLiver
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle'))"
+    --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
+    --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
+    --present "${work}/build-liver/model.obj" --present "${work}/build-liver/model.ply"
+    --present "${work}/build-liver/report.json"
+    -- ${ra} build --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/build-liver")
+  ra_cli_test(BuildBowel
+    --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0"
+    -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
   ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
     -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
   ra_cli_test(ContoursBowel --stderr "wrote 98 contours" --present "${work}/bowel-contours.vtp"

@@ -13,3 +13,19 @@ for case in "empty:1 1 1" "zero-spacing:1 0 1" "negative-spacing:1 1 -3"; do
   printf 'ObjectType = Image\nNDims = 3\nDimSize = 8 8 4\nElementSpacing = %s\nElementType = MET_UCHAR\nElementDataFile = zeros.raw\n' \
     "$spacing" > "$out/$name.mhd"
 done
+# Contours as legacy VTK polydata: a self-crossing figure of eight above a square, a single
+# slice, and open polylines (closed with a warning).
+polydata() { # name, points (x y z per line), lines (count then ids per line)
+  local name=$1 points=$2 lines=$3
+  {
+    echo "# vtk DataFile Version 3.0"; echo "$name"; echo "ASCII"; echo "DATASET POLYDATA"
+    echo "POINTS $(echo "$points" | grep -c .) double"; echo "$points"
+    local n; n=$(echo "$lines" | grep -c .); local size; size=$(echo "$lines" | wc -w)
+    echo "LINES $n $size"; echo "$lines"
+  } > "$out/$name.vtk"
+}
+polydata figure8 "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0' '-10 -5 3' '10 5 3' '10 -5 3' '-10 5 3')" \
+  "$(printf '%s\n' '5 0 1 2 3 0' '5 4 5 6 7 4')"
+polydata single "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0')" "5 0 1 2 3 0"
+polydata open "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0' '-10 -10 3' '10 -10 3' '10 10 3' '-10 10 3' '0 0 3' '1 1 3')" \
+  "$(printf '%s\n' '4 0 1 2 3' '4 4 5 6 7' '2 8 9')"

@@ -5,7 +5,8 @@ add_executable(rapid-anatomy
   RACommandContours.cxx
   RACommandPhantom.cxx
   RACommandDemo.cxx
-  RACommandSurface.cxx)
+  RACommandSurface.cxx
+  RACommandBuild.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom

@@ -88,12 +88,28 @@ std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> WritePha
   const PhantomOptions& options,
   const std::string& dir);
 
+/// What `build` (and the demo) model: a label of a label map, or an RTSTRUCT ROI.
+struct BuildInput
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> LabelMap;
+  int Label = 1;
+  std::string LabelSource;
+  std::string RTStruct, ROI;
+  double PointSpacing = 0.0; ///< 0: automatic
+};
+
+/// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, model.{vtp,stl,obj,ply},
+/// report.json (returned).
+nlohmann::json BuildModel(const BuildInput& input, const std::string& dir);
+
 /// Subcommand registration, one per file.
 void AddInfoCommand(CLI::App& app);
 void AddContoursCommand(CLI::App& app);
 void AddPhantomCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddSurfaceCommand(CLI::App& app);
+void AddBuildCommand(CLI::App& app);
 }
 
 #endif

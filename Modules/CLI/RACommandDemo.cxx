@@ -4,7 +4,6 @@
 #include "vtkRAAbdominalPhantomSource.h"
 
 #include "vtkImageData.h"
-#include "vtkPolyData.h"
 
 #include <CLI/CLI.hpp>
 
@@ -23,41 +22,33 @@ void AddDemoCommand(CLI::App& app)
   cmd->callback(
     [dir]()
     {
-      using Clock = std::chrono::steady_clock;
       MakeDirectory(*dir);
-      const auto start = Clock::now();
+      const auto start = std::chrono::steady_clock::now();
       auto images = WritePhantom(PhantomOptions(), *dir + "/phantom");
       nlohmann::json organs = nlohmann::json::array();
       for (int label :
         { vtkRAAbdominalPhantomSource::Liver, vtkRAAbdominalPhantomSource::Gallbladder })
       {
-        const std::string name = vtkRAAbdominalPhantomSource::GetLabelName(label);
-        const std::string organDir = *dir + "/" + name;
-        MakeDirectory(organDir);
-        const auto t0 = Clock::now();
-        vtkSmartPointer<vtkPolyData> contours = ContoursFromLabelMap(
-          images.second, label, DefaultContourSmoothing(), *dir + "/phantom/labels.nii.gz");
-        const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        WriteMesh(contours, organDir + "/contours.vtp");
-        organs.push_back({ { "organ", name },
-          { "label", label },
-          { "stages",
-            { { { "name", "contours" },
-              { "seconds", seconds },
-              { "vertices", contours->GetNumberOfPoints() },
-              { "contours", contours->GetNumberOfLines() } } } } });
+        BuildInput in;
+        in.Name = vtkRAAbdominalPhantomSource::GetLabelName(label);
+        in.LabelMap = images.second;
+        in.Label = label;
+        in.LabelSource = *dir + "/phantom/labels.nii.gz";
+        organs.push_back(BuildModel(in, *dir + "/" + in.Name));
       }
-      const double total = std::chrono::duration<double>(Clock::now() - start).count();
+      const double total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       WriteJSON({ { "coordinate_system", "LPS" },
                   { "input", "built-in phantom" },
                   { "seconds", total },
                   { "organs", organs } },
         *dir + "/report.json");
       std::cout
-        << "Demo outputs in " << *dir << "/:\n"
-        << "  phantom/ct.nii.gz, phantom/labels.nii.gz   synthetic abdominal CT and labels\n"
-        << "  liver/contours.vtp, gallbladder/contours.vtp   planar contours per slice\n"
-        << "  report.json   stage timings and sizes\n";
+        << "Demo outputs in " << *dir << "/ (" << total << " s):\n"
+        << "  phantom/ct.nii.gz, phantom/labels.nii.gz  synthetic abdominal CT and labels\n"
+        << "  liver/, gallbladder/  contours.vtp, surface_initial.vtp, model.{vtp,stl,obj,ply},"
+           " report.json\n"
+        << "  report.json  all stages of both organs\n";
     });
 }
 }

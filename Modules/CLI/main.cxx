@@ -62,6 +62,7 @@ int main(int argc, char** argv)
   ra::AddContoursCommand(app);
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);
+  ra::AddBuildCommand(app);
   ra::AddDemoCommand(app);
   try
   {
