@@ -1,3 +1,5 @@
+add_subdirectory(Benchmarks)
+
 # Command-line tests: the tool run as users run it, with its exit status, messages and files.
 set(ra "$<TARGET_FILE:rapid-anatomy>")
 set(check "${CMAKE_CURRENT_SOURCE_DIR}/cli-test.sh")

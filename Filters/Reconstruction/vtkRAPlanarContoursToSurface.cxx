@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkRAPlanarContoursToSurface);
@@ -67,19 +68,26 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   for (int round = 0; round < n + 32 && !settled; ++round)
   {
     std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> insertions(n);
+    std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> lower(n), upper(n);
+    vtkSMPTools::For(0,
+      std::max(0, n - 1),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          if (changed[i] || changed[i + 1])
+          {
+            vtkRASlicePairTriangulator::FindContacts(
+              slices[i].Loops, slices[i + 1].Loops, tolerance, lower[i], upper[i]);
+          }
+        }
+      });
     settled = true;
     for (int i = 0; i + 1 < n; ++i)
     {
-      if (!changed[i] && !changed[i + 1])
-      {
-        continue;
-      }
-      std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
-      vtkRASlicePairTriangulator::FindContacts(
-        slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
-      settled = settled && lower.empty() && upper.empty();
-      insertions[i].insert(insertions[i].end(), lower.begin(), lower.end());
-      insertions[i + 1].insert(insertions[i + 1].end(), upper.begin(), upper.end());
+      settled = settled && lower[i].empty() && upper[i].empty();
+      insertions[i].insert(insertions[i].end(), lower[i].begin(), lower[i].end());
+      insertions[i + 1].insert(insertions[i + 1].end(), upper[i].begin(), upper[i].end());
     }
     for (int i = 0; i < n; ++i)
     {

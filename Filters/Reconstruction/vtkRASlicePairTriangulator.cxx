@@ -75,13 +75,20 @@ bool IsS(int status)
   return status == InA || status == InB;
 }
 
-double SegmentDistance(const P2& p, const P2& a, const P2& b)
+double Distance2(const P2& a, const P2& b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+
+double SegmentDistance2(const P2& p, const P2& a, const P2& b)
 {
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
   t = std::min(1.0, std::max(0.0, t));
-  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+  const double ex = p[0] - a[0] - t * dx, ey = p[1] - a[1] - t * dy;
+  return ex * ex + ey * ey;
 }
 
 double Cross(const P2& o, const P2& a, const P2& b)
@@ -367,12 +374,12 @@ private:
 
   static double NearestDistance(const P2& p, const std::vector<Segment>& segments)
   {
-    double d = 1e300;
+    double d2 = 1e300;
     for (const Segment& s : segments)
     {
-      d = std::min(d, SegmentDistance(p, s.A, s.B));
+      d2 = std::min(d2, SegmentDistance2(p, s.A, s.B));
     }
-    return d;
+    return std::sqrt(d2);
   }
 
   double Height(const P2& p, int region, bool updateMax)
@@ -779,7 +786,7 @@ void vtkRASlicePairTriangulator::SnapVertices(const Loops& lower, Loops& upper, 
           if (it == grid.end())
             continue;
           for (const P2& q : it->second)
-            if (q != p && std::hypot(q[0] - p[0], q[1] - p[1]) < tolerance)
+            if (q != p && Distance2(q, p) < tolerance * tolerance)
               p = q;
         }
     }
@@ -792,6 +799,7 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
   std::vector<Insertion>& intoUpper)
 {
   const SegmentGrid gridUpper(upper, tolerance), gridLower(lower, tolerance);
+  const double tol2 = tolerance * tolerance;
   std::vector<size_t> candidates;
   auto ends = [](const Loops& loops, const SegmentGrid::Seg& s, P2& a, P2& b)
   {
@@ -812,9 +820,13 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
         {
           P2 a, b;
           ends(onto, grid.Segs[j], a, b);
-          if (v == a || v == b || std::hypot(v[0] - a[0], v[1] - a[1]) < tolerance ||
-            std::hypot(v[0] - b[0], v[1] - b[1]) < tolerance ||
-            SegmentDistance(v, a, b) >= tolerance)
+          if (std::min(a[0], b[0]) - v[0] > tolerance || v[0] - std::max(a[0], b[0]) > tolerance ||
+            std::min(a[1], b[1]) - v[1] > tolerance || v[1] - std::max(a[1], b[1]) > tolerance)
+          {
+            continue; // outside the edge's box
+          }
+          if (v == a || v == b || Distance2(v, a) < tol2 || Distance2(v, b) < tol2 ||
+            SegmentDistance2(v, a, b) >= tol2)
           {
             continue;
           }
@@ -858,7 +870,7 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
       bool nearEnd = false;
       for (const P2* e : { &a0, &a1, &b0, &b1 })
       {
-        nearEnd = nearEnd || std::hypot(x[0] - (*e)[0], x[1] - (*e)[1]) < tolerance;
+        nearEnd = nearEnd || Distance2(x, *e) < tol2;
       }
       if (nearEnd)
       {
