@@ -182,6 +182,15 @@ bool SegmentsMeet(const P2& a, const P2& b, const P2& c, const P2& d)
 }
 } // namespace
 
+vtkRAContourStack::Point2 vtkRAContourStack::Quantize(const Point2& p, double quantum)
+{
+  if (quantum <= 0)
+  {
+    return p;
+  }
+  return { std::round(p[0] / quantum) * quantum, std::round(p[1] / quantum) * quantum };
+}
+
 double vtkRAContourStack::SignedArea2(const std::vector<Point2>& p)
 {
   double a = 0.0;
@@ -560,6 +569,11 @@ bool vtkRAContourStack::Prepare(const Options& o,
       for (size_t i = 0; i < resampled.size(); ++i)
       {
         resampled[i].Points = Resample(cleaned[i].Points, o.Spacing * factor);
+        for (P2& p : resampled[i].Points)
+        {
+          p = Quantize(p, o.Quantum);
+        }
+        RemoveDuplicates(resampled[i].Points, 0.0);
         if (SignedArea2(resampled[i].Points) * SignedArea2(cleaned[i].Points) <= 0)
         {
           resampled[i].Points.clear(); // too small to keep its shape at this spacing
@@ -579,6 +593,14 @@ bool vtkRAContourStack::Prepare(const Options& o,
     }
     if (!done)
     {
+      for (Loop& loop : cleaned)
+      {
+        for (P2& p : loop.Points)
+        {
+          p = Quantize(p, o.Quantum);
+        }
+        RemoveDuplicates(loop.Points, 0.0);
+      }
       slice.Loops = std::move(cleaned);
       ++refined;
     }

@@ -17,7 +17,10 @@
  *    left), odd depth clockwise, alternating.
  * 5. Re-spacing: each loop is resampled at equal arc length so that consecutive vertices are about
  *    Spacing apart (at least three vertices).
- * 6. Validation: no two edges of a slice may cross or touch. A slice that re-spacing made invalid
+ * 6. Quantisation: vertices are rounded to a lattice of pitch Options::Quantum (1e-5 of the
+ *    spacing by default), so that two distinct vertices of the stack are never closer than that
+ *    and near-coincidences between slices become exact shared vertices.
+ * 7. Validation: no two edges of a slice may cross or touch. A slice that re-spacing made invalid
  *    (contours closer than the spacing) is re-spaced at half and a quarter of the spacing, then
  *    kept at its cleaned input vertices; an input slice that is itself invalid is reported.
  *
@@ -58,7 +61,11 @@ public:
     double SpikeAngle = 12.0;     ///< degrees
     double MinimumArea = 0.0;     ///< mm^2; 0 means 0.25 * Spacing^2
     double SliceTolerance = 0.01; ///< mm
+    double Quantum = 0.0;         ///< lattice pitch of the final vertices, mm; 0: none
   };
+
+  /// Rounds a point to the lattice of pitch \a quantum: equal lattice indices give equal doubles.
+  static Point2 Quantize(const Point2& p, double quantum);
 
   /// Reads closed polylines; false with \a error when there is nothing usable.
   bool Build(vtkPolyData* contours,

@@ -37,6 +37,7 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   options.SpikeAngle = this->SpikeAngle;
   options.MinimumArea = this->MinimumContourArea;
   options.SliceTolerance = this->SliceTolerance;
+  options.Quantum = 1e-5 * options.Spacing;
   this->EffectivePointSpacing = options.Spacing;
   if (!stack.Prepare(options, error, warnings))
   {
@@ -54,46 +55,47 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   // Meeting points of adjacent slices become vertices of both contours. Inserting them moves
   // edges by rounding errors, which can create new contacts with the other neighbour: repeat until
   // none is left.
-  // Closer than this, two points are one: it turns near-degenerate contacts into exact ones.
-  const double tolerance = 1e-5 * options.Spacing;
-  for (int i = 0; i + 1 < n; ++i)
-  {
-    vtkRASlicePairTriangulator::SnapVertices(slices[i].Loops, slices[i + 1].Loops, tolerance);
-  }
+  // All vertices lie on a lattice of this pitch (see Prepare), so distinct points are at least
+  // this far apart and near-degenerate contacts become exact ones.
+  const double tolerance = options.Quantum;
   // A contact inserted into one slice can lie on an edge of its other neighbour (contours drawn on
-  // one pixel grid share lines across many slices), so contacts propagate along the stack until
-  // every pair is settled; only pairs next to a changed slice are looked at again.
-  std::vector<char> changed(n, 1);
-  bool settled = false;
-  for (int round = 0; round < n + 32 && !settled; ++round)
+  // one pixel grid share lines across many slices), so contacts propagate along the stack.
+  // Alternating upward and downward sweeps, each applying what it finds at once, carry them
+  // through the whole stack in a few sweeps.
+  std::vector<char> dirty(std::max(0, n - 1), 1);
+  bool settled = n < 2;
+  for (int sweep = 0; sweep < 64 && !settled; ++sweep)
   {
-    std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> insertions(n);
-    std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> lower(n), upper(n);
-    vtkSMPTools::For(0,
-      std::max(0, n - 1),
-      [&](vtkIdType begin, vtkIdType end)
+    settled = true;
+    for (int k = 0; k + 1 < n; ++k)
+    {
+      const int i = sweep % 2 == 0 ? k : n - 2 - k;
+      for (int guard = 0; dirty[i] && guard < 64; ++guard)
       {
-        for (vtkIdType i = begin; i < end; ++i)
+        std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
+        vtkRASlicePairTriangulator::FindContacts(
+          slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
+        dirty[i] = !lower.empty() || !upper.empty();
+        if (!lower.empty())
         {
-          if (changed[i] || changed[i + 1])
+          vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, lower);
+          if (i > 0)
           {
-            vtkRASlicePairTriangulator::FindContacts(
-              slices[i].Loops, slices[i + 1].Loops, tolerance, lower[i], upper[i]);
+            dirty[i - 1] = 1;
           }
         }
-      });
-    settled = true;
-    for (int i = 0; i + 1 < n; ++i)
-    {
-      settled = settled && lower[i].empty() && upper[i].empty();
-      insertions[i].insert(insertions[i].end(), lower[i].begin(), lower[i].end());
-      insertions[i + 1].insert(insertions[i + 1].end(), upper[i].begin(), upper[i].end());
+        if (!upper.empty())
+        {
+          vtkRASlicePairTriangulator::ApplyInsertions(slices[i + 1].Loops, upper);
+          if (i + 2 < n)
+          {
+            dirty[i + 1] = 1;
+          }
+        }
+        settled = settled && !dirty[i];
+      }
     }
-    for (int i = 0; i < n; ++i)
-    {
-      changed[i] = !insertions[i].empty();
-      vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, insertions[i]);
-    }
+    settled = settled && std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
   }
   if (!settled)
   {

@@ -762,36 +762,6 @@ double Param(const P2& a, const P2& b, const P2& p)
 }
 } // namespace
 
-void vtkRASlicePairTriangulator::SnapVertices(const Loops& lower, Loops& upper, double tolerance)
-{
-  // Vertices of the upper slice within the tolerance of a lower vertex take its coordinates, so
-  // that near-coincidences become exact shared vertices instead of slivers.
-  std::unordered_map<long long, std::vector<P2>> grid;
-  const double cell = std::max(tolerance * 4, 1e-12);
-  auto key = [cell](double x, double y)
-  {
-    return (static_cast<long long>(std::floor(x / cell)) << 32) ^
-      static_cast<long long>(std::floor(y / cell) + 2147483648.0);
-  };
-  for (const auto& l : lower)
-    for (const P2& p : l.Points)
-      grid[key(p[0], p[1])].push_back(p);
-  for (auto& l : upper)
-    for (P2& p : l.Points)
-    {
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          auto it = grid.find(key(p[0] + dx * cell, p[1] + dy * cell));
-          if (it == grid.end())
-            continue;
-          for (const P2& q : it->second)
-            if (q != p && Distance2(q, p) < tolerance * tolerance)
-              p = q;
-        }
-    }
-}
-
 void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
   const Loops& upper,
   double tolerance,
@@ -799,7 +769,9 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
   std::vector<Insertion>& intoUpper)
 {
   const SegmentGrid gridUpper(upper, tolerance), gridLower(lower, tolerance);
-  const double tol2 = tolerance * tolerance;
+  // Distinct vertices are lattice points, at least one pitch apart: half a pitch from an edge
+  // means on it.
+  const double tol2 = 0.25 * tolerance * tolerance;
   std::vector<size_t> candidates;
   auto ends = [](const Loops& loops, const SegmentGrid::Seg& s, P2& a, P2& b)
   {
@@ -825,8 +797,7 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
           {
             continue; // outside the edge's box
           }
-          if (v == a || v == b || Distance2(v, a) < tol2 || Distance2(v, b) < tol2 ||
-            SegmentDistance2(v, a, b) >= tol2)
+          if (v == a || v == b || SegmentDistance2(v, a, b) >= tol2)
           {
             continue;
           }
@@ -866,15 +837,20 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
         Cross({ 0, 0 }, { a1[0] - a0[0], a1[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] });
       const double t =
         Cross({ 0, 0 }, { b0[0] - a0[0], b0[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] }) / d;
-      const P2 x{ a0[0] + t * (a1[0] - a0[0]), a0[1] + t * (a1[1] - a0[1]) };
-      bool nearEnd = false;
-      for (const P2* e : { &a0, &a1, &b0, &b1 })
+      const P2 x = vtkRAContourStack::Quantize(
+        { a0[0] + t * (a1[0] - a0[0]), a0[1] + t * (a1[1] - a0[1]) }, tolerance);
+      if (x == a0 || x == a1)
       {
-        nearEnd = nearEnd || Distance2(x, *e) < tol2;
+        // The crossing is (to the lattice) a vertex of the lower edge: the upper edge passes
+        // through that vertex instead.
+        intoUpper.push_back(
+          { gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });
+        continue;
       }
-      if (nearEnd)
+      if (x == b0 || x == b1)
       {
-        continue; // a near-touching vertex: the vertex-on-edge pass shares it instead
+        intoLower.push_back({ s.Loop, s.Edge, t, x });
+        continue;
       }
       intoLower.push_back({ s.Loop, s.Edge, t, x });
       intoUpper.push_back({ gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });

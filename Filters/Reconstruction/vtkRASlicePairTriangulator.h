@@ -54,12 +54,11 @@ public:
     vtkRAContourStack::Point2 Point;
   };
 
-  /// Moves vertices of \a upper that lie within \a tolerance of a vertex of \a lower onto it.
-  static void SnapVertices(const Loops& lower, Loops& upper, double tolerance);
-
   /// Finds where the contours of two slices meet in xy: first vertices of one within \a tolerance
-  /// of an edge of the other; when there are none, proper crossings. Each meeting point must
-  /// become a vertex of both contours; call again after inserting, until nothing is found.
+  /// of an edge of the other; when there are none, proper crossings, whose points are quantised
+  /// to the \a tolerance lattice like every contour vertex (vtkRAContourStack::Quantize). Each
+  /// meeting point must become a vertex of both contours; call again after inserting, until
+  /// nothing is found.
   static void FindContacts(const Loops& lower,
     const Loops& upper,
     double tolerance,
