@@ -62,8 +62,41 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   // one pixel grid share lines across many slices), so contacts propagate along the stack.
   // Alternating upward and downward sweeps, each applying what it finds at once, carry them
   // through the whole stack in a few sweeps.
-  std::vector<char> dirty(std::max(0, n - 1), 1);
-  bool settled = n < 2;
+  std::vector<char> dirty(std::max(0, n - 1), 0);
+  {
+    // The first look at every pair is independent: in parallel.
+    std::vector<std::vector<vtkRASlicePairTriangulator::Insertion>> lower(n), upper(n);
+    vtkSMPTools::For(0,
+      std::max(0, n - 1),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          vtkRASlicePairTriangulator::FindContacts(
+            slices[i].Loops, slices[i + 1].Loops, tolerance, lower[i], upper[i]);
+        }
+      });
+    for (int i = 0; i < n; ++i)
+    {
+      std::vector<vtkRASlicePairTriangulator::Insertion> all = lower[i];
+      if (i > 0)
+      {
+        all.insert(all.end(), upper[i - 1].begin(), upper[i - 1].end());
+      }
+      if (!all.empty())
+      {
+        vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, all);
+        for (int p : { i - 1, i })
+        {
+          if (p >= 0 && p + 1 < n)
+          {
+            dirty[p] = 1;
+          }
+        }
+      }
+    }
+  }
+  bool settled = std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
   for (int sweep = 0; sweep < 64 && !settled; ++sweep)
   {
     settled = true;

@@ -725,8 +725,8 @@ public:
         if (it != this->Cells.end())
           out.insert(out.end(), it->second.begin(), it->second.end());
       }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    // A segment spanning several cells may come twice; its insertions are then identical and
+    // ApplyInsertions drops the copy, which is cheaper than sorting every answer.
   }
 
   std::vector<Seg> Segs;
@@ -826,6 +826,13 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
     {
       P2 b0, b1;
       ends(upper, gridUpper.Segs[j], b0, b1);
+      if (std::max(a0[0], a1[0]) < std::min(b0[0], b1[0]) ||
+        std::max(b0[0], b1[0]) < std::min(a0[0], a1[0]) ||
+        std::max(a0[1], a1[1]) < std::min(b0[1], b1[1]) ||
+        std::max(b0[1], b1[1]) < std::min(a0[1], a1[1]))
+      {
+        continue; // disjoint boxes: no need for the (sometimes exact) orientation tests
+      }
       const K::Point_2 pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
       const auto o1 = CGAL::orientation(pa0, pa1, pb0), o2 = CGAL::orientation(pa0, pa1, pb1);
       const auto o3 = CGAL::orientation(pb0, pb1, pa0), o4 = CGAL::orientation(pb0, pb1, pa1);
