@@ -4,8 +4,10 @@
 #include "vtkRASlicePairTriangulator.h"
 
 #include "vtkCellArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -166,6 +168,12 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
                      : (n > 1 ? slices[n - 1].Height - slices[n - 2].Height : single);
   };
   const std::vector<vtkRAContourStack::Loop> none;
+  vtkRASlicePairTriangulator::Matching matching;
+  matching.Enabled = this->AdvancingRule;
+  matching.DistanceThreshold = this->MatchDistanceFactor * options.Spacing;
+  matching.AngleThreshold = this->MatchAngle;
+  matching.MinimumVotes = this->MinimumVotes;
+  matching.MinimumScore = this->MinimumScore;
   std::vector<vtkRASlicePairTriangulator::Result> results(n + 1);
   std::vector<std::string> errors(n + 1);
   std::vector<char> ok(n + 1, 1);
@@ -180,7 +188,7 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
         const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - gapBelow(0);
         const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + gapAbove(n - 1);
         ok[p] = vtkRASlicePairTriangulator::Triangulate(
-          lower, zLower, upper, zUpper, options.Spacing, results[p], errors[p]);
+          lower, zLower, upper, zUpper, options.Spacing, matching, results[p], errors[p]);
       }
     });
   for (int p = 0; p <= n; ++p)
@@ -203,9 +211,12 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   }
   this->UpdateProgress(0.9);
 
+  this->StitchedRegions = this->OtherRegions = 0;
   vtkNew<vtkCellArray> polys;
   for (const auto& r : results)
   {
+    this->StitchedRegions += r.StitchedRegions;
+    this->OtherRegions += r.OtherRegions;
     const vtkIdType base = points->GetNumberOfPoints();
     for (const auto& s : r.Steiner)
     {
@@ -225,6 +236,14 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   }
   output->SetPoints(points);
   output->SetPolys(polys);
+  for (const auto& count : { std::make_pair("StitchedRegions", this->StitchedRegions),
+         std::make_pair("OtherRegions", this->OtherRegions) })
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName(count.first);
+    a->InsertNextValue(count.second);
+    output->GetFieldData()->AddArray(a);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -238,4 +257,9 @@ void vtkRAPlanarContoursToSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpikeAngle: " << this->SpikeAngle << "\n";
   os << indent << "MinimumContourArea: " << this->MinimumContourArea << "\n";
   os << indent << "SingleSliceThickness: " << this->SingleSliceThickness << "\n";
+  os << indent << "MatchDistanceFactor: " << this->MatchDistanceFactor << "\n";
+  os << indent << "MatchAngle: " << this->MatchAngle << "\n";
+  os << indent << "MinimumVotes: " << this->MinimumVotes << "\n";
+  os << indent << "MinimumScore: " << this->MinimumScore << "\n";
+  os << indent << "AdvancingRule: " << this->AdvancingRule << "\n";
 }

@@ -68,6 +68,33 @@ public:
   vtkGetMacro(SingleSliceThickness, double);
   ///@}
 
+  ///@{
+  /// Contour proximity matching (§4.2): a pair of points of adjacent slices votes when its xy
+  /// distance is at most MatchDistanceFactor x P_spacing (T_dist; default 3) and their edge
+  /// directions differ by less than MatchAngle degrees (T_angle; default 45); each vote scores
+  /// 1 / (d + 0.01). Points with at least MinimumVotes votes (V_min; default 4) and a score above
+  /// MinimumScore (S_min; default 20) are matched; regions bounded by matched points only are
+  /// stitched with the advancing rule (§4.3). AdvancingRule off leaves every region to the CDT.
+  vtkSetClampMacro(MatchDistanceFactor, double, 0.0, 100.0);
+  vtkGetMacro(MatchDistanceFactor, double);
+  vtkSetClampMacro(MatchAngle, double, 0.0, 180.0);
+  vtkGetMacro(MatchAngle, double);
+  vtkSetClampMacro(MinimumVotes, int, 1, 1000);
+  vtkGetMacro(MinimumVotes, int);
+  vtkSetClampMacro(MinimumScore, double, 0.0, 1e9);
+  vtkGetMacro(MinimumScore, double);
+  vtkSetMacro(AdvancingRule, bool);
+  vtkGetMacro(AdvancingRule, bool);
+  vtkBooleanMacro(AdvancingRule, bool);
+  ///@}
+
+  ///@{
+  /// After an update: slice-pair regions stitched by the advancing rule, and the others (CDT,
+  /// chordal axis, elevation).
+  vtkGetMacro(StitchedRegions, int);
+  vtkGetMacro(OtherRegions, int);
+  ///@}
+
   /// The spacing actually used by the last update (PointSpacing or the automatic value).
   vtkGetMacro(EffectivePointSpacing, double);
 
@@ -83,6 +110,13 @@ protected:
   double MinimumContourArea = 0.0;
   double SingleSliceThickness = 0.0;
   double EffectivePointSpacing = 0.0;
+  double MatchDistanceFactor = 3.0;
+  double MatchAngle = 45.0;
+  int MinimumVotes = 4;
+  double MinimumScore = 20.0;
+  bool AdvancingRule = true;
+  int StitchedRegions = 0;
+  int OtherRegions = 0;
 
 private:
   vtkRAPlanarContoursToSurface(const vtkRAPlanarContoursToSurface&) = delete;

@@ -23,10 +23,11 @@ using Loops = vtkRASlicePairTriangulator::Loops;
 
 struct VertexInfo
 {
-  int Index = -1;   // order of creation, for edge keys
-  int A = -1;       // mesh id as a vertex of the lower contour
-  int B = -1;       // mesh id as a vertex of the upper contour
-  int Steiner = -1; // index into Result::Steiner
+  int Index = -1;                          // order of creation, for edge keys
+  int A = -1;                              // mesh id as a vertex of the lower contour
+  int B = -1;                              // mesh id as a vertex of the upper contour
+  int Steiner = -1;                        // index into Result::Steiner
+  bool MatchedA = false, MatchedB = false; // §4.2 matching, per slice
 };
 
 enum Status : int
@@ -99,10 +100,15 @@ double Cross(const P2& o, const P2& a, const P2& b)
 class PairMesher
 {
 public:
-  PairMesher(double zA, double zB, double spacing, vtkRASlicePairTriangulator::Result& result)
+  PairMesher(double zA,
+    double zB,
+    double spacing,
+    const vtkRASlicePairTriangulator::Matching& matching,
+    vtkRASlicePairTriangulator::Result& result)
     : ZA(zA)
     , ZB(zB)
     , Spacing(spacing)
+    , Match(matching)
     , Out(result)
   {
   }
@@ -115,6 +121,13 @@ public:
       this->InsertContours(upper, false);
       this->CollectEdgeFlags();
       this->Classify();
+      if (this->Match.Enabled && !lower.empty() && !upper.empty())
+      {
+        this->MarkMatchedPoints(lower, upper);
+        this->StitchMatchedRegions();
+        this->Classify();
+      }
+      this->Out.OtherRegions = static_cast<int>(this->Regions.size()) - this->Out.StitchedRegions;
       this->AddChordalAxisPoints();
       this->Classify();
       this->CollectRegionBoundaries();
@@ -146,7 +159,8 @@ private:
   {
     for (const auto& loop : loops)
     {
-      std::vector<VH> vh(loop.Points.size());
+      (lower ? this->LowerVertices : this->UpperVertices).emplace_back(loop.Points.size());
+      std::vector<VH>& vh = (lower ? this->LowerVertices : this->UpperVertices).back();
       for (size_t i = 0; i < loop.Points.size(); ++i)
       {
         vh[i] = this->Cdt.insert(K::Point_2(loop.Points[i][0], loop.Points[i][1]));
@@ -283,6 +297,205 @@ private:
     return v->info().A >= 0 ? (v->info().B >= 0 ? 2 : 0) : 1;
   }
 
+  void MarkMatchedPoints(const Loops& lower, const Loops& upper)
+  {
+    std::vector<std::vector<char>> a, b;
+    vtkRASlicePairTriangulator::MatchPoints(lower, upper, this->Match, a, b);
+    for (size_t l = 0; l < a.size(); ++l)
+      for (size_t k = 0; k < a[l].size(); ++k)
+        this->LowerVertices[l][k]->info().MatchedA = a[l][k] != 0;
+    for (size_t l = 0; l < b.size(); ++l)
+      for (size_t k = 0; k < b[l].size(); ++k)
+        this->UpperVertices[l][k]->info().MatchedB = b[l][k] != 0;
+  }
+
+  struct HalfEdge
+  {
+    VH From, To;
+    int Level;
+  };
+
+  /// Paper §4.3: the advancing rule between chain u and chain v, from (u[i0], v[j0]) to their
+  /// ends. Returns false unless every triangle it makes is counter-clockwise (then they tile the
+  /// region, whose boundary is simple); \a diagonals receives the u-v edges.
+  static bool Advance(const std::vector<VH>& u,
+    const std::vector<VH>& v,
+    std::vector<std::pair<VH, VH>>& diagonals)
+  {
+    auto length = [](VH a, VH b)
+    { return std::sqrt(CGAL::squared_distance(a->point(), b->point())); };
+    size_t i = 0, j = 0;
+    const size_t p = u.size() - 1, q = v.size() - 1;
+    while (i < p || j < q)
+    {
+      bool advanceU;
+      if (i == p)
+        advanceU = false;
+      else if (j == q)
+        advanceU = true;
+      else
+        advanceU = length(u[i], u[i + 1]) + length(v[j], u[i + 1]) <
+          length(u[i], v[j + 1]) + length(v[j], v[j + 1]);
+      const VH a = u[i], b = advanceU ? u[i + 1] : v[j + 1], c = v[j];
+      advanceU ? ++i : ++j;
+      if (a == b || b == c || a == c)
+      {
+        continue; // the chains' shared end vertex
+      }
+      if (CGAL::orientation(a->point(), b->point(), c->point()) != CGAL::LEFT_TURN)
+      {
+        return false;
+      }
+      if (u[i] != v[j])
+      {
+        diagonals.emplace_back(u[i], v[j]);
+      }
+    }
+    return true;
+  }
+
+  /// Regions bounded by one matched chain of each slice (between two meeting points) or by one
+  /// matched loop of each are stitched with the advancing rule instead of the CDT, by making its
+  /// diagonals constraints.
+  void StitchMatchedRegions()
+  {
+    std::vector<std::vector<HalfEdge>> boundary(this->Regions.size());
+    for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
+    {
+      if (!IsS(f->info().Status))
+        continue;
+      for (int i = 0; i < 3; ++i)
+        if (const EdgeFlags* e = this->FlagsOf(f, i))
+          boundary[f->info().Region].push_back(
+            { f->vertex(CDT::ccw(i)), f->vertex(CDT::cw(i)), EdgeLevel(*e, f->info().Status) });
+    }
+    for (size_t r = 0; r < boundary.size(); ++r)
+    {
+      // Boundary cycles, with the region on their left.
+      std::unordered_map<int, size_t> outgoing;
+      bool simple = true;
+      for (size_t e = 0; e < boundary[r].size() && simple; ++e)
+        simple = outgoing.emplace(boundary[r][e].From->info().Index, e).second;
+      if (!simple)
+        continue;
+      std::vector<std::vector<size_t>> cycles;
+      std::vector<char> seen(boundary[r].size(), 0);
+      for (size_t e0 = 0; e0 < boundary[r].size() && simple; ++e0)
+      {
+        if (seen[e0])
+          continue;
+        cycles.emplace_back();
+        for (size_t e = e0; !seen[e];)
+        {
+          seen[e] = 1;
+          cycles.back().push_back(e);
+          auto it = outgoing.find(boundary[r][e].To->info().Index);
+          if (it == outgoing.end())
+          {
+            simple = false;
+            break;
+          }
+          e = it->second;
+        }
+      }
+      if (!simple || cycles.empty() || cycles.size() > 2)
+        continue;
+      const auto& B = boundary[r];
+      auto matched = [&](VH v, int level)
+      { return Kind(v) == 2 || (level == 0 ? v->info().MatchedA : v->info().MatchedB); };
+      std::vector<VH> u, v;
+      if (cycles.size() == 1)
+      {
+        // One cycle: an A run and a B run between two meeting points.
+        const auto& c = cycles[0];
+        const size_t m = c.size();
+        size_t start = m, switches = 0;
+        for (size_t k = 0; k < m; ++k)
+        {
+          if (B[c[k]].Level != B[c[(k + m - 1) % m]].Level)
+          {
+            ++switches;
+            if (B[c[k]].Level == 0)
+              start = k;
+          }
+        }
+        if (switches != 2 || start == m)
+          continue;
+        size_t k = start;
+        u.push_back(B[c[k]].From);
+        for (; B[c[k]].Level == 0; k = (k + 1) % m)
+          u.push_back(B[c[k]].To);
+        for (; B[c[k]].Level == 1; k = (k + 1) % m)
+          v.push_back(B[c[k]].From);
+        v.push_back(B[c[start]].From);
+        std::reverse(v.begin(), v.end());
+      }
+      else
+      {
+        // Two cycles, one per slice: an annulus, tiled loop to loop.
+        const auto& c0 = cycles[0];
+        const auto& c1 = cycles[1];
+        auto uniform = [&](const std::vector<size_t>& c)
+        {
+          for (size_t e : c)
+            if (B[e].Level != B[c[0]].Level)
+              return -1;
+          return B[c[0]].Level;
+        };
+        const int l0 = uniform(c0), l1 = uniform(c1);
+        if (l0 < 0 || l1 < 0 || l0 == l1)
+          continue;
+        auto area2 = [&](const std::vector<size_t>& c)
+        {
+          double a = 0;
+          for (size_t e : c)
+            a += B[e].From->point().x() * B[e].To->point().y() -
+              B[e].To->point().x() * B[e].From->point().y();
+          return a;
+        };
+        const bool firstOuter = area2(c0) > area2(c1);
+        const auto& outer = firstOuter ? c0 : c1;
+        const auto& inner = firstOuter ? c1 : c0;
+        for (size_t e : outer)
+          u.push_back(B[e].From);
+        u.push_back(u.front());
+        std::vector<VH> in;
+        for (size_t e : inner)
+          in.push_back(B[e].From);
+        std::reverse(in.begin(), in.end());
+        size_t best = 0;
+        for (size_t k = 1; k < in.size(); ++k)
+          if (CGAL::squared_distance(in[k]->point(), u[0]->point()) <
+            CGAL::squared_distance(in[best]->point(), u[0]->point()))
+            best = k;
+        for (size_t k = 0; k <= in.size(); ++k)
+          v.push_back(in[(best + k) % in.size()]);
+      }
+      bool allMatched = true;
+      for (const auto& e : B)
+        allMatched = allMatched && matched(e.From, e.Level) && matched(e.To, e.Level);
+      if (!allMatched || u.size() + v.size() < 4)
+        continue;
+      std::vector<std::pair<VH, VH>> diagonals;
+      if (cycles.size() == 2)
+        diagonals.emplace_back(u.front(), v.front());
+      if (!Advance(u, v, diagonals))
+        continue;
+      // A diagonal ending at a vertex shared by both slices may be lifted flat into a slice
+      // plane that the neighbouring pair also uses: leave such regions to the CDT.
+      bool flatFree = true;
+      for (const auto& d : diagonals)
+        flatFree = flatFree &&
+          (this->FlagsOf(d.first, d.second) || (Kind(d.first) != 2 && Kind(d.second) != 2));
+      if (!flatFree)
+        continue;
+      for (const auto& d : diagonals)
+        if (!this->FlagsOf(d.first, d.second))
+          this->Cdt.insert_constraint(d.first, d.second);
+      ++this->Out.StitchedRegions;
+    }
+  }
+
   /// Paper §4.4: Steiner points on the chordal axis of the remaining regions.
   void AddChordalAxisPoints()
   {
@@ -306,6 +519,10 @@ private:
         if (&*g < &*f)
         {
           continue; // each chord once
+        }
+        if (this->Cdt.is_constrained(CDT::Edge(f, i)))
+        {
+          continue; // a diagonal of the advancing rule: a point beside it would leave a sliver
         }
         const VH p = f->vertex(CDT::ccw(i)), q = f->vertex(CDT::cw(i));
         const int kp = Kind(p), kq = Kind(q);
@@ -650,6 +867,8 @@ private:
 
   CDT Cdt;
   double ZA, ZB, Spacing;
+  vtkRASlicePairTriangulator::Matching Match;
+  std::vector<std::vector<VH>> LowerVertices, UpperVertices;
   vtkRASlicePairTriangulator::Result& Out;
   int NextIndex = 0;
   std::map<CDT::Constraint_id, bool> ConstraintIsLower;
@@ -899,15 +1118,99 @@ void vtkRASlicePairTriangulator::ApplyInsertions(Loops& loops, std::vector<Inser
   }
 }
 
+void vtkRASlicePairTriangulator::MatchPoints(const Loops& lower,
+  const Loops& upper,
+  const Matching& m,
+  std::vector<std::vector<char>>& lowerMatched,
+  std::vector<std::vector<char>>& upperMatched)
+{
+  struct Votes
+  {
+    int Count = 0;
+    double Score = 0.0;
+  };
+  // Edge direction at a point: along its two neighbours, so both slices compare like with like.
+  auto tangents = [](const Loops& loops)
+  {
+    std::vector<std::vector<P2>> t(loops.size());
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      const auto& p = loops[l].Points;
+      for (size_t k = 0; k < p.size(); ++k)
+      {
+        const P2& a = p[(k + p.size() - 1) % p.size()];
+        const P2& b = p[(k + 1) % p.size()];
+        const double dx = b[0] - a[0], dy = b[1] - a[1], n = std::sqrt(dx * dx + dy * dy);
+        t[l].push_back(n > 0 ? P2{ dx / n, dy / n } : P2{ 0, 0 });
+      }
+    }
+    return t;
+  };
+  const auto ta = tangents(lower), tb = tangents(upper);
+  std::vector<std::vector<Votes>> va(lower.size()), vb(upper.size());
+  for (size_t l = 0; l < lower.size(); ++l)
+    va[l].resize(lower[l].Points.size());
+  for (size_t l = 0; l < upper.size(); ++l)
+    vb[l].resize(upper[l].Points.size());
+  // Spatial index over the upper points, cells of T_dist: each query reads 3 x 3 cells.
+  const double cell = std::max(1e-9, m.DistanceThreshold);
+  auto key = [cell](const P2& p)
+  {
+    return (static_cast<long long>(std::floor(p[0] / cell)) << 32) ^
+      static_cast<long long>(std::floor(p[1] / cell) + 2147483648.0);
+  };
+  std::unordered_map<long long, std::vector<std::pair<size_t, size_t>>> grid;
+  for (size_t l = 0; l < upper.size(); ++l)
+    for (size_t k = 0; k < upper[l].Points.size(); ++k)
+      grid[key(upper[l].Points[k])].emplace_back(l, k);
+  const double cosLimit = std::cos(m.AngleThreshold * M_PI / 180.0);
+  const double d2max = m.DistanceThreshold * m.DistanceThreshold;
+  for (size_t l = 0; l < lower.size(); ++l)
+    for (size_t k = 0; k < lower[l].Points.size(); ++k)
+    {
+      const P2& p = lower[l].Points[k];
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          auto it = grid.find(key({ p[0] + dx * cell, p[1] + dy * cell }));
+          if (it == grid.end())
+            continue;
+          for (const auto& q : it->second)
+          {
+            const double d2 = Distance2(p, upper[q.first].Points[q.second]);
+            const P2& t1 = ta[l][k];
+            const P2& t2 = tb[q.first][q.second];
+            if (d2 > d2max || t1[0] * t2[0] + t1[1] * t2[1] < cosLimit)
+              continue;
+            const double score = 1.0 / (std::sqrt(d2) + 0.01);
+            va[l][k].Count++;
+            va[l][k].Score += score;
+            vb[q.first][q.second].Count++;
+            vb[q.first][q.second].Score += score;
+          }
+        }
+    }
+  auto decide = [&m](const std::vector<std::vector<Votes>>& v, std::vector<std::vector<char>>& out)
+  {
+    out.assign(v.size(), {});
+    for (size_t l = 0; l < v.size(); ++l)
+      for (const Votes& x : v[l])
+        out[l].push_back(x.Count >= m.MinimumVotes && x.Score > m.MinimumScore);
+  };
+  decide(va, lowerMatched);
+  decide(vb, upperMatched);
+}
+
 bool vtkRASlicePairTriangulator::Triangulate(const Loops& lower,
   double lowerHeight,
   const Loops& upper,
   double upperHeight,
   double spacing,
+  const Matching& matching,
   Result& result,
   std::string& error)
 {
   result = Result();
-  PairMesher mesher(lowerHeight, upperHeight, spacing, result);
+  PairMesher mesher(lowerHeight, upperHeight, spacing, matching, result);
   return mesher.Run(lower, upper, error);
 }

@@ -68,21 +68,48 @@ public:
   /// Applies insertions to loops (ids are cleared; the caller assigns them afterwards).
   static void ApplyInsertions(Loops& loops, std::vector<Insertion> insertions);
 
+  /// Contour proximity matching (paper §4.2). A point pair votes when its xy distance is at most
+  /// DistanceThreshold (T_dist) and the angle between the two contours' edge directions is below
+  /// AngleThreshold (T_angle); each vote scores 1 / (d + 0.01). A point is matched when its votes
+  /// reach MinimumVotes (V_min) and its score exceeds MinimumScore (S_min).
+  struct Matching
+  {
+    bool Enabled = true;
+    double DistanceThreshold = 3.0; ///< mm
+    double AngleThreshold = 45.0;   ///< degrees
+    int MinimumVotes = 4;
+    double MinimumScore = 20.0;
+  };
+
+  /// Matched points per loop, for one side of a slice pair (computed with a spatial grid).
+  static void MatchPoints(const Loops& lower,
+    const Loops& upper,
+    const Matching& parameters,
+    std::vector<std::vector<char>>& lowerMatched,
+    std::vector<std::vector<char>>& upperMatched);
+
   struct Result
   {
     /// Triangles: ids >= 0 are contour vertex ids, id < 0 is Steiner point -(id + 1).
     std::vector<std::array<int, 3>> Triangles;
     /// Steiner points: x, y, height.
     std::vector<std::array<double, 3>> Steiner;
+    /// Regions stitched by the advancing rule (§4.3), and regions left to CDT + CAT + elevation.
+    int StitchedRegions = 0;
+    int OtherRegions = 0;
   };
 
   /// Triangulates between \a lower at \a lowerHeight and \a upper at \a upperHeight (either may be
-  /// empty: a cap). \a spacing is P_spacing. False with \a error on a degenerate configuration.
+  /// empty: a cap). \a spacing is P_spacing. Regions of the symmetric difference bounded by matched
+  /// points only — one matched chain of each slice, or one matched loop of each — are stitched
+  /// with the advancing rule of §4.3 when its triangles stay inside the region (else they keep
+  /// the constrained Delaunay triangulation). False with \a error on a degenerate configuration.
   static bool Triangulate(const Loops& lower,
     double lowerHeight,
     const Loops& upper,
     double upperHeight,
     double spacing,
+    const Matching& matching,
     Result& result,
     std::string& error);
 };

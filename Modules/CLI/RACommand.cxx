@@ -11,6 +11,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
@@ -265,7 +266,7 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh)
   vtkNew<vtkRAMeshQuality> quality;
   quality->SetInputData(mesh);
   Execute(quality, "measuring mesh");
-  return { { "vertices", quality->GetNumberOfVertices() },
+  nlohmann::json d = { { "vertices", quality->GetNumberOfVertices() },
     { "faces", quality->GetNumberOfTriangles() },
     { "min_angle", quality->GetMinimumAngle() },
     { "max_angle", quality->GetMaximumAngle() },
@@ -277,6 +278,18 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh)
     { "components", quality->GetNumberOfComponents() },
     { "volume_ml", quality->GetVolume() / 1000.0 },
     { "area_mm2", quality->GetArea() } };
+  // Reconstruction bookkeeping, when the mesh carries it.
+  const std::pair<const char*, const char*> counts[] = {
+    { "StitchedRegions", "regions_advancing_rule" }, { "OtherRegions", "regions_cdt" }
+  };
+  for (const auto& c : counts)
+  {
+    if (vtkDataArray* a = mesh->GetFieldData()->GetArray(c.first))
+    {
+      d[c.second] = static_cast<int>(a->GetComponent(0, 0));
+    }
+  }
+  return d;
 }
 
 void WriteMesh(vtkPolyData* mesh, const std::string& path)

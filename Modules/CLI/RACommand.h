@@ -50,9 +50,21 @@ vtkSmartPointer<vtkPolyData> ContoursFromRTStruct(const std::string& path, const
 /// Reads a mesh or contours: .vtp, .vtk, .stl, .ply, .obj.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 
-/// Planar contours to a surface (vtkRAPlanarContoursToSurface); 0 spacing = automatic.
+/// Options of the reconstruction filter that the tool exposes.
+struct ReconstructionOptions
+{
+  double PointSpacing = 0.0; ///< 0: automatic
+  bool AdvancingRule = true;
+  int MinimumVotes = 0;     ///< 0: the filter's default
+  double MinimumScore = -1; ///< < 0: the filter's default
+};
+
+/// Adds --point-spacing, --no-advancing-rule, --min-votes, --min-score to a subcommand.
+void AddReconstructionOptions(CLI::App& cmd, ReconstructionOptions& options);
+
+/// Planar contours to a surface (vtkRAPlanarContoursToSurface).
 vtkSmartPointer<vtkPolyData> ReconstructSurface(vtkPolyData* contours,
-  double pointSpacing,
+  const ReconstructionOptions& options,
   const std::string& source);
 
 /// The report.json figures of a mesh stage: vertices, faces, angles, watertight,
@@ -96,7 +108,7 @@ struct BuildInput
   int Label = 1;
   std::string LabelSource;
   std::string RTStruct, ROI;
-  double PointSpacing = 0.0; ///< 0: automatic
+  ReconstructionOptions Reconstruction;
 };
 
 /// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, model.{vtp,stl,obj,ply},

@@ -41,7 +41,8 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   CheckOutputFile(dir + "/report.json");
   nlohmann::json stages = nlohmann::json::array();
   vtkSmartPointer<vtkPolyData> contours;
-  double spacing = in.PointSpacing;
+  ReconstructionOptions reconstruction = in.Reconstruction;
+  double& spacing = reconstruction.PointSpacing;
   auto t0 = Clock::now();
   std::string source;
   if (in.LabelMap)
@@ -63,7 +64,7 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   WriteMesh(contours, dir + "/contours.vtp");
 
   t0 = Clock::now();
-  vtkSmartPointer<vtkPolyData> surface = ReconstructSurface(contours, spacing, source);
+  vtkSmartPointer<vtkPolyData> surface = ReconstructSurface(contours, reconstruction, source);
   const double seconds = Since(t0);
   nlohmann::json stage = { { "name", "reconstruction" }, { "seconds", seconds } };
   stage.update(DescribeMesh(surface));
@@ -88,7 +89,7 @@ void AddBuildCommand(CLI::App& app)
   {
     std::string Labels, RTStruct, ROI, Output;
     int Label = 1;
-    double Spacing = 0.0;
+    ReconstructionOptions Reconstruction;
   };
   auto o = std::make_shared<Options>();
   auto* labels =
@@ -96,9 +97,7 @@ void AddBuildCommand(CLI::App& app)
   cmd->add_option("--label", o->Label, "Label value of the organ")->capture_default_str();
   auto* rt = cmd->add_option("--rtstruct", o->RTStruct, "DICOM RT Structure Set file");
   cmd->add_option("--roi", o->ROI, "ROI name in the RT Structure Set");
-  cmd->add_option("--point-spacing",
-    o->Spacing,
-    "P_spacing in mm (default: in-plane pixel size; RTSTRUCT: median contour edge)");
+  AddReconstructionOptions(*cmd, o->Reconstruction);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
   labels->excludes(rt);
   cmd->callback(
@@ -113,7 +112,7 @@ void AddBuildCommand(CLI::App& app)
         throw CommandError(o->RTStruct + ": give the ROI with --roi NAME (see 'info')");
       }
       BuildInput in;
-      in.PointSpacing = o->Spacing;
+      in.Reconstruction = o->Reconstruction;
       if (!o->Labels.empty())
       {
         in.LabelMap = ReadImage(o->Labels);

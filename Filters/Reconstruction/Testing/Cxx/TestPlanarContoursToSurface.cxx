@@ -4,6 +4,8 @@
 #include "RAContourChecks.h"
 #include "RASurfaceChecks.h"
 
+#include "vtkRASlicePairTriangulator.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkMath.h"
@@ -195,4 +197,59 @@ TEST(PlanarContoursToSurface, BadInputs)
   ASSERT_FALSE(touching.Errors.empty());
   EXPECT_NE(touching.Errors[0].find("cross or touch each other"), std::string::npos)
     << touching.Errors[0];
+}
+
+TEST(PlanarContoursToSurface, ProximityMatchingVotesAndScores)
+{
+  // §4.2 on two loops: coincident points match; far, or opposite in direction, do not.
+  vtkRAContourStack::Loop a, near, far, reversed;
+  for (const auto& p : Circle(0, 0, 20, 64))
+  {
+    a.Points.push_back(p);
+    near.Points.push_back({ p[0] * 1.0005, p[1] * 1.0005 });
+    far.Points.push_back({ p[0] * 1.5, p[1] * 1.5 });
+  }
+  reversed.Points.assign(near.Points.rbegin(), near.Points.rend());
+  vtkRASlicePairTriangulator::Matching m;
+  m.DistanceThreshold = 3 * 2.0; // T_dist = 3 P_spacing, P_spacing ~ 2 mm here
+  auto count = [&](const vtkRAContourStack::Loop& upper)
+  {
+    std::vector<std::vector<char>> lowerMatched, upperMatched;
+    vtkRASlicePairTriangulator::MatchPoints({ a }, { upper }, m, lowerMatched, upperMatched);
+    return std::count(lowerMatched[0].begin(), lowerMatched[0].end(), 1);
+  };
+  EXPECT_EQ(count(near), 64);
+  EXPECT_EQ(count(far), 0);
+  EXPECT_EQ(count(reversed), 0) << "only consistently oriented portions match";
+  m.MinimumScore = 1e6;
+  EXPECT_EQ(count(near), 0) << "S_min";
+}
+
+TEST(PlanarContoursToSurface, AdvancingRuleStitchesMatchedRegions)
+{
+  // Nearly identical contours cross many times: thin matched slivers, stitched by §4.3's rule.
+  std::vector<std::vector<Shape>> slices;
+  for (int s = 0; s < 4; ++s)
+  {
+    Shape wobbly;
+    for (int i = 0; i < 90; ++i)
+    {
+      const double t = 2 * M_PI * i / 90, r = 20 + 0.02 * std::sin(7 * t + s);
+      wobbly.push_back({ r * std::cos(t), r * std::sin(t) });
+    }
+    slices.push_back({ wobbly });
+  }
+  vtkNew<vtkRAPlanarContoursToSurface> on, off;
+  for (vtkRAPlanarContoursToSurface* f : { on.Get(), off.Get() })
+  {
+    f->SetInputData(Stack(slices, Heights(4)));
+    f->SetPointSpacing(1.4);
+  }
+  off->AdvancingRuleOff();
+  on->Update();
+  off->Update();
+  EXPECT_GT(on->GetStitchedRegions(), 0);
+  EXPECT_EQ(off->GetStitchedRegions(), 0);
+  ratest::ExpectValidClosedSurface(on->GetOutput(), "stitched", 0);
+  ratest::ExpectValidClosedSurface(off->GetOutput(), "not stitched", 0);
 }
