@@ -10,11 +10,15 @@
 #include "vtkRAMeshQuality.h"
 #include "vtkRAPlanarContoursToSurface.h"
 
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDiscreteFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRuledSurfaceFilter.h"
 #include "vtkSMPTools.h"
+#include "vtkTriangleFilter.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
 #include <chrono>
@@ -71,6 +75,33 @@ vtkSmartPointer<vtkPolyData> SlicerRecipe(vtkImageData* labels, int label)
   return smooth->GetOutput();
 }
 
+/// vtkRuledSurfaceFilter between consecutive contours, where it applies: one contour per slice.
+/// It makes an open tube (no caps), so it is measured as the peer for the stitching alone.
+vtkSmartPointer<vtkPolyData> RuledSurface(vtkImageData* labels, int label)
+{
+  vtkNew<vtkRALabelMapToContours> contours;
+  contours->SetInputData(labels);
+  contours->SetLabel(label);
+  contours->Update();
+  vtkDataArray* slice = contours->GetOutput()->GetCellData()->GetArray("SliceIndex");
+  for (vtkIdType c = 1; c < slice->GetNumberOfTuples(); ++c)
+  {
+    if (slice->GetComponent(c, 0) == slice->GetComponent(c - 1, 0))
+    {
+      return vtkSmartPointer<vtkPolyData>::New(); // does not apply
+    }
+  }
+  vtkNew<vtkRuledSurfaceFilter> ruled;
+  ruled->SetInputConnection(contours->GetOutputPort());
+  ruled->SetRuledModeToResample();
+  ruled->SetResolution(200, 1);
+  ruled->CloseSurfaceOn();
+  vtkNew<vtkTriangleFilter> triangles; // quads and strips to triangles, for the quality measures
+  triangles->SetInputConnection(ruled->GetOutputPort());
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
 /// Runs input + method in a child process; the parent gets time (method only), memory, quality.
 Figures Measure(const Input& input, const Method& method, int label, bool quality)
 {
@@ -91,6 +122,15 @@ Figures Measure(const Input& input, const Method& method, int label, bool qualit
     rusage usage;
     getrusage(RUSAGE_SELF, &usage);
     f.PeakMB = usage.ru_maxrss / 1024.0;
+    if (mesh->GetNumberOfPolys() == 0 && mesh->GetNumberOfStrips() == 0)
+    {
+      f.Faces = -1; // the method does not apply to this input
+      if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f))
+      {
+        _exit(1);
+      }
+      _exit(0);
+    }
     vtkNew<vtkRAMeshQuality> q;
     q->SetInputData(mesh);
     q->SetComputeSelfIntersections(quality);
@@ -193,10 +233,18 @@ int main(int argc, char** argv)
   for (const Case& c : cases)
   {
     const std::pair<const char*, Method> methods[] = { { "RapidAnatomy (paper §4)", Ours },
-      { "Slicer recipe (FE+sinc)", SlicerRecipe } };
+      { "Slicer recipe (FE+sinc)", SlicerRecipe },
+      { "vtkRuledSurfaceFilter", RuledSurface } };
     for (const auto& m : methods)
     {
       const Figures f = Measure(c.Labels, m.second, c.Label, true);
+      if (f.Faces < 0)
+      {
+        std::printf(
+          "%-52s %-26s   (does not apply: several contours on a slice)\n", c.Name, m.first);
+        std::fflush(stdout);
+        continue;
+      }
       std::printf("%-52s %-26s %9.3f %9.1f %9ld %6s %8ld %7.2f - %7.2f\n",
         c.Name,
         m.first,
