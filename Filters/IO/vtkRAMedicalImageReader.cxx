@@ -1,5 +1,7 @@
 #include "vtkRAMedicalImageReader.h"
 
+#include "vtkRADicomText.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -44,23 +46,14 @@ Vec3 Cross(const Vec3& a, const Vec3& b)
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 
-/// Parses a DICOM multi-valued decimal string ("1.5\-20\3") into numbers.
-std::vector<double> ParseDecimals(const char* text)
+using vtkRADicomText::ParseDecimals;
+
+std::string ScannerValue(const gdcm::Scanner& scanner,
+  const std::string& file,
+  const gdcm::Tag& tag)
 {
-  std::vector<double> values;
-  if (!text)
-  {
-    return values;
-  }
-  std::string s(text);
-  std::replace(s.begin(), s.end(), '\\', ' ');
-  std::istringstream in(s);
-  double v;
-  while (in >> v)
-  {
-    values.push_back(v);
-  }
-  return values;
+  const char* value = scanner.GetValue(file.c_str(), tag);
+  return value ? value : "";
 }
 
 int ToVTKType(itk::IOComponentEnum t)
@@ -310,8 +303,8 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
       {
         continue;
       }
-      const auto position = ParseDecimals(scanner.GetValue(file.c_str(), tagPosition));
-      const auto orientation = ParseDecimals(scanner.GetValue(file.c_str(), tagOrientation));
+      const auto position = ParseDecimals(ScannerValue(scanner, file, tagPosition));
+      const auto orientation = ParseDecimals(ScannerValue(scanner, file, tagOrientation));
       if (position.size() != 3 || orientation.size() != 6)
       {
         continue;

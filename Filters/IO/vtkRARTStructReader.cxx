@@ -1,5 +1,7 @@
 #include "vtkRARTStructReader.h"
 
+#include "vtkRADicomText.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -77,19 +79,7 @@ gdcm::SmartPointer<gdcm::SequenceOfItems> GetSequence(const gdcm::DataSet& ds, c
   return ds.GetDataElement(tag).GetValueAsSQ();
 }
 
-std::vector<double> ParseDecimals(const std::string& text)
-{
-  std::vector<double> values;
-  std::string s(text);
-  std::replace(s.begin(), s.end(), '\\', ' ');
-  std::istringstream in(s);
-  double v;
-  while (in >> v)
-  {
-    values.push_back(v);
-  }
-  return values;
-}
+using vtkRADicomText::ParseDecimals;
 
 /// Newell's normal: area-weighted, robust for any simple polygon.
 std::array<double, 3> NewellNormal(const std::vector<std::array<double, 3>>& p)
