@@ -1052,6 +1052,10 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
       {
         continue; // disjoint boxes: no need for the (sometimes exact) orientation tests
       }
+      if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
+      {
+        continue; // a shared end: no proper crossing, and the degenerate tests would be exact
+      }
       const K::Point_2 pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
       const auto o1 = CGAL::orientation(pa0, pa1, pb0), o2 = CGAL::orientation(pa0, pa1, pb1);
       const auto o3 = CGAL::orientation(pb0, pb1, pa0), o4 = CGAL::orientation(pb0, pb1, pa1);
