@@ -163,7 +163,9 @@ private:
       std::vector<VH>& vh = (lower ? this->LowerVertices : this->UpperVertices).back();
       for (size_t i = 0; i < loop.Points.size(); ++i)
       {
-        vh[i] = this->Cdt.insert(K::Point_2(loop.Points[i][0], loop.Points[i][1]));
+        // Consecutive contour points are neighbours: start each point location at the last one.
+        vh[i] = this->Cdt.insert(
+          K::Point_2(loop.Points[i][0], loop.Points[i][1]), i > 0 ? vh[i - 1]->face() : FH());
         VertexInfo& info = vh[i]->info();
         if (info.Index < 0)
         {
