@@ -23,6 +23,8 @@
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -201,6 +203,39 @@ void MakeDirectory(const std::string& dir)
   }
 }
 
+namespace
+{
+template<class Reader>
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+} // namespace
+
+void AddContourSourceOptions(CLI::App& cmd, ContourSource& source)
+{
+  auto* labels =
+    cmd.add_option("--labels", source.Labels, "Label map (NIfTI, NRRD, MetaImage, DICOM)");
+  cmd.add_option("--label", source.Label, "Label value of the organ")->capture_default_str();
+  auto* rt = cmd.add_option("--rtstruct", source.RTStruct, "DICOM RT Structure Set file");
+  cmd.add_option("--roi", source.ROI, "ROI name in the RT Structure Set");
+  labels->excludes(rt);
+}
+
+void CheckContourSource(const ContourSource& source)
+{
+  if (source.Labels.empty() == source.RTStruct.empty())
+  {
+    throw CommandError("give either --labels FILE --label N or --rtstruct FILE --roi NAME");
+  }
+  if (!source.RTStruct.empty() && source.ROI.empty())
+  {
+    throw CommandError(source.RTStruct + ": give the ROI with --roi NAME (see 'info')");
+  }
+}
+
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
   std::error_code ec;
@@ -212,33 +247,23 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == ".vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkXMLPolyDataReader>(path);
   }
   else if (ext == ".vtk")
   {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkPolyDataReader>(path);
   }
   else if (ext == ".stl")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkSTLReader>(path);
   }
   else if (ext == ".ply")
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkPLYReader>(path);
   }
   else if (ext == ".obj")
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkOBJReader>(path);
   }
   else
   {

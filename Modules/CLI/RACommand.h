@@ -32,6 +32,20 @@ public:
 /// second, prints its warnings, and throws CommandError with its first error message.
 void Execute(vtkAlgorithm* algorithm, const std::string& what);
 
+/// Where contours come from: a label of a label map, or an ROI of an RT Structure Set.
+struct ContourSource
+{
+  std::string Labels;
+  int Label = 1;
+  std::string RTStruct, ROI;
+};
+
+/// Adds --labels, --label, --rtstruct, --roi to a subcommand.
+void AddContourSourceOptions(CLI::App& cmd, ContourSource& source);
+
+/// Throws unless exactly one source is given, with an ROI for an RT Structure Set.
+void CheckContourSource(const ContourSource& source);
+
 /// Reads an image (DICOM folder or file) with vtkRAMedicalImageReader.
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, const std::string& seriesUID = "");
 

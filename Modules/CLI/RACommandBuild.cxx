@@ -87,44 +87,33 @@ void AddBuildCommand(CLI::App& app)
     "Build an organ model: contours, surface reconstruction; writes every stage and report.json");
   struct Options
   {
-    std::string Labels, RTStruct, ROI, Output;
-    int Label = 1;
+    ContourSource Source;
     ReconstructionOptions Reconstruction;
+    std::string Output;
   };
   auto o = std::make_shared<Options>();
-  auto* labels =
-    cmd->add_option("--labels", o->Labels, "Label map (NIfTI, NRRD, MetaImage, DICOM)");
-  cmd->add_option("--label", o->Label, "Label value of the organ")->capture_default_str();
-  auto* rt = cmd->add_option("--rtstruct", o->RTStruct, "DICOM RT Structure Set file");
-  cmd->add_option("--roi", o->ROI, "ROI name in the RT Structure Set");
+  AddContourSourceOptions(*cmd, o->Source);
   AddReconstructionOptions(*cmd, o->Reconstruction);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
-  labels->excludes(rt);
   cmd->callback(
     [o]()
     {
-      if (o->Labels.empty() == o->RTStruct.empty())
-      {
-        throw CommandError("give either --labels FILE --label N or --rtstruct FILE --roi NAME");
-      }
-      if (!o->RTStruct.empty() && o->ROI.empty())
-      {
-        throw CommandError(o->RTStruct + ": give the ROI with --roi NAME (see 'info')");
-      }
+      const ContourSource& source = o->Source;
+      CheckContourSource(source);
       BuildInput in;
       in.Reconstruction = o->Reconstruction;
-      if (!o->Labels.empty())
+      if (!source.Labels.empty())
       {
-        in.LabelMap = ReadImage(o->Labels);
-        in.Label = o->Label;
-        in.LabelSource = o->Labels;
-        in.Name = "label " + std::to_string(o->Label);
+        in.LabelMap = ReadImage(source.Labels);
+        in.Label = source.Label;
+        in.LabelSource = source.Labels;
+        in.Name = "label " + std::to_string(source.Label);
       }
       else
       {
-        in.RTStruct = o->RTStruct;
-        in.ROI = o->ROI;
-        in.Name = o->ROI;
+        in.RTStruct = source.RTStruct;
+        in.ROI = source.ROI;
+        in.Name = source.ROI;
       }
       const nlohmann::json report = BuildModel(in, o->Output);
       std::cout << report.dump(2) << std::endl;
