@@ -12,6 +12,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -49,6 +50,43 @@ struct DisjointSets
 } // namespace
 
 vtkStandardNewMacro(vtkRAMeshQuality);
+
+vtkRAMeshQuality::vtkRAMeshQuality()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkRAMeshQuality::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+/// Mean and maximum distance from the vertices of \a from to the surface of \a to.
+std::pair<double, double> VertexDistances(vtkPolyData* from, vtkPolyData* to)
+{
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  double sum = 0, worst = 0;
+  for (vtkIdType p = 0; p < from->GetNumberOfPoints(); ++p)
+  {
+    double closest[3], d2;
+    vtkIdType cell;
+    int sub;
+    locator->FindClosestPoint(from->GetPoint(p), closest, cell, sub, d2);
+    sum += std::sqrt(d2);
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  return { from->GetNumberOfPoints() ? sum / from->GetNumberOfPoints() : 0.0, worst };
+}
+} // namespace
 
 int vtkRAMeshQuality::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
@@ -201,6 +239,16 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
       CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
       this->SelfIntersections = static_cast<vtkIdType>(pairs.size());
     }
+  }
+
+  this->MeanDistance = this->HausdorffDistance = -1.0;
+  vtkPolyData* reference = vtkPolyData::GetData(inputVector[1]);
+  if (reference && reference->GetNumberOfCells() > 0)
+  {
+    const auto there = VertexDistances(input, reference);
+    const auto back = VertexDistances(reference, input);
+    this->MeanDistance = 0.5 * (there.first + back.first);
+    this->HausdorffDistance = std::max(there.second, back.second);
   }
 
   output->GetCellData()->AddArray(minAngle);

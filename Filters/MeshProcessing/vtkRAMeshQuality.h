@@ -45,6 +45,9 @@ public:
   vtkGetMacro(Genus, int);
   vtkGetMacro(Volume, double);
   vtkGetMacro(Area, double);
+  /// With a reference on port 1: symmetric mean and Hausdorff distance (mm); else -1.
+  vtkGetMacro(MeanDistance, double);
+  vtkGetMacro(HausdorffDistance, double);
   /// No boundary and no non-manifold edge.
   bool GetWatertight() const { return this->BoundaryEdges == 0 && this->NonManifoldEdges == 0; }
   /// Every edge is used once in each direction.
@@ -52,9 +55,10 @@ public:
   ///@}
 
 protected:
-  vtkRAMeshQuality() = default;
+  vtkRAMeshQuality();
   ~vtkRAMeshQuality() override = default;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool ComputeSelfIntersections = true;
@@ -71,6 +75,8 @@ protected:
   int Genus = 0;
   double Volume = 0.0;
   double Area = 0.0;
+  double MeanDistance = -1.0;
+  double HausdorffDistance = -1.0;
 
 private:
   vtkRAMeshQuality(const vtkRAMeshQuality&) = delete;

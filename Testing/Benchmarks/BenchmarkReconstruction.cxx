@@ -36,7 +36,7 @@ namespace
 {
 struct Figures
 {
-  double Seconds = 0, PeakMB = 0, MinAngle = 0, MaxAngle = 0;
+  double Seconds = 0, PeakMB = 0, MinAngle = 0, MaxAngle = 0, MeanDistance = -1, Hausdorff = -1;
   long Faces = 0, SelfIntersections = -1;
   int Watertight = 0;
 };
@@ -54,6 +54,17 @@ vtkSmartPointer<vtkPolyData> Ours(vtkImageData* labels, int label)
   surface->SetPointSpacing(std::min(labels->GetSpacing()[0], labels->GetSpacing()[1]));
   surface->Update();
   return surface->GetOutput();
+}
+
+/// The label's voxel-boundary surface (no smoothing), the reference for surface distances.
+vtkSmartPointer<vtkPolyData> VoxelSurface(vtkImageData* labels, int label)
+{
+  vtkNew<vtkDiscreteFlyingEdges3D> iso;
+  iso->SetInputData(labels);
+  iso->SetValue(0, label);
+  iso->ComputeNormalsOff();
+  iso->Update();
+  return iso->GetOutput(); // flying edges maps through the direction matrix itself
 }
 
 vtkSmartPointer<vtkPolyData> SlicerRecipe(vtkImageData* labels, int label)
@@ -133,6 +144,7 @@ Figures Measure(const Input& input, const Method& method, int label, bool qualit
     }
     vtkNew<vtkRAMeshQuality> q;
     q->SetInputData(mesh);
+    q->SetInputData(1, VoxelSurface(labels, label));
     q->SetComputeSelfIntersections(quality);
     q->Update();
     f.Faces = static_cast<long>(q->GetNumberOfTriangles());
@@ -140,6 +152,8 @@ Figures Measure(const Input& input, const Method& method, int label, bool qualit
     f.MaxAngle = q->GetMaximumAngle();
     f.Watertight = q->GetWatertight() ? 1 : 0;
     f.SelfIntersections = static_cast<long>(q->GetSelfIntersections());
+    f.MeanDistance = q->GetMeanDistance();
+    f.Hausdorff = q->GetHausdorffDistance();
     if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f))
     {
       _exit(1);
@@ -221,7 +235,9 @@ int main(int argc, char** argv)
   std::printf("Label map -> surface, end to end (input reading excluded). Threads: %d (%s).\n",
     vtkSMPTools::GetEstimatedNumberOfThreads(),
     vtkSMPTools::GetBackend());
-  std::printf("%-52s %-26s %9s %9s %9s %6s %8s %17s\n",
+  std::printf("Distances (mm) to the label's voxel-boundary surface, both ways: mean / max.\n"
+              "Peak MB is the whole child process, making the input included.\n");
+  std::printf("%-52s %-26s %9s %9s %9s %6s %8s %17s %15s\n",
     "case",
     "method",
     "seconds",
@@ -229,7 +245,8 @@ int main(int argc, char** argv)
     "faces",
     "closed",
     "self-int",
-    "angles (deg)");
+    "angles (deg)",
+    "distance");
   for (const Case& c : cases)
   {
     const std::pair<const char*, Method> methods[] = { { "RapidAnatomy (paper §4)", Ours },
@@ -245,7 +262,7 @@ int main(int argc, char** argv)
         std::fflush(stdout);
         continue;
       }
-      std::printf("%-52s %-26s %9.3f %9.1f %9ld %6s %8ld %7.2f - %7.2f\n",
+      std::printf("%-52s %-26s %9.3f %9.1f %9ld %6s %8ld %7.2f - %7.2f %6.2f / %6.2f\n",
         c.Name,
         m.first,
         f.Seconds,
@@ -254,7 +271,9 @@ int main(int argc, char** argv)
         f.Watertight ? "yes" : "no",
         f.SelfIntersections,
         f.MinAngle,
-        f.MaxAngle);
+        f.MaxAngle,
+        f.MeanDistance,
+        f.Hausdorff);
       std::fflush(stdout);
     }
   }
