@@ -57,11 +57,10 @@ public:
 
   struct Options
   {
-    double Spacing = 1.0;         ///< P_spacing, mm
-    double SpikeAngle = 12.0;     ///< degrees
-    double MinimumArea = 0.0;     ///< mm^2; 0 means 0.25 * Spacing^2
-    double SliceTolerance = 0.01; ///< mm
-    double Quantum = 0.0;         ///< lattice pitch of the final vertices, mm; 0: none
+    double Spacing = 1.0;     ///< P_spacing, mm
+    double SpikeAngle = 12.0; ///< degrees
+    double MinimumArea = 0.0; ///< mm^2; 0 means 0.25 * Spacing^2
+    double Quantum = 0.0;     ///< lattice pitch of the final vertices, mm; 0: none
   };
 
   /// Rounds a point to the lattice of pitch \a quantum: equal lattice indices give equal doubles.

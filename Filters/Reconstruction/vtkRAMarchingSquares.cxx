@@ -10,18 +10,6 @@ namespace
 constexpr double NodeMargin = 1e-3;
 } // namespace
 
-double vtkRAMarchingSquares::SignedArea2(const Loop& loop)
-{
-  double a = 0.0;
-  for (size_t i = 0, n = loop.size(); i < n; ++i)
-  {
-    const auto& p = loop[i];
-    const auto& q = loop[(i + 1) % n];
-    a += p[0] * q[1] - q[0] * p[1];
-  }
-  return a;
-}
-
 std::vector<vtkRAMarchingSquares::Loop> vtkRAMarchingSquares::Extract(const float* f,
   int w,
   int h,

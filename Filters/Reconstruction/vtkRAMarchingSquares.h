@@ -26,9 +26,6 @@ public:
 
   /// \a field is row-major, \a width x \a height; returns loops in field coordinates (x = column).
   static std::vector<Loop> Extract(const float* field, int width, int height, double iso);
-
-  /// Twice the signed area of a loop (positive: counter-clockwise).
-  static double SignedArea2(const Loop& loop);
 };
 
 #endif

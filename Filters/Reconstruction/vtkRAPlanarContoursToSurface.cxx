@@ -38,7 +38,6 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   options.Spacing = this->PointSpacing > 0 ? this->PointSpacing : stack.GetMedianEdgeLength();
   options.SpikeAngle = this->SpikeAngle;
   options.MinimumArea = this->MinimumContourArea;
-  options.SliceTolerance = this->SliceTolerance;
   options.Quantum = 1e-5 * options.Spacing;
   this->EffectivePointSpacing = options.Spacing;
   if (!stack.Prepare(options, error, warnings))
