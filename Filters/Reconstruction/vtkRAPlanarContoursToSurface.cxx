@@ -97,39 +97,73 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
       }
     }
   }
+  // Then the sweeps. The stack is cut into blocks of pairs that share no slice, one per thread;
+  // each block sweeps on its own, and the pairs between blocks are settled after them.
+  const int pairs = n - 1;
+  const int blocks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), pairs / 16));
+  std::vector<int> first(blocks), last(blocks); // pairs [first, last) of each block
+  for (int b = 0; b < blocks; ++b)
+  {
+    first[b] = b * pairs / blocks;
+    last[b] = (b + 1) * pairs / blocks - (b + 1 < blocks ? 1 : 0); // pair last[b]: a boundary
+  }
+  // Settles pair i; a changed slice makes its other pair dirty, or reports it through \a below
+  // / \a above when that pair is outside [lo, hi).
+  auto settle = [&](int i, int lo, int hi, char& below, char& above)
+  {
+    for (int guard = 0; dirty[i] && guard < 64; ++guard)
+    {
+      std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
+      vtkRASlicePairTriangulator::FindContacts(
+        slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
+      dirty[i] = !lower.empty() || !upper.empty();
+      if (!lower.empty())
+      {
+        vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, lower);
+        (i - 1 >= lo ? dirty[i - 1] : below) = 1;
+      }
+      if (!upper.empty())
+      {
+        vtkRASlicePairTriangulator::ApplyInsertions(slices[i + 1].Loops, upper);
+        (i + 1 < hi ? dirty[i + 1] : above) = 1;
+      }
+    }
+  };
   bool settled = std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
   for (int sweep = 0; sweep < 64 && !settled; ++sweep)
   {
-    settled = true;
-    for (int k = 0; k + 1 < n; ++k)
-    {
-      const int i = sweep % 2 == 0 ? k : n - 2 - k;
-      for (int guard = 0; dirty[i] && guard < 64; ++guard)
+    std::vector<char> below(blocks, 0), above(blocks, 0);
+    vtkSMPTools::For(0,
+      blocks,
+      [&](vtkIdType b0, vtkIdType b1)
       {
-        std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
-        vtkRASlicePairTriangulator::FindContacts(
-          slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
-        dirty[i] = !lower.empty() || !upper.empty();
-        if (!lower.empty())
+        for (vtkIdType b = b0; b < b1; ++b)
         {
-          vtkRASlicePairTriangulator::ApplyInsertions(slices[i].Loops, lower);
-          if (i > 0)
+          const int count = last[b] - first[b];
+          for (int k = 0; k < count; ++k)
           {
-            dirty[i - 1] = 1;
+            const int i = sweep % 2 == 0 ? first[b] + k : last[b] - 1 - k;
+            settle(i, first[b], last[b], below[b], above[b]);
           }
         }
-        if (!upper.empty())
-        {
-          vtkRASlicePairTriangulator::ApplyInsertions(slices[i + 1].Loops, upper);
-          if (i + 2 < n)
-          {
-            dirty[i + 1] = 1;
-          }
-        }
-        settled = settled && !dirty[i];
+      });
+    for (int b = 0; b < blocks; ++b)
+    {
+      if (below[b] && first[b] > 0)
+      {
+        dirty[first[b] - 1] = 1;
+      }
+      if (above[b] && last[b] < pairs)
+      {
+        dirty[last[b]] = 1;
       }
     }
-    settled = settled && std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
+    for (int b = 0; b + 1 < blocks; ++b)
+    {
+      char unusedBelow = 0, unusedAbove = 0;
+      settle(last[b], 0, pairs, unusedBelow, unusedAbove);
+    }
+    settled = std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
   }
   if (!settled)
   {
