@@ -97,10 +97,12 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
       }
     }
   }
-  // Then the sweeps. The stack is cut into blocks of pairs that share no slice, one per thread;
-  // each block sweeps on its own, and the pairs between blocks are settled after them.
+  // Then the sweeps. The stack is cut into blocks of pairs that share no slice, swept in
+  // parallel, each on its own; the pairs between blocks are settled after them.
   const int pairs = n - 1;
-  const int blocks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), pairs / 16));
+  // A fixed number of blocks (not one per thread) keeps the result the same on every machine:
+  // blocks do not interact while they sweep.
+  const int blocks = std::max(1, std::min(4, pairs / 16));
   std::vector<int> first(blocks), last(blocks); // pairs [first, last) of each block
   for (int b = 0; b < blocks; ++b)
   {
