@@ -554,7 +554,6 @@ bool vtkRAContourStack::Prepare(const Options& o,
           ++depth;
         }
       }
-      cleaned[i].Depth = depth;
       const bool ccw = SignedArea2(cleaned[i].Points) > 0;
       if (ccw != (depth % 2 == 0))
       {

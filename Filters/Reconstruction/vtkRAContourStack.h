@@ -46,7 +46,6 @@ public:
   {
     std::vector<Point2> Points;
     std::vector<int> Ids; ///< mesh vertex ids, assigned by the caller
-    int Depth = 0;
   };
 
   struct Slice

@@ -1,22 +1,16 @@
 // vtkRALabelMapToContours on the TotalSegmentator masks: contours rasterised back on the CT's own
 // grid match the label slice by slice (Dice), sit on the liver in the CT, and never cross.
 #include "RAContourChecks.h"
+#include "RATestImages.h"
 
 #include "vtkRALabelMapToContours.h"
-#include "vtkRAMedicalImageReader.h"
 
 #include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 
 namespace
 {
-vtkSmartPointer<vtkImageData> Read(const std::string& file)
-{
-  vtkNew<vtkRAMedicalImageReader> reader;
-  reader->SetFileName(ratest::Data(file).c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
+using ratest::ReadImage;
 
 struct Fidelity
 {
@@ -28,8 +22,8 @@ struct Fidelity
 
 Fidelity Measure(const std::string& maskFile)
 {
-  vtkSmartPointer<vtkImageData> ct = Read("totalseg-abdomen-3mm/ct.nii.gz");
-  vtkSmartPointer<vtkImageData> mask = Read(maskFile);
+  vtkSmartPointer<vtkImageData> ct = ReadImage("totalseg-abdomen-3mm/ct.nii.gz");
+  vtkSmartPointer<vtkImageData> mask = ReadImage(maskFile);
   vtkNew<vtkRALabelMapToContours> filter;
   filter->SetInputData(mask);
   filter->Update();

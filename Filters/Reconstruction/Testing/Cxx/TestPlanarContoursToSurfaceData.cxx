@@ -4,12 +4,11 @@
 // self-intersections; the TotalSegmentator ones must also match their label map.
 #include "RAContourChecks.h"
 #include "RASurfaceChecks.h"
+#include "RATestImages.h"
 
 #include "vtkRALabelMapToContours.h"
-#include "vtkRAMedicalImageReader.h"
 #include "vtkRARTStructReader.h"
 
-#include "vtkCellLocator.h"
 #include "vtkDiscreteFlyingEdges3D.h"
 #include "vtkImageStencilToImage.h"
 #include "vtkMatrix3x3.h"
@@ -20,13 +19,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& file)
-{
-  vtkNew<vtkRAMedicalImageReader> reader;
-  reader->SetFileName(ratest::Data(file).c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
+using ratest::ReadImage;
 
 vtkSmartPointer<vtkPolyData> LabelContours(vtkImageData* labels, int label)
 {
@@ -81,10 +74,6 @@ struct Fidelity
 Fidelity Compare(vtkPolyData* surface, vtkImageData* labels, int label)
 {
   vtkSmartPointer<vtkPolyData> local = ToImageFrame(surface, labels);
-  vtkNew<vtkImageData> grid;
-  grid->SetExtent(labels->GetExtent());
-  grid->SetSpacing(labels->GetSpacing());
-  grid->SetOrigin(labels->GetOrigin());
   vtkNew<vtkPolyDataToImageStencil> stencil;
   stencil->SetInputData(local);
   stencil->SetOutputOrigin(labels->GetOrigin());
@@ -106,32 +95,17 @@ Fidelity Compare(vtkPolyData* surface, vtkImageData* labels, int label)
     a += inOurs;
     b += inRef;
   }
-  // Reference surface in the same axis-aligned frame.
-  vtkNew<vtkImageData> plain;
-  plain->ShallowCopy(labels);
-  plain->SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  // Reference: the label's voxel surface. Flying edges maps through the direction matrix, so it
+  // is in patient space like the reconstruction.
   vtkNew<vtkDiscreteFlyingEdges3D> iso;
-  iso->SetInputData(plain);
+  iso->SetInputData(labels);
   iso->SetValue(0, label);
-  iso->Update();
-  auto meanDistance = [](vtkPolyData* from, vtkPolyData* to)
-  {
-    vtkNew<vtkCellLocator> locator;
-    locator->SetDataSet(to);
-    locator->BuildLocator();
-    double sum = 0;
-    for (vtkIdType p = 0; p < from->GetNumberOfPoints(); ++p)
-    {
-      double closest[3], d2;
-      vtkIdType cell;
-      int sub;
-      locator->FindClosestPoint(from->GetPoint(p), closest, cell, sub, d2);
-      sum += std::sqrt(d2);
-    }
-    return sum / from->GetNumberOfPoints();
-  };
-  const double d =
-    0.5 * (meanDistance(local, iso->GetOutput()) + meanDistance(iso->GetOutput(), local));
+  vtkNew<vtkRAMeshQuality> quality;
+  quality->SetInputData(surface);
+  quality->SetInputConnection(1, iso->GetOutputPort());
+  quality->ComputeSelfIntersectionsOff();
+  quality->Update();
+  const double d = quality->GetMeanDistance();
   return { ratest::Dice(both, a, b), d };
 }
 } // namespace
