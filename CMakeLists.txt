@@ -36,7 +36,7 @@ endif ()
 # none of their types reach a public header.
 set(RAPIDANATOMY_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonMisc
-  FiltersCore FiltersGeneral FiltersModeling ImagingCore ImagingGeneral ImagingStencil
+  FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore ImagingGeneral ImagingStencil
   IOCore IOXML IOGeometry IOPLY IOLegacy)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
 find_package(ITK 5.2 REQUIRED COMPONENTS

@@ -4,31 +4,16 @@
 // self-intersections; the TotalSegmentator ones must also match their label map.
 #include "RAContourChecks.h"
 #include "RASurfaceChecks.h"
+#include "RASurfaceFidelity.h"
 #include "RATestImages.h"
 
 #include "vtkRALabelMapToContours.h"
 #include "vtkRARTStructReader.h"
 
-#include "vtkDiscreteFlyingEdges3D.h"
-#include "vtkImageStencilToImage.h"
-#include "vtkMatrix3x3.h"
-#include "vtkPointData.h"
-#include "vtkPolyDataToImageStencil.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
-
 namespace
 {
+using ratest::LabelContours;
 using ratest::ReadImage;
-
-vtkSmartPointer<vtkPolyData> LabelContours(vtkImageData* labels, int label)
-{
-  vtkNew<vtkRALabelMapToContours> contours;
-  contours->SetInputData(labels);
-  contours->SetLabel(label);
-  contours->Update();
-  return contours->GetOutput();
-}
 
 vtkSmartPointer<vtkPolyData> RTContours(const std::string& file, const std::string& roi)
 {
@@ -37,76 +22,6 @@ vtkSmartPointer<vtkPolyData> RTContours(const std::string& file, const std::stri
   reader->SetROIName(roi.c_str());
   reader->Update();
   return reader->GetOutput();
-}
-
-/// The surface in the image's axis-aligned frame (index * spacing + origin), where VTK's
-/// stencil and contour filters work.
-vtkSmartPointer<vtkPolyData> ToImageFrame(vtkPolyData* surface, vtkImageData* image)
-{
-  vtkNew<vtkTransform> t;
-  const double* o = image->GetOrigin();
-  double m[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-  const double* d = image->GetDirectionMatrix()->GetData();
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      m[4 * r + c] = d[3 * c + r]; // transpose: physical -> index axes
-    }
-  }
-  t->Translate(o);
-  t->Concatenate(m);
-  t->Translate(-o[0], -o[1], -o[2]);
-  vtkNew<vtkTransformPolyDataFilter> f;
-  f->SetInputData(surface);
-  f->SetTransform(t);
-  f->Update();
-  return f->GetOutput();
-}
-
-struct Fidelity
-{
-  double Dice, MeanDistance;
-};
-
-/// Dice of the voxelised surface against the label, and mean symmetric distance (mm) to the
-/// label's voxel-boundary surface (discrete flying edges, no smoothing).
-Fidelity Compare(vtkPolyData* surface, vtkImageData* labels, int label)
-{
-  vtkSmartPointer<vtkPolyData> local = ToImageFrame(surface, labels);
-  vtkNew<vtkPolyDataToImageStencil> stencil;
-  stencil->SetInputData(local);
-  stencil->SetOutputOrigin(labels->GetOrigin());
-  stencil->SetOutputSpacing(labels->GetSpacing());
-  stencil->SetOutputWholeExtent(labels->GetExtent());
-  vtkNew<vtkImageStencilToImage> mask;
-  mask->SetInputConnection(stencil->GetOutputPort());
-  mask->SetInsideValue(1);
-  mask->SetOutsideValue(0);
-  mask->SetOutputScalarTypeToUnsignedChar();
-  mask->Update();
-  auto* ours = static_cast<unsigned char*>(mask->GetOutput()->GetScalarPointer());
-  vtkDataArray* ref = labels->GetPointData()->GetScalars();
-  size_t both = 0, a = 0, b = 0;
-  for (vtkIdType v = 0; v < ref->GetNumberOfTuples(); ++v)
-  {
-    const bool inRef = ref->GetComponent(v, 0) == label, inOurs = ours[v] != 0;
-    both += inRef && inOurs;
-    a += inOurs;
-    b += inRef;
-  }
-  // Reference: the label's voxel surface. Flying edges maps through the direction matrix, so it
-  // is in patient space like the reconstruction.
-  vtkNew<vtkDiscreteFlyingEdges3D> iso;
-  iso->SetInputData(labels);
-  iso->SetValue(0, label);
-  vtkNew<vtkRAMeshQuality> quality;
-  quality->SetInputData(surface);
-  quality->SetInputConnection(1, iso->GetOutputPort());
-  quality->ComputeSelfIntersectionsOff();
-  quality->Update();
-  const double d = quality->GetMeanDistance();
-  return { ratest::Dice(both, a, b), d };
 }
 } // namespace
 
@@ -124,7 +39,7 @@ TEST(PlanarContoursToSurfaceData, TotalSegmentatorLiverAndGallbladder)
     auto r = ratest::Reconstruct(LabelContours(labels, 1));
     ASSERT_TRUE(r.Errors.empty()) << c.File << ": " << r.Errors[0];
     ratest::ExpectValidClosedSurface(r.Surface, c.File);
-    const Fidelity f = Compare(r.Surface, labels, 1);
+    const ratest::Fidelity f = ratest::Compare(r.Surface, labels, 1);
     EXPECT_GE(f.Dice, c.MinDice) << c.File;
     EXPECT_LE(f.MeanDistance, 0.6) << c.File << ": mean symmetric surface distance, mm";
     std::cout << c.File << ": Dice " << f.Dice << ", mean surface distance " << f.MeanDistance

@@ -4,6 +4,7 @@
 
 #include "RATestSupport.h"
 
+#include "vtkRALabelMapToContours.h"
 #include "vtkRAMeshQuality.h"
 #include "vtkRAPlanarContoursToSurface.h"
 
@@ -15,6 +16,16 @@ struct Reconstruction
   std::vector<std::string> Errors, Warnings;
   double Spacing = 0;
 };
+
+/// The planar contours of one label (vtkRALabelMapToContours with its defaults).
+inline vtkSmartPointer<vtkPolyData> LabelContours(vtkImageData* labels, int label)
+{
+  vtkNew<vtkRALabelMapToContours> contours;
+  contours->SetInputData(labels);
+  contours->SetLabel(label);
+  contours->Update();
+  return contours->GetOutput();
+}
 
 inline Reconstruction Reconstruct(vtkPolyData* contours, double spacing = 0.0)
 {

@@ -1,0 +1,43 @@
+// Indexed triangle meshes in and out of vtkPolyData for the mesh-processing filters (private to
+// the module), with the input checks they all share.
+#ifndef RAIndexedMesh_h
+#define RAIndexedMesh_h
+
+#include "RAMeshGeometry.h"
+
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace ra
+{
+struct IndexedMesh
+{
+  std::vector<Vec3> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  /// What the import changed, for warnings: points merged with an identical one, triangles
+  /// dropped because two of their corners were the same point.
+  int MergedPoints = 0;
+  int DroppedTriangles = 0;
+  /// Edges used by one triangle only (an open mesh).
+  int BoundaryEdges = 0;
+};
+
+/// Reads the triangles of \a input. Points at identical coordinates are merged and triangles that
+/// collapse to an edge or a point are dropped (both counted). Returns an empty string, or what is
+/// wrong: no triangles, cells other than triangles, NaN or infinite coordinates, an edge shared by
+/// more than two triangles or twice in the same direction (non-manifold or inconsistently
+/// oriented), a vertex where separate fans of triangles meet, or (with \a requireClosed) a
+/// boundary.
+std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMesh& mesh);
+
+/// The mesh as vtkPolyData (points used by a triangle only, in first-use order).
+vtkSmartPointer<vtkPolyData> ExportTriangleMesh(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles);
+}
+
+#endif

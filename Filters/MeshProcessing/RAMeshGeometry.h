@@ -1,0 +1,320 @@
+// Small geometry kernel shared by the mesh-processing filters (private to the module): a 3-vector,
+// triangle measures, a triangle-triangle intersection test aware of shared vertices, and a uniform
+// grid of triangles for local self-intersection queries.
+#ifndef RAMeshGeometry_h
+#define RAMeshGeometry_h
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace ra
+{
+struct Vec3
+{
+  double X = 0, Y = 0, Z = 0;
+  Vec3() = default;
+  Vec3(double x, double y, double z)
+    : X(x)
+    , Y(y)
+    , Z(z)
+  {
+  }
+  double operator[](int i) const { return i == 0 ? X : (i == 1 ? Y : Z); }
+  Vec3 operator+(const Vec3& o) const { return { X + o.X, Y + o.Y, Z + o.Z }; }
+  Vec3 operator-(const Vec3& o) const { return { X - o.X, Y - o.Y, Z - o.Z }; }
+  Vec3 operator*(double s) const { return { X * s, Y * s, Z * s }; }
+  Vec3 operator/(double s) const { return { X / s, Y / s, Z / s }; }
+  Vec3 operator-() const { return { -X, -Y, -Z }; }
+  Vec3& operator+=(const Vec3& o)
+  {
+    X += o.X;
+    Y += o.Y;
+    Z += o.Z;
+    return *this;
+  }
+  Vec3& operator-=(const Vec3& o)
+  {
+    X -= o.X;
+    Y -= o.Y;
+    Z -= o.Z;
+    return *this;
+  }
+  Vec3& operator*=(double s)
+  {
+    X *= s;
+    Y *= s;
+    Z *= s;
+    return *this;
+  }
+};
+
+inline Vec3 operator*(double s, const Vec3& v)
+{
+  return v * s;
+}
+inline double Dot(const Vec3& a, const Vec3& b)
+{
+  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+}
+inline Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X };
+}
+inline double Norm2(const Vec3& a)
+{
+  return Dot(a, a);
+}
+inline double Norm(const Vec3& a)
+{
+  return std::sqrt(Dot(a, a));
+}
+inline Vec3 Normalized(const Vec3& a)
+{
+  const double n = Norm(a);
+  return n > 0 ? a / n : Vec3();
+}
+inline double Distance(const Vec3& a, const Vec3& b)
+{
+  return Norm(a - b);
+}
+
+/// Twice the area vector of triangle abc (right-handed).
+inline Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return Cross(b - a, c - a);
+}
+
+/// Interior angles of triangle abc at a, b, c, in radians (0 for a degenerate corner).
+inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3* p[3] = { &a, &b, &c };
+  std::array<double, 3> angle{};
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+    angle[k] = std::atan2(Norm(Cross(u, v)), Dot(u, v));
+  }
+  return angle;
+}
+
+/// Shape quality in [0, 1]: 4 sqrt(3) area / sum of squared edge lengths (1: equilateral).
+inline double ShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const double l2 = Norm2(b - a) + Norm2(c - b) + Norm2(a - c);
+  return l2 > 0 ? 2.0 * std::sqrt(3.0) * Norm(AreaVector(a, b, c)) / l2 : 0.0;
+}
+
+/// Sign of the volume of tetrahedron (a, b, c, d): > 0 when d is above abc.
+inline double Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return Dot(Cross(b - a, c - a), d - a);
+}
+
+/// True when the open segment pq passes through the interior of triangle abc (not coplanar).
+inline bool SegmentCrossesTriangle(const Vec3& p,
+  const Vec3& q,
+  const Vec3& a,
+  const Vec3& b,
+  const Vec3& c)
+{
+  const double sp = Orient3D(a, b, c, p), sq = Orient3D(a, b, c, q);
+  if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0) || sp == sq)
+  {
+    return false;
+  }
+  const double s1 = Orient3D(p, q, a, b), s2 = Orient3D(p, q, b, c), s3 = Orient3D(p, q, c, a);
+  return (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
+}
+
+/// Do triangles (i0, i1, i2) and (j0, j1, j2) with positions \a p, \a q intersect anywhere other
+/// than in the vertices they share? Triangles sharing an edge are taken as not intersecting (only
+/// a fold-over, which the callers rule out with normal checks, could make them).
+inline bool TrianglesIntersect(const std::array<int, 3>& i,
+  const std::array<Vec3, 3>& p,
+  const std::array<int, 3>& j,
+  const std::array<Vec3, 3>& q)
+{
+  int shared = 0, si = -1, sj = -1;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      if (i[a] == j[b])
+      {
+        ++shared;
+        si = a;
+        sj = b;
+      }
+    }
+  }
+  if (shared >= 2)
+  {
+    return false;
+  }
+  // Early out (Moeller): all corners of one triangle strictly on one side of the other's plane.
+  auto oneSide = [](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, int skip)
+  {
+    const Vec3 n = Cross(b[1] - b[0], b[2] - b[0]);
+    int above = 0, below = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (k != skip)
+      {
+        const double d = Dot(n, a[k] - b[0]);
+        above += d > 0;
+        below += d < 0;
+      }
+    }
+    return above == 0 || below == 0 ? (above + below == (skip < 0 ? 3 : 2)) : false;
+  };
+  if (oneSide(p, q, si) || oneSide(q, p, sj))
+  {
+    return false;
+  }
+  if (shared == 1)
+  {
+    // Two triangles meeting at a vertex intersect elsewhere only if the edge opposite the shared
+    // vertex of one of them pierces the other.
+    return SegmentCrossesTriangle(p[(si + 1) % 3], p[(si + 2) % 3], q[0], q[1], q[2]) ||
+      SegmentCrossesTriangle(q[(sj + 1) % 3], q[(sj + 2) % 3], p[0], p[1], p[2]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (SegmentCrossesTriangle(p[k], p[(k + 1) % 3], q[0], q[1], q[2]) ||
+      SegmentCrossesTriangle(q[k], q[(k + 1) % 3], p[0], p[1], p[2]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Axis-aligned box.
+struct Box
+{
+  Vec3 Min{ HUGE_VAL, HUGE_VAL, HUGE_VAL }, Max{ -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  void Add(const Vec3& p)
+  {
+    Min = { std::min(Min.X, p.X), std::min(Min.Y, p.Y), std::min(Min.Z, p.Z) };
+    Max = { std::max(Max.X, p.X), std::max(Max.Y, p.Y), std::max(Max.Z, p.Z) };
+  }
+  bool Overlaps(const Box& o) const
+  {
+    return Min.X <= o.Max.X && o.Min.X <= Max.X && Min.Y <= o.Max.Y && o.Min.Y <= Max.Y &&
+      Min.Z <= o.Max.Z && o.Min.Z <= Max.Z;
+  }
+};
+
+inline Box TriangleBox(const std::array<Vec3, 3>& p)
+{
+  Box b;
+  for (const Vec3& v : p)
+  {
+    b.Add(v);
+  }
+  return b;
+}
+
+/// Uniform grid of triangle ids, hashed so that only occupied cells cost memory (a surface fills
+/// few cells of its bounding box): each triangle is listed in every cell its bounding box
+/// overlaps. Insertions and removals are local, so meshes that change a few triangles at a time
+/// (edge collapses, flips) keep it current cheaply.
+class TriangleGrid
+{
+public:
+  /// \a cell: cell size; \a expected: about how many triangles will be inserted.
+  void Reset(double cell, size_t expected)
+  {
+    this->Inverse = 1.0 / std::max(cell, 1e-12);
+    this->Cells.clear();
+    this->Cells.reserve(2 * expected);
+  }
+
+  void Insert(int id, const Box& b)
+  {
+    this->Visit(b, true, [&](std::vector<int>& c) { c.push_back(id); });
+  }
+
+  void Remove(int id, const Box& b)
+  {
+    this->Visit(b,
+      false,
+      [&](std::vector<int>& c)
+      {
+        auto it = std::find(c.begin(), c.end(), id);
+        if (it != c.end())
+        {
+          *it = c.back();
+          c.pop_back();
+        }
+      });
+  }
+
+  /// Calls \a f(id) once for every triangle listed in a cell that \a b overlaps; \a stamp is a
+  /// caller-owned scratch array (one entry per triangle id) used to skip repeats.
+  template<typename F>
+  void Query(const Box& b, std::vector<uint32_t>& stamp, uint32_t& counter, F&& f)
+  {
+    ++counter;
+    this->Visit(b,
+      false,
+      [&](std::vector<int>& c)
+      {
+        for (int id : c)
+        {
+          if (stamp[id] != counter)
+          {
+            stamp[id] = counter;
+            f(id);
+          }
+        }
+      });
+  }
+
+private:
+  template<typename F>
+  void Visit(const Box& b, bool create, F&& f)
+  {
+    int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = static_cast<int64_t>(std::floor(b.Min[a] * this->Inverse));
+      hi[a] = static_cast<int64_t>(std::floor(b.Max[a] * this->Inverse));
+    }
+    for (int64_t z = lo[2]; z <= hi[2]; ++z)
+    {
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+      {
+        for (int64_t x = lo[0]; x <= hi[0]; ++x)
+        {
+          // 21 bits per axis: cells of a millimetre cover two kilometres.
+          const uint64_t key = (static_cast<uint64_t>(x) & 0x1FFFFF) |
+            (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
+            (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
+          if (create)
+          {
+            f(this->Cells[key]);
+          }
+          else
+          {
+            auto it = this->Cells.find(key);
+            if (it != this->Cells.end())
+            {
+              f(it->second);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  double Inverse = 1;
+  std::unordered_map<uint64_t, std::vector<int>> Cells;
+};
+}
+
+#endif
