@@ -1,4 +1,5 @@
-rapidanatomy_add_gtest(TestFiltersMeshProcessing
-  SOURCES TestQuadricSimplification.cxx
-  LIBRARIES RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::FiltersCore
-    VTK::FiltersSources)
+rapidanatomy_add_gtest(
+  TestFiltersMeshProcessing SOURCES TestQuadricSimplification.cxx TestVirtualGeometry.cxx LIBRARIES
+    RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+#The unit tests also exercise the module's private kernel (virtual geometry, mesh import).
+  target_include_directories(TestFiltersMeshProcessing PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")

@@ -1,0 +1,375 @@
+#include "RAVirtualGeometry.h"
+
+#include <unordered_map>
+
+namespace ra
+{
+namespace
+{
+/// Index of control point (i, j, k), i + j + k = 4, in a quartic net.
+constexpr int Index(int i, int j, int k)
+{
+  // Rows by k: k = 0 holds 5 points (j = 0..4), k = 1 holds 4, ...
+  return (k == 0 ? 0 : (k == 1 ? 5 : (k == 2 ? 9 : (k == 3 ? 12 : 14)))) + j + 0 * i;
+}
+
+/// The normal field along edge (c, a), shared by both triangles of the edge: PN triangles'
+/// quadratic normal, symmetric in its two ends.
+Vec3 EdgeNormal(const Vec3& pc, const Vec3& nc, const Vec3& pa, const Vec3& na, double t)
+{
+  const Vec3 e = pa - pc;
+  const double l2 = Norm2(e);
+  const double v = l2 > 0 ? 2.0 * Dot(e, nc + na) / l2 : 0.0;
+  const Vec3 mid = Normalized(nc + na - e * v);
+  return Normalized(nc * ((1 - t) * (1 - t)) + mid * (2 * t * (1 - t)) + na * (t * t));
+}
+
+uint64_t EdgeKey(int a, int b)
+{
+  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
+}
+}
+
+void VirtualGeometry::Build(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  this->P = points;
+  this->T = triangles;
+  const size_t nt = T.size();
+  // Angle-weighted vertex normals.
+  this->N.assign(P.size(), Vec3());
+  double edges = 0;
+  for (const auto& t : T)
+  {
+    const Vec3 n = Normalized(AreaVector(P[t[0]], P[t[1]], P[t[2]]));
+    const auto angle = Angles(P[t[0]], P[t[1]], P[t[2]]);
+    for (int k = 0; k < 3; ++k)
+    {
+      N[t[k]] += n * angle[k];
+      edges += Distance(P[t[k]], P[t[(k + 1) % 3]]);
+    }
+  }
+  for (Vec3& n : N)
+  {
+    n = Normalized(n);
+  }
+  this->MeanEdge = nt ? edges / (3.0 * nt) : 1.0;
+
+  // Adjacency across edges.
+  std::unordered_map<uint64_t, int> directed;
+  directed.reserve(3 * nt);
+  for (size_t f = 0; f < nt; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      directed.emplace(EdgeKey(T[f][k], T[f][(k + 1) % 3]), static_cast<int>(f));
+    }
+  }
+  this->Neighbour.assign(nt, { -1, -1, -1 });
+  for (size_t f = 0; f < nt; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = directed.find(EdgeKey(T[f][(k + 1) % 3], T[f][k]));
+      Neighbour[f][k] = it == directed.end() ? -1 : it->second;
+    }
+  }
+
+  // Triangles around each vertex (compressed rows).
+  this->FanStart.assign(P.size() + 1, 0);
+  for (const auto& t : T)
+  {
+    for (int v : t)
+    {
+      ++FanStart[v + 1];
+    }
+  }
+  for (size_t v = 0; v < P.size(); ++v)
+  {
+    FanStart[v + 1] += FanStart[v];
+  }
+  this->Fan.resize(3 * nt);
+  {
+    std::vector<int> fill(FanStart.begin(), FanStart.end() - 1);
+    for (size_t f = 0; f < nt; ++f)
+    {
+      for (int v : T[f])
+      {
+        Fan[fill[v]++] = static_cast<int>(f);
+      }
+    }
+  }
+
+  // Control nets.
+  this->Patches.resize(nt);
+  for (size_t f = 0; f < nt; ++f)
+  {
+    const Vec3 p[3] = { P[T[f][0]], P[T[f][1]], P[T[f][2]] };
+    const Vec3 n[3] = { N[T[f][0]], N[T[f][1]], N[T[f][2]] };
+    // Cubic PN net c[i][j][k] (i + j + k = 3): edge points in the corners' tangent planes.
+    Vec3 c[4][4][4];
+    auto edgePoint = [&](int i, int j)
+    { return (p[i] * 2.0 + p[j] - n[i] * Dot(p[j] - p[i], n[i])) / 3.0; };
+    c[3][0][0] = p[0];
+    c[0][3][0] = p[1];
+    c[0][0][3] = p[2];
+    c[2][1][0] = edgePoint(0, 1);
+    c[1][2][0] = edgePoint(1, 0);
+    c[0][2][1] = edgePoint(1, 2);
+    c[0][1][2] = edgePoint(2, 1);
+    c[1][0][2] = edgePoint(2, 0);
+    c[2][0][1] = edgePoint(0, 2);
+    const Vec3 e =
+      (c[2][1][0] + c[1][2][0] + c[0][2][1] + c[0][1][2] + c[1][0][2] + c[2][0][1]) / 6.0;
+    const Vec3 v = (p[0] + p[1] + p[2]) / 3.0;
+    c[1][1][1] = e + (e - v) * 0.5;
+    // Degree elevation to quartic.
+    Patch& patch = Patches[f];
+    for (int k = 0; k <= 4; ++k)
+    {
+      for (int j = 0; j + k <= 4; ++j)
+      {
+        const int i = 4 - j - k;
+        Vec3 q;
+        if (i > 0)
+        {
+          q += c[i - 1][j][k] * i;
+        }
+        if (j > 0)
+        {
+          q += c[i][j - 1][k] * j;
+        }
+        if (k > 0)
+        {
+          q += c[i][j][k - 1] * k;
+        }
+        patch.Net[Index(i, j, k)] = q / 4.0;
+      }
+    }
+    // Interior points, one copy per edge: the cross-boundary control vectors of the edge's row
+    // made perpendicular to the shared edge normal at the matching third of the edge.
+    // Interior point m has exponent 2 at corner m; its copies serve edges (m, m+1) and (m, m+2).
+    for (int m = 0; m < 3; ++m)
+    {
+      for (int s = 0; s < 2; ++s)
+      {
+        const int a = (m + 1 + s) % 3; // the edge (m, a)
+        const int b = (m + 2 - s) % 3; // the far corner
+        int ex[3];
+        ex[m] = 2;
+        ex[a] = 1;
+        ex[b] = 1;
+        int ref[3]; // the boundary point of the same column: one step from b toward m
+        ref[m] = 3;
+        ref[a] = 1;
+        ref[b] = 0;
+        const Vec3 qi = patch.Net[Index(ex[0], ex[1], ex[2])];
+        const Vec3 qr = patch.Net[Index(ref[0], ref[1], ref[2])];
+        const Vec3 nt = EdgeNormal(p[m], n[m], p[a], n[a], 1.0 / 3.0);
+        const Vec3 d = qi - qr;
+        patch.Interior[m][s] = qr + d - nt * Dot(d, nt);
+      }
+    }
+  }
+
+  // Spatial index of the flat triangles, for locating without a hint.
+  this->Grid.Reset(this->MeanEdge, nt);
+  this->Boxes.resize(nt);
+  for (size_t f = 0; f < nt; ++f)
+  {
+    this->Boxes[f] = TriangleBox({ P[T[f][0]], P[T[f][1]], P[T[f][2]] });
+    this->Grid.Insert(static_cast<int>(f), this->Boxes[f]);
+  }
+  this->Stamp.assign(nt, 0);
+}
+
+double VirtualGeometry::ClosestOnTriangle(int t,
+  const Vec3& x,
+  double& u,
+  double& v,
+  double& w) const
+{
+  // Ericson, Real-Time Collision Detection, 5.1.5.
+  const Vec3 a = P[T[t][0]], b = P[T[t][1]], c = P[T[t][2]];
+  const Vec3 ab = b - a, ac = c - a, ap = x - a;
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  auto result = [&](double uu, double vv, double ww)
+  {
+    u = uu;
+    v = vv;
+    w = ww;
+    return Norm2(a * uu + b * vv + c * ww - x);
+  };
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return result(1, 0, 0);
+  }
+  const Vec3 bp = x - b;
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return result(0, 1, 0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double s = d1 / (d1 - d3);
+    return result(1 - s, s, 0);
+  }
+  const Vec3 cp = x - c;
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return result(0, 0, 1);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double s = d2 / (d2 - d6);
+    return result(1 - s, 0, s);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double s = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return result(0, 1 - s, s);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double vv = vb * denom, ww = vc * denom;
+  return result(1 - vv - ww, vv, ww);
+}
+
+VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
+{
+  Location best;
+  double bestD2 = HUGE_VAL;
+  auto consider = [&](int t)
+  {
+    double u, v, w;
+    const double d2 = this->ClosestOnTriangle(t, x, u, v, w);
+    if (d2 < bestD2)
+    {
+      bestD2 = d2;
+      best = { t, u, v, w };
+      return true;
+    }
+    return false;
+  };
+  const bool hintGiven = hint >= 0 && hint < static_cast<int>(T.size());
+  if (!hintGiven)
+  {
+    // Grid search in growing boxes until some triangle is found, then one more ring so that the
+    // closest one is inside the searched box.
+    for (double r = this->MeanEdge; hint < 0 && r < 1e6 * this->MeanEdge; r *= 2)
+    {
+      Box box;
+      box.Add(x - Vec3(r, r, r));
+      box.Add(x + Vec3(r, r, r));
+      this->Grid.Query(box, this->Stamp, this->Counter, [&](int t) { consider(t); });
+      if (best.Triangle >= 0 && std::sqrt(bestD2) <= r)
+      {
+        return best;
+      }
+    }
+    if (best.Triangle < 0)
+    {
+      consider(0);
+    }
+    hint = best.Triangle;
+  }
+  // Walk: from the current triangle to a neighbour whenever the closest point lies on a shared
+  // edge or corner and the neighbour is closer.
+  consider(hint);
+  for (int step = 0; step < 256; ++step)
+  {
+    const int t = best.Triangle;
+    const double bary[3] = { best.U, best.V, best.W };
+    bool moved = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (bary[k] >= 1 - 1e-12)
+      {
+        // On a corner: any triangle of its fan may be closer.
+        const int v = T[t][k];
+        for (int i = FanStart[v]; i < FanStart[v + 1]; ++i)
+        {
+          moved = consider(Fan[i]) || moved;
+        }
+      }
+      // Edge k (corners k, k+1) holds the closest point when the far corner's weight is 0.
+      else if (bary[(k + 2) % 3] <= 1e-12 && Neighbour[t][k] >= 0)
+      {
+        moved = consider(Neighbour[t][k]) || moved;
+      }
+    }
+    if (!moved)
+    {
+      break;
+    }
+  }
+  if (bestD2 > this->MeanEdge * this->MeanEdge && hintGiven)
+  {
+    // Far from where the hint pointed (or a local minimum of the walk): search from scratch.
+    return this->Locate(x, -1);
+  }
+  return best;
+}
+
+void VirtualGeometry::Evaluate(const Location& at, Vec3& point, Vec3& normal) const
+{
+  const Patch& patch = Patches[at.Triangle];
+  const double b[3] = { at.U, at.V, at.W };
+  // Blend the interior copies (Gregory): near edge (m, a) the copy serving that edge wins.
+  std::array<Vec3, 15> net = patch.Net;
+  for (int m = 0; m < 3; ++m)
+  {
+    const int a0 = (m + 1) % 3, a1 = (m + 2) % 3;
+    const double w0 = b[a0], w1 = b[a1]; // copy s = 0 serves edge (m, m+1): weight of corner m+1
+    const double sum = w0 + w1;
+    int ex[3];
+    ex[m] = 2;
+    ex[a0] = 1;
+    ex[a1] = 1;
+    net[Index(ex[0], ex[1], ex[2])] = sum > 1e-14
+      ? (patch.Interior[m][0] * w0 + patch.Interior[m][1] * w1) / sum
+      : (patch.Interior[m][0] + patch.Interior[m][1]) * 0.5;
+  }
+  // De Casteljau down to degree 1, which gives the point and the tangent plane.
+  std::array<Vec3, 15> level = net;
+  for (int degree = 4; degree > 1; --degree)
+  {
+    std::array<Vec3, 15> next;
+    for (int k = 0; k < degree; ++k)
+    {
+      for (int j = 0; j + k < degree; ++j)
+      {
+        const int i = degree - 1 - j - k;
+        // Index within a net of degree (degree-1) uses the same row layout as degree 4 rows
+        // would: compute a compact index.
+        auto idx = [](int d, int jj, int kk)
+        {
+          int base = 0;
+          for (int r = 0; r < kk; ++r)
+          {
+            base += d + 1 - r;
+          }
+          return base + jj;
+        };
+        next[idx(degree - 1, j, k)] = level[idx(degree, j, k)] * b[0] +
+          level[idx(degree, j + 1, k)] * b[1] + level[idx(degree, j, k + 1)] * b[2];
+        (void)i;
+      }
+    }
+    level = next;
+  }
+  // Degree 1: points for corners 0 (index 0), 1 (index 1), 2 (index 2).
+  const Vec3 c0 = level[0], c1 = level[1], c2 = level[2];
+  point = c0 * b[0] + c1 * b[1] + c2 * b[2];
+  normal = Normalized(Cross(c1 - c0, c2 - c0));
+  if (Norm2(normal) == 0)
+  {
+    normal = Normalized(
+      N[T[at.Triangle][0]] * b[0] + N[T[at.Triangle][1]] * b[1] + N[T[at.Triangle][2]] * b[2]);
+  }
+}
+}

@@ -1,0 +1,79 @@
+// The "virtual geometry" of paper §5.2 (private to the module): a smooth surface over a triangle
+// mesh, one quartic triangular Bézier patch per triangle, built from the vertex positions and
+// normals only, so that neighbouring patches share their boundary curve exactly (C0). Along each
+// edge the patches' tangent planes are aligned with one normal field shared by both sides (the
+// Gregory-style interior points: one copy per edge, blended rationally), so the surface is
+// visually smooth (G1 at the corners and at the third-points of every edge, nearly so between).
+//
+// Points are addressed by (triangle, barycentric coordinates) of the underlying flat mesh: the
+// remesher moves points over the flat mesh and lifts them onto the patches. Projection of a
+// point in space walks from a hint triangle to the closest flat triangle (falling back to a
+// uniform grid when the walk fails), then evaluates the patch there.
+#ifndef RAVirtualGeometry_h
+#define RAVirtualGeometry_h
+
+#include "RAMeshGeometry.h"
+
+#include <array>
+#include <vector>
+
+namespace ra
+{
+class VirtualGeometry
+{
+public:
+  struct Location
+  {
+    int Triangle = -1;
+    double U = 1, V = 0, W = 0; ///< barycentric coordinates of the flat triangle's corners
+  };
+
+  /// \a triangles must form a closed, oriented 2-manifold over \a points.
+  void Build(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
+
+  /// Closest location on the flat mesh to \a x, searching from \a hint (a triangle; -1: none).
+  Location Locate(const Vec3& x, int hint = -1) const;
+
+  /// The patch surface point and its unit normal at a location.
+  void Evaluate(const Location& at, Vec3& point, Vec3& normal) const;
+
+  /// Locate then Evaluate.
+  Location Project(const Vec3& x, int hint, Vec3& point, Vec3& normal) const
+  {
+    const Location at = this->Locate(x, hint);
+    this->Evaluate(at, point, normal);
+    return at;
+  }
+
+  const std::vector<Vec3>& Points() const { return this->P; }
+  const std::vector<std::array<int, 3>>& Triangles() const { return this->T; }
+  const std::vector<Vec3>& VertexNormals() const { return this->N; }
+  /// Mean edge length of the flat mesh.
+  double MeanEdgeLength() const { return this->MeanEdge; }
+
+private:
+  /// Closest point of triangle t to x, as barycentric coordinates, and its squared distance.
+  double ClosestOnTriangle(int t, const Vec3& x, double& u, double& v, double& w) const;
+
+  struct Patch
+  {
+    // Quartic control net: corners and edge points shared with the neighbours, and two copies of
+    // each interior point (index [k][0] serves the edge opposite corner k+1, [k][1] corner k+2).
+    std::array<Vec3, 15> Net;
+    std::array<std::array<Vec3, 2>, 3> Interior;
+  };
+
+  std::vector<Vec3> P, N;
+  std::vector<std::array<int, 3>> T;
+  std::vector<std::array<int, 3>> Neighbour; ///< across edge k (corners k, k+1)
+  std::vector<int> FanStart, Fan;            ///< triangles around each vertex
+  std::vector<Patch> Patches;
+  mutable TriangleGrid Grid;
+  std::vector<Box> Boxes;
+  double MeanEdge = 1;
+  mutable std::vector<uint32_t> Stamp;
+  mutable uint32_t Counter = 0;
+};
+}
+
+#endif
