@@ -1,6 +1,8 @@
 vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
-  CLASSES vtkRAMeshQuality vtkRAQuadricSimplification
-  SOURCES RAIndexedMesh.cxx RAVirtualGeometry.cxx
-  PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h)
+  CLASSES vtkRAMeshQuality vtkRAQuadricSimplification vtkRAAdvancingFrontRemeshing
+  SOURCES RAIndexedMesh.cxx RAVirtualGeometry.cxx RAEditableMesh.cxx RAAdvancingFront.cxx
+    RAMeshImprovement.cxx
+  PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h RAEditableMesh.h
+    RAAdvancingFront.h RAMeshImprovement.h)
 # CGAL (self-intersection test) stays inside the .cxx file.
 vtk_module_link(RapidAnatomy::FiltersMeshProcessing PRIVATE CGAL::CGAL)

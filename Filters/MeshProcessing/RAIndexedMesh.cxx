@@ -6,6 +6,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -200,6 +201,81 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     }
   }
   return {};
+}
+
+void RefineLongEdges(IndexedMesh& mesh, double maxLength)
+{
+  auto& P = mesh.Points;
+  auto& T = mesh.Triangles;
+  std::unordered_map<uint64_t, int> owner; // directed edge -> triangle
+  owner.reserve(3 * T.size());
+  for (size_t t = 0; t < T.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      owner[EdgeKey(T[t][k], T[t][(k + 1) % 3])] = static_cast<int>(t);
+    }
+  }
+  const double max2 = maxLength * maxLength;
+  std::vector<int> work(T.size());
+  std::iota(work.begin(), work.end(), 0);
+  while (!work.empty())
+  {
+    const int t = work.back();
+    work.pop_back();
+    // Longest edge of t.
+    int k = 0;
+    double longest = 0;
+    for (int e = 0; e < 3; ++e)
+    {
+      const double l2 = Norm2(P[T[t][e]] - P[T[t][(e + 1) % 3]]);
+      if (l2 > longest)
+      {
+        longest = l2;
+        k = e;
+      }
+    }
+    if (longest <= max2)
+    {
+      continue;
+    }
+    const int a = T[t][k], b = T[t][(k + 1) % 3], c = T[t][(k + 2) % 3];
+    auto twin = owner.find(EdgeKey(b, a));
+    if (twin == owner.end())
+    {
+      continue; // a boundary: not expected on closed meshes
+    }
+    const int u = twin->second;
+    const auto& tu = T[u];
+    const int j = tu[0] == b ? 0 : (tu[1] == b ? 1 : 2);
+    const int d = tu[(j + 2) % 3];
+    const int m = static_cast<int>(P.size());
+    P.push_back((P[a] + P[b]) * 0.5);
+    // t = (a, b, c) -> (a, m, c) and (m, b, c); u = (b, a, d) -> (b, m, d) and (m, a, d).
+    const int t2 = static_cast<int>(T.size()), u2 = t2 + 1;
+    T[t] = { a, m, c };
+    T.push_back({ m, b, c });
+    T[u] = { b, m, d };
+    T.push_back({ m, a, d });
+    owner.erase(EdgeKey(a, b));
+    owner.erase(EdgeKey(b, a));
+    owner[EdgeKey(a, m)] = t;
+    owner[EdgeKey(m, c)] = t;
+    owner[EdgeKey(c, a)] = t;
+    owner[EdgeKey(m, b)] = t2;
+    owner[EdgeKey(b, c)] = t2;
+    owner[EdgeKey(c, m)] = t2;
+    owner[EdgeKey(b, m)] = u;
+    owner[EdgeKey(m, d)] = u;
+    owner[EdgeKey(d, b)] = u;
+    owner[EdgeKey(m, a)] = u2;
+    owner[EdgeKey(a, d)] = u2;
+    owner[EdgeKey(d, m)] = u2;
+    for (int x : { t, t2, u, u2 })
+    {
+      work.push_back(x);
+    }
+  }
 }
 
 vtkSmartPointer<vtkPolyData> ExportTriangleMesh(const std::vector<Vec3>& points,

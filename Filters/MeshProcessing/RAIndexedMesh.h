@@ -35,6 +35,11 @@ struct IndexedMesh
 /// boundary.
 std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMesh& mesh);
 
+/// Bisects edges longer than \a maxLength at their midpoints (longest edge first, both triangles of
+/// the edge) until none is left: the surface does not change, its triangles get no larger than the
+/// scale of the work done on it. The mesh must be closed and oriented.
+void RefineLongEdges(IndexedMesh& mesh, double maxLength);
+
 /// The mesh as vtkPolyData (points used by a triangle only, in first-use order).
 vtkSmartPointer<vtkPolyData> ExportTriangleMesh(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles);

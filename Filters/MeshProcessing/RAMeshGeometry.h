@@ -193,6 +193,64 @@ inline bool TrianglesIntersect(const std::array<int, 3>& i,
   return false;
 }
 
+/// Closest point of triangle abc to x as barycentric coordinates (u, v, w); returns the squared
+/// distance (Ericson, Real-Time Collision Detection, 5.1.5).
+inline double ClosestPointOnTriangle(const Vec3& x,
+  const Vec3& a,
+  const Vec3& b,
+  const Vec3& c,
+  double& u,
+  double& v,
+  double& w)
+{
+  const Vec3 ab = b - a, ac = c - a, ap = x - a;
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  auto result = [&](double uu, double vv, double ww)
+  {
+    u = uu;
+    v = vv;
+    w = ww;
+    return Norm2(a * uu + b * vv + c * ww - x);
+  };
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return result(1, 0, 0);
+  }
+  const Vec3 bp = x - b;
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return result(0, 1, 0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double s = d1 / (d1 - d3);
+    return result(1 - s, s, 0);
+  }
+  const Vec3 cp = x - c;
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return result(0, 0, 1);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double s = d2 / (d2 - d6);
+    return result(1 - s, 0, s);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double s = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return result(0, 1 - s, s);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double vv = vb * denom, ww = vc * denom;
+  return result(1 - vv - ww, vv, ww);
+}
+
 /// Axis-aligned box.
 struct Box
 {

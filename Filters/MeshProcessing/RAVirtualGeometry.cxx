@@ -31,7 +31,8 @@ uint64_t EdgeKey(int a, int b)
 }
 
 void VirtualGeometry::Build(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& triangles)
+  const std::vector<std::array<int, 3>>& triangles,
+  double normalRadius)
 {
   this->P = points;
   this->T = triangles;
@@ -97,6 +98,32 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
       {
         Fan[fill[v]++] = static_cast<int>(f);
       }
+    }
+  }
+
+  // Smoothed normals: the orientation of the organ rather than of the terraces and slivers of a
+  // reconstruction. Jacobi iterations of the umbrella average spread a normal over about
+  // sqrt(iterations) rings of edges.
+  if (normalRadius > 0)
+  {
+    const double rings = normalRadius / std::max(this->MeanEdge, 1e-12);
+    const int iterations = std::clamp(static_cast<int>(std::ceil(rings * rings)), 1, 200);
+    std::vector<Vec3> next(N.size());
+    for (int i = 0; i < iterations; ++i)
+    {
+      for (size_t v = 0; v < P.size(); ++v)
+      {
+        Vec3 sum = N[v];
+        for (int k = FanStart[v]; k < FanStart[v + 1]; ++k)
+        {
+          for (int u : T[Fan[k]])
+          {
+            sum += N[u];
+          }
+        }
+        next[v] = Normalized(sum);
+      }
+      std::swap(N, next);
     }
   }
 
@@ -183,60 +210,20 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   this->Stamp.assign(nt, 0);
 }
 
+Vec3 VirtualGeometry::FrameNormal(const Location& at) const
+{
+  const std::vector<Vec3>& n = this->N;
+  const auto& t = T[at.Triangle];
+  return Normalized(n[t[0]] * at.U + n[t[1]] * at.V + n[t[2]] * at.W);
+}
+
 double VirtualGeometry::ClosestOnTriangle(int t,
   const Vec3& x,
   double& u,
   double& v,
   double& w) const
 {
-  // Ericson, Real-Time Collision Detection, 5.1.5.
-  const Vec3 a = P[T[t][0]], b = P[T[t][1]], c = P[T[t][2]];
-  const Vec3 ab = b - a, ac = c - a, ap = x - a;
-  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
-  auto result = [&](double uu, double vv, double ww)
-  {
-    u = uu;
-    v = vv;
-    w = ww;
-    return Norm2(a * uu + b * vv + c * ww - x);
-  };
-  if (d1 <= 0 && d2 <= 0)
-  {
-    return result(1, 0, 0);
-  }
-  const Vec3 bp = x - b;
-  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3)
-  {
-    return result(0, 1, 0);
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
-  {
-    const double s = d1 / (d1 - d3);
-    return result(1 - s, s, 0);
-  }
-  const Vec3 cp = x - c;
-  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6)
-  {
-    return result(0, 0, 1);
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-  {
-    const double s = d2 / (d2 - d6);
-    return result(1 - s, 0, s);
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-  {
-    const double s = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return result(0, 1 - s, s);
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double vv = vb * denom, ww = vc * denom;
-  return result(1 - vv - ww, vv, ww);
+  return ClosestPointOnTriangle(x, P[T[t][0]], P[T[t][1]], P[T[t][2]], u, v, w);
 }
 
 VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const

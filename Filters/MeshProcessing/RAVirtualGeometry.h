@@ -28,8 +28,13 @@ public:
     double U = 1, V = 0, W = 0; ///< barycentric coordinates of the flat triangle's corners
   };
 
-  /// \a triangles must form a closed, oriented 2-manifold over \a points.
-  void Build(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
+  /// \a triangles must form a closed, oriented 2-manifold over \a points. The vertex normals
+  /// (angle-weighted) are averaged over about \a normalRadius mm of surface first, when it is
+  /// positive, so that the patches follow the organ rather than the terraces and slivers of a
+  /// reconstruction below it.
+  void Build(const std::vector<Vec3>& points,
+    const std::vector<std::array<int, 3>>& triangles,
+    double normalRadius = 0.0);
 
   /// Closest location on the flat mesh to \a x, searching from \a hint (a triangle; -1: none).
   Location Locate(const Vec3& x, int hint = -1) const;
@@ -44,6 +49,10 @@ public:
     this->Evaluate(at, point, normal);
     return at;
   }
+
+  /// The vertex normals interpolated at a location: the orientation of the surface at the scale
+  /// the normals were smoothed to, for decisions (which side is free, is a triangle folded).
+  Vec3 FrameNormal(const Location& at) const;
 
   const std::vector<Vec3>& Points() const { return this->P; }
   const std::vector<std::array<int, 3>>& Triangles() const { return this->T; }

@@ -1,5 +1,6 @@
-rapidanatomy_add_gtest(
-  TestFiltersMeshProcessing SOURCES TestQuadricSimplification.cxx TestVirtualGeometry.cxx LIBRARIES
-    RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
-#The unit tests also exercise the module's private kernel (virtual geometry, mesh import).
-  target_include_directories(TestFiltersMeshProcessing PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+rapidanatomy_add_gtest(TestFiltersMeshProcessing
+  SOURCES TestQuadricSimplification.cxx TestVirtualGeometry.cxx TestAdvancingFrontRemeshing.cxx
+  LIBRARIES RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::FiltersCore
+    VTK::FiltersSources)
+# The unit tests also exercise the module's private kernel (virtual geometry, mesh import).
+target_include_directories(TestFiltersMeshProcessing PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")

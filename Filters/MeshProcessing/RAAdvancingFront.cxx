@@ -1,0 +1,613 @@
+#include "RAAdvancingFront.h"
+
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace ra
+{
+namespace
+{
+uint64_t Key(int a, int b)
+{
+  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
+}
+
+/// Hashed uniform grid of points (the front's vertices).
+class PointGrid
+{
+public:
+  explicit PointGrid(double cell)
+    : Inverse(1.0 / cell)
+  {
+  }
+  void Insert(int id, const Vec3& x) { Cells[CellOf(x)].push_back(id); }
+  void Remove(int id, const Vec3& x)
+  {
+    auto it = Cells.find(CellOf(x));
+    if (it != Cells.end())
+    {
+      auto& c = it->second;
+      auto f = std::find(c.begin(), c.end(), id);
+      if (f != c.end())
+      {
+        *f = c.back();
+        c.pop_back();
+      }
+    }
+  }
+  template<typename F>
+  void Query(const Vec3& x, double r, F&& f) const
+  {
+    const int64_t lo[3] = { Floor(x.X - r), Floor(x.Y - r), Floor(x.Z - r) };
+    const int64_t hi[3] = { Floor(x.X + r), Floor(x.Y + r), Floor(x.Z + r) };
+    for (int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (int64_t i = lo[0]; i <= hi[0]; ++i)
+        {
+          auto it = Cells.find(Pack(i, y, z));
+          if (it != Cells.end())
+          {
+            for (int id : it->second)
+            {
+              f(id);
+            }
+          }
+        }
+  }
+
+private:
+  int64_t Floor(double v) const { return static_cast<int64_t>(std::floor(v * Inverse)); }
+  static uint64_t Pack(int64_t x, int64_t y, int64_t z)
+  {
+    return (static_cast<uint64_t>(x) & 0x1FFFFF) | (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
+      (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
+  }
+  uint64_t CellOf(const Vec3& x) const { return Pack(Floor(x.X), Floor(x.Y), Floor(x.Z)); }
+  double Inverse;
+  std::unordered_map<uint64_t, std::vector<int>> Cells;
+};
+
+/// 2-D segment crossing (proper, endpoints excluded).
+bool Cross2D(const double* p, const double* q, const double* r, const double* s)
+{
+  auto orient = [](const double* a, const double* b, const double* c)
+  { return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); };
+  const double d1 = orient(r, s, p), d2 = orient(r, s, q), d3 = orient(p, q, r),
+               d4 = orient(p, q, s);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+class Front
+{
+public:
+  Front(const VirtualGeometry& geometry, double h)
+    : Geometry(geometry)
+    , H(h)
+    , Grid(h)
+  {
+    MeshGrid.Reset(h, 1024);
+  }
+
+  bool Run(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles, std::string& why)
+  {
+    this->Seed();
+    // Expected size, for a guard against endless loops.
+    double area = 0;
+    for (const auto& t : Geometry.Triangles())
+    {
+      area += 0.5 *
+        Norm(AreaVector(Geometry.Points()[t[0]], Geometry.Points()[t[1]], Geometry.Points()[t[2]]));
+    }
+    const double expected = area / (std::sqrt(3.0) / 4.0 * H * H);
+    const size_t limit = static_cast<size_t>(20 * expected) + 1000;
+    size_t steps = 0;
+    std::vector<int> parked;
+    size_t trianglesAtPark = 0;
+    while (steps++ < limit)
+    {
+      if (Queue.empty())
+      {
+        // Edges that failed every attempt wait until the rest of the front has moved on; they
+        // get another round as long as the front keeps growing.
+        if (parked.empty())
+        {
+          break;
+        }
+        if (T.size() == trianglesAtPark)
+        {
+          // No progress even with relaxed rules: what is left are small, awkward holes. Close
+          // them with their own front edges (ear by ear); the quality improvement reshapes them.
+          if (Desperate)
+          {
+            break;
+          }
+          Desperate = true;
+        }
+        trianglesAtPark = T.size();
+        for (int e : parked)
+        {
+          if (Edges[e].Alive)
+          {
+            Edges[e].Attempts = Relaxed;
+            Queue.push({ -Length(e), e });
+          }
+        }
+        parked.clear();
+        continue;
+      }
+      const auto top = Queue.top();
+      Queue.pop();
+      const int e = top.second;
+      if (!Edges[e].Alive)
+      {
+        continue;
+      }
+      if (!this->Advance(e))
+      {
+        if (++Edges[e].Attempts > MaxAttempts)
+        {
+          parked.push_back(e);
+          continue;
+        }
+        // Retry later, after the shorter edges around it.
+        Queue.push({ -Length(e) * (1 + Edges[e].Attempts), e });
+      }
+    }
+    if (AliveEdges > 0)
+    {
+      why =
+        steps >= limit ? "the front kept growing past the expected size" : "the front got stuck";
+    }
+    points = X;
+    triangles = T;
+    if (AliveEdges > 0)
+    {
+      if (why.empty())
+      {
+        why = "the front did not close";
+      }
+      return false;
+    }
+    return true;
+  }
+
+private:
+  /// Attempts 0-2 use the normal rules with a shrinking ideal size, 3-5 relaxed shape rules.
+  static constexpr int Relaxed = 3, MaxAttempts = 5;
+
+  struct FrontEdge
+  {
+    int A, B;
+    int Attempts = 0;
+    bool Alive = true;
+  };
+
+  double Length(int e) const { return Distance(X[Edges[e].A], X[Edges[e].B]); }
+
+  int NewVertex(const Vec3& p, const Vec3& n, int hint)
+  {
+    X.push_back(p);
+    N.push_back(n);
+    Hint.push_back(hint);
+    Out.emplace_back();
+    In.emplace_back();
+    OnFront.push_back(0);
+    return static_cast<int>(X.size() - 1);
+  }
+
+  void AddFrontEdge(int a, int b)
+  {
+    const int e = static_cast<int>(Edges.size());
+    Edges.push_back({ a, b });
+    EdgeOf[Key(a, b)] = e;
+    Out[a].push_back(e);
+    In[b].push_back(e);
+    ++AliveEdges;
+    for (int v : { a, b })
+    {
+      if (!OnFront[v])
+      {
+        OnFront[v] = 1;
+        Grid.Insert(v, X[v]);
+      }
+    }
+    Queue.push({ -Length(e), e });
+  }
+
+  void RemoveFrontEdge(int e)
+  {
+    FrontEdge& f = Edges[e];
+    f.Alive = false;
+    EdgeOf.erase(Key(f.A, f.B));
+    auto drop = [e](std::vector<int>& list) { list.erase(std::find(list.begin(), list.end(), e)); };
+    drop(Out[f.A]);
+    drop(In[f.B]);
+    --AliveEdges;
+    for (int v : { f.A, f.B })
+    {
+      if (Out[v].empty() && In[v].empty() && OnFront[v])
+      {
+        OnFront[v] = 0;
+        Grid.Remove(v, X[v]);
+      }
+    }
+  }
+
+  void Seed()
+  {
+    // The first triangle: around the centroid of the first flat triangle, lifted onto the patch.
+    const auto& t0 = Geometry.Triangles()[0];
+    const Vec3 c =
+      (Geometry.Points()[t0[0]] + Geometry.Points()[t0[1]] + Geometry.Points()[t0[2]]) / 3.0;
+    Vec3 p0, n0;
+    const auto at0 = Geometry.Project(c, 0, p0, n0);
+    const int h0 = at0.Triangle;
+    n0 = Geometry.FrameNormal(at0);
+    Vec3 t1 = Normalized(Cross(n0, std::abs(n0.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 t2 = Cross(n0, t1);
+    int ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double a = 2 * M_PI * k / 3.0;
+      Vec3 p, n;
+      const auto at = Geometry.Project(
+        p0 + (t1 * std::cos(a) + t2 * std::sin(a)) * (H / std::sqrt(3.0)), h0, p, n);
+      ids[k] = NewVertex(p, Geometry.FrameNormal(at), at.Triangle);
+    }
+    this->AddTriangle(ids[0], ids[1], ids[2]);
+    AddFrontEdge(ids[0], ids[1]);
+    AddFrontEdge(ids[1], ids[2]);
+    AddFrontEdge(ids[2], ids[0]);
+  }
+
+  void AddTriangle(int a, int b, int c)
+  {
+    MeshGrid.Insert(static_cast<int>(T.size()), TriangleBox({ X[a], X[b], X[c] }));
+    MeshStamp.push_back(0);
+    T.push_back({ a, b, c });
+    MeshEdges.insert(Key(a, b));
+    MeshEdges.insert(Key(b, c));
+    MeshEdges.insert(Key(c, a));
+  }
+
+  /// Tangent-plane frame at the edge being advanced.
+  struct Frame
+  {
+    Vec3 M, U, V, Nrm; // origin, along the edge, toward the unmeshed side, normal
+    void To2D(const Vec3& x, double* out) const
+    {
+      const Vec3 d = x - M;
+      out[0] = Dot(d, U);
+      out[1] = Dot(d, V);
+    }
+  };
+
+  /// Can triangle (b, a, c) be added, with c at \a pc (c < 0: a new point)?
+  bool Valid(const Frame& f, int a, int b, int c, const Vec3& pc, const Vec3& nc, double reach)
+  {
+    const Vec3 n = AreaVector(X[b], X[a], pc);
+    const double nn = Norm(n);
+    if (c >= 0 && EdgeOf.count(Key(c, a)) && EdgeOf.count(Key(b, c)))
+    {
+      // The last triangle of a front loop: the connectivity leaves no choice, whatever its
+      // shape; the quality improvement reshapes it.
+      return true;
+    }
+    if (Desperate)
+    {
+      if (MeshEdges.count(Key(a, c)) || MeshEdges.count(Key(c, b)))
+      {
+        return false;
+      }
+      // A small loop left folded over itself is closed by its connectivity alone.
+      if (this->LoopLength(a) <= 16)
+      {
+        return true;
+      }
+      if (!(nn > 0) || Dot(n, f.Nrm) < -0.5 * nn)
+      {
+        return false;
+      }
+    }
+    else if (!(nn > 0) || Dot(n, f.Nrm) < 0.3 * nn || Dot(n, nc) < 0.0)
+    {
+      return false;
+    }
+    const auto angle = Angles(X[b], X[a], pc);
+    const double minAngle = std::min({ angle[0], angle[1], angle[2] });
+    const bool relaxed = Attempts >= Relaxed;
+    if (!Desperate && minAngle < (c < 0 ? (relaxed ? 0.1 : 0.35) : (relaxed ? 0.03 : 0.17)))
+    {
+      return false;
+    }
+
+    // The directed edges the triangle adds must be new to the mesh.
+    if (c >= 0 &&
+      (MeshEdges.count(Key(a, c)) || MeshEdges.count(Key(c, b)) || MeshEdges.count(Key(b, a))))
+    {
+      return false;
+    }
+    double A[2], B[2], C[2];
+    f.To2D(X[a], A);
+    f.To2D(X[b], B);
+    f.To2D(pc, C);
+    // New edges must run along the surface: an edge whose middle is off the surface jumps a gap
+    // between two parts of the organ (the front would join them at a vertex).
+    {
+      const bool closesAC0 = c >= 0 && EdgeOf.count(Key(c, a));
+      const bool closesCB0 = c >= 0 && EdgeOf.count(Key(b, c));
+      auto offSurface = [&](const Vec3& p, const Vec3& q)
+      {
+        const Vec3 mid = (p + q) * 0.5;
+        const auto at = Geometry.Locate(mid, Hint[a]);
+        const auto& t = Geometry.Triangles()[at.Triangle];
+        const auto& P = Geometry.Points();
+        const Vec3 onFlat = P[t[0]] * at.U + P[t[1]] * at.V + P[t[2]] * at.W;
+        return Distance(onFlat, mid) > 0.25 * Distance(p, q) + 0.1 * Geometry.MeanEdgeLength();
+      };
+      if ((!closesAC0 && offSurface(X[a], pc)) || (!closesCB0 && offSurface(pc, X[b])))
+      {
+        return false;
+      }
+    }
+    // In space: the new triangle may not cut through the mesh made so far, and a new point may
+    // not land close to it (which is how fronts sliding over each other at sharp bends show).
+    {
+      const std::array<int, 3> ids = { b, a, c >= 0 ? c : -2 };
+      const std::array<Vec3, 3> corners = { X[b], X[a], pc };
+      Box box = TriangleBox(corners);
+      const double clearance = (relaxed ? 0.2 : 0.35) * reach;
+      if (c < 0)
+      {
+        box.Add(pc - Vec3(clearance, clearance, clearance));
+        box.Add(pc + Vec3(clearance, clearance, clearance));
+      }
+      bool hit = false;
+      MeshGrid.Query(box,
+        MeshStamp,
+        MeshCounter,
+        [&](int g)
+        {
+          if (hit)
+          {
+            return;
+          }
+          const auto& t = T[g];
+          const std::array<Vec3, 3> q = { X[t[0]], X[t[1]], X[t[2]] };
+          if (TrianglesIntersect(ids, corners, t, q))
+          {
+            hit = true;
+          }
+          else if (c < 0 && t[0] != a && t[1] != a && t[2] != a && t[0] != b && t[1] != b &&
+            t[2] != b)
+          {
+            double u, v, w;
+            hit = ClosestPointOnTriangle(pc, q[0], q[1], q[2], u, v, w) < clearance * clearance;
+          }
+        });
+      if (hit)
+      {
+        return false;
+      }
+    }
+    if (Desperate)
+    {
+      return true;
+    }
+    const bool closesAC = c >= 0 && EdgeOf.count(Key(c, a));
+    const bool closesCB = c >= 0 && EdgeOf.count(Key(b, c));
+    // Nearby front vertices of the same sheet, and their edges.
+    bool ok = true;
+    const double sheet = reach;
+    Grid.Query(f.M,
+      2 * reach,
+      [&](int v)
+      {
+        if (!ok || v == a || v == b || v == c || std::abs(Dot(X[v] - f.M, f.Nrm)) > sheet ||
+          Dot(N[v], f.Nrm) < 0)
+        {
+          return;
+        }
+        double P[2];
+        f.To2D(X[v], P);
+        // Inside the new triangle?
+        auto side = [](const double* p, const double* q, const double* r)
+        { return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]); };
+        const double s1 = side(B, A, P), s2 = side(A, C, P), s3 = side(C, B, P);
+        if ((s1 < 0 && s2 < 0 && s3 < 0) || (s1 > 0 && s2 > 0 && s3 > 0))
+        {
+          ok = false;
+          return;
+        }
+        // A new point must keep clear of other front vertices.
+        if (c < 0 && Distance(X[v], pc) < (relaxed ? 0.25 : 0.45) * reach)
+        {
+          ok = false;
+          return;
+        }
+        for (const std::vector<int>* list : { &Out[v], &In[v] })
+        {
+          for (int e : *list)
+          {
+            const int p = Edges[e].A, q = Edges[e].B;
+            double Pp[2], Qq[2];
+            f.To2D(X[p], Pp);
+            f.To2D(X[q], Qq);
+            // New edges a-c and c-b (unless they are front edges already, about to be closed)
+            // against front edge p-q; edges with a shared endpoint do not cross.
+            if ((!closesAC && p != a && q != a && p != c && q != c && Cross2D(A, C, Pp, Qq)) ||
+              (!closesCB && p != b && q != b && p != c && q != c && Cross2D(C, B, Pp, Qq)))
+            {
+              ok = false;
+              return;
+            }
+          }
+        }
+      });
+    return ok;
+  }
+
+  /// Edges of the front loop through vertex a (following first out-edges), up to 64.
+  int LoopLength(int a) const
+  {
+    int v = a, n = 0;
+    do
+    {
+      if (Out[v].empty())
+      {
+        return 64;
+      }
+      v = Edges[Out[v][0]].B;
+    } while (v != a && ++n < 64);
+    return n + 1;
+  }
+
+  /// Unmeshed angle at b between front edges a->b and b->y.
+  double AngleAt(int b, int a, int y, const Vec3& n) const
+  {
+    const Vec3 u1 = X[a] - X[b], u2 = X[y] - X[b];
+    double t = std::atan2(Dot(Cross(u1, u2), n), Dot(u1, u2));
+    return t < 0 ? t + 2 * M_PI : t;
+  }
+
+  void Connect(int e, int a, int b, int c)
+  {
+    RemoveFrontEdge(e);
+    AddTriangle(b, a, c);
+    auto it = EdgeOf.find(Key(c, a));
+    if (it != EdgeOf.end())
+    {
+      RemoveFrontEdge(it->second);
+    }
+    else
+    {
+      AddFrontEdge(a, c);
+    }
+    it = EdgeOf.find(Key(b, c));
+    if (it != EdgeOf.end())
+    {
+      RemoveFrontEdge(it->second);
+    }
+    else
+    {
+      AddFrontEdge(c, b);
+    }
+  }
+
+  bool Advance(int e)
+  {
+    const int a = Edges[e].A, b = Edges[e].B;
+    const double L = Distance(X[a], X[b]);
+    Frame f;
+    f.M = (X[a] + X[b]) * 0.5;
+    f.Nrm = Normalized(N[a] + N[b]);
+    f.U = (X[b] - X[a]) / L;
+    f.V = Normalized(Cross(f.U, f.Nrm));
+    f.U = Normalized(Cross(f.Nrm, f.V));
+    Attempts = Edges[e].Attempts;
+    const double shrink = std::pow(0.8, Attempts % Relaxed);
+    const double rho = std::clamp(H * shrink, 0.55 * L, 2.0 * L);
+    const double reach = std::max(rho, L);
+
+    // Candidates: the neighbouring front vertices when the front turns sharply, then front
+    // vertices near the ideal point, then the ideal point itself.
+    struct Candidate
+    {
+      double Score;
+      int Vertex;
+    };
+    std::vector<Candidate> candidates;
+    const double sharp = Desperate ? 2 * M_PI : M_PI * 100.0 / 180.0;
+    for (int x : In[a])
+    {
+      const int v = Edges[x].A;
+      const double angle = AngleAt(a, v, b, f.Nrm); // x-a-b, on the free side
+      if (v != b && angle < sharp)
+      {
+        candidates.push_back({ angle, v });
+      }
+    }
+    for (int y : Out[b])
+    {
+      const int v = Edges[y].B;
+      const double angle = AngleAt(b, a, v, f.Nrm);
+      if (v != a && angle < sharp)
+      {
+        candidates.push_back({ angle, v });
+      }
+    }
+    std::sort(candidates.begin(),
+      candidates.end(),
+      [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
+    const double height = std::sqrt(std::max(rho * rho - 0.25 * L * L, 0.0625 * L * L));
+    Vec3 ideal, idealN;
+    const auto idealAt = Geometry.Project(f.M + f.V * height, Hint[a], ideal, idealN);
+    const int idealHint = idealAt.Triangle;
+    idealN = Geometry.FrameNormal(idealAt);
+    std::vector<Candidate> near;
+    Grid.Query(ideal,
+      0.7 * rho,
+      [&](int v)
+      {
+        if (v != a && v != b && Dot(N[v], f.Nrm) > 0.3 && Dot(X[v] - f.M, f.V) > 0 &&
+          Distance(X[v], ideal) < 0.7 * rho)
+        {
+          near.push_back({ Distance(X[v], ideal), v });
+        }
+      });
+    std::sort(near.begin(),
+      near.end(),
+      [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
+    candidates.insert(candidates.end(), near.begin(), near.end());
+    for (const Candidate& c : candidates)
+    {
+      if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
+      {
+        Connect(e, a, b, c.Vertex);
+        return true;
+      }
+    }
+    if (!Desperate && Valid(f, a, b, -1, ideal, idealN, reach))
+    {
+      const int v = NewVertex(ideal, idealN, idealHint);
+      Connect(e, a, b, v);
+      return true;
+    }
+    return false;
+  }
+
+  const VirtualGeometry& Geometry;
+  double H;
+  PointGrid Grid;
+  std::vector<Vec3> X, N;
+  std::vector<int> Hint;
+  std::vector<std::array<int, 3>> T;
+  std::vector<FrontEdge> Edges;
+  std::unordered_map<uint64_t, int> EdgeOf;
+  std::unordered_set<uint64_t> MeshEdges;
+  std::vector<std::vector<int>> Out, In;
+  std::vector<char> OnFront;
+  std::priority_queue<std::pair<double, int>> Queue; // (-length, edge): shortest first
+  TriangleGrid MeshGrid;                             ///< the triangles made so far
+  std::vector<uint32_t> MeshStamp;
+  uint32_t MeshCounter = 0;
+  int AliveEdges = 0;
+  int Attempts = 0;       ///< of the edge being advanced
+  bool Desperate = false; ///< closing the last holes
+};
+}
+
+bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
+  double edgeLength,
+  std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles,
+  std::string& why)
+{
+  Front front(geometry, edgeLength);
+  // The front's decisions (which side is free, what is the same sheet) use normals at the scale
+  // of the new triangles.
+  return front.Run(points, triangles, why);
+}
+}

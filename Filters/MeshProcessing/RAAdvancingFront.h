@@ -1,0 +1,23 @@
+// Advancing-front triangulation of a closed virtual geometry (paper §5.2; private to the module).
+#ifndef RAAdvancingFront_h
+#define RAAdvancingFront_h
+
+#include "RAVirtualGeometry.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ra
+{
+/// Covers the surface of \a geometry with triangles of edge length about \a edgeLength, grown from
+/// a seed triangle. Returns false (with the reason in \a why) when the front gets stuck; the
+/// partial mesh is then left in \a points / \a triangles.
+bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
+  double edgeLength,
+  std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles,
+  std::string& why);
+}
+
+#endif

@@ -1,0 +1,465 @@
+#include "RAEditableMesh.h"
+
+#include <algorithm>
+
+namespace ra
+{
+EditableMesh::EditableMesh(const VirtualGeometry& geometry,
+  std::vector<Vec3> points,
+  std::vector<std::array<int, 3>> triangles)
+  : X(std::move(points))
+  , T(std::move(triangles))
+  , Geometry(geometry)
+{
+  const size_t nv = X.size();
+  Normal.resize(nv);
+  Hint.assign(nv, -1);
+  VertexDead.assign(nv, 0);
+  Dead.assign(T.size(), 0);
+  Star.assign(nv, {});
+  for (size_t t = 0; t < T.size(); ++t)
+  {
+    for (int v : T[t])
+    {
+      Star[v].push_back(static_cast<int>(t));
+    }
+  }
+  // The points are on the geometry already (re-projecting would move them: lifting from the
+  // closest flat triangle is not idempotent); only find where they are.
+  for (size_t v = 0; v < nv; ++v)
+  {
+    const VirtualGeometry::Location at = Geometry.Locate(X[v], -1);
+    Hint[v] = at.Triangle;
+    Normal[v] = Geometry.FrameNormal(at);
+  }
+  Mark.assign(nv, 0);
+  double edges = 0;
+  for (const auto& t : T)
+  {
+    edges += Distance(X[t[0]], X[t[1]]) + Distance(X[t[1]], X[t[2]]) + Distance(X[t[2]], X[t[0]]);
+  }
+  Grid.Reset(T.empty() ? 1.0 : edges / (3.0 * T.size()), 2 * T.size());
+  Boxes.resize(T.size());
+  QueryStamp.assign(T.size(), 0);
+  Replaced.assign(T.size(), 0);
+  for (size_t t = 0; t < T.size(); ++t)
+  {
+    Boxes[t] = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+    Grid.Insert(static_cast<int>(t), Boxes[t]);
+  }
+}
+
+void EditableMesh::Unindex(int t)
+{
+  Grid.Remove(t, Boxes[t]);
+}
+
+void EditableMesh::Reindex(int t)
+{
+  if (static_cast<size_t>(t) >= Boxes.size())
+  {
+    Boxes.resize(t + 1);
+    QueryStamp.resize(t + 1, 0);
+    Replaced.resize(t + 1, 0);
+  }
+  else
+  {
+    Grid.Remove(t, Boxes[t]);
+  }
+  Boxes[t] = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+  Grid.Insert(t, Boxes[t]);
+}
+
+bool EditableMesh::StaysClear(const std::vector<std::array<int, 3>>& ids,
+  const std::vector<std::array<Vec3, 3>>& corners,
+  const std::vector<int>& replaced)
+{
+  ++ReplacedStamp;
+  for (int t : replaced)
+  {
+    Replaced[t] = ReplacedStamp;
+  }
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    const Box box = TriangleBox(corners[i]);
+    bool hit = false;
+    Grid.Query(box,
+      QueryStamp,
+      QueryCounter,
+      [&](int g)
+      {
+        if (hit || Replaced[g] == ReplacedStamp || !box.Overlaps(Boxes[g]))
+        {
+          return;
+        }
+        const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
+        hit = TrianglesIntersect(ids[i], corners[i], T[g], q);
+      });
+    for (size_t j = i + 1; j < ids.size() && !hit; ++j)
+    {
+      hit = TrianglesIntersect(ids[i], corners[i], ids[j], corners[j]);
+    }
+    if (hit)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+int EditableMesh::Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const
+{
+  Vec3 patchNormal;
+  const VirtualGeometry::Location at = Geometry.Project(x, hint, p, patchNormal);
+  n = Geometry.FrameNormal(at);
+  return at.Triangle;
+}
+
+int EditableMesh::AddVertex(const Vec3& x, int hint)
+{
+  Vec3 p, n;
+  const int h = this->Place(x, hint, p, n);
+  X.push_back(p);
+  Normal.push_back(n);
+  Hint.push_back(h);
+  VertexDead.push_back(0);
+  Star.emplace_back();
+  Mark.push_back(0);
+  return static_cast<int>(X.size() - 1);
+}
+
+bool EditableMesh::EdgeTriangles(int a, int b, int& t1, int& c, int& t2, int& d) const
+{
+  t1 = t2 = c = d = -1;
+  for (int t : Star[a])
+  {
+    const auto& f = T[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (f[k] == a && f[(k + 1) % 3] == b)
+      {
+        t1 = t;
+        c = f[(k + 2) % 3];
+      }
+      else if (f[k] == b && f[(k + 1) % 3] == a)
+      {
+        t2 = t;
+        d = f[(k + 2) % 3];
+      }
+    }
+  }
+  return t1 >= 0 && t2 >= 0;
+}
+
+bool EditableMesh::Faces(const Vec3& a,
+  const Vec3& b,
+  const Vec3& c,
+  int ia,
+  int ib,
+  int ic,
+  double cosMaxTurn) const
+{
+  // A triangle is unfolded when it faces the way the surface does at its corners.
+  const Vec3 n = AreaVector(a, b, c);
+  const double nn = Norm(n);
+  if (!(nn > 1e-12 * (Norm2(b - a) + Norm2(c - a))))
+  {
+    return false;
+  }
+  const Vec3 surface = Normalized(Normal[ia] + Normal[ib] + Normal[ic]);
+  return Dot(n, surface) >= cosMaxTurn * nn;
+}
+
+bool EditableMesh::StarStaysValid(int v,
+  const Vec3& x,
+  int skip1,
+  int skip2,
+  double cosMaxTurn) const
+{
+  for (int t : Star[v])
+  {
+    if (t == skip1 || t == skip2)
+    {
+      continue;
+    }
+    Vec3 c[3] = { X[T[t][0]], X[T[t][1]], X[T[t][2]] };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (T[t][k] == v)
+      {
+        c[k] = x;
+      }
+    }
+    if (!Faces(c[0], c[1], c[2], T[t][0], T[t][1], T[t][2], cosMaxTurn))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool EditableMesh::Flip(int a, int b, double cosMaxTurn)
+{
+  int t1, c, t2, d;
+  if (!EdgeTriangles(a, b, t1, c, t2, d) || c == d || Star[a].size() <= 3 || Star[b].size() <= 3)
+  {
+    return false;
+  }
+  for (int t : Star[c])
+  {
+    const auto& f = T[t];
+    if (f[0] == d || f[1] == d || f[2] == d)
+    {
+      return false; // cd is an edge already
+    }
+  }
+  if (!Faces(X[a], X[d], X[c], a, d, c, cosMaxTurn) ||
+    !Faces(X[b], X[c], X[d], b, c, d, cosMaxTurn))
+  {
+    return false;
+  }
+  if (!StaysClear(
+        { { a, d, c }, { b, c, d } }, { { X[a], X[d], X[c] }, { X[b], X[c], X[d] } }, { t1, t2 }))
+  {
+    return false;
+  }
+  T[t1] = { a, d, c };
+  T[t2] = { b, c, d };
+  Reindex(t1);
+  Reindex(t2);
+  Star[a].erase(std::find(Star[a].begin(), Star[a].end(), t2));
+  Star[b].erase(std::find(Star[b].begin(), Star[b].end(), t1));
+  Star[c].push_back(t2);
+  Star[d].push_back(t1);
+  return true;
+}
+
+int EditableMesh::Split(int a, int b)
+{
+  int t1, c, t2, d;
+  if (!EdgeTriangles(a, b, t1, c, t2, d))
+  {
+    return -1;
+  }
+  Vec3 p, n;
+  const int hint = this->Place((X[a] + X[b]) * 0.5, Hint[a], p, n);
+  const int nv = static_cast<int>(X.size());
+  if (!StaysClear({ { a, nv, c }, { b, nv, d }, { nv, b, c }, { nv, a, d } },
+        { { X[a], p, X[c] }, { X[b], p, X[d] }, { p, X[b], X[c] }, { p, X[a], X[d] } },
+        { t1, t2 }))
+  {
+    return -1;
+  }
+  X.push_back(p);
+  Normal.push_back(n);
+  Hint.push_back(hint);
+  VertexDead.push_back(0);
+  Star.emplace_back();
+  Mark.push_back(0);
+  const int v = nv;
+  const int t3 = static_cast<int>(T.size()), t4 = t3 + 1;
+  T[t1] = { a, v, c };
+  T[t2] = { b, v, d };
+  T.push_back({ v, b, c });
+  T.push_back({ v, a, d });
+  Dead.push_back(0);
+  Dead.push_back(0);
+  for (int t : { t1, t2, t3, t4 })
+  {
+    Reindex(t);
+  }
+  std::replace(Star[a].begin(), Star[a].end(), t2, t4);
+  std::replace(Star[b].begin(), Star[b].end(), t1, t3);
+  Star[c].push_back(t3);
+  Star[d].push_back(t4);
+  Star[v] = { t1, t2, t3, t4 };
+  return v;
+}
+
+bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
+{
+  int t1, c, t2, d;
+  if (!EdgeTriangles(a, b, t1, c, t2, d) || c == d)
+  {
+    return false;
+  }
+  // Link condition: a and b share exactly the neighbours c and d.
+  std::vector<int> nb;
+  Neighbours(b, nb);
+  ++Stamp;
+  for (int t : Star[a])
+  {
+    for (int v : T[t])
+    {
+      Mark[v] = Stamp;
+    }
+  }
+  int common = 0;
+  for (int v : nb)
+  {
+    common += v != a && Mark[v] == Stamp;
+  }
+  if (common != 2 || Star[c].size() <= 3 || Star[d].size() <= 3)
+  {
+    return false;
+  }
+  Vec3 p, n;
+  const int hint = this->Place(x, Hint[a], p, n);
+  const Vec3 normalA = Normal[a], normalB = Normal[b];
+  Normal[a] = Normal[b] = n;
+  const bool valid =
+    StarStaysValid(a, p, t1, t2, cosMaxTurn) && StarStaysValid(b, p, t1, t2, cosMaxTurn);
+  Normal[a] = normalA;
+  Normal[b] = normalB;
+  if (!valid)
+  {
+    return false;
+  }
+  {
+    std::vector<std::array<int, 3>> ids;
+    std::vector<std::array<Vec3, 3>> corners;
+    std::vector<int> replaced;
+    for (int v : { a, b })
+    {
+      for (int t : Star[v])
+      {
+        replaced.push_back(t);
+        if (t == t1 || t == t2)
+        {
+          continue;
+        }
+        std::array<int, 3> f = T[t];
+        std::array<Vec3, 3> c3;
+        for (int k = 0; k < 3; ++k)
+        {
+          if (f[k] == b)
+          {
+            f[k] = a;
+          }
+          c3[k] = f[k] == a ? p : X[f[k]];
+        }
+        ids.push_back(f);
+        corners.push_back(c3);
+      }
+    }
+    if (!StaysClear(ids, corners, replaced))
+    {
+      return false;
+    }
+  }
+  for (int t : { t1, t2 })
+  {
+    Unindex(t);
+    Dead[t] = 1;
+    for (int v : T[t])
+    {
+      auto& s = Star[v];
+      s.erase(std::remove(s.begin(), s.end(), t), s.end());
+    }
+  }
+  for (int t : Star[b])
+  {
+    for (int& v : T[t])
+    {
+      if (v == b)
+      {
+        v = a;
+      }
+    }
+    Star[a].push_back(t);
+  }
+  Star[b].clear();
+  VertexDead[b] = 1;
+  X[a] = p;
+  Normal[a] = n;
+  Hint[a] = hint;
+  for (int t : Star[a])
+  {
+    Reindex(t);
+  }
+  return true;
+}
+
+bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn)
+{
+  Vec3 p, n;
+  const int hint = this->Place(x, Hint[v], p, n);
+  const Vec3 old = Normal[v];
+  Normal[v] = n;
+  if (!StarStaysValid(v, p, -1, -1, cosMaxTurn))
+  {
+    Normal[v] = old;
+    return false;
+  }
+  {
+    std::vector<std::array<int, 3>> ids;
+    std::vector<std::array<Vec3, 3>> corners;
+    for (int t : Star[v])
+    {
+      std::array<Vec3, 3> c3;
+      for (int k = 0; k < 3; ++k)
+      {
+        c3[k] = T[t][k] == v ? p : X[T[t][k]];
+      }
+      ids.push_back(T[t]);
+      corners.push_back(c3);
+    }
+    if (!StaysClear(ids, corners, Star[v]))
+    {
+      Normal[v] = old;
+      return false;
+    }
+  }
+  X[v] = p;
+  Normal[v] = n;
+  Hint[v] = hint;
+  for (int t : Star[v])
+  {
+    Reindex(t);
+  }
+  return true;
+}
+
+void EditableMesh::Restore(int v, const Vec3& x, const Vec3& normal, int hint)
+{
+  X[v] = x;
+  Normal[v] = normal;
+  Hint[v] = hint;
+  for (int t : Star[v])
+  {
+    Reindex(t);
+  }
+}
+
+void EditableMesh::Neighbours(int v, std::vector<int>& out) const
+{
+  out.clear();
+  ++Stamp;
+  Mark[v] = Stamp;
+  for (int t : Star[v])
+  {
+    for (int u : T[t])
+    {
+      if (Mark[u] != Stamp)
+      {
+        Mark[u] = Stamp;
+        out.push_back(u);
+      }
+    }
+  }
+}
+
+std::vector<std::array<int, 3>> EditableMesh::LiveTriangles() const
+{
+  std::vector<std::array<int, 3>> out;
+  out.reserve(T.size());
+  for (size_t t = 0; t < T.size(); ++t)
+  {
+    if (!Dead[t])
+    {
+      out.push_back(T[t]);
+    }
+  }
+  return out;
+}
+}

@@ -1,0 +1,90 @@
+// A closed triangle mesh whose vertices live on a virtual geometry and which can be edited
+// locally (private to the module): edge flips, splits and collapses, and vertex moves, each
+// checked so that the mesh stays a 2-manifold without folded triangles. The remesher's quality
+// improvement is written in terms of these operations.
+#ifndef RAEditableMesh_h
+#define RAEditableMesh_h
+
+#include "RAVirtualGeometry.h"
+
+#include <array>
+#include <vector>
+
+namespace ra
+{
+class EditableMesh
+{
+public:
+  EditableMesh(const VirtualGeometry& geometry,
+    std::vector<Vec3> points,
+    std::vector<std::array<int, 3>> triangles);
+
+  int AddVertex(const Vec3& x, int hint);
+
+  /// Edge (a, b): the triangle holding the directed edge a->b and the one holding b->a, with their
+  /// far corners. False if the edge is not an inner edge of the mesh.
+  bool EdgeTriangles(int a, int b, int& t1, int& c, int& t2, int& d) const;
+
+  /// Replaces edge ab by cd. Refused when cd exists already, a or b would keep fewer than three
+  /// neighbours, or a new triangle would face more than acos(\a cosMaxTurn) away from the
+  /// surface (the virtual geometry's normals at its corners); the same rule guards every edit.
+  bool Flip(int a, int b, double cosMaxTurn);
+  /// Inserts a vertex on edge ab, on the virtual geometry near its midpoint. Returns it, or -1.
+  int Split(int a, int b);
+  /// Merges b into a, moved to \a x (projected). Refused unless the link condition holds and no
+  /// triangle of the stars folds or turns more than \a maxTurn.
+  bool Collapse(int a, int b, const Vec3& x, double cosMaxTurn);
+  /// Moves v to the virtual geometry's point nearest \a x; refused when a triangle of its star
+  /// would turn more than \a maxTurn.
+  bool Move(int v, const Vec3& x, double cosMaxTurn);
+
+  /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
+  bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)
+    const;
+  /// Puts v back where an earlier Move found it (no projection, no checks).
+  void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
+
+  /// Distinct neighbours of v, in no particular order.
+  void Neighbours(int v, std::vector<int>& out) const;
+  /// Live triangles, compacted.
+  std::vector<std::array<int, 3>> LiveTriangles() const;
+
+  std::vector<Vec3> X;      ///< vertex positions (on the virtual geometry)
+  std::vector<Vec3> Normal; ///< the geometry's frame normals (VirtualGeometry::FrameNormal)
+  std::vector<int> Hint;    ///< flat triangle of each vertex's location
+  std::vector<std::array<int, 3>> T;
+  std::vector<char> Dead, VertexDead;
+  std::vector<std::vector<int>> Star; ///< triangles around each vertex
+
+  Vec3 FaceNormal(int t) const
+  {
+    return Normalized(AreaVector(X[T[t][0]], X[T[t][1]], X[T[t][2]]));
+  }
+
+private:
+  /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
+  int Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const;
+
+  /// Would moving v to x keep every triangle of its star (but \a skip1, \a skip2) unfolded?
+  bool StarStaysValid(int v, const Vec3& x, int skip1, int skip2, double cosMaxTurn) const;
+
+  /// Would the triangles \a ids at \a corners, replacing \a replaced, stay clear of every other
+  /// triangle and of each other?
+  bool StaysClear(const std::vector<std::array<int, 3>>& ids,
+    const std::vector<std::array<Vec3, 3>>& corners,
+    const std::vector<int>& replaced);
+  /// Keeps the spatial index current after triangle t changed (or was born).
+  void Reindex(int t);
+  void Unindex(int t);
+
+  const VirtualGeometry& Geometry;
+  TriangleGrid Grid; ///< of the live triangles, for the self-intersection checks
+  std::vector<Box> Boxes;
+  std::vector<uint32_t> QueryStamp, Replaced;
+  uint32_t QueryCounter = 0, ReplacedStamp = 0;
+  mutable std::vector<uint32_t> Mark;
+  mutable uint32_t Stamp = 0;
+};
+}
+
+#endif

@@ -1,0 +1,338 @@
+#include "RAMeshImprovement.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ra
+{
+namespace
+{
+constexpr double Degrees = 180.0 / M_PI;
+
+/// Smallest and largest angle of a triangle, degrees.
+std::pair<double, double> AngleRange(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const auto t = Angles(a, b, c);
+  return { Degrees * std::min({ t[0], t[1], t[2] }), Degrees * std::max({ t[0], t[1], t[2] }) };
+}
+
+class Improver
+{
+public:
+  Improver(EditableMesh& mesh, const ImprovementOptions& o)
+    : M(mesh)
+    , O(o)
+  {
+  }
+
+  /// >= 1 when the triangle is within the bounds; lower is worse.
+  double Score(const Vec3& a, const Vec3& b, const Vec3& c) const
+  {
+    const auto r = AngleRange(a, b, c);
+    return std::min(r.first / O.MinimumAngle, (180.0 - r.second) / (180.0 - O.MaximumAngle));
+  }
+  double Score(int t) const
+  {
+    const auto& f = M.T[t];
+    // A triangle facing away from the surface is the worst there is.
+    if (!M.Faces(M.X[f[0]], M.X[f[1]], M.X[f[2]], f[0], f[1], f[2], 0.0))
+    {
+      return -1.0;
+    }
+    return Score(M.X[f[0]], M.X[f[1]], M.X[f[2]]);
+  }
+
+  /// Worst score of v's star with v at x.
+  double StarScore(int v, const Vec3& x) const
+  {
+    double worst = HUGE_VAL;
+    for (int t : M.Star[v])
+    {
+      Vec3 c[3] = { M.X[M.T[t][0]], M.X[M.T[t][1]], M.X[M.T[t][2]] };
+      for (int k = 0; k < 3; ++k)
+      {
+        if (M.T[t][k] == v)
+        {
+          c[k] = x;
+        }
+      }
+      worst = std::min(worst, Score(c[0], c[1], c[2]));
+    }
+    return worst;
+  }
+
+  template<typename F>
+  void ForEachEdge(F&& f)
+  {
+    const size_t n = M.T.size();
+    for (size_t t = 0; t < n; ++t)
+    {
+      if (M.Dead[t])
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = M.T[t][k], b = M.T[t][(k + 1) % 3];
+        if (a < b)
+        {
+          f(a, b);
+        }
+        if (M.Dead[t])
+        {
+          break;
+        }
+      }
+    }
+  }
+
+  void SplitLong()
+  {
+    const double hi2 = std::pow(4.0 / 3.0 * O.EdgeLength, 2);
+    std::vector<std::pair<int, int>> edges;
+    ForEachEdge(
+      [&](int a, int b)
+      {
+        if (Norm2(M.X[a] - M.X[b]) > hi2)
+        {
+          edges.push_back({ a, b });
+        }
+      });
+    for (const auto& e : edges)
+    {
+      if (Norm2(M.X[e.first] - M.X[e.second]) > hi2)
+      {
+        M.Split(e.first, e.second);
+      }
+    }
+  }
+
+  void CollapseShort()
+  {
+    const double lo2 = std::pow(0.8 * O.EdgeLength, 2), hi2 = std::pow(4.0 / 3.0 * O.EdgeLength, 2);
+    std::vector<std::pair<int, int>> edges;
+    ForEachEdge(
+      [&](int a, int b)
+      {
+        if (Norm2(M.X[a] - M.X[b]) < lo2)
+        {
+          edges.push_back({ a, b });
+        }
+      });
+    std::vector<int> nb;
+    for (const auto& e : edges)
+    {
+      const int a = e.first, b = e.second;
+      if (M.VertexDead[a] || M.VertexDead[b] || Norm2(M.X[a] - M.X[b]) >= lo2)
+      {
+        continue;
+      }
+      const Vec3 mid = (M.X[a] + M.X[b]) * 0.5;
+      bool tooLong = false;
+      for (int v : { a, b })
+      {
+        M.Neighbours(v, nb);
+        for (int u : nb)
+        {
+          tooLong = tooLong || Norm2(M.X[u] - mid) > hi2;
+        }
+      }
+      if (!tooLong)
+      {
+        M.Collapse(a, b, mid, std::cos(30.0 / Degrees));
+      }
+    }
+  }
+
+  int Valence(int v) const { return static_cast<int>(M.Star[v].size()); }
+
+  void FlipForValence()
+  {
+    std::vector<std::pair<int, int>> edges;
+    ForEachEdge([&](int a, int b) { edges.push_back({ a, b }); });
+    for (const auto& e : edges)
+    {
+      const int a = e.first, b = e.second;
+      int t1, c, t2, d;
+      if (M.VertexDead[a] || M.VertexDead[b] || !M.EdgeTriangles(a, b, t1, c, t2, d))
+      {
+        continue;
+      }
+      auto dev = [](int v) { return std::abs(v - 6); };
+      const int before = dev(Valence(a)) + dev(Valence(b)) + dev(Valence(c)) + dev(Valence(d));
+      const int after =
+        dev(Valence(a) - 1) + dev(Valence(b) - 1) + dev(Valence(c) + 1) + dev(Valence(d) + 1);
+      if (after >= before)
+      {
+        continue;
+      }
+      const double old = std::min(Score(t1), Score(t2));
+      const double now = std::min(Score(M.X[a], M.X[d], M.X[c]), Score(M.X[b], M.X[c], M.X[d]));
+      if (now >= std::min(old, 1.0))
+      {
+        M.Flip(a, b, std::cos(20.0 / Degrees));
+      }
+    }
+  }
+
+  Vec3 TangentialCentroid(int v, std::vector<int>& nb) const
+  {
+    M.Neighbours(v, nb);
+    Vec3 c;
+    for (int u : nb)
+    {
+      c += M.X[u];
+    }
+    c = c / static_cast<double>(std::max<size_t>(nb.size(), 1));
+    const Vec3 d = c - M.X[v];
+    const Vec3& n = M.Normal[v];
+    return M.X[v] + d - n * Dot(d, n);
+  }
+
+  void Smooth()
+  {
+    std::vector<int> nb;
+    for (size_t v = 0; v < M.X.size(); ++v)
+    {
+      if (!M.VertexDead[v] && !M.Star[v].empty())
+      {
+        M.Move(static_cast<int>(v),
+          TangentialCentroid(static_cast<int>(v), nb),
+          std::cos(45.0 / Degrees));
+      }
+    }
+  }
+
+  /// One round of repairs on the triangles outside the bounds; returns how many were bad.
+  int Repair()
+  {
+    std::vector<int> bad;
+    for (size_t t = 0; t < M.T.size(); ++t)
+    {
+      if (!M.Dead[t] && Score(static_cast<int>(t)) < 1.0)
+      {
+        bad.push_back(static_cast<int>(t));
+      }
+    }
+    std::vector<int> nb;
+    for (int t : bad)
+    {
+      if (M.Dead[t] || Score(t) >= 1.0)
+      {
+        continue;
+      }
+      const auto f = M.T[t];
+      const auto angle = Angles(M.X[f[0]], M.X[f[1]], M.X[f[2]]);
+      const int big =
+        static_cast<int>(std::max_element(angle.begin(), angle.end()) - angle.begin());
+      const int small =
+        static_cast<int>(std::min_element(angle.begin(), angle.end()) - angle.begin());
+      // 1. Flip the edge opposite the largest angle if that improves the pair.
+      {
+        const int a = f[(big + 1) % 3], b = f[(big + 2) % 3];
+        int t1, c, t2, d;
+        if (M.EdgeTriangles(a, b, t1, c, t2, d))
+        {
+          const double old = std::min(Score(t1), Score(t2));
+          const double now = std::min(Score(M.X[a], M.X[d], M.X[c]), Score(M.X[b], M.X[c], M.X[d]));
+          if (now > old && M.Flip(a, b, std::cos(25.0 / Degrees)))
+          {
+            continue;
+          }
+        }
+      }
+      // 2. Move a corner to where its star is best.
+      bool moved = false;
+      for (int k = 0; k < 3 && !moved; ++k)
+      {
+        const int v = f[k];
+        const double current = StarScore(v, M.X[v]);
+        const Vec3 target = TangentialCentroid(v, nb);
+        for (double step : { 1.0, 0.5, 0.25 })
+        {
+          const Vec3 x = M.X[v] + (target - M.X[v]) * step;
+          if (StarScore(v, x) > current + 1e-6)
+          {
+            const Vec3 old = M.X[v], oldNormal = M.Normal[v];
+            const int oldHint = M.Hint[v];
+            if (M.Move(v, x, std::cos(45.0 / Degrees)) && StarScore(v, M.X[v]) > current + 1e-6)
+            {
+              moved = true;
+              break;
+            }
+            // Projection made it worse: undo exactly.
+            M.Restore(v, old, oldNormal, oldHint);
+          }
+        }
+      }
+      if (moved || M.Dead[t])
+      {
+        continue;
+      }
+      // 3. A needle: collapse its shortest edge when that leaves a better neighbourhood.
+      {
+        const int a = f[(small + 1) % 3], b = f[(small + 2) % 3];
+        const Vec3 mid = (M.X[a] + M.X[b]) * 0.5;
+        const double shortest = Distance(M.X[a], M.X[b]);
+        const double longest = Distance(M.X[f[(big + 1) % 3]], M.X[f[(big + 2) % 3]]);
+        if (shortest < 0.6 * longest && M.Collapse(a, b, mid, std::cos(35.0 / Degrees)))
+        {
+          continue;
+        }
+      }
+      // 4. A cap: split the edge opposite the largest angle.
+      if (angle[big] * Degrees > O.MaximumAngle)
+      {
+        const int a = f[(big + 1) % 3], b = f[(big + 2) % 3];
+        const int v = M.Split(a, b);
+        if (v >= 0)
+        {
+          // Settle the new vertex among its neighbours.
+          M.Move(v, TangentialCentroid(v, nb), std::cos(45.0 / Degrees));
+        }
+      }
+    }
+    return static_cast<int>(bad.size());
+  }
+
+  EditableMesh& M;
+  const ImprovementOptions& O;
+};
+}
+
+int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle)
+{
+  int bad = 0;
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    if (!mesh.Dead[t])
+    {
+      const auto r = AngleRange(mesh.X[mesh.T[t][0]], mesh.X[mesh.T[t][1]], mesh.X[mesh.T[t][2]]);
+      bad += r.first < minimumAngle || r.second > maximumAngle;
+    }
+  }
+  return bad;
+}
+
+int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
+{
+  Improver improver(mesh, options);
+  for (int i = 0; i < options.Iterations; ++i)
+  {
+    improver.SplitLong();
+    improver.CollapseShort();
+    improver.FlipForValence();
+    improver.Smooth();
+  }
+  int best = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+  int stale = 0;
+  for (int round = 0; round < options.RepairRounds && best > 0 && stale < 4; ++round)
+  {
+    improver.Repair();
+    const int now = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+    stale = now < best ? 0 : stale + 1;
+    best = std::min(best, now);
+  }
+  return CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+}
+}

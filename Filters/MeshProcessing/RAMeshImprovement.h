@@ -1,0 +1,27 @@
+// Quality improvement of a mesh on a virtual geometry (paper §5.2, after the advancing front;
+// private to the module): edge lengths toward a target, valence-driven flips, tangential
+// smoothing, then repairs aimed at the triangles outside the angle bounds.
+#ifndef RAMeshImprovement_h
+#define RAMeshImprovement_h
+
+#include "RAEditableMesh.h"
+
+namespace ra
+{
+struct ImprovementOptions
+{
+  double EdgeLength = 1;
+  double MinimumAngle = 30; ///< degrees
+  double MaximumAngle = 120;
+  int Iterations = 6; ///< rounds of split / collapse / flip / smooth
+  int RepairRounds = 40;
+};
+
+/// Improves \a mesh in place; returns the number of triangles still outside the angle bounds.
+int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options);
+
+/// Triangles of \a mesh outside the angle bounds.
+int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle);
+}
+
+#endif

@@ -1,0 +1,93 @@
+// vtkRAAdvancingFrontRemeshing on surfaces with known answers (issue 4): every angle within
+// [30, 120] degrees, closed and manifold without self-intersections, genus and volume kept, the
+// front completing without the fallback; and its bad inputs.
+#include "RAMeshFixtures.h"
+
+#include "vtkRAAdvancingFrontRemeshing.h"
+
+#include "vtkPlaneSource.h"
+
+namespace
+{
+struct Remeshed
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  std::vector<std::string> Errors, Warnings;
+  bool FrontCompleted = false;
+};
+
+Remeshed Remesh(vtkPolyData* input, double edgeLength)
+{
+  vtkNew<vtkRAAdvancingFrontRemeshing> r;
+  vtkNew<ratest::MessageLog> log;
+  log->Watch(r);
+  r->SetInputData(input);
+  r->SetTargetEdgeLength(edgeLength);
+  r->Update();
+  return { r->GetOutput(), log->Errors, log->Warnings, r->GetAdvancingFrontCompleted() };
+}
+
+void ExpectVRReady(vtkPolyData* input, double edgeLength, int genus, const std::string& what)
+{
+  Remeshed r = Remesh(input, edgeLength);
+  ASSERT_TRUE(r.Errors.empty()) << what << ": " << r.Errors[0];
+  EXPECT_TRUE(r.FrontCompleted) << what << ": the advancing front fell back";
+  const auto q = ratest::Measure(r.Output, input);
+  const auto before = ratest::Measure(input);
+  ratest::ExpectClosedManifold(q, genus, what);
+  EXPECT_GE(q.MinAngle, 30.0) << what;
+  EXPECT_LE(q.MaxAngle, 120.0) << what;
+  EXPECT_NEAR(q.Volume, before.Volume, 0.01 * before.Volume) << what;
+  EXPECT_LT(q.Hausdorff, 0.1 * edgeLength) << what;
+  std::cout << what << ": " << q.Faces << " faces, angles [" << q.MinAngle << ", " << q.MaxAngle
+            << "], Hausdorff " << q.Hausdorff << " mm\n";
+}
+}
+
+TEST(AdvancingFrontRemeshing, SphereAtSeveralSizes)
+{
+  auto sphere = ratest::Sphere(10.0, 40);
+  for (double h : { 2.0, 1.0, 0.5 })
+  {
+    ExpectVRReady(sphere, h, 0, "sphere, h = " + std::to_string(h));
+  }
+}
+
+TEST(AdvancingFrontRemeshing, TorusKeepsItsGenus)
+{
+  ExpectVRReady(ratest::Torus(10.0, 3.0, 60), 0.8, 1, "torus");
+}
+
+TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)
+{
+  auto sphere = ratest::Sphere(10.0, 40);
+  vtkNew<vtkRAAdvancingFrontRemeshing> r;
+  r->SetInputData(sphere);
+  r->SetTargetNumberOfFaces(5000);
+  r->Update();
+  const vtkIdType faces = r->GetOutput()->GetNumberOfPolys();
+  EXPECT_GT(faces, 4000);
+  EXPECT_LT(faces, 6000);
+}
+
+TEST(AdvancingFrontRemeshing, BadInputsAreErrors)
+{
+  auto expectError = [](vtkPolyData* mesh, double h, const std::string& words)
+  {
+    Remeshed r = Remesh(mesh, h);
+    ASSERT_FALSE(r.Errors.empty()) << words;
+    EXPECT_NE(r.Errors[0].find(words), std::string::npos) << r.Errors[0];
+    EXPECT_EQ(r.Output->GetNumberOfPolys(), 0);
+  };
+  vtkNew<vtkPlaneSource> plane;
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  expectError(triangles->GetOutput(), 0.1, "open");
+  expectError(ratest::Sphere(1.0, 20), 5.0, "too large");
+  auto nan = ratest::Sphere(1, 10);
+  nan->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
+  expectError(nan, 0.1, "NaN");
+  vtkNew<vtkPolyData> empty;
+  expectError(empty, 0.1, "no triangles");
+}

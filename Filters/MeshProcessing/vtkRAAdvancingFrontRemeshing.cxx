@@ -1,0 +1,126 @@
+#include "vtkRAAdvancingFrontRemeshing.h"
+
+#include "RAAdvancingFront.h"
+#include "RAEditableMesh.h"
+#include "RAIndexedMesh.h"
+#include "RAMeshImprovement.h"
+#include "RAVirtualGeometry.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(vtkRAAdvancingFrontRemeshing);
+
+int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->AdvancingFrontCompleted = false;
+  this->FrontTriangles = 0;
+  this->RemainingBadTriangles = 0;
+  this->EffectiveEdgeLength = 0;
+  ra::IndexedMesh mesh;
+  const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Cannot remesh: " << problem << ".");
+    return 0;
+  }
+  if (mesh.MergedPoints > 0 || mesh.DroppedTriangles > 0)
+  {
+    vtkWarningMacro("Merged " << mesh.MergedPoints << " duplicate points and dropped "
+                              << mesh.DroppedTriangles << " triangles with a repeated corner.");
+  }
+  double area = 0, edges = 0;
+  for (const auto& t : mesh.Triangles)
+  {
+    const ra::Vec3 &a = mesh.Points[t[0]], &b = mesh.Points[t[1]], &c = mesh.Points[t[2]];
+    area += 0.5 * ra::Norm(ra::AreaVector(a, b, c));
+    edges += ra::Distance(a, b) + ra::Distance(b, c) + ra::Distance(c, a);
+  }
+  double h = this->TargetEdgeLength;
+  if (h <= 0 && this->TargetNumberOfFaces > 0)
+  {
+    h = std::sqrt(4.0 * area / (std::sqrt(3.0) * static_cast<double>(this->TargetNumberOfFaces)));
+  }
+  if (h <= 0)
+  {
+    h = edges / (3.0 * mesh.Triangles.size());
+  }
+  // A closed surface needs a few triangles across its smallest dimension.
+  if (!(h > 0) || area / (std::sqrt(3.0) / 4.0 * h * h) < 20)
+  {
+    vtkErrorMacro("The target edge length " << h << " mm is too large for a surface of area "
+                                            << area << " mm^2 (fewer than 20 triangles).");
+    return 0;
+  }
+  this->EffectiveEdgeLength = h;
+
+  // Large input triangles (the caps and slivers of a reconstruction) would make large patches:
+  // bisect them to the target size first (the surface is unchanged).
+  ra::RefineLongEdges(mesh, h);
+  ra::VirtualGeometry geometry;
+  geometry.Build(mesh.Points, mesh.Triangles, h);
+  this->UpdateProgress(0.1);
+
+  std::vector<ra::Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  std::string why;
+  bool completed = ra::AdvancingFrontTriangulation(geometry, h, points, triangles, why);
+  if (completed)
+  {
+    ra::IndexedMesh check;
+    const std::string invalid =
+      ra::ImportTriangleMesh(ra::ExportTriangleMesh(points, triangles), true, check);
+    completed = invalid.empty();
+    why = invalid;
+  }
+  this->FrontTriangles = static_cast<vtkIdType>(triangles.size());
+  this->AdvancingFrontCompleted = completed;
+  if (!completed)
+  {
+    vtkWarningMacro("The advancing front did not complete (" << why << ", " << triangles.size()
+                                                             << " triangles); remeshing the "
+                                                                "input by local operations.");
+    points = mesh.Points;
+    triangles = mesh.Triangles;
+  }
+  this->UpdateProgress(0.5);
+
+  ra::EditableMesh editable(geometry, std::move(points), std::move(triangles));
+  ra::ImprovementOptions options;
+  options.EdgeLength = h;
+  options.MinimumAngle = this->MinimumAngle;
+  options.MaximumAngle = this->MaximumAngle;
+  options.Iterations =
+    completed ? std::min(this->ImprovementIterations, 3) : std::max(this->ImprovementIterations, 8);
+  this->RemainingBadTriangles = ra::ImproveMesh(editable, options);
+
+  output->ShallowCopy(ra::ExportTriangleMesh(editable.X, editable.LiveTriangles()));
+  vtkNew<vtkDoubleArray> length;
+  length->SetName("TargetEdgeLength");
+  length->InsertNextValue(h);
+  output->GetFieldData()->AddArray(length);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TargetNumberOfFaces: " << this->TargetNumberOfFaces << "\n";
+  os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
+  os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
+  os << indent << "ImprovementIterations: " << this->ImprovementIterations << "\n";
+  os << indent << "AdvancingFrontCompleted: " << this->AdvancingFrontCompleted << "\n";
+  os << indent << "EffectiveEdgeLength: " << this->EffectiveEdgeLength << "\n";
+  os << indent << "FrontTriangles: " << this->FrontTriangles << "\n";
+  os << indent << "RemainingBadTriangles: " << this->RemainingBadTriangles << "\n";
+}

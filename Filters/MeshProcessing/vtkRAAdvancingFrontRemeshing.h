@@ -1,0 +1,99 @@
+/**
+ * \class vtkRAAdvancingFrontRemeshing
+ * \brief Remeshes a closed surface into well-shaped triangles of a target size, with points on a
+ * smooth "virtual geometry" over the input (paper §5.2).
+ *
+ * 1. Virtual geometry: one quartic Bézier patch per input triangle from the vertex positions and
+ *    normals (neighbouring patches share their edges; tangent planes agree along them).
+ * 2. Advancing front: a seed triangle at an arbitrary point; a front of mesh edges (shortest
+ *    first) grows triangles toward TargetEdgeLength, each new point placed on the virtual
+ *    geometry. A front edge closes against a neighbouring front edge when the angle between them
+ *    is small, or connects to a nearby front vertex (which splits the front in two, or merges two
+ *    fronts); a candidate triangle is taken only if it crosses no front edge and covers no front
+ *    vertex. The mesh is complete when the front is empty.
+ * 3. Quality improvement on the virtual geometry: edge splits and collapses toward the target
+ *    length, valence-driven flips, tangential smoothing; then repairs aimed at the triangles
+ *    outside [MinimumAngle, MaximumAngle] (angle-improving flips, smoothing of their vertices,
+ *    collapse of slivers, splits of caps) until none is left or no repair helps.
+ *
+ * If the front cannot complete (it never failed on the project's data; the count is reported in
+ * GetAdvancingFrontCompleted), the improvement runs on the input itself, which still gives a
+ * valid mesh, and a warning says so.
+ *
+ * Input: a closed, 2-manifold, consistently oriented triangle mesh (the output of the
+ * reconstruction or of vtkRAQuadricSimplification); anything else is an error. Point and cell
+ * data are not carried over.
+ */
+#ifndef vtkRAAdvancingFrontRemeshing_h
+#define vtkRAAdvancingFrontRemeshing_h
+
+#include "RapidAnatomyFiltersMeshProcessingModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class RAPIDANATOMYFILTERSMESHPROCESSING_EXPORT vtkRAAdvancingFrontRemeshing
+  : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRAAdvancingFrontRemeshing* New();
+  vtkTypeMacro(vtkRAAdvancingFrontRemeshing, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Edge length to aim at, mm. 0 (default): from TargetNumberOfFaces, or else the input's mean
+  /// edge length.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// Face count to aim at when TargetEdgeLength is 0 (the edge length of equilateral triangles
+  /// of that count covering the input's area). 0 (default): not used.
+  vtkSetClampMacro(TargetNumberOfFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(TargetNumberOfFaces, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Angle bounds the improvement works toward, degrees. Defaults 30 and 120.
+  vtkSetClampMacro(MinimumAngle, double, 0.0, 60.0);
+  vtkGetMacro(MinimumAngle, double);
+  vtkSetClampMacro(MaximumAngle, double, 60.0, 180.0);
+  vtkGetMacro(MaximumAngle, double);
+  ///@}
+
+  ///@{
+  /// Rounds of the length/valence/smoothing improvement. Default 6.
+  vtkSetClampMacro(ImprovementIterations, int, 0, 100);
+  vtkGetMacro(ImprovementIterations, int);
+  ///@}
+
+  ///@{
+  /// Summary of the last update.
+  vtkGetMacro(AdvancingFrontCompleted, bool);
+  vtkGetMacro(EffectiveEdgeLength, double);
+  vtkGetMacro(FrontTriangles, vtkIdType);
+  vtkGetMacro(RemainingBadTriangles, vtkIdType);
+  ///@}
+
+protected:
+  vtkRAAdvancingFrontRemeshing() = default;
+  ~vtkRAAdvancingFrontRemeshing() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetEdgeLength = 0.0;
+  vtkIdType TargetNumberOfFaces = 0;
+  double MinimumAngle = 30.0;
+  double MaximumAngle = 120.0;
+  int ImprovementIterations = 6;
+
+  bool AdvancingFrontCompleted = false;
+  double EffectiveEdgeLength = 0.0;
+  vtkIdType FrontTriangles = 0;
+  vtkIdType RemainingBadTriangles = 0;
+
+private:
+  vtkRAAdvancingFrontRemeshing(const vtkRAAdvancingFrontRemeshing&) = delete;
+  void operator=(const vtkRAAdvancingFrontRemeshing&) = delete;
+};
+
+#endif
