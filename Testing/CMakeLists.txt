@@ -12,7 +12,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info contours phantom surface build demo)
+foreach (sub IN ITEMS info contours phantom surface build demo simplify remesh)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -29,6 +29,26 @@ ra_cli_test(Demo
   --present "${work}/demo/liver/contours.vtp" --present "${work}/demo/gallbladder/contours.vtp"
   --present "${work}/demo/report.json"
   -- ${ra} demo --output "${work}/demo")
+# Mesh processing on the demo's reconstructions (paper section 5).
+ra_cli_test(SimplifyDemoLiver
+  --json "d['name'] == 'simplification' and d['faces'] <= 5200 and d['watertight'] and d['manifold'] and d['self_intersections'] == 0 and d['genus'] == 0 and d['hausdorff_to_previous_mm'] < 1.5"
+  --present "${work}/demo-liver-simplified.vtp"
+  -- ${ra} simplify --input "${work}/demo/liver/surface_initial.vtp" --ratio 0.1 --output "${work}/demo-liver-simplified.vtp")
+ra_cli_test(RemeshDemoGallbladder
+  --json "d['name'] == 'remeshing' and d['min_angle'] >= 30 and d['max_angle'] <= 120 and d['watertight'] and d['self_intersections'] == 0 and d['genus'] == 0"
+  --present "${work}/demo-gallbladder-remeshed.stl"
+  -- ${ra} remesh --input "${work}/demo/gallbladder/surface_initial.vtp" --edge-length 1.5 --output "${work}/demo-gallbladder-remeshed.stl")
+ra_cli_test(SimplifyNeedsOneTarget --fail --stderr "exactly one of"
+  --absent "${work}/no-target.vtp"
+  -- ${ra} simplify --input "${work}/demo/liver/surface_initial.vtp" --output "${work}/no-target.vtp")
+ra_cli_test(SimplifyTooFewFaces --fail --stderr "at least 4"
+  --absent "${work}/three.vtp"
+  -- ${ra} simplify --input "${work}/demo/liver/surface_initial.vtp" --target-faces 3 --output "${work}/three.vtp")
+ra_cli_test(RemeshTooCoarse --fail --stderr "too large"
+  --absent "${work}/coarse.vtp"
+  -- ${ra} remesh --input "${work}/demo/gallbladder/surface_initial.vtp" --edge-length 500 --output "${work}/coarse.vtp")
+set_tests_properties(CLI.SimplifyDemoLiver CLI.RemeshDemoGallbladder CLI.SimplifyNeedsOneTarget
+  CLI.SimplifyTooFewFaces CLI.RemeshTooCoarse PROPERTIES DEPENDS CLI.Demo)
 ra_cli_test(MissingPath --fail --stderr "no-such-file.nii.gz: no such file"
   --absent "${work}/missing.vtp"
   -- ${ra} contours --labels "${work}/no-such-file.nii.gz" --label 1 --output "${work}/missing.vtp")
@@ -62,6 +82,19 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_bad_contours(UnknownROI "no ROI named 'Pancreas'"
     --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Pancreas)
   # Issue 3's bad contours, through the surface command.
+  foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
+    string(REPLACE ":" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 message)
+    ra_cli_test(Bad.Remesh.${name} --fail --stderr "${name}.vtk: Cannot remesh: ${message}"
+      --absent "${res}/${name}-remeshed.vtp"
+      -- ${ra} remesh --input "${bad}/${name}.vtk" --output "${res}/${name}-remeshed.vtp")
+    set_tests_properties(CLI.Bad.Remesh.${name} PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  endforeach ()
+  ra_cli_test(Bad.Simplify.NonManifold --fail --stderr "nonmanifold-mesh.vtk: Cannot simplify"
+    --absent "${res}/nonmanifold-simplified.vtp"
+    -- ${ra} simplify --input "${bad}/nonmanifold-mesh.vtk" --ratio 0.5 --output "${res}/nonmanifold-simplified.vtp")
+  set_tests_properties(CLI.Bad.Simplify.NonManifold PROPERTIES FIXTURES_REQUIRED bad_inputs)
   ra_cli_test(Bad.SelfCrossingContour --fail --stderr "crosses or touches itself" --absent "${res}/figure8.vtp"
     -- ${ra} surface --contours "${bad}/figure8.vtk" --output "${res}/figure8.vtp")
   ra_cli_test(SingleSliceSlab --json "d['watertight'] and d['self_intersections'] == 0"
@@ -88,8 +121,9 @@ if (RAPIDANATOMY_HAVE_DATA)
     --json "[(r['name'], r['contours'], r['slices']) for r in d['rois'] if r['name'] == 'Bowel_sm_planCT'] == [('Bowel_sm_planCT', 98, 36)]"
     -- ${ra} info "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm")
   ra_cli_test(BuildLiver
-    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle'))"
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
+    --present "${work}/build-liver/surface_simplified.vtp"
     --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
     --present "${work}/build-liver/model.obj" --present "${work}/build-liver/model.ply"
     --present "${work}/build-liver/report.json"

@@ -29,3 +29,17 @@ polydata figure8 "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0' '-
 polydata single "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0')" "5 0 1 2 3 0"
 polydata open "$(printf '%s\n' '-10 -10 0' '10 -10 0' '10 10 0' '-10 10 0' '-10 -10 3' '10 -10 3' '10 10 3' '-10 10 3' '0 0 3' '1 1 3')" \
   "$(printf '%s\n' '4 0 1 2 3' '4 4 5 6 7' '2 8 9')"
+# Meshes as legacy VTK polydata: an open square of two triangles, and three triangles on one
+# edge (non-manifold).
+mesh() { # name, points (x y z per line), triangles (ids per line)
+  local name=$1 points=$2 tris=$3
+  {
+    echo "# vtk DataFile Version 3.0"; echo "$name"; echo "ASCII"; echo "DATASET POLYDATA"
+    echo "POINTS $(echo "$points" | grep -c .) double"; echo "$points"
+    local n; n=$(echo "$tris" | grep -c .)
+    echo "POLYGONS $n $((4 * n))"; echo "$tris" | sed 's/^/3 /'
+  } > "$out/$name.vtk"
+}
+mesh open-mesh "$(printf '%s\n' '0 0 0' '10 0 0' '10 10 0' '0 10 0')" "$(printf '%s\n' '0 1 2' '0 2 3')"
+mesh nonmanifold-mesh "$(printf '%s\n' '0 0 0' '10 0 0' '0 10 0' '0 -10 0' '0 0 10')" \
+  "$(printf '%s\n' '0 1 2' '0 1 3' '0 1 4')"

@@ -118,6 +118,7 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
   std::vector<char> used(points->GetNumberOfPoints(), 0);
   this->MinimumAngle = 180.0;
   this->MaximumAngle = 0.0;
+  this->AngleHistogram.assign(18, 0);
   this->DegenerateTriangles = 0;
   this->Volume = 0.0;
   this->Area = 0.0;
@@ -156,6 +157,8 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
       minAngle->SetValue(c, 0.0);
       maxAngle->SetValue(c, 180.0);
       aspect->SetValue(c, VTK_DOUBLE_MAX);
+      this->AngleHistogram[0] += 2;
+      this->AngleHistogram[17] += 1;
       this->MinimumAngle = 0.0;
       this->MaximumAngle = 180.0;
       continue;
@@ -166,6 +169,10 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
       const double a = len[(k + 1) % 3], b = len[(k + 2) % 3];
       const double cosA = (a * a + b * b - len[k] * len[k]) / (2 * a * b);
       angle[k] = vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, cosA))));
+    }
+    for (double a : angle)
+    {
+      ++this->AngleHistogram[std::min(17, static_cast<int>(a / 10.0))];
     }
     const double lo = std::min({ angle[0], angle[1], angle[2] });
     const double hi = std::max({ angle[0], angle[1], angle[2] });
@@ -261,6 +268,13 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
     a->InsertNextValue(value);
     output->GetFieldData()->AddArray(a);
   };
+  vtkNew<vtkIdTypeArray> histogram;
+  histogram->SetName("AngleHistogram");
+  for (vtkIdType n : this->AngleHistogram)
+  {
+    histogram->InsertNextValue(n);
+  }
+  output->GetFieldData()->AddArray(histogram);
   addField("MinimumAngle", this->MinimumAngle);
   addField("MaximumAngle", this->MaximumAngle);
   addField("Watertight", this->GetWatertight());

@@ -6,7 +6,7 @@
  *
  * The output is the input mesh with cell data "MinAngle", "MaxAngle" (degrees) and "AspectRatio"
  * (1 for an equilateral triangle), and the summary below as getters and as field data of the
- * same names. Self-intersections are counted with CGAL (pairs of faces that intersect other than
+ * same names (with "AngleHistogram": all corner angles in 10-degree bins). Self-intersections are counted with CGAL (pairs of faces that intersect other than
  * along their shared edge or vertex) when the mesh is a valid 2-manifold; otherwise the count is
  * -1 (not computed).
  */
@@ -15,6 +15,8 @@
 
 #include "RapidAnatomyFiltersMeshProcessingModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+#include <vector>
 
 class RAPIDANATOMYFILTERSMESHPROCESSING_EXPORT vtkRAMeshQuality : public vtkPolyDataAlgorithm
 {
@@ -48,6 +50,8 @@ public:
   /// With a reference on port 1: symmetric mean and Hausdorff distance (mm); else -1.
   vtkGetMacro(MeanDistance, double);
   vtkGetMacro(HausdorffDistance, double);
+  /// Every corner angle of every triangle, counted in 18 bins of 10 degrees.
+  const std::vector<vtkIdType>& GetAngleHistogram() const { return this->AngleHistogram; }
   /// No boundary and no non-manifold edge.
   bool GetWatertight() const { return this->BoundaryEdges == 0 && this->NonManifoldEdges == 0; }
   /// Every edge is used once in each direction.
@@ -77,6 +81,7 @@ protected:
   double Area = 0.0;
   double MeanDistance = -1.0;
   double HausdorffDistance = -1.0;
+  std::vector<vtkIdType> AngleHistogram;
 
 private:
   vtkRAMeshQuality(const vtkRAMeshQuality&) = delete;

@@ -6,7 +6,8 @@ add_executable(rapid-anatomy
   RACommandPhantom.cxx
   RACommandDemo.cxx
   RACommandSurface.cxx
-  RACommandBuild.cxx)
+  RACommandBuild.cxx
+  RACommandMesh.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom

@@ -286,15 +286,20 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   return mesh;
 }
 
-nlohmann::json DescribeMesh(vtkPolyData* mesh)
+nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference)
 {
   vtkNew<vtkRAMeshQuality> quality;
   quality->SetInputData(mesh);
+  if (reference)
+  {
+    quality->SetInputData(1, reference);
+  }
   Execute(quality, "measuring mesh");
   nlohmann::json d = { { "vertices", quality->GetNumberOfVertices() },
     { "faces", quality->GetNumberOfTriangles() },
     { "min_angle", quality->GetMinimumAngle() },
     { "max_angle", quality->GetMaximumAngle() },
+    { "angle_histogram_10deg", quality->GetAngleHistogram() },
     { "watertight", quality->GetWatertight() },
     { "manifold", quality->GetNonManifoldEdges() == 0 },
     { "consistently_oriented", quality->GetConsistentlyOriented() },
@@ -303,6 +308,11 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh)
     { "components", quality->GetNumberOfComponents() },
     { "volume_ml", quality->GetVolume() / 1000.0 },
     { "area_mm2", quality->GetArea() } };
+  if (reference)
+  {
+    d["mean_distance_to_previous_mm"] = quality->GetMeanDistance();
+    d["hausdorff_to_previous_mm"] = quality->GetHausdorffDistance();
+  }
   // Reconstruction bookkeeping, when the mesh carries it.
   const std::pair<const char*, const char*> counts[] = {
     { "StitchedRegions", "regions_advancing_rule" }, { "OtherRegions", "regions_cdt" }

@@ -4,6 +4,7 @@
 #define RACommand_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <nlohmann/json.hpp>
 
@@ -81,9 +82,33 @@ vtkSmartPointer<vtkPolyData> ReconstructSurface(vtkPolyData* contours,
   const ReconstructionOptions& options,
   const std::string& source);
 
-/// The report.json figures of a mesh stage: vertices, faces, angles, watertight,
-/// self-intersections.
-nlohmann::json DescribeMesh(vtkPolyData* mesh);
+/// The report.json figures of a mesh stage (vtkRAMeshQuality): vertices, faces, angle range and
+/// histogram, watertight, manifold, self-intersections, genus, volume; with a \a reference, the
+/// mean and Hausdorff distance to it.
+nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference = nullptr);
+
+/// Options of the quadric simplification the tool exposes (0: not used).
+struct SimplificationOptions
+{
+  vtkIdType TargetFaces = 0;
+  double Ratio = 0;        ///< fraction of the faces to keep
+  double MaximumError = 0; ///< mm
+};
+
+/// vtkRAQuadricSimplification.
+vtkSmartPointer<vtkPolyData> SimplifyMesh(
+  vtkPolyData* mesh, const SimplificationOptions& options, const std::string& source);
+
+/// Options of the remeshing the tool exposes (0: automatic).
+struct RemeshingOptions
+{
+  double EdgeLength = 0;
+  vtkIdType TargetFaces = 0;
+};
+
+/// vtkRAAdvancingFrontRemeshing.
+vtkSmartPointer<vtkPolyData> RemeshSurface(
+  vtkPolyData* mesh, const RemeshingOptions& options, const std::string& source);
 
 void WriteMesh(vtkPolyData* mesh, const std::string& path);
 void WriteImage(vtkImageData* image, const std::string& path);
@@ -123,10 +148,14 @@ struct BuildInput
   std::string LabelSource;
   std::string RTStruct, ROI;
   ReconstructionOptions Reconstruction;
+  /// Size of the final model: faces to aim at (default: a real-time budget, never more than the
+  /// reconstruction has), or an edge length (mm) that overrides it.
+  vtkIdType TargetFaces = 30000;
+  double EdgeLength = 0;
 };
 
-/// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, model.{vtp,stl,obj,ply},
-/// report.json (returned).
+/// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, surface_simplified.vtp,
+/// model.{vtp,stl,obj,ply} (the remeshed surface), report.json (returned).
 nlohmann::json BuildModel(const BuildInput& input, const std::string& dir);
 
 /// Subcommand registration, one per file.
@@ -136,6 +165,8 @@ void AddPhantomCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddSurfaceCommand(CLI::App& app);
 void AddBuildCommand(CLI::App& app);
+void AddSimplifyCommand(CLI::App& app);
+void AddRemeshCommand(CLI::App& app);
 }
 
 #endif

@@ -1,7 +1,10 @@
-// rapid-anatomy build: the pipeline so far, from a label map or an RTSTRUCT ROI to a model folder
-// with every stage's output and report.json.
+// rapid-anatomy build: the pipeline from a label map or an RTSTRUCT ROI to a model folder with
+// every stage's output and report.json: contours, reconstruction (§4), simplification and
+// remeshing (§5).
 #include "RACommand.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
 
@@ -65,14 +68,44 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
 
   t0 = Clock::now();
   vtkSmartPointer<vtkPolyData> surface = ReconstructSurface(contours, reconstruction, source);
-  const double seconds = Since(t0);
-  nlohmann::json stage = { { "name", "reconstruction" }, { "seconds", seconds } };
+  nlohmann::json stage = { { "name", "reconstruction" }, { "seconds", Since(t0) } };
   stage.update(DescribeMesh(surface));
   stages.push_back(stage);
   WriteMesh(surface, dir + "/surface_initial.vtp");
+
+  // Simplification to twice the final budget keeps the detail the virtual geometry needs while
+  // dropping the reconstruction's excess; a reconstruction already below that is kept.
+  const vtkIdType budget = std::min<vtkIdType>(in.TargetFaces, surface->GetNumberOfPolys());
+  t0 = Clock::now();
+  vtkSmartPointer<vtkPolyData> simplified = surface;
+  if (surface->GetNumberOfPolys() > 2 * budget)
+  {
+    SimplificationOptions simplification;
+    simplification.TargetFaces = 2 * budget;
+    simplified = SimplifyMesh(surface, simplification, source);
+  }
+  stage = { { "name", "simplification" }, { "seconds", Since(t0) },
+    { "target_faces", surface->GetNumberOfPolys() > 2 * budget ? 2 * budget : 0 } };
+  stage.update(DescribeMesh(simplified, surface));
+  stages.push_back(stage);
+  WriteMesh(simplified, dir + "/surface_simplified.vtp");
+
+  t0 = Clock::now();
+  RemeshingOptions remeshing;
+  remeshing.EdgeLength = in.EdgeLength;
+  remeshing.TargetFaces = budget;
+  vtkSmartPointer<vtkPolyData> model = RemeshSurface(simplified, remeshing, source);
+  stage = { { "name", "remeshing" }, { "seconds", Since(t0) } };
+  if (vtkDataArray* h = model->GetFieldData()->GetArray("TargetEdgeLength"))
+  {
+    stage["edge_length_mm"] = h->GetComponent(0, 0);
+  }
+  // Distances are to the reconstructed surface, which the model must stay faithful to.
+  stage.update(DescribeMesh(model, surface));
+  stages.push_back(stage);
   for (const char* ext : { ".vtp", ".stl", ".obj", ".ply" })
   {
-    WriteMesh(surface, dir + "/model" + ext);
+    WriteMesh(model, dir + "/model" + ext);
   }
   const nlohmann::json report = {
     { "coordinate_system", "LPS" }, { "input", source }, { "organ", in.Name }, { "stages", stages }
@@ -84,17 +117,27 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
 void AddBuildCommand(CLI::App& app)
 {
   auto* cmd = app.add_subcommand("build",
-    "Build an organ model: contours, surface reconstruction; writes every stage and report.json");
+    "Build an organ model: contours, surface reconstruction, simplification, remeshing; writes "
+    "every stage and report.json");
   struct Options
   {
     ContourSource Source;
     ReconstructionOptions Reconstruction;
     std::string Output;
+    vtkIdType TargetFaces = 30000;
+    double EdgeLength = 0;
   };
   auto o = std::make_shared<Options>();
   AddContourSourceOptions(*cmd, o->Source);
   AddReconstructionOptions(*cmd, o->Reconstruction);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
+  cmd->add_option("--target-faces", o->TargetFaces,
+       "Faces of the final model (default 30000, a real-time budget; never more than the "
+       "reconstruction has)")
+    ->check(CLI::Range(20, 100000000));
+  cmd->add_option("--edge-length", o->EdgeLength,
+       "Edge length of the final model in mm (overrides --target-faces)")
+    ->check(CLI::PositiveNumber);
   cmd->callback(
     [o]()
     {
@@ -102,6 +145,8 @@ void AddBuildCommand(CLI::App& app)
       CheckContourSource(source);
       BuildInput in;
       in.Reconstruction = o->Reconstruction;
+      in.TargetFaces = o->TargetFaces;
+      in.EdgeLength = o->EdgeLength;
       if (!source.Labels.empty())
       {
         in.LabelMap = ReadImage(source.Labels);

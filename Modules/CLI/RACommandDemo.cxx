@@ -46,7 +46,8 @@ void AddDemoCommand(CLI::App& app)
       std::cout
         << "Demo outputs in " << *dir << "/ (" << total << " s):\n"
         << "  phantom/ct.nii.gz, phantom/labels.nii.gz  synthetic abdominal CT and labels\n"
-        << "  liver/, gallbladder/  contours.vtp, surface_initial.vtp, model.{vtp,stl,obj,ply},"
+        << "  liver/, gallbladder/  contours.vtp, surface_initial.vtp, surface_simplified.vtp, "
+           "model.{vtp,stl,obj,ply},"
            " report.json\n"
         << "  report.json  all stages of both organs\n";
     });

@@ -63,6 +63,8 @@ int main(int argc, char** argv)
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);
   ra::AddBuildCommand(app);
+  ra::AddSimplifyCommand(app);
+  ra::AddRemeshCommand(app);
   ra::AddDemoCommand(app);
   try
   {
