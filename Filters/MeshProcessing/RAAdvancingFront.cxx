@@ -92,7 +92,6 @@ public:
 
   bool Run(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles, std::string& why)
   {
-    this->Seed();
     // Expected size, for a guard against endless loops.
     double area = 0;
     for (const auto& t : Geometry.Triangles())
@@ -103,6 +102,48 @@ public:
     const double expected = area / (std::sqrt(3.0) / 4.0 * H * H);
     const size_t limit = static_cast<size_t>(20 * expected) + 1000;
     size_t steps = 0;
+    // One front per connected part of the surface (two lungs, a kidney and its cyst...).
+    const auto& neighbours = Geometry.Neighbours();
+    std::vector<char> reached(neighbours.size(), 0);
+    for (size_t first = 0; first < neighbours.size() && steps < limit; ++first)
+    {
+      if (reached[first])
+      {
+        continue;
+      }
+      std::vector<int> stack = { static_cast<int>(first) };
+      reached[first] = 1;
+      while (!stack.empty())
+      {
+        const int t = stack.back();
+        stack.pop_back();
+        for (int u : neighbours[t])
+        {
+          if (u >= 0 && !reached[u])
+          {
+            reached[u] = 1;
+            stack.push_back(u);
+          }
+        }
+      }
+      this->Seed(static_cast<int>(first));
+      this->Grow(limit, steps);
+    }
+    points = X;
+    triangles = T;
+    if (AliveEdges > 0)
+    {
+      why =
+        steps >= limit ? "the front kept growing past the expected size" : "the front got stuck";
+      return false;
+    }
+    return true;
+  }
+
+  /// Advances the front from its seed until it is closed or stuck.
+  void Grow(size_t limit, size_t& steps)
+  {
+    Desperate = false;
     std::vector<int> parked;
     size_t trianglesAtPark = 0;
     while (steps++ < limit)
@@ -155,22 +196,6 @@ public:
         Queue.push({ -Length(e) * (1 + Edges[e].Attempts), e });
       }
     }
-    if (AliveEdges > 0)
-    {
-      why =
-        steps >= limit ? "the front kept growing past the expected size" : "the front got stuck";
-    }
-    points = X;
-    triangles = T;
-    if (AliveEdges > 0)
-    {
-      if (why.empty())
-      {
-        why = "the front did not close";
-      }
-      return false;
-    }
-    return true;
   }
 
 private:
@@ -235,14 +260,14 @@ private:
     }
   }
 
-  void Seed()
+  void Seed(int triangle)
   {
-    // The first triangle: around the centroid of the first flat triangle, lifted onto the patch.
-    const auto& t0 = Geometry.Triangles()[0];
+    // The first triangle: around the centroid of a flat triangle, lifted onto the patch.
+    const auto& t0 = Geometry.Triangles()[triangle];
     const Vec3 c =
       (Geometry.Points()[t0[0]] + Geometry.Points()[t0[1]] + Geometry.Points()[t0[2]]) / 3.0;
     Vec3 p0, n0;
-    const auto at0 = Geometry.Project(c, 0, p0, n0);
+    const auto at0 = Geometry.Project(c, triangle, p0, n0);
     const int h0 = at0.Triangle;
     n0 = Geometry.FrameNormal(at0);
     Vec3 t1 = Normalized(Cross(n0, std::abs(n0.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
