@@ -47,6 +47,16 @@ ra_cli_test(SimplifyTooFewFaces --fail --stderr "at least 4"
 ra_cli_test(RemeshTooCoarse --fail --stderr "too large"
   --absent "${work}/coarse.vtp"
   -- ${ra} remesh --input "${work}/demo/gallbladder/surface_initial.vtp" --edge-length 500 --output "${work}/coarse.vtp")
+# A tetrahedral mesher must accept the final models (issue 4): Debian's tetgen, -pq1.4.
+find_program(TETGEN tetgen)
+if (TETGEN)
+  foreach (organ IN ITEMS liver gallbladder)
+    add_test(NAME CLI.TetgenAcceptsDemo.${organ}
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/demo/${organ}/model.vtp"
+        "${work}/tetgen-demo-${organ}")
+    set_tests_properties(CLI.TetgenAcceptsDemo.${organ} PROPERTIES DEPENDS CLI.Demo LABELS cli)
+  endforeach ()
+endif ()
 set_tests_properties(CLI.SimplifyDemoLiver CLI.RemeshDemoGallbladder CLI.SimplifyNeedsOneTarget
   CLI.SimplifyTooFewFaces CLI.RemeshTooCoarse PROPERTIES DEPENDS CLI.Demo)
 ra_cli_test(MissingPath --fail --stderr "no-such-file.nii.gz: no such file"
@@ -128,6 +138,12 @@ if (RAPIDANATOMY_HAVE_DATA)
     --present "${work}/build-liver/model.obj" --present "${work}/build-liver/model.ply"
     --present "${work}/build-liver/report.json"
     -- ${ra} build --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/build-liver")
+  if (TETGEN)
+    add_test(NAME CLI.TetgenAcceptsLiver
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-liver/model.vtp"
+        "${work}/tetgen-liver")
+    set_tests_properties(CLI.TetgenAcceptsLiver PROPERTIES DEPENDS CLI.BuildLiver LABELS cli)
+  endif ()
   ra_cli_test(BuildBowel
     --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")

@@ -82,8 +82,9 @@ bool Cross2D(const double* p, const double* q, const double* r, const double* s)
 class Front
 {
 public:
-  Front(const VirtualGeometry& geometry, double h)
-    : Geometry(geometry)
+  Front(const VirtualGeometry& geometry, double h, int seedChoice)
+    : SeedChoice(seedChoice)
+    , Geometry(geometry)
     , H(h)
     , Grid(h)
   {
@@ -111,12 +112,13 @@ public:
       {
         continue;
       }
-      std::vector<int> stack = { static_cast<int>(first) };
+      std::vector<int> stack = { static_cast<int>(first) }, part;
       reached[first] = 1;
       while (!stack.empty())
       {
         const int t = stack.back();
         stack.pop_back();
+        part.push_back(t);
         for (int u : neighbours[t])
         {
           if (u >= 0 && !reached[u])
@@ -126,7 +128,8 @@ public:
           }
         }
       }
-      this->Seed(static_cast<int>(first));
+      // Another try starts elsewhere in the part (fronts then meet elsewhere).
+      this->Seed(part[(static_cast<size_t>(SeedChoice) * 7919u) % part.size()]);
       this->Grow(limit, steps);
     }
     points = X;
@@ -603,6 +606,7 @@ private:
     return false;
   }
 
+  int SeedChoice;
   const VirtualGeometry& Geometry;
   double H;
   PointGrid Grid;
@@ -626,11 +630,12 @@ private:
 
 bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
   double edgeLength,
+  int seedChoice,
   std::vector<Vec3>& points,
   std::vector<std::array<int, 3>>& triangles,
   std::string& why)
 {
-  Front front(geometry, edgeLength);
+  Front front(geometry, edgeLength, seedChoice);
   // The front's decisions (which side is free, what is the same sheet) use normals at the scale
   // of the new triangles.
   return front.Run(points, triangles, why);

@@ -70,41 +70,45 @@ void EditableMesh::Reindex(int t)
   Grid.Insert(t, Boxes[t]);
 }
 
-bool EditableMesh::StaysClear(const std::vector<std::array<int, 3>>& ids,
+int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   const std::vector<std::array<Vec3, 3>>& corners,
-  const std::vector<int>& replaced)
+  const std::vector<int>& replaced,
+  int limit)
 {
   ++ReplacedStamp;
   for (int t : replaced)
   {
     Replaced[t] = ReplacedStamp;
   }
-  for (size_t i = 0; i < ids.size(); ++i)
+  int count = 0;
+  for (size_t i = 0; i < ids.size() && count < limit; ++i)
   {
     const Box box = TriangleBox(corners[i]);
-    bool hit = false;
     Grid.Query(box,
       QueryStamp,
       QueryCounter,
       [&](int g)
       {
-        if (hit || Replaced[g] == ReplacedStamp || !box.Overlaps(Boxes[g]))
+        if (count >= limit || Replaced[g] == ReplacedStamp || !box.Overlaps(Boxes[g]))
         {
           return;
         }
         const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
-        hit = TrianglesIntersect(ids[i], corners[i], T[g], q);
+        count += TrianglesIntersect(ids[i], corners[i], T[g], q);
       });
-    for (size_t j = i + 1; j < ids.size() && !hit; ++j)
+    for (size_t j = i + 1; j < ids.size() && count < limit; ++j)
     {
-      hit = TrianglesIntersect(ids[i], corners[i], ids[j], corners[j]);
-    }
-    if (hit)
-    {
-      return false;
+      count += TrianglesIntersect(ids[i], corners[i], ids[j], corners[j]);
     }
   }
-  return true;
+  return count;
+}
+
+bool EditableMesh::StaysClear(const std::vector<std::array<int, 3>>& ids,
+  const std::vector<std::array<Vec3, 3>>& corners,
+  const std::vector<int>& replaced)
+{
+  return this->Clashes(ids, corners, replaced, 1) == 0;
 }
 
 int EditableMesh::Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const
@@ -380,7 +384,7 @@ bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
   return true;
 }
 
-bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn)
+bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
 {
   Vec3 p, n;
   const int hint = this->Place(x, Hint[v], p, n);
@@ -392,8 +396,8 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn)
     return false;
   }
   {
-    std::vector<std::array<int, 3>> ids;
-    std::vector<std::array<Vec3, 3>> corners;
+    std::vector<std::array<int, 3>> ids, oldIds;
+    std::vector<std::array<Vec3, 3>> corners, oldCorners;
     for (int t : Star[v])
     {
       std::array<Vec3, 3> c3;
@@ -403,8 +407,11 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn)
       }
       ids.push_back(T[t]);
       corners.push_back(c3);
+      oldCorners.push_back({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
     }
-    if (!StaysClear(ids, corners, Star[v]))
+    // Untangling accepts a move that leaves fewer intersections than before, not only none.
+    const int before = untangle ? Clashes(ids, oldCorners, Star[v], 1 << 20) : 1;
+    if (Clashes(ids, corners, Star[v], before) >= before)
     {
       Normal[v] = old;
       return false;

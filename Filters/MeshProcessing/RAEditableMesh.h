@@ -36,7 +36,9 @@ public:
   bool Collapse(int a, int b, const Vec3& x, double cosMaxTurn);
   /// Moves v to the virtual geometry's point nearest \a x; refused when a triangle of its star
   /// would turn more than \a maxTurn.
-  bool Move(int v, const Vec3& x, double cosMaxTurn);
+  /// With \a untangle, a move is also taken when the star cuts through fewer triangles after it
+  /// than before (to separate triangles that intersect already).
+  bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false);
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)
@@ -70,6 +72,12 @@ private:
 
   /// Would the triangles \a ids at \a corners, replacing \a replaced, stay clear of every other
   /// triangle and of each other?
+  /// How many intersections (up to \a limit) the triangles \a ids at \a corners, replacing
+  /// \a replaced, would have with the others and among themselves.
+  int Clashes(const std::vector<std::array<int, 3>>& ids,
+    const std::vector<std::array<Vec3, 3>>& corners,
+    const std::vector<int>& replaced,
+    int limit);
   bool StaysClear(const std::vector<std::array<int, 3>>& ids,
     const std::vector<std::array<Vec3, 3>>& corners,
     const std::vector<int>& replaced);

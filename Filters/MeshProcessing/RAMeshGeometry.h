@@ -373,6 +373,39 @@ private:
   double Inverse = 1;
   std::unordered_map<uint64_t, std::vector<int>> Cells;
 };
+
+/// Pairs of triangles that intersect other than in shared corners or edges (TrianglesIntersect),
+/// found through a grid of cells \a cell wide.
+inline size_t CountSelfIntersections(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell)
+{
+  TriangleGrid grid;
+  grid.Reset(cell, triangles.size());
+  std::vector<uint32_t> stamp(triangles.size(), 0);
+  uint32_t counter = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < triangles.size(); ++i)
+  {
+    const std::array<Vec3, 3> p = {
+      points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+    };
+    const Box box = TriangleBox(p);
+    grid.Query(box,
+      stamp,
+      counter,
+      [&](int j)
+      {
+        const std::array<Vec3, 3> q = {
+          points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+        };
+        count +=
+          box.Overlaps(TriangleBox(q)) && TrianglesIntersect(triangles[i], p, triangles[j], q);
+      });
+    grid.Insert(static_cast<int>(i), box);
+  }
+  return count;
+}
 }
 
 #endif

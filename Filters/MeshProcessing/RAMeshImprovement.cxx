@@ -203,6 +203,86 @@ public:
     }
   }
 
+  /// Pairs of live triangles that cut through each other.
+  std::vector<std::pair<int, int>> Intersections() const
+  {
+    std::vector<std::pair<int, int>> pairs;
+    TriangleGrid grid;
+    grid.Reset(O.EdgeLength, M.T.size());
+    std::vector<uint32_t> stamp(M.T.size(), 0);
+    uint32_t counter = 0;
+    for (size_t i = 0; i < M.T.size(); ++i)
+    {
+      if (M.Dead[i])
+      {
+        continue;
+      }
+      const auto& f = M.T[i];
+      const std::array<Vec3, 3> p = { M.X[f[0]], M.X[f[1]], M.X[f[2]] };
+      const Box box = TriangleBox(p);
+      grid.Query(box,
+        stamp,
+        counter,
+        [&](int j)
+        {
+          const auto& g = M.T[j];
+          const std::array<Vec3, 3> q = { M.X[g[0]], M.X[g[1]], M.X[g[2]] };
+          if (box.Overlaps(TriangleBox(q)) && TrianglesIntersect(f, p, g, q))
+          {
+            pairs.push_back({ static_cast<int>(i), j });
+          }
+        });
+      grid.Insert(static_cast<int>(i), box);
+    }
+    return pairs;
+  }
+
+  /// Moves apart triangles that cut through each other (where the fronts met): their corners
+  /// toward their neighbours' centroid, else their shortest edges collapsed. Every edit is
+  /// checked to leave the stars clear, so one that succeeds has separated the pair there.
+  void ResolveIntersections()
+  {
+    std::vector<int> nb;
+    for (const auto& pair : Intersections())
+    {
+      bool done = false;
+      for (int t : { pair.first, pair.second })
+      {
+        for (int k = 0; k < 3 && !done && !M.Dead[t]; ++k)
+        {
+          const int v = M.T[t][k];
+          const Vec3 target = TangentialCentroid(v, nb);
+          for (double step : { 1.0, 0.5, 0.25, -0.5 })
+          {
+            if (M.Move(v, M.X[v] + (target - M.X[v]) * step, std::cos(60.0 / Degrees), true))
+            {
+              done = true;
+              break;
+            }
+          }
+        }
+      }
+      for (int t : { pair.first, pair.second })
+      {
+        if (done || M.Dead[t])
+        {
+          continue;
+        }
+        const auto f = M.T[t];
+        int k = 0;
+        for (int e = 1; e < 3; ++e)
+        {
+          if (Norm2(M.X[f[e]] - M.X[f[(e + 1) % 3]]) < Norm2(M.X[f[k]] - M.X[f[(k + 1) % 3]]))
+          {
+            k = e;
+          }
+        }
+        const int a = f[k], b = f[(k + 1) % 3];
+        done = M.Collapse(a, b, (M.X[a] + M.X[b]) * 0.5, std::cos(60.0 / Degrees));
+      }
+    }
+  }
+
   /// One round of repairs on the triangles outside the bounds; returns how many were bad.
   int Repair()
   {
@@ -324,11 +404,16 @@ int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
     improver.FlipForValence();
     improver.Smooth();
   }
+  for (int round = 0; round < 4; ++round)
+  {
+    improver.ResolveIntersections();
+  }
   int best = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
   int stale = 0;
   for (int round = 0; round < options.RepairRounds && best > 0 && stale < 4; ++round)
   {
     improver.Repair();
+    improver.ResolveIntersections();
     const int now = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
     stale = now < best ? 0 : stale + 1;
     best = std::min(best, now);

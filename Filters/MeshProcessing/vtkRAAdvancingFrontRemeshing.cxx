@@ -23,6 +23,8 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->AdvancingFrontCompleted = false;
   this->FrontTriangles = 0;
+  this->AdvancingFrontAttempts = 0;
+  this->FrontSelfIntersections = 0;
   this->RemainingBadTriangles = 0;
   this->EffectiveEdgeLength = 0;
   ra::IndexedMesh mesh;
@@ -69,20 +71,51 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   geometry.Build(mesh.Points, mesh.Triangles, h);
   this->UpdateProgress(0.1);
 
+  // Where the fronts meet depends on where they start; a front that had to force its last holes
+  // shut (folds, pinched vertices) is tried again from other seeds, and the first clean mesh wins.
   std::vector<ra::Vec3> points;
   std::vector<std::array<int, 3>> triangles;
   std::string why;
-  bool completed = ra::AdvancingFrontTriangulation(geometry, h, points, triangles, why);
-  if (completed)
+  bool completed = false;
+  int bestRank = 3; // 0 clean, 1 closed and manifold but self-intersecting, 2 broken
+  for (int attempt = 0; attempt < 4 && bestRank > 0; ++attempt)
   {
-    ra::IndexedMesh check;
-    const std::string invalid =
-      ra::ImportTriangleMesh(ra::ExportTriangleMesh(points, triangles), true, check);
-    completed = invalid.empty();
-    why = invalid;
+    std::vector<ra::Vec3> p;
+    std::vector<std::array<int, 3>> t;
+    std::string reason;
+    bool ok = ra::AdvancingFrontTriangulation(geometry, h, attempt, p, t, reason);
+    if (ok)
+    {
+      ra::IndexedMesh check;
+      reason = ra::ImportTriangleMesh(ra::ExportTriangleMesh(p, t), true, check);
+      ok = reason.empty();
+    }
+    int rank = ok ? 0 : 2;
+    this->AdvancingFrontAttempts = attempt + 1;
+    const size_t crossings = ok ? ra::CountSelfIntersections(p, t, h) : 0;
+    if (crossings > 0)
+    {
+      rank = 1;
+      reason = "self-intersections where the fronts met";
+    }
+    if (rank < bestRank)
+    {
+      bestRank = rank;
+      this->FrontSelfIntersections = static_cast<vtkIdType>(crossings);
+      points = std::move(p);
+      triangles = std::move(t);
+      why = reason;
+    }
   }
+  completed = bestRank == 0;
   this->FrontTriangles = static_cast<vtkIdType>(triangles.size());
   this->AdvancingFrontCompleted = completed;
+  if (bestRank == 1)
+  {
+    // Closed and manifold but touching itself in places: the improvement below moves those
+    // triangles apart more cheaply than starting over from the input.
+    completed = true;
+  }
   if (!completed)
   {
     vtkWarningMacro("The advancing front did not complete (" << why << ", " << triangles.size()
@@ -122,5 +155,7 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdvancingFrontCompleted: " << this->AdvancingFrontCompleted << "\n";
   os << indent << "EffectiveEdgeLength: " << this->EffectiveEdgeLength << "\n";
   os << indent << "FrontTriangles: " << this->FrontTriangles << "\n";
+  os << indent << "AdvancingFrontAttempts: " << this->AdvancingFrontAttempts << "\n";
+  os << indent << "FrontSelfIntersections: " << this->FrontSelfIntersections << "\n";
   os << indent << "RemainingBadTriangles: " << this->RemainingBadTriangles << "\n";
 }

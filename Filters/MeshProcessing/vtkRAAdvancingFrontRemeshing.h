@@ -71,6 +71,10 @@ public:
   vtkGetMacro(AdvancingFrontCompleted, bool);
   vtkGetMacro(EffectiveEdgeLength, double);
   vtkGetMacro(FrontTriangles, vtkIdType);
+  /// Seeds tried before a clean front (1 when the first one was), and the self-intersections the
+  /// kept front had (0 for a clean one) before the improvement.
+  vtkGetMacro(AdvancingFrontAttempts, int);
+  vtkGetMacro(FrontSelfIntersections, vtkIdType);
   vtkGetMacro(RemainingBadTriangles, vtkIdType);
   ///@}
 
@@ -89,6 +93,8 @@ protected:
   bool AdvancingFrontCompleted = false;
   double EffectiveEdgeLength = 0.0;
   vtkIdType FrontTriangles = 0;
+  int AdvancingFrontAttempts = 0;
+  vtkIdType FrontSelfIntersections = 0;
   vtkIdType RemainingBadTriangles = 0;
 
 private:

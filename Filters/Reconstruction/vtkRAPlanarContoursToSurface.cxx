@@ -15,7 +15,42 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <numeric>
 #include <sstream>
+
+namespace
+{
+/// Steiner points sorted by position and triangles by their corners: CGAL's constraint hierarchy
+/// iterates in vertex-address order, which changes from run to run, and the same input must give
+/// the same mesh, vertex for vertex.
+void CanonicalOrder(vtkRASlicePairTriangulator::Result& r)
+{
+  std::vector<int> order(r.Steiner.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return r.Steiner[a] < r.Steiner[b]; });
+  std::vector<int> rank(order.size());
+  std::vector<std::array<double, 3>> steiner(order.size());
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    rank[order[i]] = static_cast<int>(i);
+    steiner[i] = r.Steiner[order[i]];
+  }
+  r.Steiner = std::move(steiner);
+  for (auto& t : r.Triangles)
+  {
+    for (int& v : t)
+    {
+      if (v < 0)
+      {
+        v = -(rank[-v - 1] + 1);
+      }
+    }
+    // Start at the smallest id; the orientation is kept.
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(r.Triangles.begin(), r.Triangles.end());
+}
+}
 
 vtkStandardNewMacro(vtkRAPlanarContoursToSurface);
 
@@ -248,8 +283,9 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
 
   this->StitchedRegions = this->OtherRegions = 0;
   vtkNew<vtkCellArray> polys;
-  for (const auto& r : results)
+  for (auto& r : results)
   {
+    CanonicalOrder(r);
     this->StitchedRegions += r.StitchedRegions;
     this->OtherRegions += r.OtherRegions;
     const vtkIdType base = points->GetNumberOfPoints();
