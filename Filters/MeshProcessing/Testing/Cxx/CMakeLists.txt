@@ -4,3 +4,8 @@ rapidanatomy_add_gtest(TestFiltersMeshProcessing
     VTK::FiltersSources)
 # The unit tests also exercise the module's private kernel (virtual geometry, mesh import).
 target_include_directories(TestFiltersMeshProcessing PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+rapidanatomy_add_gtest(TestFiltersMeshProcessingData NEEDS_DATA
+  SOURCES TestMeshProcessingData.cxx
+  LIBRARIES RapidAnatomy::FiltersMeshProcessing RapidAnatomy::FiltersReconstruction
+    RapidAnatomy::FiltersIO VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
+    VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingStencil)

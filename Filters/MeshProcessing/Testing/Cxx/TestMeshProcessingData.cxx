@@ -1,0 +1,112 @@
+// Mesh processing (issue 4) on the TotalSegmentator reconstructions: the simplification keeps the
+// surface closed, manifold, free of self-intersections and of the same genus at 10% of the
+// faces, with a Hausdorff error no larger than vtkQuadricDecimation's at the same face count;
+// the remeshed models stay faithful to the reconstruction and to the label map.
+#include "RAMeshFixtures.h"
+#include "RASurfaceChecks.h"
+#include "RASurfaceFidelity.h"
+#include "RATestImages.h"
+
+#include "vtkRAAdvancingFrontRemeshing.h"
+#include "vtkRAQuadricSimplification.h"
+
+#include "vtkQuadricDecimation.h"
+
+namespace
+{
+struct Organ
+{
+  vtkSmartPointer<vtkImageData> Labels;
+  vtkSmartPointer<vtkPolyData> Surface;
+};
+
+Organ Reconstructed(const std::string& file, double spacing = 0.0)
+{
+  Organ o;
+  o.Labels = ratest::ReadImage(file);
+  auto r = ratest::Reconstruct(ratest::LabelContours(o.Labels, 1), spacing);
+  EXPECT_TRUE(r.Errors.empty()) << file;
+  o.Surface = r.Surface;
+  return o;
+}
+
+vtkSmartPointer<vtkPolyData> Simplified(vtkPolyData* surface, double keep)
+{
+  vtkNew<vtkRAQuadricSimplification> s;
+  s->SetInputData(surface);
+  s->SetTargetReduction(1.0 - keep);
+  s->Update();
+  return s->GetOutput();
+}
+}
+
+TEST(MeshProcessingData, SimplificationToTenPercentStaysValid)
+{
+  for (const char* file :
+    { "totalseg-abdomen-3mm/liver.nii.gz", "totalseg-abdomen-3mm/gallbladder.nii.gz" })
+  {
+    const Organ organ = Reconstructed(file);
+    const auto before = ratest::Measure(organ.Surface);
+    vtkSmartPointer<vtkPolyData> ours = Simplified(organ.Surface, 0.1);
+    const auto q = ratest::Measure(ours, organ.Surface);
+    EXPECT_LE(q.Faces, before.Faces / 10 + 1) << file;
+    ratest::ExpectClosedManifold(q, before.Genus, file);
+    std::cout << file << ": " << before.Faces << " -> " << q.Faces << " faces, Hausdorff "
+              << q.Hausdorff << " mm\n";
+  }
+}
+
+TEST(MeshProcessingData, SimplificationBeatsVtkQuadricDecimationOnAFineLiver)
+{
+  // P_spacing 0.5 mm: a ~180k-face liver, the size the issue's figures are about.
+  const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
+  vtkSmartPointer<vtkPolyData> ours = Simplified(organ.Surface, 0.1);
+  vtkNew<vtkQuadricDecimation> peer;
+  peer->SetInputData(organ.Surface);
+  peer->SetTargetReduction(
+    1.0 - static_cast<double>(ours->GetNumberOfPolys()) / organ.Surface->GetNumberOfPolys());
+  peer->Update();
+  const auto q = ratest::Measure(ours, organ.Surface);
+  const auto p = ratest::Measure(peer->GetOutput(), organ.Surface);
+  ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "fine liver");
+  EXPECT_NEAR(static_cast<double>(p.Faces), static_cast<double>(q.Faces), 0.01 * q.Faces);
+  EXPECT_LT(q.Hausdorff, p.Hausdorff);
+  std::cout << "fine liver at " << q.Faces << " faces: Hausdorff ours " << q.Hausdorff
+            << " mm, vtkQuadricDecimation " << p.Hausdorff << " mm\n";
+}
+
+TEST(MeshProcessingData, RemeshedModelsStayFaithful)
+{
+  struct Case
+  {
+    const char* File;
+    double MinDice;
+    bool AngleBounds; ///< [30, 120] reached (see the issue 4 notes for the liver)
+  };
+  for (const Case& c : { Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, false },
+         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true } })
+  {
+    const Organ organ = Reconstructed(c.File);
+    vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
+    remesh->SetInputData(organ.Surface);
+    remesh->SetTargetNumberOfFaces(organ.Surface->GetNumberOfPolys());
+    remesh->Update();
+    vtkPolyData* model = remesh->GetOutput();
+    const auto before = ratest::Measure(organ.Surface);
+    const auto q = ratest::Measure(model, organ.Surface);
+    ratest::ExpectClosedManifold(q, before.Genus, c.File);
+    EXPECT_NEAR(q.Volume, before.Volume, 0.01 * before.Volume) << c.File;
+    EXPECT_LE(q.Mean, 0.3) << c.File << ": mean distance to the reconstruction, mm";
+    const ratest::Fidelity f = ratest::Compare(model, organ.Labels, 1);
+    EXPECT_GE(f.Dice, c.MinDice) << c.File;
+    if (c.AngleBounds)
+    {
+      EXPECT_GE(q.MinAngle, 30.0) << c.File;
+      EXPECT_LE(q.MaxAngle, 120.0) << c.File;
+      EXPECT_LE(q.Hausdorff, 1.5) << c.File;
+    }
+    std::cout << c.File << ": " << q.Faces << " faces, angles [" << q.MinAngle << ", " << q.MaxAngle
+              << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm, Dice " << f.Dice
+              << ", volume " << 100 * (q.Volume / before.Volume - 1) << "%\n";
+  }
+}
