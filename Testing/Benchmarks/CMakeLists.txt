@@ -7,3 +7,19 @@ target_link_libraries(ra-benchmark-reconstruction PRIVATE
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::CommonDataModel)
 target_compile_definitions(ra-benchmark-reconstruction PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
+
+find_package(meshoptimizer QUIET)
+# CGAL's Garland-Heckbert policies solve their quadrics with Eigen.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_executable(ra-benchmark-mesh-processing BenchmarkMeshProcessing.cxx)
+target_link_libraries(ra-benchmark-mesh-processing PRIVATE
+  RapidAnatomy::FiltersIO RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersMeshProcessing
+  VTK::FiltersCore VTK::CommonDataModel CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(ra-benchmark-mesh-processing PRIVATE CGAL_EIGEN3_ENABLED)
+if (TARGET meshoptimizer::meshoptimizer)
+  target_link_libraries(ra-benchmark-mesh-processing PRIVATE meshoptimizer::meshoptimizer)
+else ()
+  target_link_libraries(ra-benchmark-mesh-processing PRIVATE meshoptimizer)
+endif ()
+target_compile_definitions(ra-benchmark-mesh-processing PRIVATE
+  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
