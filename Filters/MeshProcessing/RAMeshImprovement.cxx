@@ -307,19 +307,23 @@ public:
         static_cast<int>(std::max_element(angle.begin(), angle.end()) - angle.begin());
       const int small =
         static_cast<int>(std::min_element(angle.begin(), angle.end()) - angle.begin());
-      // 1. Flip the edge opposite the largest angle if that improves the pair.
+      // 1. Flip an edge (the one opposite the largest angle first) if that improves the pair.
+      bool flipped = false;
+      for (int e = 0; e < 3 && !flipped; ++e)
       {
-        const int a = f[(big + 1) % 3], b = f[(big + 2) % 3];
+        const int k = (big + e) % 3;
+        const int a = f[(k + 1) % 3], b = f[(k + 2) % 3];
         int t1, c, t2, d;
         if (M.EdgeTriangles(a, b, t1, c, t2, d))
         {
           const double old = std::min(Score(t1), Score(t2));
           const double now = std::min(Score(M.X[a], M.X[d], M.X[c]), Score(M.X[b], M.X[c], M.X[d]));
-          if (now > old && M.Flip(a, b, std::cos(25.0 / Degrees)))
-          {
-            continue;
-          }
+          flipped = now > old && M.Flip(a, b, std::cos(25.0 / Degrees));
         }
+      }
+      if (flipped)
+      {
+        continue;
       }
       // 2. Move a corner to where its star is best.
       bool moved = false;
@@ -327,10 +331,23 @@ public:
       {
         const int v = f[k];
         const double current = StarScore(v, M.X[v]);
-        const Vec3 target = TangentialCentroid(v, nb);
-        for (double step : { 1.0, 0.5, 0.25 })
+        // Targets: the neighbours' centroid, and the apex that would make this triangle
+        // equilateral over its opposite edge.
+        const Vec3 centroid = TangentialCentroid(v, nb);
+        const Vec3 &p = M.X[f[(k + 1) % 3]], &q = M.X[f[(k + 2) % 3]];
+        const Vec3 mid = (p + q) * 0.5;
+        const Vec3 n = M.Normal[v];
+        const Vec3 across = Normalized(Cross(n, q - p));
+        const Vec3 apex = mid + across * (Distance(p, q) * std::sqrt(3.0) / 2.0);
+        const std::pair<Vec3, double> tries[] = { { centroid, 1.0 },
+          { centroid, 0.5 },
+          { centroid, 0.25 },
+          { apex, 0.5 },
+          { apex, 0.25 },
+          { apex, 0.1 } };
+        for (const auto& attempt : tries)
         {
-          const Vec3 x = M.X[v] + (target - M.X[v]) * step;
+          const Vec3 x = M.X[v] + (attempt.first - M.X[v]) * attempt.second;
           if (StarScore(v, x) > current + 1e-6)
           {
             const Vec3 old = M.X[v], oldNormal = M.Normal[v];
@@ -355,7 +372,7 @@ public:
         const Vec3 mid = (M.X[a] + M.X[b]) * 0.5;
         const double shortest = Distance(M.X[a], M.X[b]);
         const double longest = Distance(M.X[f[(big + 1) % 3]], M.X[f[(big + 2) % 3]]);
-        if (shortest < 0.6 * longest && M.Collapse(a, b, mid, std::cos(35.0 / Degrees)))
+        if (shortest < 0.8 * longest && M.Collapse(a, b, mid, std::cos(35.0 / Degrees)))
         {
           continue;
         }
@@ -410,7 +427,7 @@ int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
   }
   int best = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
   int stale = 0;
-  for (int round = 0; round < options.RepairRounds && best > 0 && stale < 4; ++round)
+  for (int round = 0; round < options.RepairRounds && best > 0 && stale < 8; ++round)
   {
     improver.Repair();
     improver.ResolveIntersections();
