@@ -9,10 +9,6 @@ namespace ra
 {
 namespace
 {
-uint64_t Key(int a, int b)
-{
-  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
-}
 
 /// Hashed uniform grid of points (the front's vertices).
 class PointGrid
@@ -46,7 +42,7 @@ public:
       for (int64_t y = lo[1]; y <= hi[1]; ++y)
         for (int64_t i = lo[0]; i <= hi[0]; ++i)
         {
-          auto it = Cells.find(Pack(i, y, z));
+          auto it = Cells.find(CellKey(i, y, z));
           if (it != Cells.end())
           {
             for (int id : it->second)
@@ -59,12 +55,7 @@ public:
 
 private:
   int64_t Floor(double v) const { return static_cast<int64_t>(std::floor(v * Inverse)); }
-  static uint64_t Pack(int64_t x, int64_t y, int64_t z)
-  {
-    return (static_cast<uint64_t>(x) & 0x1FFFFF) | (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
-      (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
-  }
-  uint64_t CellOf(const Vec3& x) const { return Pack(Floor(x.X), Floor(x.Y), Floor(x.Z)); }
+  uint64_t CellOf(const Vec3& x) const { return CellKey(Floor(x.X), Floor(x.Y), Floor(x.Z)); }
   double Inverse;
   std::unordered_map<uint64_t, std::vector<int>> Cells;
 };
@@ -229,7 +220,7 @@ private:
   {
     const int e = static_cast<int>(Edges.size());
     Edges.push_back({ a, b });
-    EdgeOf[Key(a, b)] = e;
+    EdgeOf[EdgeKey(a, b)] = e;
     Out[a].push_back(e);
     In[b].push_back(e);
     ++AliveEdges;
@@ -248,7 +239,7 @@ private:
   {
     FrontEdge& f = Edges[e];
     f.Alive = false;
-    EdgeOf.erase(Key(f.A, f.B));
+    EdgeOf.erase(EdgeKey(f.A, f.B));
     auto drop = [e](std::vector<int>& list) { list.erase(std::find(list.begin(), list.end(), e)); };
     drop(Out[f.A]);
     drop(In[f.B]);
@@ -295,9 +286,9 @@ private:
     MeshGrid.Insert(static_cast<int>(T.size()), TriangleBox({ X[a], X[b], X[c] }));
     MeshStamp.push_back(0);
     T.push_back({ a, b, c });
-    MeshEdges.insert(Key(a, b));
-    MeshEdges.insert(Key(b, c));
-    MeshEdges.insert(Key(c, a));
+    MeshEdges.insert(EdgeKey(a, b));
+    MeshEdges.insert(EdgeKey(b, c));
+    MeshEdges.insert(EdgeKey(c, a));
   }
 
   /// Tangent-plane frame at the edge being advanced.
@@ -317,7 +308,7 @@ private:
   {
     const Vec3 n = AreaVector(X[b], X[a], pc);
     const double nn = Norm(n);
-    if (c >= 0 && EdgeOf.count(Key(c, a)) && EdgeOf.count(Key(b, c)))
+    if (c >= 0 && EdgeOf.count(EdgeKey(c, a)) && EdgeOf.count(EdgeKey(b, c)))
     {
       // The last triangle of a front loop: the connectivity leaves no choice, whatever its
       // shape; the quality improvement reshapes it.
@@ -325,7 +316,7 @@ private:
     }
     if (Desperate)
     {
-      if (MeshEdges.count(Key(a, c)) || MeshEdges.count(Key(c, b)))
+      if (MeshEdges.count(EdgeKey(a, c)) || MeshEdges.count(EdgeKey(c, b)))
       {
         return false;
       }
@@ -353,7 +344,8 @@ private:
 
     // The directed edges the triangle adds must be new to the mesh.
     if (c >= 0 &&
-      (MeshEdges.count(Key(a, c)) || MeshEdges.count(Key(c, b)) || MeshEdges.count(Key(b, a))))
+      (MeshEdges.count(EdgeKey(a, c)) || MeshEdges.count(EdgeKey(c, b)) ||
+        MeshEdges.count(EdgeKey(b, a))))
     {
       return false;
     }
@@ -364,8 +356,8 @@ private:
     // New edges must run along the surface: an edge whose middle is off the surface jumps a gap
     // between two parts of the organ (the front would join them at a vertex).
     {
-      const bool closesAC0 = c >= 0 && EdgeOf.count(Key(c, a));
-      const bool closesCB0 = c >= 0 && EdgeOf.count(Key(b, c));
+      const bool closesAC0 = c >= 0 && EdgeOf.count(EdgeKey(c, a));
+      const bool closesCB0 = c >= 0 && EdgeOf.count(EdgeKey(b, c));
       auto offSurface = [&](const Vec3& p, const Vec3& q)
       {
         const Vec3 mid = (p + q) * 0.5;
@@ -424,8 +416,8 @@ private:
     {
       return true;
     }
-    const bool closesAC = c >= 0 && EdgeOf.count(Key(c, a));
-    const bool closesCB = c >= 0 && EdgeOf.count(Key(b, c));
+    const bool closesAC = c >= 0 && EdgeOf.count(EdgeKey(c, a));
+    const bool closesCB = c >= 0 && EdgeOf.count(EdgeKey(b, c));
     // Nearby front vertices of the same sheet, and their edges.
     bool ok = true;
     const double sheet = reach;
@@ -504,7 +496,7 @@ private:
   {
     RemoveFrontEdge(e);
     AddTriangle(b, a, c);
-    auto it = EdgeOf.find(Key(c, a));
+    auto it = EdgeOf.find(EdgeKey(c, a));
     if (it != EdgeOf.end())
     {
       RemoveFrontEdge(it->second);
@@ -513,7 +505,7 @@ private:
     {
       AddFrontEdge(a, c);
     }
-    it = EdgeOf.find(Key(b, c));
+    it = EdgeOf.find(EdgeKey(b, c));
     if (it != EdgeOf.end())
     {
       RemoveFrontEdge(it->second);

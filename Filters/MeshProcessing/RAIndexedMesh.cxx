@@ -30,10 +30,6 @@ struct PointEqual
   }
 };
 
-uint64_t EdgeKey(int a, int b)
-{
-  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
-}
 }
 
 std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMesh& mesh)

@@ -82,6 +82,19 @@ inline double Distance(const Vec3& a, const Vec3& b)
   return Norm(a - b);
 }
 
+/// Key of the directed edge a -> b (vertex ids below 2^32).
+inline uint64_t EdgeKey(int a, int b)
+{
+  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
+}
+
+/// Key of grid cell (x, y, z): 21 bits per axis, so cells of a millimetre cover two kilometres.
+inline uint64_t CellKey(int64_t x, int64_t y, int64_t z)
+{
+  return (static_cast<uint64_t>(x) & 0x1FFFFF) | (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
+    (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
+}
+
 /// Twice the area vector of triangle abc (right-handed).
 inline Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -349,10 +362,7 @@ private:
       {
         for (int64_t x = lo[0]; x <= hi[0]; ++x)
         {
-          // 21 bits per axis: cells of a millimetre cover two kilometres.
-          const uint64_t key = (static_cast<uint64_t>(x) & 0x1FFFFF) |
-            (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
-            (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
+          const uint64_t key = CellKey(x, y, z);
           if (create)
           {
             f(this->Cells[key]);
@@ -374,19 +384,26 @@ private:
   std::unordered_map<uint64_t, std::vector<int>> Cells;
 };
 
-/// Pairs of triangles that intersect other than in shared corners or edges (TrianglesIntersect),
-/// found through a grid of cells \a cell wide.
-inline size_t CountSelfIntersections(const std::vector<Vec3>& points,
+/// Calls \a f(i, j) for every pair of triangles that intersect other than in shared corners or
+/// edges (TrianglesIntersect), found through a grid of cells \a cell wide; triangles marked in
+/// \a dead (when given) are left out.
+template<typename F>
+void ForEachIntersectingPair(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
-  double cell)
+  double cell,
+  const std::vector<char>* dead,
+  F&& f)
 {
   TriangleGrid grid;
   grid.Reset(cell, triangles.size());
   std::vector<uint32_t> stamp(triangles.size(), 0);
   uint32_t counter = 0;
-  size_t count = 0;
   for (size_t i = 0; i < triangles.size(); ++i)
   {
+    if (dead && (*dead)[i])
+    {
+      continue;
+    }
     const std::array<Vec3, 3> p = {
       points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
     };
@@ -399,11 +416,22 @@ inline size_t CountSelfIntersections(const std::vector<Vec3>& points,
         const std::array<Vec3, 3> q = {
           points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
         };
-        count +=
-          box.Overlaps(TriangleBox(q)) && TrianglesIntersect(triangles[i], p, triangles[j], q);
+        if (box.Overlaps(TriangleBox(q)) && TrianglesIntersect(triangles[i], p, triangles[j], q))
+        {
+          f(static_cast<int>(i), j);
+        }
       });
     grid.Insert(static_cast<int>(i), box);
   }
+}
+
+/// How many pairs of triangles intersect (ForEachIntersectingPair).
+inline size_t CountSelfIntersections(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell)
+{
+  size_t count = 0;
+  ForEachIntersectingPair(points, triangles, cell, nullptr, [&](int, int) { ++count; });
   return count;
 }
 }

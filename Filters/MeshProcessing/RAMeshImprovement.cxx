@@ -207,33 +207,13 @@ public:
   std::vector<std::pair<int, int>> Intersections() const
   {
     std::vector<std::pair<int, int>> pairs;
-    TriangleGrid grid;
-    grid.Reset(O.EdgeLength, M.T.size());
-    std::vector<uint32_t> stamp(M.T.size(), 0);
-    uint32_t counter = 0;
-    for (size_t i = 0; i < M.T.size(); ++i)
-    {
-      if (M.Dead[i])
-      {
-        continue;
-      }
-      const auto& f = M.T[i];
-      const std::array<Vec3, 3> p = { M.X[f[0]], M.X[f[1]], M.X[f[2]] };
-      const Box box = TriangleBox(p);
-      grid.Query(box,
-        stamp,
-        counter,
-        [&](int j)
-        {
-          const auto& g = M.T[j];
-          const std::array<Vec3, 3> q = { M.X[g[0]], M.X[g[1]], M.X[g[2]] };
-          if (box.Overlaps(TriangleBox(q)) && TrianglesIntersect(f, p, g, q))
-          {
-            pairs.push_back({ static_cast<int>(i), j });
-          }
-        });
-      grid.Insert(static_cast<int>(i), box);
-    }
+    ForEachIntersectingPair(M.X,
+      M.T,
+      O.EdgeLength,
+      &M.Dead,
+      [&](int i, int j) {
+        pairs.push_back({ i, j });
+      });
     return pairs;
   }
 

@@ -24,10 +24,6 @@ Vec3 EdgeNormal(const Vec3& pc, const Vec3& nc, const Vec3& pa, const Vec3& na, 
   return Normalized(nc * ((1 - t) * (1 - t)) + mid * (2 * t * (1 - t)) + na * (t * t));
 }
 
-uint64_t EdgeKey(int a, int b)
-{
-  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
-}
 }
 
 void VirtualGeometry::Build(const std::vector<Vec3>& points,

@@ -409,10 +409,6 @@ private:
   uint32_t Stamp = 0, QueryCounter = 0;
 };
 
-uint64_t EdgeKey(int a, int b)
-{
-  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
-}
 } // namespace
 
 int vtkRAQuadricSimplification::RequestData(vtkInformation*,
@@ -502,7 +498,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     {
       for (int k = 0; k < 3; ++k)
       {
-        directed.emplace(EdgeKey(s.T[f][k], s.T[f][(k + 1) % 3]), static_cast<int>(f));
+        directed.emplace(ra::EdgeKey(s.T[f][k], s.T[f][(k + 1) % 3]), static_cast<int>(f));
       }
     }
   }
@@ -512,7 +508,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     for (int k = 0; k < 3; ++k)
     {
       const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
-      auto twin = directed.find(EdgeKey(v, u));
+      auto twin = directed.find(ra::EdgeKey(v, u));
       const bool boundary = twin == directed.end();
       if (boundary)
       {
@@ -541,7 +537,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       for (int k = 0; k < 3; ++k)
       {
         const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
-        if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(EdgeKey(v, u))))
+        if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(ra::EdgeKey(v, u))))
         {
           initial.push_back(s.MakeCandidate(u, v));
         }

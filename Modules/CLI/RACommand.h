@@ -96,8 +96,9 @@ struct SimplificationOptions
 };
 
 /// vtkRAQuadricSimplification.
-vtkSmartPointer<vtkPolyData> SimplifyMesh(
-  vtkPolyData* mesh, const SimplificationOptions& options, const std::string& source);
+vtkSmartPointer<vtkPolyData> SimplifyMesh(vtkPolyData* mesh,
+  const SimplificationOptions& options,
+  const std::string& source);
 
 /// Options of the remeshing the tool exposes (0: automatic).
 struct RemeshingOptions
@@ -107,8 +108,9 @@ struct RemeshingOptions
 };
 
 /// vtkRAAdvancingFrontRemeshing.
-vtkSmartPointer<vtkPolyData> RemeshSurface(
-  vtkPolyData* mesh, const RemeshingOptions& options, const std::string& source);
+vtkSmartPointer<vtkPolyData> RemeshSurface(vtkPolyData* mesh,
+  const RemeshingOptions& options,
+  const std::string& source);
 
 void WriteMesh(vtkPolyData* mesh, const std::string& path);
 void WriteImage(vtkImageData* image, const std::string& path);

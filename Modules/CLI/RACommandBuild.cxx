@@ -84,7 +84,8 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
     simplification.TargetFaces = 2 * budget;
     simplified = SimplifyMesh(surface, simplification, source);
   }
-  stage = { { "name", "simplification" }, { "seconds", Since(t0) },
+  stage = { { "name", "simplification" },
+    { "seconds", Since(t0) },
     { "target_faces", surface->GetNumberOfPolys() > 2 * budget ? 2 * budget : 0 } };
   stage.update(DescribeMesh(simplified, surface));
   stages.push_back(stage);
@@ -131,12 +132,16 @@ void AddBuildCommand(CLI::App& app)
   AddContourSourceOptions(*cmd, o->Source);
   AddReconstructionOptions(*cmd, o->Reconstruction);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
-  cmd->add_option("--target-faces", o->TargetFaces,
-       "Faces of the final model (default 30000, a real-time budget; never more than the "
-       "reconstruction has)")
+  cmd
+    ->add_option("--target-faces",
+      o->TargetFaces,
+      "Faces of the final model (default 30000, a real-time budget; never more than the "
+      "reconstruction has)")
     ->check(CLI::Range(20, 100000000));
-  cmd->add_option("--edge-length", o->EdgeLength,
-       "Edge length of the final model in mm (overrides --target-faces)")
+  cmd
+    ->add_option("--edge-length",
+      o->EdgeLength,
+      "Edge length of the final model in mm (overrides --target-faces)")
     ->check(CLI::PositiveNumber);
   cmd->callback(
     [o]()

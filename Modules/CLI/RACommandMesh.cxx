@@ -15,8 +15,9 @@
 
 namespace ra
 {
-vtkSmartPointer<vtkPolyData> SimplifyMesh(
-  vtkPolyData* mesh, const SimplificationOptions& options, const std::string& source)
+vtkSmartPointer<vtkPolyData> SimplifyMesh(vtkPolyData* mesh,
+  const SimplificationOptions& options,
+  const std::string& source)
 {
   vtkNew<vtkRAQuadricSimplification> simplify;
   simplify->SetInputData(mesh);
@@ -34,8 +35,9 @@ vtkSmartPointer<vtkPolyData> SimplifyMesh(
   return simplify->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> RemeshSurface(
-  vtkPolyData* mesh, const RemeshingOptions& options, const std::string& source)
+vtkSmartPointer<vtkPolyData> RemeshSurface(vtkPolyData* mesh,
+  const RemeshingOptions& options,
+  const std::string& source)
 {
   vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
   remesh->SetInputData(mesh);
@@ -76,7 +78,8 @@ void AddSimplifyCommand(CLI::App& app)
     "--target-faces", o->Simplification.TargetFaces, "Stop at this many triangles (at least 4)");
   auto* ratio = cmd->add_option(
     "--ratio", o->Simplification.Ratio, "Keep this fraction of the triangles (0 to 1)");
-  auto* error = cmd->add_option("--max-error", o->Simplification.MaximumError,
+  auto* error = cmd->add_option("--max-error",
+    o->Simplification.MaximumError,
     "Collapse while the new vertex stays within this RMS distance (mm) of the planes it replaces");
   ratio->check(CLI::Range(0.0, 1.0));
   error->check(CLI::PositiveNumber);
@@ -115,9 +118,12 @@ void AddRemeshCommand(CLI::App& app)
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--input,-i", o->Input, "Closed mesh (.vtp, .vtk, .stl, .ply, .obj)")->required();
-  cmd->add_option("--output,-o", o->Output, "Remeshed surface (.vtp, .stl, .ply, .obj)")->required();
-  cmd->add_option("--edge-length", o->Remeshing.EdgeLength,
-       "Target edge length in mm (default: from --target-faces, else the input's mean edge)")
+  cmd->add_option("--output,-o", o->Output, "Remeshed surface (.vtp, .stl, .ply, .obj)")
+    ->required();
+  cmd
+    ->add_option("--edge-length",
+      o->Remeshing.EdgeLength,
+      "Target edge length in mm (default: from --target-faces, else the input's mean edge)")
     ->check(CLI::PositiveNumber);
   cmd->add_option("--target-faces", o->Remeshing.TargetFaces, "Face count to aim at")
     ->check(CLI::PositiveNumber);
