@@ -10,6 +10,7 @@
 #include "vtkPolyData.h"
 
 #include <queue>
+#include <sstream>
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkRAQuadricSimplification);
@@ -461,198 +462,226 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
                                      << ": the mesh is copied unchanged.");
   }
 
-  Simplifier s;
-  s.P = std::move(mesh.Points);
-  s.T = std::move(mesh.Triangles);
-  const size_t nv = s.P.size(), nf = s.T.size();
-  s.Init(nv, nf);
-  s.VertexFaces.assign(nv, {});
-  s.Q.assign(nv, Quadric());
-  s.Version.assign(nv, 0);
-  s.FaceDead.assign(nf, 0);
-  s.VertexDead.assign(nv, 0);
-  s.OnBoundary.assign(nv, 0);
-  s.Faces = inputFaces;
-  s.CosMaxTurn = std::cos(vtkMath::RadiansFromDegrees(this->MaximumNormalChange));
-  std::vector<Vec3> normals(nf);
-  for (size_t f = 0; f < nf; ++f)
+  // One pass: collapse cheapest first until the target; returns the warning to give, if any.
+  std::vector<ra::Vec3> points;
+  std::vector<std::array<int, 3>> kept;
+  auto simplify = [&](bool checkIntersections) -> std::string
   {
-    const auto c = s.Corners(static_cast<int>(f));
-    const Vec3 n2 = ra::AreaVector(c[0], c[1], c[2]);
-    const double area = 0.5 * ra::Norm(n2);
-    normals[f] = ra::Normalized(n2);
-    Quadric q = Quadric::Plane(normals[f], c[0], area);
-    q.Weight = area;
-    for (int v : s.T[f])
-    {
-      s.Q[v] += q;
-      s.VertexFaces[v].push_back(static_cast<int>(f));
-    }
-  }
-  // Boundary and feature edges hold their place through planes perpendicular to their faces.
-  std::unordered_map<uint64_t, int> directed;
-  if (mesh.BoundaryEdges > 0 || this->PreserveFeatures)
-  {
-    directed.reserve(3 * nf);
+    Simplifier s;
+    s.P = mesh.Points;
+    s.T = mesh.Triangles;
+    const size_t nv = s.P.size(), nf = s.T.size();
+    s.Init(nv, nf);
+    s.VertexFaces.assign(nv, {});
+    s.Q.assign(nv, Quadric());
+    s.Version.assign(nv, 0);
+    s.FaceDead.assign(nf, 0);
+    s.VertexDead.assign(nv, 0);
+    s.OnBoundary.assign(nv, 0);
+    s.Faces = inputFaces;
+    s.CosMaxTurn = std::cos(vtkMath::RadiansFromDegrees(this->MaximumNormalChange));
+    std::vector<Vec3> normals(nf);
     for (size_t f = 0; f < nf; ++f)
     {
-      for (int k = 0; k < 3; ++k)
+      const auto c = s.Corners(static_cast<int>(f));
+      const Vec3 n2 = ra::AreaVector(c[0], c[1], c[2]);
+      const double area = 0.5 * ra::Norm(n2);
+      normals[f] = ra::Normalized(n2);
+      Quadric q = Quadric::Plane(normals[f], c[0], area);
+      q.Weight = area;
+      for (int v : s.T[f])
       {
-        directed.emplace(ra::EdgeKey(s.T[f][k], s.T[f][(k + 1) % 3]), static_cast<int>(f));
-      }
-    }
-  }
-  const double cosFeature = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
-  for (size_t f = 0; f < nf && !directed.empty(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
-      auto twin = directed.find(ra::EdgeKey(v, u));
-      const bool boundary = twin == directed.end();
-      if (boundary)
-      {
-        s.OnBoundary[u] = s.OnBoundary[v] = 1;
-      }
-      const bool hold = boundary ? this->PreserveBoundary
-                                 : (this->PreserveFeatures && u < v &&
-                                     ra::Dot(normals[f], normals[twin->second]) < cosFeature);
-      if (hold)
-      {
-        const Vec3 e = s.P[v] - s.P[u];
-        const Vec3 m = ra::Normalized(ra::Cross(e, normals[f]));
-        Quadric q = Quadric::Plane(m, s.P[u], 1e3 * ra::Norm2(e));
-        s.Q[u] += q;
         s.Q[v] += q;
+        s.VertexFaces[v].push_back(static_cast<int>(f));
       }
     }
-  }
-
-  std::priority_queue<Candidate> heap;
-  {
-    std::vector<Candidate> initial;
-    initial.reserve(3 * nf / 2 + 16);
-    for (size_t f = 0; f < nf; ++f)
+    // Boundary and feature edges hold their place through planes perpendicular to their faces.
+    std::unordered_map<uint64_t, int> directed;
+    if (mesh.BoundaryEdges > 0 || this->PreserveFeatures)
+    {
+      directed.reserve(3 * nf);
+      for (size_t f = 0; f < nf; ++f)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          directed.emplace(ra::EdgeKey(s.T[f][k], s.T[f][(k + 1) % 3]), static_cast<int>(f));
+        }
+      }
+    }
+    const double cosFeature = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
+    for (size_t f = 0; f < nf && !directed.empty(); ++f)
     {
       for (int k = 0; k < 3; ++k)
       {
         const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
-        if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(ra::EdgeKey(v, u))))
+        auto twin = directed.find(ra::EdgeKey(v, u));
+        const bool boundary = twin == directed.end();
+        if (boundary)
         {
-          initial.push_back(s.MakeCandidate(u, v));
+          s.OnBoundary[u] = s.OnBoundary[v] = 1;
+        }
+        const bool hold = boundary ? this->PreserveBoundary
+                                   : (this->PreserveFeatures && u < v &&
+                                       ra::Dot(normals[f], normals[twin->second]) < cosFeature);
+        if (hold)
+        {
+          const Vec3 e = s.P[v] - s.P[u];
+          const Vec3 m = ra::Normalized(ra::Cross(e, normals[f]));
+          Quadric q = Quadric::Plane(m, s.P[u], 1e3 * ra::Norm2(e));
+          s.Q[u] += q;
+          s.Q[v] += q;
         }
       }
     }
-    heap = std::priority_queue<Candidate>(std::less<Candidate>(), std::move(initial));
-  }
-  s.UseGrid = this->PreventSelfIntersections;
-  vtkIdType gridFaces = s.Faces;
-  if (s.UseGrid)
-  {
-    s.BuildGrid();
-  }
 
-  std::vector<Candidate> retry;
-  std::vector<int> neighbours;
-  vtkIdType collapsedSinceRetry = 0;
-  const double maxError2 = this->MaximumError * this->MaximumError;
-  const vtkIdType toRemove = std::max<vtkIdType>(1, inputFaces - target);
-  vtkIdType nextProgress = 0;
-  while (s.Faces > target)
-  {
-    if (heap.empty())
+    std::priority_queue<Candidate> heap;
     {
-      if (retry.empty() || collapsedSinceRetry == 0)
+      std::vector<Candidate> initial;
+      initial.reserve(3 * nf / 2 + 16);
+      for (size_t f = 0; f < nf; ++f)
       {
-        break;
-      }
-      for (const Candidate& c : retry)
-      {
-        if (!s.VertexDead[c.A] && !s.VertexDead[c.B])
+        for (int k = 0; k < 3; ++k)
         {
-          heap.push(s.MakeCandidate(c.A, c.B));
+          const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
+          if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(ra::EdgeKey(v, u))))
+          {
+            initial.push_back(s.MakeCandidate(u, v));
+          }
         }
       }
-      retry.clear();
-      collapsedSinceRetry = 0;
-      continue;
+      heap = std::priority_queue<Candidate>(std::less<Candidate>(), std::move(initial));
     }
-    const Candidate c = heap.top();
-    heap.pop();
-    if (s.VertexDead[c.A] || s.VertexDead[c.B] || s.Version[c.A] != c.VersionA ||
-      s.Version[c.B] != c.VersionB)
+    s.UseGrid = checkIntersections;
+    vtkIdType gridFaces = s.Faces;
+    if (s.UseGrid)
     {
-      continue;
-    }
-    const auto placement = s.Placement(c.A, c.B);
-    const double weight = s.Q[c.A].Weight + s.Q[c.B].Weight;
-    const double error2 = weight > 0 ? placement.second / weight : 0.0;
-    if (maxError2 > 0 && error2 > maxError2)
-    {
-      continue;
-    }
-    switch (s.Collapse(c.A, c.B, placement.first))
-    {
-      case Verdict::Topology:
-        ++this->RejectedByTopology;
-        retry.push_back(c);
-        continue;
-      case Verdict::Normals:
-        ++this->RejectedByNormals;
-        retry.push_back(c);
-        continue;
-      case Verdict::Intersection:
-        ++this->RejectedByIntersection;
-        retry.push_back(c);
-        continue;
-      case Verdict::Done:
-        break;
-    }
-    ++collapsedSinceRetry;
-    this->LargestError = std::max(this->LargestError, std::sqrt(error2));
-    s.Neighbours(c.A, neighbours);
-    for (int v : neighbours)
-    {
-      heap.push(s.MakeCandidate(c.A, v));
-    }
-    // Triangles grow as the mesh coarsens; a grid rebuilt at each quartering of the face count
-    // keeps a few of them per cell.
-    if (s.UseGrid && s.Faces * 4 < gridFaces)
-    {
-      gridFaces = s.Faces;
       s.BuildGrid();
     }
-    const vtkIdType done = inputFaces - s.Faces;
-    if (done >= nextProgress)
+
+    std::vector<Candidate> retry;
+    std::vector<int> neighbours;
+    vtkIdType collapsedSinceRetry = 0;
+    const double maxError2 = this->MaximumError * this->MaximumError;
+    const vtkIdType toRemove = std::max<vtkIdType>(1, inputFaces - target);
+    vtkIdType nextProgress = 0;
+    while (s.Faces > target)
     {
-      this->UpdateProgress(std::min(1.0, static_cast<double>(done) / toRemove));
-      nextProgress = done + toRemove / 50 + 1;
-      if (this->GetAbortExecute())
+      if (heap.empty())
       {
-        break;
+        if (retry.empty() || collapsedSinceRetry == 0)
+        {
+          break;
+        }
+        for (const Candidate& c : retry)
+        {
+          if (!s.VertexDead[c.A] && !s.VertexDead[c.B])
+          {
+            heap.push(s.MakeCandidate(c.A, c.B));
+          }
+        }
+        retry.clear();
+        collapsedSinceRetry = 0;
+        continue;
+      }
+      const Candidate c = heap.top();
+      heap.pop();
+      if (s.VertexDead[c.A] || s.VertexDead[c.B] || s.Version[c.A] != c.VersionA ||
+        s.Version[c.B] != c.VersionB)
+      {
+        continue;
+      }
+      const auto placement = s.Placement(c.A, c.B);
+      const double weight = s.Q[c.A].Weight + s.Q[c.B].Weight;
+      const double error2 = weight > 0 ? placement.second / weight : 0.0;
+      if (maxError2 > 0 && error2 > maxError2)
+      {
+        continue;
+      }
+      switch (s.Collapse(c.A, c.B, placement.first))
+      {
+        case Verdict::Topology:
+          ++this->RejectedByTopology;
+          retry.push_back(c);
+          continue;
+        case Verdict::Normals:
+          ++this->RejectedByNormals;
+          retry.push_back(c);
+          continue;
+        case Verdict::Intersection:
+          ++this->RejectedByIntersection;
+          retry.push_back(c);
+          continue;
+        case Verdict::Done:
+          break;
+      }
+      ++collapsedSinceRetry;
+      this->LargestError = std::max(this->LargestError, std::sqrt(error2));
+      s.Neighbours(c.A, neighbours);
+      for (int v : neighbours)
+      {
+        heap.push(s.MakeCandidate(c.A, v));
+      }
+      // Triangles grow as the mesh coarsens; a grid rebuilt at each quartering of the face count
+      // keeps a few of them per cell.
+      if (s.UseGrid && s.Faces * 4 < gridFaces)
+      {
+        gridFaces = s.Faces;
+        s.BuildGrid();
+      }
+      const vtkIdType done = inputFaces - s.Faces;
+      if (done >= nextProgress)
+      {
+        this->UpdateProgress(std::min(1.0, static_cast<double>(done) / toRemove));
+        nextProgress = done + toRemove / 50 + 1;
+        if (this->GetAbortExecute())
+        {
+          break;
+        }
       }
     }
-  }
-  if (s.Faces > target && target < inputFaces)
-  {
-    if (this->TargetNumberOfFaces > 0 || this->TargetReduction > 0)
+    std::ostringstream warning;
+    if (s.Faces > target && target < inputFaces &&
+      (this->TargetNumberOfFaces > 0 || this->TargetReduction > 0))
     {
-      vtkWarningMacro("Stopped at " << s.Faces << " faces, above the target of " << target
-                                    << ": no further collapse keeps the mesh valid"
-                                    << (maxError2 > 0 ? " within MaximumError." : "."));
+      warning << "Stopped at " << s.Faces << " faces, above the target of " << target
+              << ": no further collapse keeps the mesh valid"
+              << (maxError2 > 0 ? " within MaximumError." : ".");
+    }
+    kept.clear();
+    kept.reserve(static_cast<size_t>(s.Faces));
+    for (size_t f = 0; f < nf; ++f)
+    {
+      if (!s.FaceDead[f])
+      {
+        kept.push_back(s.T[f]);
+      }
+    }
+    points = std::move(s.P);
+    return warning.str();
+  };
+  // Collapses that make triangles cross are rare on organs, and checking every collapse for
+  // them is most of the cost: a first pass goes without, and only if its result intersects
+  // itself does the simplification run again with every collapse checked.
+  std::string warning = simplify(false);
+  if (this->PreventSelfIntersections)
+  {
+    double edges = 0;
+    for (const auto& t : kept)
+    {
+      edges += ra::Distance(points[t[0]], points[t[1]]);
+    }
+    if (ra::CountSelfIntersections(points, kept, kept.empty() ? 1.0 : edges / kept.size()) > 0)
+    {
+      this->RejectedByTopology = this->RejectedByNormals = 0;
+      this->LargestError = 0.0;
+      warning = simplify(true);
     }
   }
-
-  std::vector<std::array<int, 3>> kept;
-  kept.reserve(static_cast<size_t>(s.Faces));
-  for (size_t f = 0; f < nf; ++f)
+  if (!warning.empty())
   {
-    if (!s.FaceDead[f])
-    {
-      kept.push_back(s.T[f]);
-    }
+    vtkWarningMacro(<< warning);
   }
-  output->ShallowCopy(ra::ExportTriangleMesh(s.P, kept));
+  output->ShallowCopy(ra::ExportTriangleMesh(points, kept));
   this->NumberOfOutputFaces = static_cast<vtkIdType>(kept.size());
   this->UpdateProgress(1.0);
   return 1;
