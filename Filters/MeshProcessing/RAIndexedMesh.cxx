@@ -105,12 +105,21 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     return "the mesh has no triangles with three distinct corners";
   }
 
+  return CheckTriangleMesh(mesh.Points.size(), mesh.Triangles, requireClosed, &mesh.BoundaryEdges);
+}
+
+std::string CheckTriangleMesh(size_t points,
+  const std::vector<std::array<int, 3>>& triangles,
+  bool requireClosed,
+  int* boundaryEdges)
+{
+  int boundary = 0;
   // Edges: each directed edge once (consistent orientation), each undirected edge at most twice.
   std::unordered_map<uint64_t, int> directed; // directed edge -> triangle
-  directed.reserve(mesh.Triangles.size() * 3);
-  for (size_t f = 0; f < mesh.Triangles.size(); ++f)
+  directed.reserve(triangles.size() * 3);
+  for (size_t f = 0; f < triangles.size(); ++f)
   {
-    const auto& t = mesh.Triangles[f];
+    const auto& t = triangles[f];
     for (int k = 0; k < 3; ++k)
     {
       if (!directed.emplace(EdgeKey(t[k], t[(k + 1) % 3]), static_cast<int>(f)).second)
@@ -125,31 +134,34 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
   }
   // Vertex manifoldness: the triangles around each vertex form one fan. Walk it from one triangle
   // through the opposite directed edges and compare the count with the vertex's degree.
-  std::vector<int> degree(mesh.Points.size(), 0), first(mesh.Points.size(), -1);
-  for (size_t f = 0; f < mesh.Triangles.size(); ++f)
+  std::vector<int> degree(points, 0), first(points, -1);
+  for (size_t f = 0; f < triangles.size(); ++f)
   {
-    for (int v : mesh.Triangles[f])
+    for (int v : triangles[f])
     {
       ++degree[v];
       first[v] = static_cast<int>(f);
     }
   }
-  for (size_t f = 0; f < mesh.Triangles.size(); ++f)
+  for (size_t f = 0; f < triangles.size(); ++f)
   {
-    const auto& t = mesh.Triangles[f];
+    const auto& t = triangles[f];
     for (int k = 0; k < 3; ++k)
     {
-      mesh.BoundaryEdges += directed.count(EdgeKey(t[(k + 1) % 3], t[k])) == 0;
+      boundary += directed.count(EdgeKey(t[(k + 1) % 3], t[k])) == 0;
     }
   }
-  if (requireClosed && mesh.BoundaryEdges > 0)
+  if (boundaryEdges)
+  {
+    *boundaryEdges = boundary;
+  }
+  if (requireClosed && boundary > 0)
   {
     std::ostringstream s;
-    s << "the mesh is open (" << mesh.BoundaryEdges
-      << " boundary edges); a closed surface is needed";
+    s << "the mesh is open (" << boundary << " boundary edges); a closed surface is needed";
     return s.str();
   }
-  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  for (size_t v = 0; v < points; ++v)
   {
     if (degree[v] == 0)
     {
@@ -160,7 +172,7 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     // boundary, walk the other way too.
     auto next = [&](int f, bool forward) -> int
     {
-      const auto& t = mesh.Triangles[f];
+      const auto& t = triangles[f];
       const int k = t[0] == static_cast<int>(v) ? 0 : (t[1] == static_cast<int>(v) ? 1 : 2);
       const int other = forward ? t[(k + 2) % 3] : t[(k + 1) % 3];
       auto it = directed.find(
@@ -195,6 +207,10 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
         << " triangles meet there in more than one fan)";
       return s.str();
     }
+  }
+  if (boundaryEdges)
+  {
+    *boundaryEdges = boundary;
   }
   return {};
 }

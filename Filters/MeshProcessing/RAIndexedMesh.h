@@ -35,6 +35,13 @@ struct IndexedMesh
 /// boundary.
 std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMesh& mesh);
 
+/// The checks of ImportTriangleMesh on triangles over \a points vertices (edges, vertex fans,
+/// with \a requireClosed a boundary); counts the boundary edges into \a boundaryEdges if given.
+std::string CheckTriangleMesh(size_t points,
+  const std::vector<std::array<int, 3>>& triangles,
+  bool requireClosed,
+  int* boundaryEdges = nullptr);
+
 /// Bisects edges longer than \a maxLength at their midpoints (longest edge first, both triangles of
 /// the edge) until none is left: the surface does not change, its triangles get no larger than the
 /// scale of the work done on it. The mesh must be closed and oriented.

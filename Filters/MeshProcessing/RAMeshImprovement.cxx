@@ -222,8 +222,15 @@ public:
   /// checked to leave the stars clear, so one that succeeds has separated the pair there.
   void ResolveIntersections()
   {
+    // Every edit keeps the mesh clear, so once a scan finds nothing none is needed again.
+    if (Untangled)
+    {
+      return;
+    }
+    const auto pairs = Intersections();
+    Untangled = pairs.empty();
     std::vector<int> nb;
-    for (const auto& pair : Intersections())
+    for (const auto& pair : pairs)
     {
       bool done = false;
       for (int t : { pair.first, pair.second })
@@ -374,6 +381,7 @@ public:
 
   EditableMesh& M;
   const ImprovementOptions& O;
+  bool Untangled = false;
 };
 }
 

@@ -86,8 +86,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     bool ok = ra::AdvancingFrontTriangulation(geometry, h, attempt, p, t, reason);
     if (ok)
     {
-      ra::IndexedMesh check;
-      reason = ra::ImportTriangleMesh(ra::ExportTriangleMesh(p, t), true, check);
+      reason = ra::CheckTriangleMesh(p.size(), t, true);
       ok = reason.empty();
     }
     int rank = ok ? 0 : 2;
