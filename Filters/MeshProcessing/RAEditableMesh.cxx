@@ -119,19 +119,6 @@ int EditableMesh::Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const
   return at.Triangle;
 }
 
-int EditableMesh::AddVertex(const Vec3& x, int hint)
-{
-  Vec3 p, n;
-  const int h = this->Place(x, hint, p, n);
-  X.push_back(p);
-  Normal.push_back(n);
-  Hint.push_back(h);
-  VertexDead.push_back(0);
-  Star.emplace_back();
-  Mark.push_back(0);
-  return static_cast<int>(X.size() - 1);
-}
-
 bool EditableMesh::EdgeTriangles(int a, int b, int& t1, int& c, int& t2, int& d) const
 {
   t1 = t2 = c = d = -1;

@@ -19,8 +19,6 @@ public:
     std::vector<Vec3> points,
     std::vector<std::array<int, 3>> triangles);
 
-  int AddVertex(const Vec3& x, int hint);
-
   /// Edge (a, b): the triangle holding the directed edge a->b and the one holding b->a, with their
   /// far corners. False if the edge is not an inner edge of the mesh.
   bool EdgeTriangles(int a, int b, int& t1, int& c, int& t2, int& d) const;
@@ -57,11 +55,6 @@ public:
   std::vector<std::array<int, 3>> T;
   std::vector<char> Dead, VertexDead;
   std::vector<std::vector<int>> Star; ///< triangles around each vertex
-
-  Vec3 FaceNormal(int t) const
-  {
-    return Normalized(AreaVector(X[T[t][0]], X[T[t][1]], X[T[t][2]]));
-  }
 
 private:
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).

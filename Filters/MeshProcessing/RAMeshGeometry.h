@@ -114,13 +114,6 @@ inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
   return angle;
 }
 
-/// Shape quality in [0, 1]: 4 sqrt(3) area / sum of squared edge lengths (1: equilateral).
-inline double ShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  const double l2 = Norm2(b - a) + Norm2(c - b) + Norm2(a - c);
-  return l2 > 0 ? 2.0 * std::sqrt(3.0) * Norm(AreaVector(a, b, c)) / l2 : 0.0;
-}
-
 /// Sign of the volume of tetrahedron (a, b, c, d): > 0 when d is above abc.
 inline double Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {

@@ -56,7 +56,6 @@ public:
 
   const std::vector<Vec3>& Points() const { return this->P; }
   const std::vector<std::array<int, 3>>& Triangles() const { return this->T; }
-  const std::vector<Vec3>& VertexNormals() const { return this->N; }
   /// The triangle across edge k (corners k, k+1) of each triangle.
   const std::vector<std::array<int, 3>>& Neighbours() const { return this->Neighbour; }
   /// Mean edge length of the flat mesh.
