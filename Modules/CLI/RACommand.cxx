@@ -108,8 +108,9 @@ public:
 };
 } // namespace
 
-void Execute(vtkAlgorithm* algorithm, const std::string& what)
+void Execute(vtkAlgorithm* algorithm, const std::string& what, const std::string& source)
 {
+  const std::string prefix = source.empty() ? "" : source + ": ";
   vtkNew<Monitor> monitor;
   monitor->What = what;
   const unsigned long events[] = {
@@ -128,11 +129,11 @@ void Execute(vtkAlgorithm* algorithm, const std::string& what)
   }
   if (!monitor->Error.empty())
   {
-    throw CommandError(monitor->Error);
+    throw CommandError(prefix + monitor->Error);
   }
   if (algorithm->GetNumberOfOutputPorts() > 0 && !algorithm->GetOutputDataObject(0))
   {
-    throw CommandError(what + " produced no output");
+    throw CommandError(prefix + what + " produced no output");
   }
 }
 
@@ -164,14 +165,7 @@ vtkSmartPointer<vtkPolyData> ContoursFromLabelMap(vtkImageData* labels,
   contours->SetInputData(labels);
   contours->SetLabel(label);
   contours->SetSmoothingSigma(smoothingSigma);
-  try
-  {
-    Execute(contours, "extracting contours");
-  }
-  catch (const CommandError& e)
-  {
-    throw CommandError(source + ": " + e.what());
-  }
+  Execute(contours, "extracting contours", source);
   return contours->GetOutput();
 }
 
@@ -270,14 +264,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     throw CommandError(
       path + ": unsupported mesh extension '" + ext + "' (use .vtp, .vtk, .stl, .ply or .obj)");
   }
-  try
-  {
-    Execute(reader, "reading mesh");
-  }
-  catch (const CommandError& e)
-  {
-    throw CommandError(path + ": " + e.what());
-  }
+  Execute(reader, "reading mesh", path);
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {

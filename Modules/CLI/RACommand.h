@@ -30,8 +30,9 @@ public:
 };
 
 /// Updates \a algorithm; draws a progress bar on stderr (a terminal only) when it runs past a
-/// second, prints its warnings, and throws CommandError with its first error message.
-void Execute(vtkAlgorithm* algorithm, const std::string& what);
+/// second, prints its warnings, and throws CommandError with its first error message, prefixed
+/// with "\a source: " when a source (the input file) is named.
+void Execute(vtkAlgorithm* algorithm, const std::string& what, const std::string& source = "");
 
 /// Where contours come from: a label of a label map, or an ROI of an RT Structure Set.
 struct ContourSource

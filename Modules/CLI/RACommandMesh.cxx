@@ -24,14 +24,7 @@ vtkSmartPointer<vtkPolyData> SimplifyMesh(vtkPolyData* mesh,
   simplify->SetTargetNumberOfFaces(options.TargetFaces);
   simplify->SetTargetReduction(options.Ratio > 0 ? 1.0 - options.Ratio : 0.0);
   simplify->SetMaximumError(options.MaximumError);
-  try
-  {
-    Execute(simplify, "simplifying");
-  }
-  catch (const CommandError& e)
-  {
-    throw CommandError(source + ": " + e.what());
-  }
+  Execute(simplify, "simplifying", source);
   return simplify->GetOutput();
 }
 
@@ -43,14 +36,7 @@ vtkSmartPointer<vtkPolyData> RemeshSurface(vtkPolyData* mesh,
   remesh->SetInputData(mesh);
   remesh->SetTargetEdgeLength(options.EdgeLength);
   remesh->SetTargetNumberOfFaces(options.TargetFaces);
-  try
-  {
-    Execute(remesh, "remeshing");
-  }
-  catch (const CommandError& e)
-  {
-    throw CommandError(source + ": " + e.what());
-  }
+  Execute(remesh, "remeshing", source);
   return remesh->GetOutput();
 }
 

@@ -30,14 +30,7 @@ vtkSmartPointer<vtkPolyData> ReconstructSurface(vtkPolyData* contours,
   {
     surface->SetMinimumScore(options.MinimumScore);
   }
-  try
-  {
-    Execute(surface, "reconstructing surface");
-  }
-  catch (const CommandError& e)
-  {
-    throw CommandError(source + ": " + e.what());
-  }
+  Execute(surface, "reconstructing surface", source);
   return surface->GetOutput();
 }
 
