@@ -1,0 +1,415 @@
+#include "RAVolume.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <itkImage.h>
+#include <itkRecursiveGaussianImageFilter.h>
+#include <itkSignedMaurerDistanceMapImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <limits>
+
+namespace ra
+{
+namespace seg
+{
+namespace
+{
+using ItkFloat = itk::Image<float, 3>;
+using ItkMask = itk::Image<unsigned char, 3>;
+
+template<class TImage, class T>
+typename TImage::Pointer ToItk(const Volume<T>& volume)
+{
+  auto image = TImage::New();
+  typename TImage::RegionType region;
+  typename TImage::SizeType size;
+  typename TImage::SpacingType spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    size[a] = volume.G.Dims[a];
+    spacing[a] = volume.G.Spacing[a];
+  }
+  region.SetSize(size);
+  image->SetRegions(region);
+  image->SetSpacing(spacing);
+  image->Allocate();
+  std::copy(volume.V.begin(), volume.V.end(), image->GetBufferPointer());
+  return image;
+}
+
+template<class T, class TImage>
+Volume<T> FromItk(TImage* image, const Grid& grid)
+{
+  Volume<T> volume(grid);
+  const auto* buffer = image->GetBufferPointer();
+  std::copy(buffer, buffer + grid.Size(), volume.V.begin());
+  return volume;
+}
+} // namespace
+
+Scalar FromImage(vtkImageData* image)
+{
+  Scalar volume;
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3];
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    volume.G.Dims[a] = dims[a];
+    volume.G.Spacing[a] = spacing[a];
+  }
+  volume.V.resize(volume.G.Size());
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const vtkIdType n = static_cast<vtkIdType>(volume.V.size());
+  const int components = scalars->GetNumberOfComponents();
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro({
+      const auto* values = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        volume.V[i] = static_cast<float>(values[i * components]);
+      }
+    });
+    default:
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        volume.V[i] = static_cast<float>(scalars->GetComponent(i, 0));
+      }
+  }
+  return volume;
+}
+
+void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output)
+{
+  output->SetDimensions(mask.G.Dims.data());
+  output->SetSpacing(mask.G.Spacing.data());
+  output->SetOrigin(like->GetOrigin());
+  output->SetDirectionMatrix(like->GetDirectionMatrix());
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetName("labels");
+  values->SetNumberOfValues(static_cast<vtkIdType>(mask.V.size()));
+  std::memcpy(values->GetPointer(0), mask.V.data(), mask.V.size());
+  output->GetPointData()->SetScalars(values);
+}
+
+Scalar Smooth(const Scalar& image, double sigma)
+{
+  if (sigma <= 0)
+  {
+    return image;
+  }
+  // One recursive (Deriche) pass per axis: the cost does not grow with sigma. Axes whose voxels
+  // are larger than 3 sigma are left alone (the filter needs a few voxels per sigma).
+  ItkFloat::Pointer current = ToItk<ItkFloat>(image);
+  for (unsigned axis = 0; axis < 3; ++axis)
+  {
+    if (image.G.Dims[axis] < 4 || image.G.Spacing[axis] > 3.0 * sigma)
+    {
+      continue;
+    }
+    using Filter = itk::RecursiveGaussianImageFilter<ItkFloat, ItkFloat>;
+    auto filter = Filter::New();
+    filter->SetInput(current);
+    filter->SetDirection(axis);
+    filter->SetSigma(sigma);
+    filter->SetOrder(itk::GaussianOrderEnum::ZeroOrder);
+    filter->SetNormalizeAcrossScale(false);
+    filter->SetNumberOfWorkUnits(1);
+    filter->Update();
+    current = filter->GetOutput();
+    current->DisconnectPipeline();
+  }
+  return FromItk<float>(current.GetPointer(), image.G);
+}
+
+Scalar GradientMagnitude(const Scalar& image)
+{
+  const Grid& g = image.G;
+  Scalar out(g, 0.0f);
+  for (int k = 0; k < g.Dims[2]; ++k)
+  {
+    for (int j = 0; j < g.Dims[1]; ++j)
+    {
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        const int p[3] = { i, j, k };
+        double sum = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          int lo[3] = { i, j, k }, hi[3] = { i, j, k };
+          lo[a] = std::max(0, p[a] - 1);
+          hi[a] = std::min(g.Dims[a] - 1, p[a] + 1);
+          if (hi[a] == lo[a])
+          {
+            continue;
+          }
+          const double d = (image(hi[0], hi[1], hi[2]) - image(lo[0], lo[1], lo[2])) /
+            ((hi[a] - lo[a]) * g.Spacing[a]);
+          sum += d * d;
+        }
+        out(i, j, k) = static_cast<float>(std::sqrt(sum));
+      }
+    }
+  }
+  return out;
+}
+
+Scalar DistanceToMask(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  if (Count(mask) == 0)
+  {
+    return Scalar(g, std::numeric_limits<float>::max());
+  }
+  using Filter = itk::SignedMaurerDistanceMapImageFilter<ItkMask, ItkFloat>;
+  auto filter = Filter::New();
+  filter->SetInput(ToItk<ItkMask>(mask));
+  filter->SetBackgroundValue(0);
+  filter->SetInsideIsPositive(false);
+  filter->SetSquaredDistance(false);
+  filter->SetUseImageSpacing(true);
+  filter->SetNumberOfWorkUnits(1);
+  filter->Update();
+  Scalar distance = FromItk<float>(filter->GetOutput(), g);
+  for (float& d : distance.V)
+  {
+    d = std::max(0.0f, d);
+  }
+  return distance;
+}
+
+Mask Dilate(const Mask& mask, double radius)
+{
+  if (radius <= 0)
+  {
+    return mask;
+  }
+  const Scalar distance = DistanceToMask(mask);
+  Mask out(mask.G, 0);
+  for (std::size_t n = 0; n < out.V.size(); ++n)
+  {
+    out.V[n] = distance.V[n] <= radius ? 1 : 0;
+  }
+  return out;
+}
+
+Mask Erode(const Mask& mask, double radius)
+{
+  if (radius <= 0)
+  {
+    return mask;
+  }
+  Mask inverse(mask.G, 0);
+  for (std::size_t n = 0; n < mask.V.size(); ++n)
+  {
+    inverse.V[n] = mask.V[n] ? 0 : 1;
+  }
+  // Outside the volume counts as background, so material touching the border erodes too.
+  const Grid& g = mask.G;
+  Mask padded = inverse;
+  if (Count(inverse) == 0)
+  {
+    // No background voxel at all: only the volume's border erodes it.
+    for (int k = 0; k < g.Dims[2]; ++k)
+      for (int j = 0; j < g.Dims[1]; ++j)
+        for (int i = 0; i < g.Dims[0]; ++i)
+        {
+          const bool border = i == 0 || j == 0 || k == 0 || i == g.Dims[0] - 1 ||
+            j == g.Dims[1] - 1 || k == g.Dims[2] - 1;
+          padded(i, j, k) = border ? 1 : 0;
+        }
+  }
+  const Scalar distance = DistanceToMask(padded);
+  Mask out(g, 0);
+  for (std::size_t n = 0; n < out.V.size(); ++n)
+  {
+    out.V[n] = mask.V[n] && distance.V[n] > radius ? 1 : 0;
+  }
+  return out;
+}
+
+namespace
+{
+template<class Visit>
+void ForNeighbours6(const Grid& g, int i, int j, int k, Visit&& visit)
+{
+  if (i > 0)
+    visit(i - 1, j, k);
+  if (i + 1 < g.Dims[0])
+    visit(i + 1, j, k);
+  if (j > 0)
+    visit(i, j - 1, k);
+  if (j + 1 < g.Dims[1])
+    visit(i, j + 1, k);
+  if (k > 0)
+    visit(i, j, k - 1);
+  if (k + 1 < g.Dims[2])
+    visit(i, j, k + 1);
+}
+} // namespace
+
+Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius)
+{
+  const Grid& g = mask.G;
+  Mask out(g, 0);
+  if (!g.Contains(seed))
+  {
+    return out;
+  }
+  Index3 start = seed;
+  if (!mask(seed[0], seed[1], seed[2]))
+  {
+    // The nearest material voxel within the search radius.
+    double best = searchRadius * searchRadius;
+    bool found = false;
+    int reach[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      reach[a] = static_cast<int>(std::ceil(searchRadius / g.Spacing[a]));
+    }
+    for (int k = std::max(0, seed[2] - reach[2]); k <= std::min(g.Dims[2] - 1, seed[2] + reach[2]);
+         ++k)
+      for (int j = std::max(0, seed[1] - reach[1]);
+           j <= std::min(g.Dims[1] - 1, seed[1] + reach[1]);
+           ++j)
+        for (int i = std::max(0, seed[0] - reach[0]);
+             i <= std::min(g.Dims[0] - 1, seed[0] + reach[0]);
+             ++i)
+        {
+          if (!mask(i, j, k))
+          {
+            continue;
+          }
+          const double dx = (i - seed[0]) * g.Spacing[0], dy = (j - seed[1]) * g.Spacing[1],
+                       dz = (k - seed[2]) * g.Spacing[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 <= best)
+          {
+            best = d2;
+            start = { i, j, k };
+            found = true;
+          }
+        }
+    if (!found)
+    {
+      return out;
+    }
+  }
+  std::vector<Index3> stack{ start };
+  out(start[0], start[1], start[2]) = 1;
+  while (!stack.empty())
+  {
+    const Index3 p = stack.back();
+    stack.pop_back();
+    ForNeighbours6(g,
+      p[0],
+      p[1],
+      p[2],
+      [&](int i, int j, int k)
+      {
+        if (mask(i, j, k) && !out(i, j, k))
+        {
+          out(i, j, k) = 1;
+          stack.push_back({ i, j, k });
+        }
+      });
+  }
+  return out;
+}
+
+Mask FillHoles(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  // 3-D: background reachable from the border stays background.
+  Mask outside(g, 0);
+  std::vector<Index3> stack;
+  auto seedOutside = [&](int i, int j, int k)
+  {
+    if (!mask(i, j, k) && !outside(i, j, k))
+    {
+      outside(i, j, k) = 1;
+      stack.push_back({ i, j, k });
+    }
+  };
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        if (i == 0 || j == 0 || k == 0 || i == g.Dims[0] - 1 || j == g.Dims[1] - 1 ||
+          k == g.Dims[2] - 1)
+        {
+          seedOutside(i, j, k);
+        }
+      }
+  while (!stack.empty())
+  {
+    const Index3 p = stack.back();
+    stack.pop_back();
+    ForNeighbours6(g, p[0], p[1], p[2], seedOutside);
+  }
+  Mask out(g, 0);
+  for (std::size_t n = 0; n < out.V.size(); ++n)
+  {
+    out.V[n] = outside.V[n] ? 0 : 1;
+  }
+  // 2-D, per axial slice: a hole open only across slices (a vessel entering the organ) is still
+  // a hole in the slice's contour.
+  Mask slice2(g, 0);
+  for (int k = 0; k < g.Dims[2]; ++k)
+  {
+    std::vector<std::array<int, 2>> queue;
+    auto visit = [&](int i, int j)
+    {
+      if (!out(i, j, k) && !slice2(i, j, k))
+      {
+        slice2(i, j, k) = 1;
+        queue.push_back({ i, j });
+      }
+    };
+    for (int i = 0; i < g.Dims[0]; ++i)
+    {
+      visit(i, 0);
+      visit(i, g.Dims[1] - 1);
+    }
+    for (int j = 0; j < g.Dims[1]; ++j)
+    {
+      visit(0, j);
+      visit(g.Dims[0] - 1, j);
+    }
+    while (!queue.empty())
+    {
+      const auto p = queue.back();
+      queue.pop_back();
+      if (p[0] > 0)
+        visit(p[0] - 1, p[1]);
+      if (p[0] + 1 < g.Dims[0])
+        visit(p[0] + 1, p[1]);
+      if (p[1] > 0)
+        visit(p[0], p[1] - 1);
+      if (p[1] + 1 < g.Dims[1])
+        visit(p[0], p[1] + 1);
+    }
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+        if (!slice2(i, j, k))
+          out(i, j, k) = 1;
+  }
+  return out;
+}
+
+std::size_t Count(const Mask& mask)
+{
+  return static_cast<std::size_t>(
+    std::count_if(mask.V.begin(), mask.V.end(), [](std::uint8_t v) { return v != 0; }));
+}
+} // namespace seg
+} // namespace ra

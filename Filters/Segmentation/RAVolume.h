@@ -1,0 +1,109 @@
+// Private kernel of the segmentation module: plain voxel volumes in index space (spacing kept,
+// origin and direction left to the vtkImageData they came from) and the 3-D operations the
+// segmentation filters share. ITK does the heavy lifting inside RAVolume.cxx; no ITK type leaves
+// it.
+#ifndef RAVolume_h
+#define RAVolume_h
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+class vtkImageData;
+
+namespace ra
+{
+namespace seg
+{
+using Index3 = std::array<int, 3>;
+
+/// Voxel grid geometry: dimensions and spacing (mm).
+struct Grid
+{
+  std::array<int, 3> Dims{ 0, 0, 0 };
+  std::array<double, 3> Spacing{ 1, 1, 1 };
+
+  std::size_t Size() const
+  {
+    return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  }
+  std::size_t SliceSize() const { return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1]; }
+  std::size_t Offset(int i, int j, int k) const
+  {
+    return i +
+      static_cast<std::size_t>(this->Dims[0]) * (j + static_cast<std::size_t>(this->Dims[1]) * k);
+  }
+  bool Contains(const Index3& ijk) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (ijk[a] < 0 || ijk[a] >= this->Dims[a])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  double VoxelVolume() const { return this->Spacing[0] * this->Spacing[1] * this->Spacing[2]; }
+};
+
+template<class T>
+struct Volume
+{
+  Grid G;
+  std::vector<T> V;
+
+  Volume() = default;
+  explicit Volume(const Grid& g, T value = T())
+    : G(g)
+    , V(g.Size(), value)
+  {
+  }
+  T& operator()(int i, int j, int k) { return this->V[this->G.Offset(i, j, k)]; }
+  T operator()(int i, int j, int k) const { return this->V[this->G.Offset(i, j, k)]; }
+};
+
+using Mask = Volume<std::uint8_t>;
+using Scalar = Volume<float>;
+
+/// The first component of \a image's scalars as floats (any scalar type).
+Scalar FromImage(vtkImageData* image);
+
+/// A 0/1 mask as a uint8 vtkImageData with \a like's origin, spacing and direction.
+void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output);
+
+/// Gaussian smoothing, sigma in mm (recursive filter, per axis); sigma <= 0 copies.
+Scalar Smooth(const Scalar& image, double sigma);
+
+/// Gradient magnitude (central differences in mm) of \a image.
+Scalar GradientMagnitude(const Scalar& image);
+
+/// Euclidean distance (mm) from every voxel to the nearest voxel of \a mask (0 inside).
+Scalar DistanceToMask(const Mask& mask);
+
+/// Morphology with balls of \a radius mm (exact Euclidean distances, any spacing).
+Mask Dilate(const Mask& mask, double radius);
+Mask Erode(const Mask& mask, double radius);
+inline Mask Open(const Mask& mask, double radius)
+{
+  return radius > 0 ? Dilate(Erode(mask, radius), radius) : mask;
+}
+inline Mask Close(const Mask& mask, double radius)
+{
+  return radius > 0 ? Erode(Dilate(mask, radius), radius) : mask;
+}
+
+/// The 6-connected component of \a mask that holds \a seed; when the seed is not in the mask,
+/// the component nearest to it within \a searchRadius mm (empty when none).
+Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius);
+
+/// Fills the cavities of \a mask (background not 6-connected to the volume's border), and in
+/// every axial slice the holes not connected to the slice's border.
+Mask FillHoles(const Mask& mask);
+
+std::size_t Count(const Mask& mask);
+} // namespace seg
+} // namespace ra
+
+#endif

@@ -1,0 +1,204 @@
+#include "vtkRAMixtureOfGaussiansSegmentation.h"
+
+#include "RAIntensityMixture.h"
+#include "RASeedCheck.h"
+#include "RAVolume.h"
+#include "vtkRAOrganPreset.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkRAMixtureOfGaussiansSegmentation);
+
+vtkRAMixtureOfGaussiansSegmentation::vtkRAMixtureOfGaussiansSegmentation() = default;
+
+void vtkRAMixtureOfGaussiansSegmentation::SetPreset(vtkRAOrganPreset* preset)
+{
+  if (!preset)
+  {
+    return;
+  }
+  this->SetLowerIntensity(preset->GetLowerIntensity());
+  this->SetUpperIntensity(preset->GetUpperIntensity());
+  this->SetSmoothingSigma(preset->GetSmoothingSigma());
+  this->SetSamplingRadius(preset->GetSamplingRadius());
+  this->SetOpeningRadius(preset->GetOpeningRadius());
+  this->SetClosingRadius(preset->GetClosingRadius());
+  this->SetMaximumVolume(preset->GetMaximumVolume());
+}
+
+int vtkRAMixtureOfGaussiansSegmentation::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  using namespace ra::seg;
+  vtkImageData* ct = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  this->SegmentedVolume = 0;
+  if (this->LowerIntensity >= this->UpperIntensity)
+  {
+    vtkErrorMacro("The intensity window [" << this->LowerIntensity << ", " << this->UpperIntensity
+                                           << "] HU is empty.");
+    return 0;
+  }
+  Index3 seed;
+  const std::string problem = CheckCTAndSeed(ct, this->SeedPoint, seed);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Cannot segment: " << problem << ".");
+    return 0;
+  }
+  const Scalar smoothed = Smooth(FromImage(ct), this->SmoothingSigma);
+  this->UpdateProgress(0.2);
+  const double voxel = *std::max_element(smoothed.G.Spacing.begin(), smoothed.G.Spacing.end());
+  this->SeedIntensity = MedianAround(smoothed, seed, voxel);
+  if (this->SeedIntensity < this->LowerIntensity || this->SeedIntensity > this->UpperIntensity)
+  {
+    vtkErrorMacro("Cannot segment: the seed's intensity is "
+      << this->SeedIntensity << " HU, outside the organ's window [" << this->LowerIntensity << ", "
+      << this->UpperIntensity << "] HU: is the seed in "
+      << (this->SeedIntensity < this->LowerIntensity ? "air or fat" : "bone or contrast") << "?");
+    return 0;
+  }
+
+  // Samples: the ball around the seed, within the window widened by its width on each side.
+  const Grid& g = smoothed.G;
+  const double width = this->UpperIntensity - this->LowerIntensity;
+  const double lo = this->LowerIntensity - width, hi = this->UpperIntensity + width;
+  std::vector<float> samples;
+  int reach[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    reach[a] = static_cast<int>(std::floor(this->SamplingRadius / g.Spacing[a]));
+  }
+  // Subsample large balls to about a million voxels: the histogram does not need more.
+  const double ballVoxels = 4.19 * std::pow(this->SamplingRadius, 3) / g.VoxelVolume();
+  const int step = std::max(1, static_cast<int>(std::cbrt(ballVoxels / 1e6)));
+  for (int k = std::max(0, seed[2] - reach[2]); k <= std::min(g.Dims[2] - 1, seed[2] + reach[2]);
+       k += step)
+    for (int j = std::max(0, seed[1] - reach[1]); j <= std::min(g.Dims[1] - 1, seed[1] + reach[1]);
+         j += step)
+      for (int i = std::max(0, seed[0] - reach[0]);
+           i <= std::min(g.Dims[0] - 1, seed[0] + reach[0]);
+           i += step)
+      {
+        const double dx = (i - seed[0]) * g.Spacing[0], dy = (j - seed[1]) * g.Spacing[1],
+                     dz = (k - seed[2]) * g.Spacing[2];
+        const float v = smoothed(i, j, k);
+        if (dx * dx + dy * dy + dz * dz <= this->SamplingRadius * this->SamplingRadius && v >= lo &&
+          v <= hi)
+        {
+          samples.push_back(v);
+        }
+      }
+  IntensityMixture mixture;
+  if (!mixture.Fit(samples, this->NumberOfComponents, std::max(0.5, width / 200.0)))
+  {
+    vtkErrorMacro("Cannot segment: too few voxels near the seed ("
+      << samples.size() << ") have intensities near the window; is SamplingRadius too small?");
+    return 0;
+  }
+  // The organ's component: the one that explains the seed's neighbourhood best (summed
+  // posteriors within about 10 mm), not just the seed voxel, which may sit on a vessel or a
+  // darker patch.
+  int organ = 0;
+  {
+    const double radius = std::max(10.0, 2 * voxel);
+    std::vector<double> votes(mixture.Components().size(), 0.0);
+    for (int k = std::max(0, seed[2] - 4); k <= std::min(g.Dims[2] - 1, seed[2] + 4); ++k)
+      for (int j = std::max(0, seed[1] - 40); j <= std::min(g.Dims[1] - 1, seed[1] + 40); ++j)
+        for (int i = std::max(0, seed[0] - 40); i <= std::min(g.Dims[0] - 1, seed[0] + 40); ++i)
+        {
+          const double dx = (i - seed[0]) * g.Spacing[0], dy = (j - seed[1]) * g.Spacing[1],
+                       dz = (k - seed[2]) * g.Spacing[2];
+          if (dx * dx + dy * dy + dz * dz > radius * radius)
+          {
+            continue;
+          }
+          for (std::size_t c = 0; c < votes.size(); ++c)
+          {
+            votes[c] += mixture.Posterior(static_cast<int>(c), smoothed(i, j, k));
+          }
+        }
+    organ = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  }
+  this->OrganMean = mixture.Components()[organ].Mean;
+  this->OrganStandardDeviation = mixture.Components()[organ].Sigma;
+  this->UpdateProgress(0.4);
+
+  Mask mask(g, 0);
+  for (std::size_t n = 0; n < mask.V.size(); ++n)
+  {
+    const float v = smoothed.V[n];
+    mask.V[n] = v >= this->LowerIntensity && v <= this->UpperIntensity &&
+        mixture.Posterior(organ, v) >= this->MinimumPosterior
+      ? 1
+      : 0;
+  }
+  // The opening grows, a voxel at a time, while the seed's part is larger than the organ can be:
+  // a leak into a touching structure of similar density passes through a neck that a larger
+  // ball cuts (up to three times the preset's radius).
+  const double voxelVolume = g.VoxelVolume() / 1000.0;
+  const double smallest = *std::min_element(g.Spacing.begin(), g.Spacing.end());
+  Mask part;
+  for (double radius = this->OpeningRadius;; radius += smallest)
+  {
+    part = ComponentAt(Open(mask, radius), seed, radius + 2 * voxel);
+    this->UsedOpeningRadius = radius;
+    if (Count(part) * voxelVolume <= this->MaximumVolume ||
+      radius > 3 * this->OpeningRadius + 2 * voxel || Count(part) == 0)
+    {
+      break;
+    }
+  }
+  mask = part;
+  this->UpdateProgress(0.6);
+  if (Count(mask) == 0)
+  {
+    vtkErrorMacro("Cannot segment: nothing like the seed's tissue ("
+      << this->OrganMean << " +- " << this->OrganStandardDeviation << " HU) survives an opening of "
+      << this->OpeningRadius << " mm near the seed: is the seed inside the organ?");
+    return 0;
+  }
+  mask = FillHoles(Close(mask, this->ClosingRadius));
+  this->UpdateProgress(0.9);
+  this->SegmentedVolume = Count(mask) * g.VoxelVolume() / 1000.0;
+  ToImage(mask, ct, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAMixtureOfGaussiansSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
+     << this->SeedPoint[2] << "\n";
+  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
+  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+  os << indent << "SamplingRadius: " << this->SamplingRadius << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "MinimumPosterior: " << this->MinimumPosterior << "\n";
+  os << indent << "OpeningRadius: " << this->OpeningRadius << "\n";
+  os << indent << "ClosingRadius: " << this->ClosingRadius << "\n";
+  os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
+  os << indent << "UsedOpeningRadius: " << this->UsedOpeningRadius << "\n";
+  os << indent << "OrganMean: " << this->OrganMean << "\n";
+  os << indent << "OrganStandardDeviation: " << this->OrganStandardDeviation << "\n";
+  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
+}

@@ -1,0 +1,586 @@
+#include "vtkRAPropagationLearningSegmentation.h"
+
+#include "RASeedCheck.h"
+#include "RAVolume.h"
+#include "vtkRALabelMapToContours.h"
+#include "vtkRAOrganPreset.h"
+
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+vtkStandardNewMacro(vtkRAPropagationLearningSegmentation);
+
+namespace
+{
+using ra::seg::Grid;
+using ra::seg::Index3;
+using ra::seg::Mask;
+using ra::seg::Scalar;
+
+constexpr int NumberOfFeatures = 4;
+
+/// One slice's per-pixel features, CV_32FC(NumberOfFeatures), scaled by the organ's statistics.
+cv::Mat SliceFeatures(const Scalar& smoothed, int k, double mean, double scale)
+{
+  const Grid& g = smoothed.G;
+  cv::Mat intensity(
+    g.Dims[1], g.Dims[0], CV_32F, const_cast<float*>(smoothed.V.data() + g.SliceSize() * k));
+  // A local window of about 5 mm (at least 3 pixels) for the mean and deviation.
+  const int window = std::max(3, 2 * static_cast<int>(std::lround(2.5 / g.Spacing[0])) + 1);
+  cv::Mat localMean, localSquare;
+  cv::blur(intensity, localMean, cv::Size(window, window), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  cv::blur(intensity.mul(intensity),
+    localSquare,
+    cv::Size(window, window),
+    cv::Point(-1, -1),
+    cv::BORDER_REPLICATE);
+  cv::Mat variance = cv::max(localSquare - localMean.mul(localMean), 0.0f);
+  cv::Mat deviation;
+  cv::sqrt(variance, deviation);
+  cv::Mat dx, dy, gradient;
+  cv::Sobel(intensity, dx, CV_32F, 1, 0, 3, 1.0 / (8 * g.Spacing[0]), 0, cv::BORDER_REPLICATE);
+  cv::Sobel(intensity, dy, CV_32F, 0, 1, 3, 1.0 / (8 * g.Spacing[1]), 0, cv::BORDER_REPLICATE);
+  cv::magnitude(dx, dy, gradient);
+  // Gradients in HU per mm, scaled to HU per 3 mm so all features share a range.
+  const float s = static_cast<float>(1.0 / scale);
+  const float m = static_cast<float>(mean);
+  std::vector<cv::Mat> channels = {
+    (intensity - m) * s, (localMean - m) * s, deviation * s, gradient * (3.0f * s)
+  };
+  cv::Mat features;
+  cv::merge(channels, features);
+  return features;
+}
+
+cv::Mat SliceOf(const Mask& mask, int k)
+{
+  const Grid& g = mask.G;
+  return cv::Mat(
+    g.Dims[1], g.Dims[0], CV_8U, const_cast<std::uint8_t*>(mask.V.data() + g.SliceSize() * k))
+    .clone();
+}
+
+cv::Mat Ball(double radius, const Grid& g)
+{
+  const int rx = std::max(0, static_cast<int>(std::lround(radius / g.Spacing[0])));
+  const int ry = std::max(0, static_cast<int>(std::lround(radius / g.Spacing[1])));
+  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rx + 1, 2 * ry + 1));
+}
+
+cv::Mat Grow(const cv::Mat& region, double radius, const Grid& g)
+{
+  cv::Mat out;
+  cv::dilate(region, out, Ball(radius, g));
+  return out;
+}
+
+cv::Mat Shrink(const cv::Mat& region, double radius, const Grid& g)
+{
+  cv::Mat out;
+  cv::erode(region, out, Ball(radius, g), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+  return out;
+}
+
+void FillSliceHoles(cv::Mat& region)
+{
+  cv::Mat padded;
+  cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::floodFill(padded, cv::Point(0, 0), 2);
+  cv::Mat inner = padded(cv::Rect(1, 1, region.cols, region.rows));
+  region = (inner != 2) / 255;
+}
+
+/// Keeps the 8-connected parts of \a region that overlap \a reference.
+cv::Mat PartsOverlapping(const cv::Mat& region, const cv::Mat& reference)
+{
+  cv::Mat labels;
+  const int n = cv::connectedComponents(region, labels, 8, CV_32S);
+  std::vector<char> keep(n, 0);
+  for (int j = 0; j < region.rows; ++j)
+  {
+    for (int i = 0; i < region.cols; ++i)
+    {
+      const int l = labels.at<int>(j, i);
+      if (l > 0 && reference.at<std::uint8_t>(j, i))
+      {
+        keep[l] = 1;
+      }
+    }
+  }
+  cv::Mat out = cv::Mat::zeros(region.size(), CV_8U);
+  for (int j = 0; j < region.rows; ++j)
+  {
+    for (int i = 0; i < region.cols; ++i)
+    {
+      out.at<std::uint8_t>(j, i) = keep[labels.at<int>(j, i)] ? 1 : 0;
+    }
+  }
+  return out;
+}
+
+/// Up to \a limit pixels of \a where (evenly spaced in scan order) as feature rows.
+void Sample(const cv::Mat& features,
+  const cv::Mat& where,
+  int limit,
+  int label,
+  cv::Mat& samples,
+  std::vector<int>& labels)
+{
+  const int count = cv::countNonZero(where);
+  if (count == 0)
+  {
+    return;
+  }
+  const double step = std::max(1.0, static_cast<double>(count) / limit);
+  double next = 0;
+  int seen = 0;
+  for (int j = 0; j < where.rows; ++j)
+  {
+    for (int i = 0; i < where.cols; ++i)
+    {
+      if (!where.at<std::uint8_t>(j, i))
+      {
+        continue;
+      }
+      if (seen++ >= next)
+      {
+        next += step;
+        const float* f = features.ptr<float>(j) + NumberOfFeatures * i;
+        samples.push_back(cv::Mat(1, NumberOfFeatures, CV_32F, const_cast<float*>(f)).clone());
+        labels.push_back(label);
+      }
+    }
+  }
+}
+
+struct SampleSet
+{
+  cv::Mat Samples;
+  std::vector<int> Labels;
+};
+
+/// Positives in \a inside, negatives in \a band, of one slice.
+SampleSet SamplesOf(const cv::Mat& features, const cv::Mat& inside, const cv::Mat& band, int limit)
+{
+  SampleSet set;
+  Sample(features, inside, limit, 1, set.Samples, set.Labels);
+  Sample(features, band, limit, 0, set.Samples, set.Labels);
+  return set;
+}
+} // namespace
+
+vtkRAPropagationLearningSegmentation::vtkRAPropagationLearningSegmentation()
+{
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkRAPropagationLearningSegmentation::SetInitialSegmentationConnection(vtkAlgorithmOutput* o)
+{
+  this->SetInputConnection(1, o);
+}
+
+void vtkRAPropagationLearningSegmentation::SetInitialSegmentationData(vtkImageData* labels)
+{
+  this->SetInputData(1, labels);
+}
+
+void vtkRAPropagationLearningSegmentation::SetEditedContoursConnection(vtkAlgorithmOutput* o)
+{
+  this->SetInputConnection(2, o);
+}
+
+void vtkRAPropagationLearningSegmentation::SetEditedContoursData(vtkPolyData* contours)
+{
+  this->SetInputData(2, contours);
+}
+
+void vtkRAPropagationLearningSegmentation::SetPreset(vtkRAOrganPreset* preset)
+{
+  if (!preset)
+  {
+    return;
+  }
+  this->SetLowerIntensity(preset->GetLowerIntensity());
+  this->SetUpperIntensity(preset->GetUpperIntensity());
+  this->SetSmoothingSigma(preset->GetSmoothingSigma());
+}
+
+int vtkRAPropagationLearningSegmentation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkRAPropagationLearningSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+int vtkRAPropagationLearningSegmentation::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  using namespace ra::seg;
+  vtkImageData* ct = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* initial = vtkImageData::GetData(inputVector[1]);
+  vtkPolyData* edits = vtkPolyData::GetData(inputVector[2]);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkPolyData* contoursOut = vtkPolyData::GetData(outputVector, 1);
+  this->FirstSlice = this->LastSlice = -1;
+  this->ClassifiedSlices = this->EditedSlices = 0;
+  this->SegmentedVolume = 0;
+
+  Index3 seed;
+  const std::string problem = CheckCTAndSeed(ct, this->SeedPoint, seed);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Cannot segment: " << problem << ".");
+    return 0;
+  }
+  int dims[3], initialDims[3];
+  ct->GetDimensions(dims);
+  initial->GetDimensions(initialDims);
+  if (!std::equal(dims, dims + 3, initialDims))
+  {
+    vtkErrorMacro("The initial segmentation's grid (" << initialDims[0] << " x " << initialDims[1]
+                                                      << " x " << initialDims[2]
+                                                      << ") is not the CT's.");
+    return 0;
+  }
+  // In-plane smoothing only: slices are classified one by one.
+  Scalar smoothed = FromImage(ct);
+  {
+    Scalar planar = smoothed;
+    planar.G.Dims[2] = 1;
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      Scalar one(planar.G);
+      std::copy(smoothed.V.begin() + smoothed.G.SliceSize() * k,
+        smoothed.V.begin() + smoothed.G.SliceSize() * (k + 1),
+        one.V.begin());
+      one = Smooth(one, this->SmoothingSigma);
+      std::copy(one.V.begin(), one.V.end(), smoothed.V.begin() + smoothed.G.SliceSize() * k);
+    }
+  }
+  const Grid& g = smoothed.G;
+  Mask start(g, 0);
+  {
+    const Scalar values = FromImage(initial);
+    for (std::size_t n = 0; n < start.V.size(); ++n)
+    {
+      start.V[n] = values.V[n] != 0 ? 1 : 0;
+    }
+  }
+
+  // Edited slices: the contours' interiors, per slice.
+  std::map<int, cv::Mat> edited;
+  if (edits && edits->GetNumberOfCells() > 0)
+  {
+    std::map<int, std::vector<std::vector<cv::Point>>> polygons;
+    vtkCellArray* lines = edits->GetLines();
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    constexpr int shift = 8;
+    for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+    {
+      if (n < 3)
+      {
+        vtkErrorMacro("An edited contour has " << n << " points; a closed contour needs 3.");
+        return 0;
+      }
+      std::vector<cv::Point> polygon;
+      double zSum = 0, zMin = 1e300, zMax = -1e300;
+      for (vtkIdType p = 0; p < n; ++p)
+      {
+        double x[3], ijk[3];
+        edits->GetPoint(ids[p], x);
+        ct->TransformPhysicalPointToContinuousIndex(x, ijk);
+        polygon.emplace_back(static_cast<int>(std::lround(ijk[0] * (1 << shift))),
+          static_cast<int>(std::lround(ijk[1] * (1 << shift))));
+        zSum += ijk[2];
+        zMin = std::min(zMin, ijk[2]);
+        zMax = std::max(zMax, ijk[2]);
+      }
+      const int k = static_cast<int>(std::lround(zSum / n));
+      if (zMax - zMin > 0.5 || std::abs(zSum / n - k) > 0.25 || k < 0 || k >= dims[2])
+      {
+        vtkErrorMacro("An edited contour does not lie on a slice of the CT (slice index "
+          << zMin << " to " << zMax << ").");
+        return 0;
+      }
+      polygons[k].push_back(polygon);
+    }
+    for (auto& slice : polygons)
+    {
+      cv::Mat region = cv::Mat::zeros(g.Dims[1], g.Dims[0], CV_8U);
+      cv::fillPoly(region, slice.second, cv::Scalar(1), cv::LINE_8, shift);
+      edited[slice.first] = region;
+    }
+  }
+
+  // The seed slice's region: the initial segmentation's part that holds the seed.
+  const int k0 = seed[2];
+  cv::Mat region0;
+  if (edited.count(k0))
+  {
+    region0 = edited[k0];
+  }
+  else
+  {
+    cv::Mat slice = SliceOf(start, k0);
+    cv::Mat labels;
+    cv::connectedComponents(slice, labels, 8, CV_32S);
+    int label = labels.at<int>(seed[1], seed[0]);
+    if (label == 0)
+    {
+      // The seed fell just outside the start: its nearest part.
+      double best = 1e300;
+      for (int j = 0; j < slice.rows; ++j)
+        for (int i = 0; i < slice.cols; ++i)
+        {
+          const double d = std::hypot((i - seed[0]) * g.Spacing[0], (j - seed[1]) * g.Spacing[1]);
+          if (labels.at<int>(j, i) > 0 && d < best)
+          {
+            best = d;
+            label = labels.at<int>(j, i);
+          }
+        }
+    }
+    region0 = label > 0 ? (labels == label) / 255 : cv::Mat::zeros(slice.size(), CV_8U);
+  }
+  const double pixelArea = g.Spacing[0] * g.Spacing[1];
+  if (cv::countNonZero(region0) * pixelArea < this->MinimumSliceArea)
+  {
+    vtkErrorMacro("Cannot segment: the initial segmentation has "
+      << cv::countNonZero(region0) * pixelArea << " mm2 of organ on the seed's slice " << k0
+      << " (at least " << this->MinimumSliceArea << " needed): is the seed inside the organ?");
+    return 0;
+  }
+
+  // The organ's intensity statistics on the seed slice scale every feature.
+  double mean = 0, spread = 0;
+  {
+    cv::Mat intensity(g.Dims[1], g.Dims[0], CV_32F, smoothed.V.data() + g.SliceSize() * k0);
+    cv::Scalar m, s;
+    cv::meanStdDev(intensity, m, s, region0);
+    mean = m[0];
+    spread = std::max(10.0, s[0]);
+  }
+  const double shift = this->MaximumBoundaryShift > 0
+    ? this->MaximumBoundaryShift
+    : g.Spacing[2] * std::tan(vtkMath::RadiansFromDegrees(60.0));
+  const double band = std::max(2.0 * std::max(g.Spacing[0], g.Spacing[1]), 5.0);
+  const double pixel = std::max(g.Spacing[0], g.Spacing[1]);
+  const int limit = this->MaximumSamplesPerClass;
+
+  Mask result(g, 0);
+  auto store = [&](int k, const cv::Mat& region)
+  { std::copy(region.datastart, region.dataend, result.V.begin() + g.SliceSize() * k); };
+  auto windowed = [&](int k)
+  {
+    cv::Mat intensity(g.Dims[1], g.Dims[0], CV_32F, smoothed.V.data() + g.SliceSize() * k);
+    cv::Mat inside = (intensity >= this->LowerIntensity) & (intensity <= this->UpperIntensity);
+    return inside / 255;
+  };
+  auto classify = [&](const cv::Mat& features, const SampleSet& training, const cv::Mat& zone)
+  {
+    cv::Mat out = cv::Mat::zeros(zone.size(), CV_8U);
+    const int positives =
+      static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
+    if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
+    {
+      return out;
+    }
+    auto svm = cv::ml::SVM::create();
+    svm->setType(cv::ml::SVM::C_SVC);
+    svm->setKernel(cv::ml::SVM::RBF);
+    svm->setC(this->SVMC);
+    svm->setGamma(this->SVMGamma);
+    svm->setTermCriteria(
+      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
+    svm->train(cv::ml::TrainData::create(
+      training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
+    std::vector<cv::Point> where;
+    cv::findNonZero(zone, where);
+    if (where.empty())
+    {
+      return out;
+    }
+    cv::Mat rows(static_cast<int>(where.size()), NumberOfFeatures, CV_32F);
+    for (std::size_t n = 0; n < where.size(); ++n)
+    {
+      std::copy_n(features.ptr<float>(where[n].y) + NumberOfFeatures * where[n].x,
+        NumberOfFeatures,
+        rows.ptr<float>(static_cast<int>(n)));
+    }
+    cv::Mat predicted;
+    svm->predict(rows, predicted);
+    for (std::size_t n = 0; n < where.size(); ++n)
+    {
+      out.at<std::uint8_t>(where[n]) = predicted.at<float>(static_cast<int>(n)) > 0.5f ? 1 : 0;
+    }
+    return out;
+  };
+  auto cleanUp = [&](cv::Mat region, const cv::Mat& reference)
+  {
+    if (cv::countNonZero(region) == 0)
+    {
+      return region;
+    }
+    cv::Mat opened;
+    cv::morphologyEx(region, opened, cv::MORPH_OPEN, Ball(pixel, g));
+    if (cv::countNonZero(opened & reference) > 0)
+    {
+      region = opened;
+    }
+    region = PartsOverlapping(region, reference);
+    cv::morphologyEx(region, region, cv::MORPH_CLOSE, Ball(pixel, g));
+    FillSliceHoles(region);
+    return region;
+  };
+
+  // The seed slice: trained on the start's region and a band around it.
+  cv::Mat features0 = SliceFeatures(smoothed, k0, mean, spread);
+  cv::Mat seedRegion = region0;
+  if (!edited.count(k0))
+  {
+    const cv::Mat inner = Shrink(region0, pixel, g);
+    const cv::Mat grown = Grow(region0, pixel, g);
+    const cv::Mat ring = Grow(region0, pixel + band, g) & ~grown;
+    SampleSet training =
+      SamplesOf(features0, cv::countNonZero(inner) >= 10 ? inner : region0, ring, limit);
+    cv::Mat classified = classify(features0, training, grown) & windowed(k0);
+    cv::Mat cleaned = cleanUp(classified, Shrink(region0, pixel, g) | (region0 & classified));
+    if (cv::countNonZero(cleaned) * pixelArea >= this->MinimumSliceArea)
+    {
+      seedRegion = cleaned;
+    }
+    ++this->ClassifiedSlices;
+  }
+  else
+  {
+    ++this->EditedSlices;
+  }
+  store(k0, seedRegion);
+  this->FirstSlice = this->LastSlice = k0;
+
+  // Outward from the seed, both ways.
+  int done = 1;
+  for (int direction : { +1, -1 })
+  {
+    cv::Mat previous = seedRegion;
+    cv::Mat previousFeatures = features0;
+    for (int k = k0 + direction; k >= 0 && k < dims[2]; k += direction)
+    {
+      cv::Mat region;
+      cv::Mat features = SliceFeatures(smoothed, k, mean, spread);
+      auto edit = edited.find(k);
+      if (edit != edited.end())
+      {
+        region = edit->second;
+        ++this->EditedSlices;
+      }
+      else
+      {
+        const cv::Mat grown = Grow(previous, shift, g);
+        const cv::Mat inner = Shrink(previous, shift, g);
+        const cv::Mat ring = Grow(previous, shift + band, g) & ~grown;
+        // This slice's samples (the projection's likely inside and outside) and the previous
+        // slice's, whose labels are its result.
+        SampleSet training = SamplesOf(features, inner, ring, limit / 2);
+        const cv::Mat previousRing = Grow(previous, pixel + band, g) & ~Grow(previous, pixel, g);
+        SampleSet earlier = SamplesOf(previousFeatures, previous, previousRing, limit / 2);
+        if (!earlier.Samples.empty())
+        {
+          training.Samples.push_back(earlier.Samples);
+          training.Labels.insert(
+            training.Labels.end(), earlier.Labels.begin(), earlier.Labels.end());
+        }
+        region = cleanUp(classify(features, training, grown) & windowed(k), previous);
+        ++this->ClassifiedSlices;
+      }
+      if (cv::countNonZero(region) * pixelArea < this->MinimumSliceArea)
+      {
+        break;
+      }
+      store(k, region);
+      this->FirstSlice = std::min(this->FirstSlice, k);
+      this->LastSlice = std::max(this->LastSlice, k);
+      previous = region;
+      previousFeatures = features;
+      this->UpdateProgress(std::min(0.95, ++done / static_cast<double>(dims[2])));
+    }
+  }
+  // Edited slices beyond where propagation stopped still count: they are the user's word.
+  for (const auto& edit : edited)
+  {
+    if (edit.first < this->FirstSlice || edit.first > this->LastSlice)
+    {
+      store(edit.first, edit.second);
+      ++this->EditedSlices;
+      this->FirstSlice = std::min(this->FirstSlice, edit.first);
+      this->LastSlice = std::max(this->LastSlice, edit.first);
+    }
+  }
+
+  this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
+  ToImage(result, ct, output);
+
+  vtkNew<vtkRALabelMapToContours> contours;
+  contours->SetInputData(output);
+  contours->SetLabel(1);
+  contours->Update();
+  contoursOut->ShallowCopy(contours->GetOutput());
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
+     << this->SeedPoint[2] << "\n";
+  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
+  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+  os << indent << "MaximumBoundaryShift: " << this->MaximumBoundaryShift << "\n";
+  os << indent << "MinimumSliceArea: " << this->MinimumSliceArea << "\n";
+  os << indent << "MaximumSamplesPerClass: " << this->MaximumSamplesPerClass << "\n";
+  os << indent << "SVMC: " << this->SVMC << "\n";
+  os << indent << "SVMGamma: " << this->SVMGamma << "\n";
+  os << indent << "FirstSlice: " << this->FirstSlice << "\n";
+  os << indent << "LastSlice: " << this->LastSlice << "\n";
+  os << indent << "ClassifiedSlices: " << this->ClassifiedSlices << "\n";
+  os << indent << "EditedSlices: " << this->EditedSlices << "\n";
+  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
+}
