@@ -13,6 +13,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -245,6 +246,17 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
       std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
       CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
       this->SelfIntersections = static_cast<vtkIdType>(pairs.size());
+      // Which triangles take part (faces were added in cell order), for callers that repair.
+      vtkNew<vtkUnsignedCharArray> intersecting;
+      intersecting->SetName("SelfIntersecting");
+      intersecting->SetNumberOfTuples(this->NumberOfTriangles);
+      intersecting->FillValue(0);
+      for (const auto& pair : pairs)
+      {
+        intersecting->SetValue(static_cast<vtkIdType>(pair.first.idx()), 1);
+        intersecting->SetValue(static_cast<vtkIdType>(pair.second.idx()), 1);
+      }
+      output->GetCellData()->AddArray(intersecting);
     }
   }
 

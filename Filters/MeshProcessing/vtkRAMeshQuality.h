@@ -8,7 +8,8 @@
  * (1 for an equilateral triangle), and the summary below as getters and as field data of the
  * same names (with "AngleHistogram": all corner angles in 10-degree bins). Self-intersections are
  * counted with CGAL (pairs of faces that intersect other than along their shared edge or vertex)
- * when the mesh is a valid 2-manifold; otherwise the count is -1 (not computed).
+ * when the mesh is a valid 2-manifold, and then the cell data "SelfIntersecting" (1 for a
+ * triangle of such a pair) marks them; otherwise the count is -1 (not computed).
  */
 #ifndef vtkRAMeshQuality_h
 #define vtkRAMeshQuality_h

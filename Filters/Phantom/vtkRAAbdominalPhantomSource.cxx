@@ -168,6 +168,27 @@ const char* vtkRAAbdominalPhantomSource::GetLabelName(int label)
   return label >= 0 && label < NumberOfLabels ? names[label] : nullptr;
 }
 
+bool vtkRAAbdominalPhantomSource::GetOrganSeedPoint(int label, double seed[3])
+{
+  // Deep inside each shape of Evaluate(), away from the vessels, the gallbladder and the kidneys.
+  static const double seeds[NumberOfLabels][3] = { { 0, 0, 0 },
+    { -85, -15, 10 },
+    { -42, -52, -48 },
+    { -72, 52, -72 },
+    { 72, 48, -62 },
+    { 92, 38, 30 },
+    { 0, 0, 0 },
+    { 0, 0, 0 },
+    { 0, 0, 0 } };
+  const bool known = label == Liver || label == Gallbladder || label == RightKidney ||
+    label == LeftKidney || label == Spleen;
+  if (known)
+  {
+    std::copy(seeds[label], seeds[label] + 3, seed);
+  }
+  return known;
+}
+
 int vtkRAAbdominalPhantomSource::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)

@@ -49,6 +49,11 @@ public:
   /// Name of a label value ("liver", "gallbladder", ...), or nullptr when out of range.
   static const char* GetLabelName(int label);
 
+  /// A point well inside organ \a label (patient LPS mm, the phantom's frame), where a user
+  /// would click to seed a segmentation; false for labels without one (background, lungs, spine,
+  /// aorta).
+  static bool GetOrganSeedPoint(int label, double seed[3]);
+
   ///@{
   /// In-plane voxel count (columns, rows). Default 256 x 256.
   vtkSetVector2Macro(Dimensions, int);

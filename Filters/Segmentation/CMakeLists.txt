@@ -6,6 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 vtk_module_add_module(RapidAnatomy::FiltersSegmentation
   CLASSES vtkRAOrganPreset vtkRAMixtureOfGaussiansSegmentation vtkRAPropagationLearningSegmentation
+    vtkRAFlippingFreeDeformationSegmentation
   SOURCES RAVolume.cxx RAIntensityMixture.cxx RASeedCheck.cxx
   PRIVATE_HEADERS RAVolume.h RAIntensityMixture.h RASeedCheck.h)
 # ITK, OpenCV and Eigen stay behind the .cxx files.

@@ -7,12 +7,14 @@ add_executable(rapid-anatomy
   RACommandDemo.cxx
   RACommandSurface.cxx
   RACommandBuild.cxx
-  RACommandMesh.cxx)
+  RACommandMesh.cxx
+  RACommandSegment.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersReconstruction
   RapidAnatomy::FiltersMeshProcessing
+  RapidAnatomy::FiltersSegmentation
   VTK::IOXML
   VTK::IOGeometry
   VTK::IOPLY

@@ -155,7 +155,32 @@ struct BuildInput
   /// reconstruction has), or an edge length (mm) that overrides it.
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
+  /// When the label map came from segmentation: its stage, reported first.
+  nlohmann::json Segmentation;
 };
+
+/// Where and how to segment an organ from a CT (the segment subcommand, build --ct).
+struct SegmentationOptions
+{
+  std::string CT, Organ, Seed, Method, Edits;
+};
+
+/// Adds --ct, --organ, --seed (\a required), --method, --edits.
+void AddSegmentationOptions(CLI::App& cmd, SegmentationOptions& options, bool required);
+
+struct SegmentationResult
+{
+  vtkSmartPointer<vtkImageData> Labels;
+  vtkSmartPointer<vtkPolyData> Surface; ///< deformation only
+  nlohmann::json Stage;                 ///< the report's "segmentation" stage
+};
+
+/// The mixture-of-Gaussians start, then propagation or deformation (the preset's method unless
+/// one is given); warns when the volume is outside the preset's expected range.
+SegmentationResult SegmentOrgan(vtkImageData* ct, const SegmentationOptions& options);
+
+/// Dice coefficient of label \a a of \a first and label \a b of \a second (same grid).
+double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
 
 /// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, surface_simplified.vtp,
 /// model.{vtp,stl,obj,ply} (the remeshed surface), report.json (returned).
@@ -170,6 +195,7 @@ void AddSurfaceCommand(CLI::App& app);
 void AddBuildCommand(CLI::App& app);
 void AddSimplifyCommand(CLI::App& app);
 void AddRemeshCommand(CLI::App& app);
+void AddSegmentCommand(CLI::App& app);
 }
 
 #endif

@@ -43,6 +43,10 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   MakeDirectory(dir);
   CheckOutputFile(dir + "/report.json");
   nlohmann::json stages = nlohmann::json::array();
+  if (!in.Segmentation.is_null())
+  {
+    stages.push_back(in.Segmentation);
+  }
   vtkSmartPointer<vtkPolyData> contours;
   ReconstructionOptions reconstruction = in.Reconstruction;
   double& spacing = reconstruction.PointSpacing;
@@ -118,8 +122,8 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
 void AddBuildCommand(CLI::App& app)
 {
   auto* cmd = app.add_subcommand("build",
-    "Build an organ model: contours, surface reconstruction, simplification, remeshing; writes "
-    "every stage and report.json");
+    "Build an organ model: [segmentation,] contours, surface reconstruction, simplification, "
+    "remeshing; writes every stage and report.json");
   struct Options
   {
     ContourSource Source;
@@ -127,9 +131,11 @@ void AddBuildCommand(CLI::App& app)
     std::string Output;
     vtkIdType TargetFaces = 30000;
     double EdgeLength = 0;
+    SegmentationOptions Segmentation;
   };
   auto o = std::make_shared<Options>();
   AddContourSourceOptions(*cmd, o->Source);
+  AddSegmentationOptions(*cmd, o->Segmentation, false);
   AddReconstructionOptions(*cmd, o->Reconstruction);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
   cmd
@@ -147,23 +153,48 @@ void AddBuildCommand(CLI::App& app)
     [o]()
     {
       const ContourSource& source = o->Source;
-      CheckContourSource(source);
+      const SegmentationOptions& segmentation = o->Segmentation;
       BuildInput in;
       in.Reconstruction = o->Reconstruction;
       in.TargetFaces = o->TargetFaces;
       in.EdgeLength = o->EdgeLength;
-      if (!source.Labels.empty())
+      if (!segmentation.CT.empty())
       {
-        in.LabelMap = ReadImage(source.Labels);
-        in.Label = source.Label;
-        in.LabelSource = source.Labels;
-        in.Name = "label " + std::to_string(source.Label);
+        if (!source.Labels.empty() || !source.RTStruct.empty())
+        {
+          throw CommandError("give either --ct (segment first) or --labels/--rtstruct, not both");
+        }
+        if (segmentation.Organ.empty() || segmentation.Seed.empty())
+        {
+          throw CommandError("--ct needs --organ and --seed");
+        }
+        MakeDirectory(o->Output);
+        CheckOutputFile(o->Output + "/labels.nii.gz");
+        vtkSmartPointer<vtkImageData> ct = ReadImage(segmentation.CT);
+        SegmentationResult result = SegmentOrgan(ct, segmentation);
+        WriteImage(result.Labels, o->Output + "/labels.nii.gz");
+        in.LabelMap = result.Labels;
+        in.Label = 1;
+        in.LabelSource = segmentation.CT;
+        in.Name = segmentation.Organ;
+        in.Segmentation = result.Stage;
       }
       else
       {
-        in.RTStruct = source.RTStruct;
-        in.ROI = source.ROI;
-        in.Name = source.ROI;
+        CheckContourSource(source);
+        if (!source.Labels.empty())
+        {
+          in.LabelMap = ReadImage(source.Labels);
+          in.Label = source.Label;
+          in.LabelSource = source.Labels;
+          in.Name = "label " + std::to_string(source.Label);
+        }
+        else
+        {
+          in.RTStruct = source.RTStruct;
+          in.ROI = source.ROI;
+          in.Name = source.ROI;
+        }
       }
       const nlohmann::json report = BuildModel(in, o->Output);
       std::cout << report.dump(2) << std::endl;

@@ -59,6 +59,7 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", RAPIDANATOMY_VERSION);
   app.require_subcommand(1);
   ra::AddInfoCommand(app);
+  ra::AddSegmentCommand(app);
   ra::AddContoursCommand(app);
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);

@@ -1,4 +1,5 @@
 rapidanatomy_add_gtest(TestFiltersSegmentationData NEEDS_DATA
   SOURCES TestSegmentationData.cxx
-  LIBRARIES RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersIO VTK::CommonDataModel
+  LIBRARIES RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersIO
+    RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel
     VTK::CommonSystem)

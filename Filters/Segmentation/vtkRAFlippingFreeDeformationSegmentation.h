@@ -1,0 +1,139 @@
+/**
+ * \class vtkRAFlippingFreeDeformationSegmentation
+ * \brief Organ segmentation by iterative Laplacian deformation of a closed surface with flipping
+ * avoidance (paper §3, second method; §7 uses it for livers, from a mixture-of-Gaussians start).
+ *
+ * The initial segmentation (input 1) becomes a closed surface (planar contours, the §4
+ * reconstruction and a quadric simplification to TargetEdgeLength). Every iteration then:
+ *  1. finds, for each vertex, where the organ's boundary lies along its normal: the CT (smoothed
+ *     by SmoothingSigma) is sampled within SearchDistance on both sides and the nearest change
+ *     between organ-like (within IntensityTolerance robust standard deviations of the organ's
+ * intensity, measured inside the initial segmentation) and not organ-like intensity is the target;
+ * a vertex with no change in reach moves half the reach toward it;
+ *  2. solves a Laplacian deformation (Eigen sparse Cholesky): minimise
+ *     Stiffness·|L x|² + Σ w_i |x_i − target_i|², so the surface follows the targets under a
+ *     smoothness constraint (uniform Laplacian L, w_i lower where no boundary was found);
+ *  3. avoids flips before accepting the step: a triangle whose normal would turn by more than
+ *     90° (or collapse) has its vertices' moves halved until none does, and a step after which
+ *     the surface would intersect itself (CGAL) is halved as a whole, or refused.
+ * It stops after MaximumIterations or when the mean move falls below a twentieth of a voxel.
+ *
+ * Output 0: the surface's interior as a uint8 label map on the CT's grid. Output 1: the deformed
+ * surface (closed, 2-manifold, outward oriented, without self-intersections), patient LPS mm.
+ */
+#ifndef vtkRAFlippingFreeDeformationSegmentation_h
+#define vtkRAFlippingFreeDeformationSegmentation_h
+
+#include "RapidAnatomyFiltersSegmentationModule.h"
+#include "vtkImageAlgorithm.h"
+
+class vtkPolyData;
+class vtkRAOrganPreset;
+
+class RAPIDANATOMYFILTERSSEGMENTATION_EXPORT vtkRAFlippingFreeDeformationSegmentation
+  : public vtkImageAlgorithm
+{
+public:
+  static vtkRAFlippingFreeDeformationSegmentation* New();
+  vtkTypeMacro(vtkRAFlippingFreeDeformationSegmentation, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The initial segmentation (input 1) whose surface is deformed.
+  void SetInitialSegmentationConnection(vtkAlgorithmOutput* output);
+  void SetInitialSegmentationData(vtkImageData* labels);
+
+  /// The deformed surface (output 1).
+  vtkPolyData* GetSurfaceOutput();
+
+  ///@{
+  /// Gaussian smoothing of the CT, mm. Default 2.
+  vtkSetClampMacro(SmoothingSigma, double, 0.0, 20.0);
+  vtkGetMacro(SmoothingSigma, double);
+  ///@}
+
+  ///@{
+  /// Mean edge length of the deformed surface, mm; 0 (default): twice the largest voxel size.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, 100.0);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// How far along its normal a vertex looks for the boundary, mm; 0 (default): twice the
+  /// largest voxel size.
+  vtkSetClampMacro(SearchDistance, double, 0.0, 100.0);
+  vtkGetMacro(SearchDistance, double);
+  ///@}
+
+  ///@{
+  /// Organ-like intensity: within this many standard deviations of the organ's mean (a robust
+  /// spread, so organs with darker or brighter patches need more than a Gaussian's 2). Default 3.5.
+  vtkSetClampMacro(IntensityTolerance, double, 0.1, 10.0);
+  vtkGetMacro(IntensityTolerance, double);
+  ///@}
+
+  ///@{
+  /// Weight of the smoothness term against the boundary targets. Default 4.
+  vtkSetClampMacro(Stiffness, double, 0.0, 1000.0);
+  vtkGetMacro(Stiffness, double);
+  ///@}
+
+  ///@{
+  /// Deformation iterations at most. Default 30.
+  vtkSetClampMacro(MaximumIterations, int, 0, 10000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// The organ's intensity window, HU (bounds the organ-like band). Defaults -60, 250.
+  vtkSetMacro(LowerIntensity, double);
+  vtkGetMacro(LowerIntensity, double);
+  vtkSetMacro(UpperIntensity, double);
+  vtkGetMacro(UpperIntensity, double);
+  ///@}
+
+  /// Copies the smoothing and intensity window of \a preset.
+  void SetPreset(vtkRAOrganPreset* preset);
+
+  ///@{
+  /// After an update: iterations run, vertex moves held back to avoid a flip, steps halved to
+  /// avoid a self-intersection, the organ's intensity model (HU) and the segmented volume (ml).
+  vtkGetMacro(Iterations, int);
+  vtkGetMacro(AvoidedFlips, vtkIdType);
+  vtkGetMacro(AvoidedIntersections, int);
+  vtkGetMacro(OrganMean, double);
+  vtkGetMacro(OrganStandardDeviation, double);
+  vtkGetMacro(SegmentedVolume, double);
+  ///@}
+
+protected:
+  vtkRAFlippingFreeDeformationSegmentation();
+  ~vtkRAFlippingFreeDeformationSegmentation() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SmoothingSigma = 2.0;
+  double TargetEdgeLength = 0;
+  double SearchDistance = 0;
+  double IntensityTolerance = 3.5;
+  double Stiffness = 4.0;
+  int MaximumIterations = 30;
+  double LowerIntensity = -60;
+  double UpperIntensity = 250;
+
+  int Iterations = 0;
+  vtkIdType AvoidedFlips = 0;
+  int AvoidedIntersections = 0;
+  double OrganMean = 0;
+  double OrganStandardDeviation = 0;
+  double SegmentedVolume = 0;
+
+private:
+  vtkRAFlippingFreeDeformationSegmentation(
+    const vtkRAFlippingFreeDeformationSegmentation&) = delete;
+  void operator=(const vtkRAFlippingFreeDeformationSegmentation&) = delete;
+};
+
+#endif
