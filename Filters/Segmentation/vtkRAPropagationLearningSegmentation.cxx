@@ -306,27 +306,29 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   std::map<int, cv::Mat> edited;
   if (edits && edits->GetNumberOfCells() > 0)
   {
-    std::map<int, std::vector<std::vector<cv::Point>>> polygons;
+    std::map<int, std::vector<std::vector<cv::Point2d>>> polygons;
     vtkCellArray* lines = edits->GetLines();
     vtkIdType n = 0;
     const vtkIdType* ids = nullptr;
-    constexpr int shift = 8;
     for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
     {
+      if (n > 1 && ids[0] == ids[n - 1])
+      {
+        --n; // a closing repeat of the first point
+      }
       if (n < 3)
       {
         vtkErrorMacro("An edited contour has " << n << " points; a closed contour needs 3.");
         return 0;
       }
-      std::vector<cv::Point> polygon;
+      std::vector<cv::Point2d> polygon;
       double zSum = 0, zMin = 1e300, zMax = -1e300;
       for (vtkIdType p = 0; p < n; ++p)
       {
         double x[3], ijk[3];
         edits->GetPoint(ids[p], x);
         ct->TransformPhysicalPointToContinuousIndex(x, ijk);
-        polygon.emplace_back(static_cast<int>(std::lround(ijk[0] * (1 << shift))),
-          static_cast<int>(std::lround(ijk[1] * (1 << shift))));
+        polygon.emplace_back(ijk[0], ijk[1]);
         zSum += ijk[2];
         zMin = std::min(zMin, ijk[2]);
         zMax = std::max(zMax, ijk[2]);
@@ -340,10 +342,46 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
       }
       polygons[k].push_back(polygon);
     }
+    // A pixel is inside when its centre is inside an odd number of loops (holes are loops
+    // inside loops), the rule the contours were written with.
     for (auto& slice : polygons)
     {
       cv::Mat region = cv::Mat::zeros(g.Dims[1], g.Dims[0], CV_8U);
-      cv::fillPoly(region, slice.second, cv::Scalar(1), cv::LINE_8, shift);
+      for (const auto& polygon : slice.second)
+      {
+        double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+        for (const cv::Point2d& q : polygon)
+        {
+          lo[0] = std::min(lo[0], q.x);
+          lo[1] = std::min(lo[1], q.y);
+          hi[0] = std::max(hi[0], q.x);
+          hi[1] = std::max(hi[1], q.y);
+        }
+        const int j0 = std::max(0, static_cast<int>(std::ceil(lo[1])));
+        const int j1 = std::min(g.Dims[1] - 1, static_cast<int>(std::floor(hi[1])));
+        const int i0 = std::max(0, static_cast<int>(std::ceil(lo[0])));
+        const int i1 = std::min(g.Dims[0] - 1, static_cast<int>(std::floor(hi[0])));
+        for (int j = j0; j <= j1; ++j)
+        {
+          for (int i = i0; i <= i1; ++i)
+          {
+            bool inside = false;
+            for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++)
+            {
+              const cv::Point2d& p = polygon[a];
+              const cv::Point2d& q = polygon[b];
+              if ((p.y > j) != (q.y > j) && i < p.x + (j - p.y) * (q.x - p.x) / (q.y - p.y))
+              {
+                inside = !inside;
+              }
+            }
+            if (inside)
+            {
+              region.at<std::uint8_t>(j, i) ^= 1;
+            }
+          }
+        }
+      }
       edited[slice.first] = region;
     }
   }

@@ -3,3 +3,7 @@ rapidanatomy_add_gtest(TestFiltersSegmentationData NEEDS_DATA
   LIBRARIES RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersIO
     RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel
     VTK::CommonSystem)
+rapidanatomy_add_gtest(TestFiltersSegmentation
+  SOURCES TestSegmentation.cxx
+  LIBRARIES RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersPhantom
+    RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::ImagingCore)

@@ -1,0 +1,226 @@
+// Segmentation on the built-in phantom (no data needed): presets, both methods, edited slices and
+// every bad input of issue 5.
+#include "RASegmentationChecks.h"
+#include "RASegmentationRuns.h"
+#include "RATestSupport.h"
+
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkImageShiftScale.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRAAbdominalPhantomSource.h"
+#include "vtkRAMeshQuality.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+struct Phantom
+{
+  vtkSmartPointer<vtkImageData> CT, Labels;
+};
+
+/// A coarse phantom (3 mm voxels) keeps the tests quick.
+Phantom MakePhantom(int slices = 40)
+{
+  vtkNew<vtkRAAbdominalPhantomSource> source;
+  source->SetDimensions(128, 128);
+  source->SetPixelSpacing(3.0);
+  source->SetSliceSpacing(3.0);
+  source->SetNumberOfSlices(slices);
+  source->Update();
+  Phantom p;
+  p.CT = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
+  p.Labels = vtkImageData::SafeDownCast(source->GetOutputDataObject(1));
+  return p;
+}
+
+vtkSmartPointer<vtkImageData> LabelOnly(vtkImageData* labels, int label)
+{
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(labels);
+  vtkDataArray* v = out->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+  {
+    v->SetTuple1(i, v->GetTuple1(i) == label ? 1 : 0);
+  }
+  return out;
+}
+
+std::array<double, 3> Seed(int label)
+{
+  std::array<double, 3> seed;
+  vtkRAAbdominalPhantomSource::GetOrganSeedPoint(label, seed.data());
+  return seed;
+}
+
+/// Runs the mixture start at \a seed on \a ct and returns its error messages.
+std::string StartErrors(vtkImageData* ct, const std::array<double, 3>& seed)
+{
+  vtkNew<vtkRAOrganPreset> preset;
+  preset->Load("liver");
+  vtkNew<vtkRAMixtureOfGaussiansSegmentation> start;
+  vtkNew<ratest::MessageLog> log;
+  log->Watch(start);
+  start->SetInputData(ct);
+  start->SetPreset(preset);
+  start->SetSeedPoint(seed.data());
+  start->Update();
+  return log->AllErrors();
+}
+}
+
+TEST(Segmentation, PresetsComeFromTheTable)
+{
+  vtkNew<vtkRAOrganPreset> preset;
+  EXPECT_TRUE(preset->Load("Liver"));
+  EXPECT_STREQ(preset->GetMethod(), "deformation");
+  EXPECT_LT(preset->GetLowerIntensity(), preset->GetUpperIntensity());
+  EXPECT_TRUE(preset->Load("gallbladder"));
+  EXPECT_STREQ(preset->GetMethod(), "propagation");
+  EXPECT_FALSE(preset->Load("pancreas")); // no row of its own: the generic one
+  EXPECT_STREQ(preset->GetName(), "pancreas");
+  EXPECT_STREQ(preset->GetMethod(), "propagation");
+  vtkNew<ratest::MessageLog> log;
+  preset->AddObserver(vtkCommand::ErrorEvent, log);
+  EXPECT_FALSE(preset->LoadFromJSON("{ not json", "liver"));
+  EXPECT_FALSE(preset->LoadFromJSON(R"({"liver": {"intensity_window": [100, 0]}})", "liver"));
+  EXPECT_EQ(log->Errors.size(), 2u);
+}
+
+TEST(Segmentation, PhantomOrgansByEitherMethod)
+{
+  const Phantom p = MakePhantom();
+  struct Case
+  {
+    int Label;
+    const char* Organ;
+    const char* Method;
+  };
+  for (const Case c : { Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "deformation" },
+         Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "propagation" },
+         Case{ vtkRAAbdominalPhantomSource::Gallbladder, "gallbladder", "propagation" } })
+  {
+    const ratest::Segmented s = ratest::Segment(p.CT, c.Organ, c.Method, Seed(c.Label));
+    const double dice = ratest::Dice(s.Labels, LabelOnly(p.Labels, c.Label));
+    std::cout << c.Organ << " by " << c.Method << ": Dice " << dice << "\n";
+    EXPECT_GE(dice, 0.85) << c.Organ << " " << c.Method;
+    if (s.Surface)
+    {
+      vtkNew<vtkRAMeshQuality> quality;
+      quality->SetInputData(s.Surface);
+      quality->Update();
+      EXPECT_TRUE(quality->GetWatertight());
+      EXPECT_EQ(quality->GetSelfIntersections(), 0);
+    }
+  }
+}
+
+TEST(Segmentation, EditedSliceIsKeptAndPropagated)
+{
+  const Phantom p = MakePhantom();
+  const auto seed = Seed(vtkRAAbdominalPhantomSource::Gallbladder);
+  // A 12 mm circle on the seed's slice replaces what the classifier would find there.
+  double ijk[3];
+  p.CT->TransformPhysicalPointToContinuousIndex(seed.data(), ijk);
+  const int k = static_cast<int>(std::lround(ijk[2]));
+  double onSlice[3];
+  p.CT->TransformIndexToPhysicalPoint(
+    static_cast<int>(ijk[0]), static_cast<int>(ijk[1]), k, onSlice);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(33);
+  for (int i = 0; i <= 32; ++i)
+  {
+    const double a = 2 * vtkMath::Pi() * (i % 32) / 32;
+    lines->InsertCellPoint(points->InsertNextPoint(
+      onSlice[0] + 12 * std::cos(a), onSlice[1] + 12 * std::sin(a), onSlice[2]));
+  }
+  vtkNew<vtkPolyData> edits;
+  edits->SetPoints(points);
+  edits->SetLines(lines);
+
+  vtkNew<vtkRAOrganPreset> preset;
+  preset->Load("gallbladder");
+  vtkNew<vtkRAMixtureOfGaussiansSegmentation> start;
+  start->SetInputData(p.CT);
+  start->SetPreset(preset);
+  start->SetSeedPoint(seed.data());
+  vtkNew<vtkRAPropagationLearningSegmentation> propagation;
+  propagation->SetInputData(p.CT);
+  propagation->SetInitialSegmentationConnection(start->GetOutputPort());
+  propagation->SetEditedContoursData(edits);
+  propagation->SetPreset(preset);
+  propagation->SetSeedPoint(seed.data());
+  propagation->Update();
+  EXPECT_EQ(propagation->GetEditedSlices(), 1);
+  EXPECT_GT(propagation->GetLastSlice(), propagation->GetFirstSlice()); // it propagated on
+  int dims[3];
+  propagation->GetOutput()->GetDimensions(dims);
+  vtkDataArray* v = propagation->GetOutput()->GetPointData()->GetScalars();
+  double area = 0;
+  for (vtkIdType n = 0; n < dims[0] * dims[1]; ++n)
+  {
+    area += v->GetTuple1(n + static_cast<vtkIdType>(k) * dims[0] * dims[1]) != 0 ? 9.0 : 0.0;
+  }
+  EXPECT_NEAR(area, vtkMath::Pi() * 144, 0.25 * vtkMath::Pi() * 144);
+  // Its contours come out as the second output.
+  EXPECT_GT(vtkPolyData::SafeDownCast(propagation->GetOutputDataObject(1))->GetNumberOfLines(), 0);
+}
+
+TEST(Segmentation, BadInputsAreClearErrors)
+{
+  const Phantom p = MakePhantom();
+  const auto liver = Seed(vtkRAAbdominalPhantomSource::Liver);
+  EXPECT_NE(StartErrors(p.CT, { 0, 0, 5000 }).find("outside the volume"), std::string::npos);
+  // Air beside the body, and the spine's bone.
+  EXPECT_NE(StartErrors(p.CT, { 0, -180, 0 }).find("air or fat"), std::string::npos);
+  EXPECT_NE(StartErrors(p.CT, { 0, 72, 0 }).find("bone"), std::string::npos);
+  // An "MR image": no value anywhere near air.
+  vtkNew<vtkImageShiftScale> shifted;
+  shifted->SetInputData(p.CT);
+  shifted->SetShift(1200);
+  shifted->Update();
+  EXPECT_NE(StartErrors(shifted->GetOutput(), liver).find("MR image"), std::string::npos);
+  // One slice.
+  const Phantom thin = MakePhantom(2);
+  vtkNew<vtkImageData> single;
+  single->SetDimensions(128, 128, 1);
+  single->SetSpacing(3, 3, 3);
+  single->SetOrigin(thin.CT->GetOrigin());
+  single->AllocateScalars(VTK_SHORT, 1);
+  for (vtkIdType n = 0; n < 128 * 128; ++n)
+  {
+    single->GetPointData()->GetScalars()->SetTuple1(
+      n, thin.CT->GetPointData()->GetScalars()->GetTuple1(n));
+  }
+  const double onIt[3] = { liver[0], liver[1], thin.CT->GetOrigin()[2] };
+  EXPECT_NE(
+    StartErrors(single, { onIt[0], onIt[1], onIt[2] }).find("single slice"), std::string::npos);
+  // Zero spacing.
+  vtkNew<vtkImageData> flat;
+  flat->DeepCopy(p.CT);
+  flat->SetSpacing(3, 0, 3);
+  EXPECT_NE(StartErrors(flat, liver).find("not positive"), std::string::npos);
+
+  // Methods given an empty initial segmentation.
+  vtkNew<vtkImageData> empty;
+  empty->CopyStructure(p.CT);
+  empty->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  empty->GetPointData()->GetScalars()->Fill(0);
+  vtkNew<vtkRAFlippingFreeDeformationSegmentation> deformation;
+  vtkNew<ratest::MessageLog> log;
+  log->Watch(deformation);
+  deformation->SetInputData(p.CT);
+  deformation->SetInitialSegmentationData(empty);
+  deformation->Update();
+  EXPECT_NE(log->AllErrors().find("empty"), std::string::npos);
+  vtkNew<vtkRAPropagationLearningSegmentation> propagation;
+  log->Watch(propagation);
+  propagation->SetInputData(p.CT);
+  propagation->SetInitialSegmentationData(empty);
+  propagation->SetSeedPoint(liver.data());
+  propagation->Update();
+  EXPECT_NE(log->AllErrors().find("seed's slice"), std::string::npos);
+}
