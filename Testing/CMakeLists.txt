@@ -12,7 +12,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info contours phantom surface build demo simplify remesh)
+foreach (sub IN ITEMS info segment contours phantom surface build demo simplify remesh)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -28,7 +28,23 @@ ra_cli_test(Demo
   --present "${work}/demo/liver/model.vtp" --present "${work}/demo/gallbladder/model.stl"
   --present "${work}/demo/liver/contours.vtp" --present "${work}/demo/gallbladder/contours.vtp"
   --present "${work}/demo/report.json"
+  --present "${work}/demo/liver/labels.nii.gz" --present "${work}/demo/gallbladder/labels.nii.gz"
   -- ${ra} demo --output "${work}/demo")
+# The demo segments both organs from the phantom's CT (issue 5) before building them.
+ra_cli_test(DemoSegmentsFromTheCT
+  --json "[o['stages'][0]['name'] for o in d['organs']] == ['segmentation'] * 2 and [o['stages'][0]['method'] for o in d['organs']] == ['deformation', 'propagation'] and all(o['stages'][0]['dice_vs_phantom_labels'] >= 0.85 for o in d['organs'])"
+  -- cat "${work}/demo/report.json")
+set_tests_properties(CLI.DemoSegmentsFromTheCT PROPERTIES DEPENDS CLI.Demo)
+ra_cli_test(Bad.SeedSyntax --fail --stderr "not three numbers"
+  -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ liver --seed=1,2 -o "${work}/x.nii.gz")
+ra_cli_test(Bad.SeedInAir --fail --stderr "ct.nii.gz: Cannot segment: the seed's intensity is .* air or fat" --absent "${work}/air.nii.gz"
+  -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ liver --seed=0,-180,0 -o "${work}/air.nii.gz")
+ra_cli_test(Bad.SeedOutside --fail --stderr "outside the volume" --absent "${work}/out.nii.gz"
+  -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ gallbladder --seed=0,0,900 -o "${work}/out.nii.gz")
+ra_cli_test(Bad.EditsNeedPropagation --fail --stderr "use --method propagation"
+  -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ liver --seed=-85,-15,10 --method deformation --edits "${work}/demo/liver/contours.vtp" -o "${work}/e.nii.gz")
+set_tests_properties(CLI.Bad.SeedSyntax CLI.Bad.SeedInAir CLI.Bad.SeedOutside CLI.Bad.EditsNeedPropagation
+  PROPERTIES DEPENDS CLI.Demo)
 # Mesh processing on the demo's reconstructions (paper section 5).
 ra_cli_test(SimplifyDemoLiver
   --json "d['name'] == 'simplification' and d['faces'] <= 5200 and d['watertight'] and d['manifold'] and d['self_intersections'] == 0 and d['genus'] == 0 and d['hausdorff_to_previous_mm'] < 1.5"
@@ -130,6 +146,20 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(InfoRTStruct
     --json "[(r['name'], r['contours'], r['slices']) for r in d['rois'] if r['name'] == 'Bowel_sm_planCT'] == [('Bowel_sm_planCT', 98, 36)]"
     -- ${ra} info "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm")
+  # Segmentation of the real CT (issue 5): the gallbladder by propagation, the liver built from
+  # the CT by deformation; a seed far from its organ is segmented with a volume warning.
+  ra_cli_test(SegmentGallbladder
+    --json "d['method'] == 'propagation' and 20 <= d['volume_ml'] <= 60 and 'warning' not in d"
+    --present "${work}/gallbladder-seg.nii.gz"
+    -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ gallbladder --seed=-65,-210.8,364.3 -o "${work}/gallbladder-seg.nii.gz")
+  ra_cli_test(BuildLiverFromCT
+    --json "[s['name'] for s in d['stages']] == ['segmentation', 'contours', 'reconstruction', 'simplification', 'remeshing'] and d['stages'][0]['method'] == 'deformation' and 800 <= d['stages'][0]['volume_ml'] <= 1400 and d['stages'][4]['watertight'] and d['stages'][4]['self_intersections'] == 0"
+    --present "${work}/build-liver-ct/labels.nii.gz" --present "${work}/build-liver-ct/model.vtp"
+    -- ${ra} build --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-185.3,391.3 --output "${work}/build-liver-ct")
+  ra_cli_test(SegmentWrongTissueWarns
+    --stderr "warning: .*outside the 600-3500 ml expected"
+    --json "'warning' in d"
+    -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-210.8,364.3 -o "${work}/not-liver.nii.gz")
   ra_cli_test(BuildLiver
     --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
