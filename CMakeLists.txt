@@ -37,6 +37,7 @@ endif ()
 set(RAPIDANATOMY_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonMisc
   FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore ImagingGeneral ImagingStencil
+  ImagingMorphological
   IOCore IOXML IOGeometry IOPLY IOLegacy)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
 find_package(ITK 5.2 REQUIRED COMPONENTS

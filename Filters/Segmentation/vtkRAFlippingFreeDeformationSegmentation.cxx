@@ -8,6 +8,7 @@
 #include "vtkRAPlanarContoursToSurface.h"
 #include "vtkRAQuadricSimplification.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -269,6 +270,10 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   contours->SetLabel(1);
   vtkNew<vtkRAPlanarContoursToSurface> reconstruction;
   reconstruction->SetInputConnection(contours->GetOutputPort());
+  // Its notes about specks dropped from the start's contours are not the user's concern: the
+  // start is an intermediate of this filter.
+  vtkNew<vtkCallbackCommand> quiet;
+  reconstruction->AddObserver(vtkCommand::WarningEvent, quiet);
   reconstruction->Update();
   vtkPolyData* reconstructed = reconstruction->GetOutput();
   if (!reconstructed || reconstructed->GetNumberOfPolys() < 4)

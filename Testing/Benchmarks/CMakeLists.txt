@@ -23,3 +23,10 @@ else ()
 endif ()
 target_compile_definitions(ra-benchmark-mesh-processing PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
+
+add_executable(ra-benchmark-segmentation BenchmarkSegmentation.cxx)
+target_link_libraries(ra-benchmark-segmentation PRIVATE
+  RapidAnatomy::FiltersIO RapidAnatomy::FiltersSegmentation
+  VTK::ImagingCore VTK::ImagingMorphological VTK::CommonDataModel)
+target_compile_definitions(ra-benchmark-segmentation PRIVATE
+  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
