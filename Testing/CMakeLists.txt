@@ -12,7 +12,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info segment contours phantom surface build demo simplify remesh)
+foreach (sub IN ITEMS info segment edit contours phantom surface build demo simplify remesh)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -43,7 +43,19 @@ ra_cli_test(Bad.SeedOutside --fail --stderr "outside the volume" --absent "${wor
   -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ gallbladder --seed=0,0,900 -o "${work}/out.nii.gz")
 ra_cli_test(Bad.EditsNeedPropagation --fail --stderr "use --method propagation"
   -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ liver --seed=-85,-15,10 --method deformation --edits "${work}/demo/liver/contours.vtp" -o "${work}/e.nii.gz")
-set_tests_properties(CLI.Bad.SeedSyntax CLI.Bad.SeedInAir CLI.Bad.SeedOutside CLI.Bad.EditsNeedPropagation
+# The contour editor (issue 5): no display is a clear error; a recorded session plays back under
+# Xvfb (the drag itself is tested in Rendering/ContourEditing).
+ra_cli_test(Bad.EditWithoutDisplay --fail --stderr "no X display" --absent "${work}/edits.vtp"
+  -- env -u DISPLAY ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz")
+find_program(RA_XVFB_RUN xvfb-run)
+if (RA_XVFB_RUN)
+  ra_cli_test(EditPlayback
+    --json "d['slice'] == 7 and d['edited_slices'] == 0"
+    --present "${work}/edits.vtp" --present "${work}/corrected.nii.gz"
+    -- ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --slice 5 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz" --playback "${CMAKE_CURRENT_SOURCE_DIR}/edit-two-slices-up.log")
+  set_tests_properties(CLI.EditPlayback PROPERTIES DEPENDS "CLI.Demo;CLI.Bad.EditWithoutDisplay")
+endif ()
+set_tests_properties(CLI.Bad.EditWithoutDisplay CLI.Bad.SeedSyntax CLI.Bad.SeedInAir CLI.Bad.SeedOutside CLI.Bad.EditsNeedPropagation
   PROPERTIES DEPENDS CLI.Demo)
 # Mesh processing on the demo's reconstructions (paper section 5).
 ra_cli_test(SimplifyDemoLiver

@@ -6,9 +6,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 vtk_module_add_module(RapidAnatomy::FiltersSegmentation
   CLASSES vtkRAOrganPreset vtkRAMixtureOfGaussiansSegmentation vtkRAPropagationLearningSegmentation
-    vtkRAFlippingFreeDeformationSegmentation
-  SOURCES RAVolume.cxx RAIntensityMixture.cxx RASeedCheck.cxx
-  PRIVATE_HEADERS RAVolume.h RAIntensityMixture.h RASeedCheck.h)
+    vtkRAFlippingFreeDeformationSegmentation vtkRAContoursToLabelMap
+  SOURCES RAVolume.cxx RAIntensityMixture.cxx RASeedCheck.cxx RASliceRaster.cxx
+  PRIVATE_HEADERS RAVolume.h RAIntensityMixture.h RASeedCheck.h RASliceRaster.h)
 # ITK, OpenCV and Eigen stay behind the .cxx files.
 vtk_module_include(RapidAnatomy::FiltersSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 vtk_module_link(RapidAnatomy::FiltersSegmentation PRIVATE ${ITK_LIBRARIES} ${OpenCV_LIBS}

@@ -1,6 +1,7 @@
 #include "vtkRAPropagationLearningSegmentation.h"
 
 #include "RASeedCheck.h"
+#include "RASliceRaster.h"
 #include "RAVolume.h"
 #include "vtkRALabelMapToContours.h"
 #include "vtkRAOrganPreset.h"
@@ -306,83 +307,16 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   std::map<int, cv::Mat> edited;
   if (edits && edits->GetNumberOfCells() > 0)
   {
-    std::map<int, std::vector<std::vector<cv::Point2d>>> polygons;
-    vtkCellArray* lines = edits->GetLines();
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+    std::map<int, std::vector<std::uint8_t>> slices;
+    const std::string problem = RasterizeContours(edits, ct, slices);
+    if (!problem.empty())
     {
-      if (n > 1 && ids[0] == ids[n - 1])
-      {
-        --n; // a closing repeat of the first point
-      }
-      if (n < 3)
-      {
-        vtkErrorMacro("An edited contour has " << n << " points; a closed contour needs 3.");
-        return 0;
-      }
-      std::vector<cv::Point2d> polygon;
-      double zSum = 0, zMin = 1e300, zMax = -1e300;
-      for (vtkIdType p = 0; p < n; ++p)
-      {
-        double x[3], ijk[3];
-        edits->GetPoint(ids[p], x);
-        ct->TransformPhysicalPointToContinuousIndex(x, ijk);
-        polygon.emplace_back(ijk[0], ijk[1]);
-        zSum += ijk[2];
-        zMin = std::min(zMin, ijk[2]);
-        zMax = std::max(zMax, ijk[2]);
-      }
-      const int k = static_cast<int>(std::lround(zSum / n));
-      if (zMax - zMin > 0.5 || std::abs(zSum / n - k) > 0.25 || k < 0 || k >= dims[2])
-      {
-        vtkErrorMacro("An edited contour does not lie on a slice of the CT (slice index "
-          << zMin << " to " << zMax << ").");
-        return 0;
-      }
-      polygons[k].push_back(polygon);
+      vtkErrorMacro("Edited contours: " << problem << ".");
+      return 0;
     }
-    // A pixel is inside when its centre is inside an odd number of loops (holes are loops
-    // inside loops), the rule the contours were written with.
-    for (auto& slice : polygons)
+    for (auto& slice : slices)
     {
-      cv::Mat region = cv::Mat::zeros(g.Dims[1], g.Dims[0], CV_8U);
-      for (const auto& polygon : slice.second)
-      {
-        double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-        for (const cv::Point2d& q : polygon)
-        {
-          lo[0] = std::min(lo[0], q.x);
-          lo[1] = std::min(lo[1], q.y);
-          hi[0] = std::max(hi[0], q.x);
-          hi[1] = std::max(hi[1], q.y);
-        }
-        const int j0 = std::max(0, static_cast<int>(std::ceil(lo[1])));
-        const int j1 = std::min(g.Dims[1] - 1, static_cast<int>(std::floor(hi[1])));
-        const int i0 = std::max(0, static_cast<int>(std::ceil(lo[0])));
-        const int i1 = std::min(g.Dims[0] - 1, static_cast<int>(std::floor(hi[0])));
-        for (int j = j0; j <= j1; ++j)
-        {
-          for (int i = i0; i <= i1; ++i)
-          {
-            bool inside = false;
-            for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++)
-            {
-              const cv::Point2d& p = polygon[a];
-              const cv::Point2d& q = polygon[b];
-              if ((p.y > j) != (q.y > j) && i < p.x + (j - p.y) * (q.x - p.x) / (q.y - p.y))
-              {
-                inside = !inside;
-              }
-            }
-            if (inside)
-            {
-              region.at<std::uint8_t>(j, i) ^= 1;
-            }
-          }
-        }
-      }
-      edited[slice.first] = region;
+      edited[slice.first] = cv::Mat(g.Dims[1], g.Dims[0], CV_8U, slice.second.data()).clone();
     }
   }
 

@@ -8,13 +8,18 @@ add_executable(rapid-anatomy
   RACommandSurface.cxx
   RACommandBuild.cxx
   RACommandMesh.cxx
-  RACommandSegment.cxx)
+  RACommandSegment.cxx
+  RACommandEdit.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersReconstruction
   RapidAnatomy::FiltersMeshProcessing
   RapidAnatomy::FiltersSegmentation
+  RapidAnatomy::RenderingContourEditing
+  VTK::InteractionStyle
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
   VTK::IOXML
   VTK::IOGeometry
   VTK::IOPLY

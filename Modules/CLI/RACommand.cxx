@@ -108,6 +108,11 @@ public:
 };
 } // namespace
 
+std::string VtkErrorText(const char* text)
+{
+  return CleanMessage(text);
+}
+
 void Execute(vtkAlgorithm* algorithm, const std::string& what, const std::string& source)
 {
   const std::string prefix = source.empty() ? "" : source + ": ";

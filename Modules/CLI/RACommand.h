@@ -29,6 +29,9 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// The message of a vtkErrorMacro text, without its file, line and object address.
+std::string VtkErrorText(const char* text);
+
 /// Updates \a algorithm; draws a progress bar on stderr (a terminal only) when it runs past a
 /// second, prints its warnings, and throws CommandError with its first error message, prefixed
 /// with "\a source: " when a source (the input file) is named.
@@ -196,6 +199,7 @@ void AddBuildCommand(CLI::App& app);
 void AddSimplifyCommand(CLI::App& app);
 void AddRemeshCommand(CLI::App& app);
 void AddSegmentCommand(CLI::App& app);
+void AddEditCommand(CLI::App& app);
 }
 
 #endif

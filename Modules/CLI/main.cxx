@@ -60,6 +60,7 @@ int main(int argc, char** argv)
   app.require_subcommand(1);
   ra::AddInfoCommand(app);
   ra::AddSegmentCommand(app);
+  ra::AddEditCommand(app);
   ra::AddContoursCommand(app);
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);

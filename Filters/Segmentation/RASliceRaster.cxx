@@ -1,0 +1,106 @@
+#include "RASliceRaster.h"
+
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace ra
+{
+namespace seg
+{
+std::string RasterizeContours(vtkPolyData* contours,
+  vtkImageData* grid,
+  std::map<int, std::vector<std::uint8_t>>& slices)
+{
+  using Loop = std::vector<std::array<double, 2>>;
+  int dims[3];
+  grid->GetDimensions(dims);
+  std::map<int, std::vector<Loop>> loops;
+  vtkCellArray* lines = contours->GetLines();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+  {
+    if (n > 1 && ids[0] == ids[n - 1])
+    {
+      --n; // a closing repeat of the first point
+    }
+    if (n < 3)
+    {
+      std::ostringstream s;
+      s << "a contour has " << n << " points; a closed contour needs 3";
+      return s.str();
+    }
+    Loop loop;
+    double zSum = 0, zMin = 1e300, zMax = -1e300;
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      double x[3], ijk[3];
+      contours->GetPoint(ids[p], x);
+      grid->TransformPhysicalPointToContinuousIndex(x, ijk);
+      loop.push_back({ ijk[0], ijk[1] });
+      zSum += ijk[2];
+      zMin = std::min(zMin, ijk[2]);
+      zMax = std::max(zMax, ijk[2]);
+    }
+    const int k = static_cast<int>(std::lround(zSum / n));
+    if (zMax - zMin > 0.5 || std::abs(zSum / n - k) > 0.25 || k < 0 || k >= dims[2])
+    {
+      std::ostringstream s;
+      s << "a contour does not lie on a slice of the image (slice index " << zMin << " to " << zMax
+        << ")";
+      return s.str();
+    }
+    loops[k].push_back(loop);
+  }
+  for (const auto& slice : loops)
+  {
+    std::vector<std::uint8_t> region(static_cast<std::size_t>(dims[0]) * dims[1], 0);
+    for (const Loop& loop : slice.second)
+    {
+      double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+      for (const auto& q : loop)
+      {
+        for (int a = 0; a < 2; ++a)
+        {
+          lo[a] = std::min(lo[a], q[a]);
+          hi[a] = std::max(hi[a], q[a]);
+        }
+      }
+      const int i0 = std::max(0, static_cast<int>(std::ceil(lo[0])));
+      const int i1 = std::min(dims[0] - 1, static_cast<int>(std::floor(hi[0])));
+      const int j0 = std::max(0, static_cast<int>(std::ceil(lo[1])));
+      const int j1 = std::min(dims[1] - 1, static_cast<int>(std::floor(hi[1])));
+      for (int j = j0; j <= j1; ++j)
+      {
+        for (int i = i0; i <= i1; ++i)
+        {
+          // Crossing count of a ray toward +i from the pixel centre.
+          bool inside = false;
+          for (std::size_t a = 0, b = loop.size() - 1; a < loop.size(); b = a++)
+          {
+            const auto& p = loop[a];
+            const auto& q = loop[b];
+            if ((p[1] > j) != (q[1] > j) && i < p[0] + (j - p[1]) * (q[0] - p[0]) / (q[1] - p[1]))
+            {
+              inside = !inside;
+            }
+          }
+          if (inside)
+          {
+            region[i + static_cast<std::size_t>(dims[0]) * j] ^= 1;
+          }
+        }
+      }
+    }
+    slices[slice.first] = std::move(region);
+  }
+  return std::string();
+}
+} // namespace seg
+} // namespace ra
