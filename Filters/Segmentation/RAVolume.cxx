@@ -406,6 +406,45 @@ Mask FillHoles(const Mask& mask)
   return out;
 }
 
+Box BoundingBox(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  Box box;
+  box.Lo = { g.Dims[0], g.Dims[1], g.Dims[2] };
+  box.Hi = { -1, -1, -1 };
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        if (mask(i, j, k))
+        {
+          const int p[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            box.Lo[a] = std::min(box.Lo[a], p[a]);
+            box.Hi[a] = std::max(box.Hi[a], p[a]);
+          }
+        }
+      }
+  return box;
+}
+
+Box Grown(const Box& box, double margin, const Grid& grid)
+{
+  Box out = box;
+  if (box.Empty())
+  {
+    return out;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const int reach = static_cast<int>(std::ceil(margin / grid.Spacing[a]));
+    out.Lo[a] = std::max(0, box.Lo[a] - reach);
+    out.Hi[a] = std::min(grid.Dims[a] - 1, box.Hi[a] + reach);
+  }
+  return out;
+}
+
 std::size_t Count(const Mask& mask)
 {
   return static_cast<std::size_t>(

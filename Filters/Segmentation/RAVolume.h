@@ -5,6 +5,7 @@
 #ifndef RAVolume_h
 #define RAVolume_h
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -103,6 +104,54 @@ Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius);
 Mask FillHoles(const Mask& mask);
 
 std::size_t Count(const Mask& mask);
+
+/// An inclusive voxel box.
+struct Box
+{
+  Index3 Lo{ 0, 0, 0 }, Hi{ -1, -1, -1 };
+  bool Empty() const { return this->Hi[0] < this->Lo[0]; }
+};
+
+/// The box of \a mask's voxels (empty when there are none).
+Box BoundingBox(const Mask& mask);
+
+/// \a box grown by \a margin mm on every side, clipped to \a grid.
+Box Grown(const Box& box, double margin, const Grid& grid);
+
+/// The part of \a volume inside \a box (morphology on a crop costs what the organ does, not
+/// what the scan does).
+template<class T>
+Volume<T> Crop(const Volume<T>& volume, const Box& box)
+{
+  Grid g;
+  g.Spacing = volume.G.Spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.Dims[a] = box.Hi[a] - box.Lo[a] + 1;
+  }
+  Volume<T> out(g);
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+    {
+      const T* from = &volume.V[volume.G.Offset(box.Lo[0], box.Lo[1] + j, box.Lo[2] + k)];
+      std::copy(from, from + g.Dims[0], &out.V[g.Offset(0, j, k)]);
+    }
+  return out;
+}
+
+/// Writes \a part (a crop at \a box) back into \a whole.
+template<class T>
+void Paste(const Volume<T>& part, const Box& box, Volume<T>& whole)
+{
+  const Grid& g = part.G;
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+    {
+      const T* from = &part.V[g.Offset(0, j, k)];
+      std::copy(
+        from, from + g.Dims[0], &whole.V[whole.G.Offset(box.Lo[0], box.Lo[1] + j, box.Lo[2] + k)]);
+    }
+}
 } // namespace seg
 } // namespace ra
 

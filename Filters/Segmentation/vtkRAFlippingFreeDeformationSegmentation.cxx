@@ -226,23 +226,28 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
 
   // The organ's intensity model: median and spread (MAD) of the smoothed CT inside the initial
   // segmentation shrunk by a voxel, clipped to the window.
-  const Scalar smoothed = Smooth(FromImage(ct), this->SmoothingSigma);
+  // The work happens in the box of the start grown by how far the surface can travel: the
+  // rest of the scan is never sampled (profiles that leave the box see its border).
+  const Box box =
+    Grown(BoundingBox(start), 4 * reach + 3 * this->SmoothingSigma + edge + 2 * voxel, g);
+  const Mask startCrop = Crop(start, box);
+  const Scalar smoothed = Smooth(Crop(FromImage(ct), box), this->SmoothingSigma);
   {
-    const Mask core = Erode(start, voxel);
+    const Mask core = Erode(startCrop, voxel);
     const bool thin = Count(core) == 0;
     std::vector<float> inside;
     for (std::size_t n = 0; n < core.V.size(); ++n)
     {
-      if (core.V[n] || (thin && start.V[n]))
+      if (core.V[n] || (thin && startCrop.V[n]))
       {
         inside.push_back(smoothed.V[n]);
       }
     }
     if (inside.empty())
     {
-      for (std::size_t n = 0; n < start.V.size(); ++n)
+      for (std::size_t n = 0; n < startCrop.V.size(); ++n)
       {
-        if (start.V[n])
+        if (startCrop.V[n])
         {
           inside.push_back(smoothed.V[n]);
         }
@@ -341,12 +346,17 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   {
     double ijk[3];
     ct->TransformPhysicalPointToContinuousIndex(p.data(), ijk);
+    for (int a = 0; a < 3; ++a)
+    {
+      ijk[a] -= box.Lo[a];
+    }
     const double v = Interpolate(smoothed, ijk);
     return v >= lowOrgan && v <= highOrgan;
   };
   const double step = smallest / 2;
   const int samples = std::max(2, static_cast<int>(std::ceil(reach / step)));
 
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int iteration = 0; iteration < this->MaximumIterations; ++iteration)
   {
     // Vertex normals (area weighted; the reconstruction is outward oriented).
@@ -409,7 +419,12 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
     {
       system.coeffRef(i, i) += weight[i];
     }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+    // The pattern (the mesh's connectivity) never changes: its ordering is computed once.
+    if (iteration == 0)
+    {
+      solver.analyzePattern(system);
+    }
+    solver.factorize(system);
     if (solver.info() != Eigen::Success)
     {
       vtkErrorMacro("The deformation's linear system could not be factorised.");
@@ -550,7 +565,14 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   stencil->SetInputData(MakePolyData(local, triangles));
   stencil->SetOutputOrigin(ct->GetOrigin());
   stencil->SetOutputSpacing(ct->GetSpacing());
-  stencil->SetOutputWholeExtent(ct->GetExtent());
+  const int* extent = ct->GetExtent();
+  const int boxExtent[6] = { extent[0] + box.Lo[0],
+    extent[0] + box.Hi[0],
+    extent[2] + box.Lo[1],
+    extent[2] + box.Hi[1],
+    extent[4] + box.Lo[2],
+    extent[4] + box.Hi[2] };
+  stencil->SetOutputWholeExtent(boxExtent);
   vtkNew<vtkImageStencilToImage> image;
   image->SetInputConnection(stencil->GetOutputPort());
   image->SetInsideValue(1);
@@ -560,10 +582,12 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   Mask result(g, 0);
   {
     const Scalar values = FromImage(image->GetOutput());
-    for (std::size_t n = 0; n < result.V.size() && n < values.V.size(); ++n)
+    Mask inside(values.G, 0);
+    for (std::size_t n = 0; n < inside.V.size(); ++n)
     {
-      result.V[n] = values.V[n] != 0 ? 1 : 0;
+      inside.V[n] = values.V[n] != 0 ? 1 : 0;
     }
+    Paste(inside, box, result);
   }
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, labelsOut);

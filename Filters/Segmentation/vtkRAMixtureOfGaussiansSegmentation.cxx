@@ -150,6 +150,20 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
       ? 1
       : 0;
   }
+  // Everything after the threshold happens in the box of the seed's connected part (grown by
+  // what the morphology can reach): the rest of the scan cannot join the organ.
+  const Box box = Grown(BoundingBox(ComponentAt(mask, seed, this->OpeningRadius + 2 * voxel)),
+    3 * this->OpeningRadius + this->ClosingRadius + 4 * voxel,
+    g);
+  if (box.Empty())
+  {
+    vtkErrorMacro("Cannot segment: no voxel near the seed has the seed's tissue ("
+      << this->OrganMean << " +- " << this->OrganStandardDeviation << " HU).");
+    return 0;
+  }
+  const Mask whole = mask;
+  mask = Crop(whole, box);
+  const Index3 localSeed = { seed[0] - box.Lo[0], seed[1] - box.Lo[1], seed[2] - box.Lo[2] };
   // The opening grows, a voxel at a time, while the seed's part is larger than the organ can be:
   // a leak into a touching structure of similar density passes through a neck that a larger
   // ball cuts (up to three times the preset's radius).
@@ -158,7 +172,7 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   Mask part;
   for (double radius = this->OpeningRadius;; radius += smallest)
   {
-    part = ComponentAt(Open(mask, radius), seed, radius + 2 * voxel);
+    part = ComponentAt(Open(mask, radius), localSeed, radius + 2 * voxel);
     this->UsedOpeningRadius = radius;
     if (Count(part) * voxelVolume <= this->MaximumVolume ||
       radius > 3 * this->OpeningRadius + 2 * voxel || Count(part) == 0)
@@ -175,10 +189,11 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
       << this->OpeningRadius << " mm near the seed: is the seed inside the organ?");
     return 0;
   }
-  mask = FillHoles(Close(mask, this->ClosingRadius));
+  Mask result(g, 0);
+  Paste(FillHoles(Close(mask, this->ClosingRadius)), box, result);
   this->UpdateProgress(0.9);
-  this->SegmentedVolume = Count(mask) * g.VoxelVolume() / 1000.0;
-  ToImage(mask, ct, output);
+  this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
+  ToImage(result, ct, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -26,7 +26,7 @@ target_compile_definitions(ra-benchmark-mesh-processing PRIVATE
 
 add_executable(ra-benchmark-segmentation BenchmarkSegmentation.cxx)
 target_link_libraries(ra-benchmark-segmentation PRIVATE
-  RapidAnatomy::FiltersIO RapidAnatomy::FiltersSegmentation
+  RapidAnatomy::FiltersIO RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersPhantom
   VTK::ImagingCore VTK::ImagingMorphological VTK::CommonDataModel)
 target_compile_definitions(ra-benchmark-segmentation PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")

@@ -30,8 +30,9 @@ void Check(const Case& c)
     const auto seed = ratest::SeedInside(reference, where);
     const ratest::Segmented s = ratest::Segment(ct, c.Organ, c.Method, seed);
     const double dice = ratest::Dice(s.Labels, reference);
-    std::cout << c.Organ << ", " << c.Method << ", seed at " << where << " of its length: Dice "
-              << dice << " (mixture start " << ratest::Dice(s.Start, reference) << ")\n";
+    std::cout << c.Organ << ", " << c.Method << ", seed at " << where << " of its length ("
+              << seed[0] << ", " << seed[1] << ", " << seed[2] << "): Dice " << dice
+              << " (mixture start " << ratest::Dice(s.Start, reference) << ")\n";
     EXPECT_GE(dice, c.MinimumDice) << c.Organ << " seed " << where;
     if (s.Surface)
     {
