@@ -8,6 +8,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -63,7 +64,19 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
     vtkErrorMacro("Cannot segment: " << problem << ".");
     return 0;
   }
-  const Scalar smoothed = Smooth(FromImage(ct), this->SmoothingSigma);
+  // Only the box that the organ can reach from the seed is read: three radii of a ball of the
+  // largest plausible volume (an elongated organ seeded at one end still fits), plus what the
+  // smoothing and the morphology need.
+  const Scalar full = FromImage(ct);
+  const Grid& fullGrid = full.G;
+  const double reachOfOrgan = 3 * std::cbrt(3 * this->MaximumVolume * 1000 / (4 * vtkMath::Pi())) +
+    3 * this->SmoothingSigma + 4 * this->OpeningRadius + this->ClosingRadius;
+  Box outer;
+  outer.Lo = seed;
+  outer.Hi = seed;
+  outer = Grown(outer, reachOfOrgan, fullGrid);
+  const Scalar smoothed = Smooth(Crop(full, outer), this->SmoothingSigma);
+  seed = { seed[0] - outer.Lo[0], seed[1] - outer.Lo[1], seed[2] - outer.Lo[2] };
   this->UpdateProgress(0.2);
   const double voxel = *std::max_element(smoothed.G.Spacing.begin(), smoothed.G.Spacing.end());
   this->SeedIntensity = MedianAround(smoothed, seed, voxel);
@@ -193,7 +206,22 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   Paste(FillHoles(Close(mask, this->ClosingRadius)), box, result);
   this->UpdateProgress(0.9);
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
-  ToImage(result, ct, output);
+  const Box reached = BoundingBox(result);
+  for (int a = 0; a < 3; ++a)
+  {
+    if ((reached.Lo[a] == 0 && outer.Lo[a] > 0) ||
+      (reached.Hi[a] == g.Dims[a] - 1 && outer.Hi[a] < fullGrid.Dims[a] - 1))
+    {
+      vtkWarningMacro("The segmentation reaches " << reachOfOrgan
+                                                  << " mm from the seed, as far as an organ of at "
+                                                     "most MaximumVolume can: it has leaked, or "
+                                                     "MaximumVolume is too small.");
+      break;
+    }
+  }
+  Mask scan(fullGrid, 0);
+  Paste(result, outer, scan);
+  ToImage(scan, ct, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -278,21 +278,24 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
                                                       << ") is not the CT's.");
     return 0;
   }
-  // In-plane smoothing only: slices are classified one by one.
+  // In-plane smoothing only, of the slices propagation reaches, when it reaches them.
   Scalar smoothed = FromImage(ct);
+  std::vector<char> isSmoothed(dims[2], 0);
+  auto smoothSlice = [&](int k)
   {
-    Scalar planar = smoothed;
-    planar.G.Dims[2] = 1;
-    for (int k = 0; k < dims[2]; ++k)
+    if (isSmoothed[k])
     {
-      Scalar one(planar.G);
-      std::copy(smoothed.V.begin() + smoothed.G.SliceSize() * k,
-        smoothed.V.begin() + smoothed.G.SliceSize() * (k + 1),
-        one.V.begin());
-      one = Smooth(one, this->SmoothingSigma);
-      std::copy(one.V.begin(), one.V.end(), smoothed.V.begin() + smoothed.G.SliceSize() * k);
+      return;
     }
-  }
+    isSmoothed[k] = 1;
+    Grid planar = smoothed.G;
+    planar.Dims[2] = 1;
+    Scalar one(planar);
+    const auto first = smoothed.V.begin() + smoothed.G.SliceSize() * k;
+    std::copy(first, first + smoothed.G.SliceSize(), one.V.begin());
+    one = Smooth(one, this->SmoothingSigma);
+    std::copy(one.V.begin(), one.V.end(), first);
+  };
   const Grid& g = smoothed.G;
   Mask start(g, 0);
   {
@@ -362,6 +365,7 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   // The organ's intensity statistics on the seed slice scale every feature.
   double mean = 0, spread = 0;
   {
+    smoothSlice(k0);
     cv::Mat intensity(g.Dims[1], g.Dims[0], CV_32F, smoothed.V.data() + g.SliceSize() * k0);
     cv::Scalar m, s;
     cv::meanStdDev(intensity, m, s, region0);
@@ -475,6 +479,7 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     for (int k = k0 + direction; k >= 0 && k < dims[2]; k += direction)
     {
       cv::Mat region;
+      smoothSlice(k);
       cv::Mat features = SliceFeatures(smoothed, k, mean, spread);
       auto edit = edited.find(k);
       if (edit != edited.end())
