@@ -53,7 +53,9 @@ bool IntensityMixture::Fit(const std::vector<float>& samples,
     this->Parts.push_back(g);
   }
   const double minSigma = binWidth;
-  std::vector<double> resp(components);
+  // Responsibilities of every occupied bin, computed once per iteration and used for the
+  // weights, the means and then the spreads about the new means.
+  std::vector<double> resp(static_cast<std::size_t>(bins) * components);
   double previous = -1e300;
   for (int it = 0; it < iterations; ++it)
   {
@@ -61,6 +63,8 @@ bool IntensityMixture::Fit(const std::vector<float>& samples,
     double logLikelihood = 0;
     for (int b = 0; b < bins; ++b)
     {
+      double* r = &resp[static_cast<std::size_t>(b) * components];
+      std::fill(r, r + components, 0.0);
       if (count[b] == 0)
       {
         continue;
@@ -68,8 +72,8 @@ bool IntensityMixture::Fit(const std::vector<float>& samples,
       double sum = 0;
       for (int c = 0; c < components; ++c)
       {
-        resp[c] = this->Parts[c].Density(centre[b]);
-        sum += resp[c];
+        r[c] = this->Parts[c].Density(centre[b]);
+        sum += r[c];
       }
       if (sum <= 0)
       {
@@ -78,9 +82,9 @@ bool IntensityMixture::Fit(const std::vector<float>& samples,
       logLikelihood += count[b] * std::log(sum);
       for (int c = 0; c < components; ++c)
       {
-        const double r = count[b] * resp[c] / sum;
-        w[c] += r;
-        m[c] += r * centre[b];
+        r[c] *= count[b] / sum;
+        w[c] += r[c];
+        m[c] += r[c] * centre[b];
       }
     }
     for (int c = 0; c < components; ++c)
@@ -89,24 +93,11 @@ bool IntensityMixture::Fit(const std::vector<float>& samples,
     }
     for (int b = 0; b < bins; ++b)
     {
-      if (count[b] == 0)
-      {
-        continue;
-      }
-      double sum = 0;
-      for (int c = 0; c < components; ++c)
-      {
-        resp[c] = this->Parts[c].Density(centre[b]);
-        sum += resp[c];
-      }
-      if (sum <= 0)
-      {
-        continue;
-      }
+      const double* r = &resp[static_cast<std::size_t>(b) * components];
       for (int c = 0; c < components; ++c)
       {
         const double d = centre[b] - m[c];
-        v[c] += count[b] * resp[c] / sum * d * d;
+        v[c] += r[c] * d * d;
       }
     }
     for (int c = 0; c < components; ++c)
