@@ -1,6 +1,8 @@
 #include "RASliceRaster.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
 
@@ -57,6 +59,24 @@ std::string RasterizeContours(vtkPolyData* contours,
       return s.str();
     }
     loops[k].push_back(loop);
+  }
+  // Slices edited down to no contour at all are listed by number: they become empty.
+  if (vtkDataArray* cleared = contours->GetFieldData()->GetArray("ClearedSlices"))
+  {
+    for (vtkIdType i = 0; i < cleared->GetNumberOfTuples(); ++i)
+    {
+      const int k = static_cast<int>(cleared->GetTuple1(i));
+      if (k < 0 || k >= dims[2])
+      {
+        std::ostringstream s;
+        s << "a cleared slice (" << k << ") is outside the image's " << dims[2] << " slices";
+        return s.str();
+      }
+      if (!loops.count(k))
+      {
+        slices[k].assign(static_cast<std::size_t>(dims[0]) * dims[1], 0);
+      }
+    }
   }
   for (const auto& slice : loops)
   {

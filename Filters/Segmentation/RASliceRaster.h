@@ -18,6 +18,8 @@ namespace seg
 /// centres are inside an odd number of that slice's loops (holes are loops inside loops), row by
 /// row. Returns the problem in words (a loop of fewer than 3 points, a loop off the slices), or
 /// an empty string.
+/// Slices listed in the field data array "ClearedSlices" (edited down to no contour) come
+/// back empty.
 std::string RasterizeContours(vtkPolyData* contours,
   vtkImageData* grid,
   std::map<int, std::vector<std::uint8_t>>& slices);

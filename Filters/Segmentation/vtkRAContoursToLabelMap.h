@@ -6,7 +6,9 @@
  * Input 0: a label map. Input 1: closed planar contours in patient mm (vtkRALabelMapToContours'
  * or the contour editor's), each on a k plane of the label map. Every slice a contour lies on
  * loses its voxels of Label and gets Label where a voxel's centre is inside an odd number of that
- * slice's loops (so holes stay holes); other slices and other labels are untouched.
+ * slice's loops (so holes stay holes); slices listed in the contours' field data
+ * "ClearedSlices" (edited down to no contour) lose their voxels of Label; other slices and other
+ * labels are untouched.
  * A contour with fewer than 3 points, or off the slices, is an error.
  */
 #ifndef vtkRAContoursToLabelMap_h

@@ -527,6 +527,17 @@ vtkSmartPointer<vtkPolyData> vtkRAContourEditor::GetEditedContours()
   labelArray->SetName("Label");
   labelArray->InsertNextValue(this->Label);
   out->GetFieldData()->AddArray(labelArray);
+  // Slices whose every contour was deleted: the organ is not there.
+  vtkNew<vtkIntArray> cleared;
+  cleared->SetName("ClearedSlices");
+  for (const auto& slice : d.Edited)
+  {
+    if (slice.second.empty())
+    {
+      cleared->InsertNextValue(slice.first);
+    }
+  }
+  out->GetFieldData()->AddArray(cleared);
   return out;
 }
 

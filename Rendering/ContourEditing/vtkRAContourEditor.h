@@ -12,6 +12,7 @@
  * Every slice whose contours were changed is "edited". GetEditedContours() returns those slices'
  * contours in patient LPS mm, with the cell data SliceIndex and the field data SliceNormal that
  * vtkRALabelMapToContours writes, ready for vtkRAPropagationLearningSegmentation's edited input;
+ * slices whose every contour was deleted are listed in the field data "ClearedSlices";
  * GetCorrectedLabels() returns the label map with those slices rewritten
  * (vtkRAContoursToLabelMap).
  *

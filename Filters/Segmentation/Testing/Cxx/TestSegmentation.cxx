@@ -5,11 +5,14 @@
 #include "RATestSupport.h"
 
 #include "vtkCellArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
+#include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkRAAbdominalPhantomSource.h"
+#include "vtkRAContoursToLabelMap.h"
 #include "vtkRAMeshQuality.h"
 
 #include <gtest/gtest.h>
@@ -223,4 +226,56 @@ TEST(Segmentation, BadInputsAreClearErrors)
   propagation->SetSeedPoint(liver.data());
   propagation->Update();
   EXPECT_NE(log->AllErrors().find("seed's slice"), std::string::npos);
+}
+
+TEST(Segmentation, ContoursRewriteTheirSlicesAndClearedSlicesEmpty)
+{
+  const Phantom p = MakePhantom();
+  const int label = vtkRAAbdominalPhantomSource::Gallbladder;
+  const auto seed = Seed(label);
+  double ijk[3];
+  p.Labels->TransformPhysicalPointToContinuousIndex(seed.data(), ijk);
+  const int k = static_cast<int>(std::lround(ijk[2]));
+  double centre[3];
+  p.Labels->TransformIndexToPhysicalPoint(
+    static_cast<int>(ijk[0]), static_cast<int>(ijk[1]), k, centre);
+  // A 15 mm square on slice k; slice k + 1 cleared.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(5);
+  const double corners[4][2] = { { -15, -15 }, { 15, -15 }, { 15, 15 }, { -15, 15 } };
+  for (int i = 0; i <= 4; ++i)
+  {
+    lines->InsertCellPoint(points->InsertNextPoint(
+      centre[0] + corners[i % 4][0], centre[1] + corners[i % 4][1], centre[2]));
+  }
+  vtkNew<vtkPolyData> contours;
+  contours->SetPoints(points);
+  contours->SetLines(lines);
+  vtkNew<vtkIntArray> cleared;
+  cleared->SetName("ClearedSlices");
+  cleared->InsertNextValue(k + 1);
+  contours->GetFieldData()->AddArray(cleared);
+  vtkNew<vtkRAContoursToLabelMap> writer;
+  writer->SetInputData(p.Labels);
+  writer->SetContoursData(contours);
+  writer->SetLabel(label);
+  writer->Update();
+  EXPECT_EQ(writer->GetReplacedSlices(), 2);
+  int dims[3];
+  p.Labels->GetDimensions(dims);
+  auto count = [&](vtkImageData* image, int slice)
+  {
+    vtkDataArray* v = image->GetPointData()->GetScalars();
+    int n = 0;
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(dims[0]) * dims[1]; ++i)
+    {
+      n += v->GetTuple1(i + static_cast<vtkIdType>(slice) * dims[0] * dims[1]) == label;
+    }
+    return n;
+  };
+  EXPECT_EQ(count(writer->GetOutput(), k), 100); // 30 mm square of 3 mm voxel centres: 10 x 10
+  ASSERT_GT(count(p.Labels, k + 1), 0);
+  EXPECT_EQ(count(writer->GetOutput(), k + 1), 0);
+  EXPECT_EQ(count(writer->GetOutput(), k - 1), count(p.Labels, k - 1));
 }
