@@ -39,12 +39,13 @@ set(RAPIDANATOMY_VTK_COMPONENTS
   FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore ImagingGeneral ImagingStencil
   ImagingMorphological
   IOCore IOXML IOGeometry IOPLY IOLegacy
-  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets)
+  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta ITKSmoothing ITKDistanceMap)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TinyGLTF REQUIRED)
 find_package(GDCM REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CGAL 5.5 REQUIRED)

@@ -29,7 +29,17 @@ ra_cli_test(Demo
   --present "${work}/demo/liver/contours.vtp" --present "${work}/demo/gallbladder/contours.vtp"
   --present "${work}/demo/report.json"
   --present "${work}/demo/liver/labels.nii.gz" --present "${work}/demo/gallbladder/labels.nii.gz"
+  --present "${work}/demo/liver/model.glb" --present "${work}/demo/liver/model.mtl"
+  --present "${work}/demo/liver/liver_normal.png"
   -- ${ra} demo --output "${work}/demo")
+# Engines take the textured glTF (issue 6): Debian's gltfpack reads and repacks it.
+find_program(RA_GLTFPACK gltfpack)
+if (RA_GLTFPACK)
+  ra_cli_test(GltfpackAcceptsDemo --stdout "output: 1 nodes, 1 meshes"
+    --present "${work}/demo-liver-packed.glb"
+    -- ${RA_GLTFPACK} -v -i "${work}/demo/liver/model.glb" -o "${work}/demo-liver-packed.glb")
+  set_tests_properties(CLI.GltfpackAcceptsDemo PROPERTIES DEPENDS CLI.Demo)
+endif ()
 # The demo segments both organs from the phantom's CT (issue 5) before building them.
 ra_cli_test(DemoSegmentsFromTheCT
   --json "[o['stages'][0]['name'] for o in d['organs']] == ['segmentation'] * 2 and [o['stages'][0]['method'] for o in d['organs']] == ['deformation', 'propagation'] and all(o['stages'][0]['dice_vs_phantom_labels'] >= 0.85 for o in d['organs'])"

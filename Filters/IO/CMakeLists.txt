@@ -2,7 +2,8 @@ set(classes
   vtkRAMedicalImageReader
   vtkRAMedicalImageWriter
   vtkRAMeshWriter
-  vtkRARTStructReader)
+  vtkRARTStructReader
+  vtkRAModelExporter)
 
 vtk_module_add_module(RapidAnatomy::FiltersIO
   CLASSES ${classes}
@@ -11,4 +12,5 @@ vtk_module_add_module(RapidAnatomy::FiltersIO
 # ITK and GDCM stay behind the .cxx files: no public header names them. (ITK_USE_FILE is not
 # used because it would put ITK on every target's include path.)
 vtk_module_include(RapidAnatomy::FiltersIO PRIVATE ${ITK_INCLUDE_DIRS})
-vtk_module_link(RapidAnatomy::FiltersIO PRIVATE ${ITK_LIBRARIES} gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB)
+vtk_module_link(RapidAnatomy::FiltersIO PRIVATE ${ITK_LIBRARIES} gdcmMSFF gdcmDSED gdcmCommon ZLIB::ZLIB
+  TinyGLTF::TinyGLTF)

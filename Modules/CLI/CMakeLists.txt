@@ -9,7 +9,8 @@ add_executable(rapid-anatomy
   RACommandBuild.cxx
   RACommandMesh.cxx
   RACommandSegment.cxx
-  RACommandEdit.cxx)
+  RACommandEdit.cxx
+  RACommandExport.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
@@ -17,6 +18,7 @@ target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersMeshProcessing
   RapidAnatomy::FiltersSegmentation
   RapidAnatomy::RenderingContourEditing
+  RapidAnatomy::RenderingRealistic
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2

@@ -15,6 +15,7 @@
 class vtkAlgorithm;
 class vtkImageData;
 class vtkPolyData;
+class vtkRAModelExporter;
 namespace CLI
 {
 class App;
@@ -184,6 +185,13 @@ SegmentationResult SegmentOrgan(vtkImageData* ct, const SegmentationOptions& opt
 
 /// Dice coefficient of label \a a of \a first and label \a b of \a second (same grid).
 double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
+
+/// Adds \a mesh to \a exporter with texture coordinates, tangents and the procedural textures
+/// of the organ its \a name names (liver, gallbladder, else generic tissue).
+void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std::string& name);
+
+/// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ; returns the stage.
+nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir);
 
 /// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, surface_simplified.vtp,
 /// model.{vtp,stl,obj,ply} (the remeshed surface), report.json (returned).

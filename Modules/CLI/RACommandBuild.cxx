@@ -108,10 +108,11 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   // Distances are to the reconstructed surface, which the model must stay faithful to.
   stage.update(DescribeMesh(model, surface));
   stages.push_back(stage);
-  for (const char* ext : { ".vtp", ".stl", ".obj", ".ply" })
+  for (const char* ext : { ".vtp", ".stl", ".ply" })
   {
     WriteMesh(model, dir + "/model" + ext);
   }
+  stages.push_back(ExportModel(model, in.Name, dir));
   const nlohmann::json report = {
     { "coordinate_system", "LPS" }, { "input", source }, { "organ", in.Name }, { "stages", stages }
   };

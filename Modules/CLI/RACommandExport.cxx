@@ -1,0 +1,91 @@
+// Textured exports for engines and viewers (paper §6.3): glTF binary and OBJ with materials.
+#include "RACommand.h"
+
+#include "vtkImageData.h"
+#include "vtkPolyData.h"
+#include "vtkRAModelExporter.h"
+#include "vtkRAOrganTextureSource.h"
+#include "vtkRASurfaceTexturing.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+
+namespace ra
+{
+namespace
+{
+/// The look an organ name asks for ("Liver", "liver_ct" -> liver).
+std::string LookName(std::string name)
+{
+  std::transform(name.begin(),
+    name.end(),
+    name.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* organ : { "liver", "gallbladder" })
+  {
+    if (name.find(organ) != std::string::npos)
+    {
+      return organ;
+    }
+  }
+  return "generic";
+}
+
+/// A file-name-safe organ name.
+std::string NodeName(const std::string& name)
+{
+  std::string out;
+  for (char c : name)
+  {
+    out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  return out.empty() ? "organ" : out;
+}
+}
+
+void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std::string& name)
+{
+  vtkNew<vtkRASurfaceTexturing> texturing;
+  texturing->SetInputData(mesh);
+  Execute(texturing, "texture coordinates", name);
+  const std::string look = LookName(name);
+  vtkNew<vtkRAOrganTextureSource> textures;
+  textures->SetOrgan(look.c_str());
+  textures->Update();
+  double color[3];
+  vtkRAOrganTextureSource::GetOrganColor(look.c_str(), color);
+  auto colorTexture = vtkSmartPointer<vtkImageData>::New();
+  colorTexture->DeepCopy(textures->GetColorOutput());
+  auto normalTexture = vtkSmartPointer<vtkImageData>::New();
+  normalTexture->DeepCopy(textures->GetNormalOutput());
+  auto textured = vtkSmartPointer<vtkPolyData>::New();
+  textured->DeepCopy(texturing->GetOutput());
+  exporter->AddOrgan(NodeName(name).c_str(),
+    textured,
+    color,
+    colorTexture,
+    normalTexture,
+    look == "gallbladder" ? 0.35 : 0.6);
+}
+
+nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkNew<vtkRAModelExporter> exporter;
+  AddTexturedOrgan(exporter, model, name);
+  for (const std::string path : { dir + "/model.glb", dir + "/model.obj" })
+  {
+    CheckOutputFile(path);
+    const bool ok =
+      path.back() == 'b' ? exporter->WriteGLB(path.c_str()) : exporter->WriteOBJ(path.c_str());
+    if (!ok)
+    {
+      throw CommandError(path + ": cannot write the textured model");
+    }
+  }
+  return { { "name", "export" },
+    { "seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() },
+    { "files", { "model.glb", "model.obj", "model.mtl" } } };
+}
+}

@@ -1,0 +1,182 @@
+// Textures, texture coordinates and the textured exports (paper §6.3), without a display.
+#include "RATestSupport.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRAModelExporter.h"
+#include "vtkRAOrganTextureSource.h"
+#include "vtkRASurfaceTexturing.h"
+#include "vtkSphereSource.h"
+
+#include <tiny_gltf.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Texture(const char* organ, unsigned int seed, bool normal = false)
+{
+  vtkNew<vtkRAOrganTextureSource> source;
+  source->SetOrgan(organ);
+  source->SetSize(128);
+  source->SetSeed(seed);
+  source->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(normal ? source->GetNormalOutput() : source->GetColorOutput());
+  return out;
+}
+
+double MeanStep(vtkImageData* image, int fromColumn, int toColumn)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* v = image->GetPointData()->GetScalars();
+  double sum = 0;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      sum += std::abs(
+        v->GetComponent(fromColumn + dims[0] * j, c) - v->GetComponent(toColumn + dims[0] * j, c));
+    }
+  }
+  return sum / (3 * dims[1]);
+}
+
+vtkSmartPointer<vtkPolyData> TexturedSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(50);
+  sphere->SetThetaResolution(40);
+  sphere->SetPhiResolution(30);
+  vtkNew<vtkRASurfaceTexturing> texturing;
+  texturing->SetInputConnection(sphere->GetOutputPort());
+  texturing->SetTileSize(25);
+  texturing->Update();
+  return texturing->GetOutput();
+}
+}
+
+TEST(Realistic, TexturesAreSeededAndTile)
+{
+  auto a = Texture("liver", 7), b = Texture("liver", 7), c = Texture("liver", 8);
+  vtkDataArray* va = a->GetPointData()->GetScalars();
+  vtkDataArray* vb = b->GetPointData()->GetScalars();
+  vtkDataArray* vc = c->GetPointData()->GetScalars();
+  bool same = true, differ = false;
+  for (vtkIdType i = 0; i < va->GetNumberOfValues(); ++i)
+  {
+    same = same && va->GetVariantValue(i) == vb->GetVariantValue(i);
+    differ = differ || va->GetVariantValue(i) != vc->GetVariantValue(i);
+  }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differ);
+  // The seam (last column to first) steps no more than neighbouring columns do.
+  for (bool normal : { false, true })
+  {
+    auto t = Texture("liver", 7, normal);
+    EXPECT_LT(MeanStep(t, 127, 0), 2.0 * MeanStep(t, 63, 64) + 1.0)
+      << (normal ? "normal" : "color");
+  }
+  // Liver and gallbladder look different.
+  double liver[3], gallbladder[3];
+  vtkRAOrganTextureSource::GetOrganColor("liver", liver);
+  vtkRAOrganTextureSource::GetOrganColor("gallbladder", gallbladder);
+  EXPECT_GT(liver[0], liver[1]);
+  EXPECT_GT(gallbladder[1], gallbladder[0]);
+}
+
+TEST(Realistic, SurfaceTexturingGivesNormalsCoordinatesTangents)
+{
+  auto mesh = TexturedSphere();
+  vtkPointData* pd = mesh->GetPointData();
+  ASSERT_NE(pd->GetNormals(), nullptr);
+  ASSERT_NE(pd->GetTCoords(), nullptr);
+  ASSERT_NE(pd->GetTangents(), nullptr);
+  double range[2];
+  pd->GetTCoords()->GetRange(range, 0);
+  EXPECT_GT(range[1] - range[0], 3.0); // 100 mm across, repeating every 25 mm
+  double worst = 0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double n[3], t[3];
+    pd->GetNormals()->GetTuple(i, n);
+    pd->GetTangents()->GetTuple(i, t);
+    if (vtkMath::Norm(t) > 0.5)
+    {
+      worst = std::max(worst, std::abs(vtkMath::Dot(n, t)) / vtkMath::Norm(t));
+    }
+  }
+  EXPECT_LT(worst, 0.05);
+
+  vtkNew<vtkRASurfaceTexturing> empty;
+  vtkNew<ratest::MessageLog> log;
+  log->Watch(empty);
+  empty->SetInputData(vtkNew<vtkPolyData>());
+  empty->Update();
+  EXPECT_FALSE(log->Errors.empty());
+}
+
+TEST(Realistic, GLBLoadsBackWithEveryAttribute)
+{
+  const std::string dir = ratest::ScratchDir("RealisticGLB");
+  auto mesh = TexturedSphere();
+  vtkNew<vtkRAModelExporter> exporter;
+  double color[3];
+  vtkRAOrganTextureSource::GetOrganColor("liver", color);
+  exporter->AddOrgan("liver", mesh, color, Texture("liver", 1), Texture("liver", 1, true));
+  exporter->AddOrgan("gallbladder", mesh, color); // colour only
+  ASSERT_TRUE(exporter->WriteGLB((dir + "/scene.glb").c_str()));
+  ASSERT_TRUE(exporter->WriteOBJ((dir + "/scene.obj").c_str()));
+  for (const char* f : { "scene.obj", "scene.mtl", "liver_color.png", "liver_normal.png" })
+  {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  }
+
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, dir + "/scene.glb")) << error;
+  ASSERT_EQ(model.nodes.size(), 2u);
+  EXPECT_EQ(model.nodes[0].name, "liver");
+  EXPECT_EQ(model.nodes[1].name, "gallbladder");
+  const tinygltf::Primitive& primitive = model.meshes[model.nodes[0].mesh].primitives[0];
+  for (const char* attribute : { "POSITION", "NORMAL", "TEXCOORD_0", "TANGENT" })
+  {
+    ASSERT_TRUE(primitive.attributes.count(attribute)) << attribute;
+    EXPECT_EQ(model.accessors[primitive.attributes.at(attribute)].count,
+      static_cast<std::size_t>(mesh->GetNumberOfPoints()))
+      << attribute;
+  }
+  EXPECT_EQ(model.accessors[primitive.indices].count, 3u * mesh->GetNumberOfPolys());
+  // Metres, superior up: a 50 mm sphere spans 0.1 m on every axis.
+  const tinygltf::Accessor& position = model.accessors[primitive.attributes.at("POSITION")];
+  EXPECT_NEAR(position.maxValues[1] - position.minValues[1], 0.1, 1e-3);
+  const tinygltf::Material& material = model.materials[primitive.material];
+  ASSERT_GE(material.pbrMetallicRoughness.baseColorTexture.index, 0);
+  ASSERT_GE(material.normalTexture.index, 0);
+  const tinygltf::Image& image = model.images[model.textures[material.normalTexture.index].source];
+  EXPECT_EQ(image.width, 128);
+  EXPECT_EQ(image.height, 128);
+  const tinygltf::Material& plain =
+    model.materials[model.meshes[model.nodes[1].mesh].primitives[0].material];
+  EXPECT_LT(plain.pbrMetallicRoughness.baseColorTexture.index, 0);
+  EXPECT_NEAR(plain.pbrMetallicRoughness.baseColorFactor[0], color[0], 1e-9);
+
+  // A mesh without texture coordinates is refused, and nothing is written.
+  vtkNew<vtkSphereSource> bare;
+  bare->Update();
+  vtkNew<vtkRAModelExporter> bad;
+  vtkNew<ratest::MessageLog> log;
+  bad->AddObserver(vtkCommand::ErrorEvent, log);
+  bad->AddOrgan("bare", bare->GetOutput(), color);
+  EXPECT_FALSE(bad->WriteGLB((dir + "/bad.glb").c_str()));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.glb"));
+  EXPECT_NE(log->AllErrors().find("texture coordinates"), std::string::npos);
+}

@@ -1,0 +1,75 @@
+/**
+ * \class vtkRAOrganTextureSource
+ * \brief Procedural, seeded organ textures for texture mapping and bump shading (paper §6.1.3,
+ * §6.3): output 0 a colour texture (RGB), output 1 its normal map (tangent-space RGB).
+ *
+ * Both come from one height field: octaves of smooth value noise (Perlin's fractal sum), lattice
+ * periodic so the textures tile without seams, with a few fine ridges for the lobular pattern of
+ * parenchyma. The colour varies around the organ's base colour with the height (darker in the
+ * hollows); the normal map is the height field's gradient scaled by BumpDepth. Organ names with
+ * a look of their own: "liver" (red-brown, lobular), "gallbladder" (green, smooth, glossy);
+ * anything else gets a generic pink tissue. The same Seed gives the same texture on every machine.
+ */
+#ifndef vtkRAOrganTextureSource_h
+#define vtkRAOrganTextureSource_h
+
+#include "RapidAnatomyRenderingRealisticModule.h"
+#include "vtkImageAlgorithm.h"
+
+#include <string>
+
+class RAPIDANATOMYRENDERINGREALISTIC_EXPORT vtkRAOrganTextureSource : public vtkImageAlgorithm
+{
+public:
+  static vtkRAOrganTextureSource* New();
+  vtkTypeMacro(vtkRAOrganTextureSource, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The organ whose look is made. Default "generic".
+  vtkSetStdStringFromCharMacro(Organ);
+  vtkGetCharFromStdStringMacro(Organ);
+  ///@}
+
+  ///@{
+  /// Texture size in pixels (square, a power of two keeps mipmaps exact). Default 512.
+  vtkSetClampMacro(Size, int, 8, 8192);
+  vtkGetMacro(Size, int);
+  ///@}
+
+  ///@{
+  /// Noise seed. Default 1.
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  ///@{
+  /// Relief of the normal map (0: flat). Default 1.
+  vtkSetClampMacro(BumpDepth, double, 0.0, 20.0);
+  vtkGetMacro(BumpDepth, double);
+  ///@}
+
+  /// The organ's base colour (sRGB in [0, 1]), also used without a texture.
+  static void GetOrganColor(const char* organ, double rgb[3]);
+
+  vtkImageData* GetColorOutput();
+  vtkImageData* GetNormalOutput();
+
+protected:
+  vtkRAOrganTextureSource();
+  ~vtkRAOrganTextureSource() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string Organ = "generic";
+  int Size = 512;
+  unsigned int Seed = 1;
+  double BumpDepth = 1.0;
+
+private:
+  vtkRAOrganTextureSource(const vtkRAOrganTextureSource&) = delete;
+  void operator=(const vtkRAOrganTextureSource&) = delete;
+};
+
+#endif
