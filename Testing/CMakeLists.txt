@@ -175,7 +175,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     --present "${work}/gallbladder-seg.nii.gz"
     -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ gallbladder --seed=-65,-210.8,364.3 -o "${work}/gallbladder-seg.nii.gz")
   ra_cli_test(BuildLiverFromCT
-    --json "[s['name'] for s in d['stages']] == ['segmentation', 'contours', 'reconstruction', 'simplification', 'remeshing'] and d['stages'][0]['method'] == 'deformation' and 800 <= d['stages'][0]['volume_ml'] <= 1400 and d['stages'][4]['watertight'] and d['stages'][4]['self_intersections'] == 0"
+    --json "[s['name'] for s in d['stages']] == ['segmentation', 'contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][0]['method'] == 'deformation' and 800 <= d['stages'][0]['volume_ml'] <= 1400 and d['stages'][4]['watertight'] and d['stages'][4]['self_intersections'] == 0"
     --present "${work}/build-liver-ct/labels.nii.gz" --present "${work}/build-liver-ct/model.vtp"
     -- ${ra} build --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-185.3,391.3 --output "${work}/build-liver-ct")
   ra_cli_test(SegmentWrongTissueWarns
@@ -183,11 +183,12 @@ if (RAPIDANATOMY_HAVE_DATA)
     --json "'warning' in d"
     -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-210.8,364.3 -o "${work}/not-liver.nii.gz")
   ra_cli_test(BuildLiver
-    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3"
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
     --present "${work}/build-liver/surface_simplified.vtp"
     --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
     --present "${work}/build-liver/model.obj" --present "${work}/build-liver/model.ply"
+    --present "${work}/build-liver/model.glb" --present "${work}/build-liver/model.mtl"
     --present "${work}/build-liver/report.json"
     -- ${ra} build --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/build-liver")
   if (TETGEN)
