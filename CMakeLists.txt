@@ -39,7 +39,7 @@ set(RAPIDANATOMY_VTK_COMPONENTS
   FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore ImagingGeneral ImagingStencil
   ImagingMorphological
   IOCore IOXML IOGeometry IOPLY IOLegacy
-  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage)
+  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage RenderingFreeType)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta ITKSmoothing ITKDistanceMap)

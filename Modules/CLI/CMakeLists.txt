@@ -10,7 +10,8 @@ add_executable(rapid-anatomy
   RACommandMesh.cxx
   RACommandSegment.cxx
   RACommandEdit.cxx
-  RACommandExport.cxx)
+  RACommandExport.cxx
+  RACommandView.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
@@ -22,6 +23,8 @@ target_link_libraries(rapid-anatomy PRIVATE
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2
+  VTK::RenderingFreeType
+  VTK::IOImage
   VTK::IOXML
   VTK::IOGeometry
   VTK::IOPLY

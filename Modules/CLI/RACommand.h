@@ -208,6 +208,7 @@ void AddSimplifyCommand(CLI::App& app);
 void AddRemeshCommand(CLI::App& app);
 void AddSegmentCommand(CLI::App& app);
 void AddEditCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
 }
 
 #endif

@@ -61,6 +61,7 @@ int main(int argc, char** argv)
   ra::AddInfoCommand(app);
   ra::AddSegmentCommand(app);
   ra::AddEditCommand(app);
+  ra::AddViewCommand(app);
   ra::AddContoursCommand(app);
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);

@@ -1,0 +1,323 @@
+#include "vtkRARealisticScene.h"
+
+#include "vtkRAOrganTextureSource.h"
+#include "vtkRASurfaceTexturing.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkTexture.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkRARealisticScene);
+
+namespace
+{
+constexpr double Ambient = 0.15, Diffuse = 0.85, Specular = 0.25, SpecularPower = 30;
+
+vtkSmartPointer<vtkTexture> MakeTexture(vtkImageData* image, bool color)
+{
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->DeepCopy(image);
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(copy);
+  texture->RepeatOn();
+  texture->InterpolateOn();
+  texture->MipmapOn();
+  texture->SetUseSRGBColorSpace(color);
+  return texture;
+}
+}
+
+struct vtkRARealisticScene::Internals
+{
+  struct Organ
+  {
+    vtkSmartPointer<vtkPolyData> Mesh;
+    vtkNew<vtkPolyDataMapper> Mapper;
+    vtkNew<vtkActor> Actor;
+    vtkSmartPointer<vtkTexture> Color, Normal;
+    vtkNew<vtkUnsignedCharArray> VertexColors;
+    double BaseColor[3];
+  };
+  std::vector<std::unique_ptr<Organ>> Organs;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkLight> Light;
+  vtkNew<vtkCallbackCommand> BeforeRender;
+  int Shading = Phong;
+  bool Texturing = true;
+  double Centre[3] = { 0, 0, 0 };
+
+  void Apply()
+  {
+    for (auto& organ : this->Organs)
+    {
+      vtkProperty* property = organ->Actor->GetProperty();
+      // A texture carries the colour itself (VTK multiplies it by the material's).
+      if (this->Texturing)
+      {
+        property->SetColor(1, 1, 1);
+      }
+      else
+      {
+        property->SetColor(organ->BaseColor);
+      }
+      property->SetAmbient(Ambient);
+      property->SetDiffuse(Diffuse);
+      property->SetSpecular(Specular);
+      property->SetSpecularPower(SpecularPower);
+      property->RemoveTexture("normalTex");
+      organ->Actor->SetTexture(this->Texturing ? organ->Color.Get() : nullptr);
+      if (this->Shading == Gouraud)
+      {
+        // Lit at the vertices (BakeGouraud), drawn unlit: the colours interpolate across faces.
+        property->LightingOff();
+        organ->Mapper->ScalarVisibilityOn();
+        organ->Mapper->SetColorModeToDirectScalars();
+        organ->Mapper->SetScalarModeToUsePointFieldData();
+        organ->Mapper->SelectColorArray("GouraudLighting");
+      }
+      else
+      {
+        property->LightingOn();
+        property->SetInterpolationToPhong();
+        organ->Mapper->ScalarVisibilityOff();
+        if (this->Shading == Bump)
+        {
+          property->SetNormalTexture(organ->Normal);
+        }
+      }
+    }
+  }
+
+  /// Per-vertex lighting for the Gouraud mode, for the current camera and light.
+  void BakeGouraud()
+  {
+    if (this->Shading != Gouraud)
+    {
+      return;
+    }
+    double light[3], camera[3], lightColor[3];
+    this->Light->GetTransformedPosition(light);
+    this->Renderer->GetActiveCamera()->GetPosition(camera);
+    this->Light->GetDiffuseColor(lightColor);
+    const double intensity = this->Light->GetIntensity();
+    for (auto& organ : this->Organs)
+    {
+      vtkPolyData* mesh = organ->Mesh;
+      vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+      vtkUnsignedCharArray* colors = organ->VertexColors;
+      const vtkIdType n = mesh->GetNumberOfPoints();
+      colors->SetNumberOfComponents(3);
+      colors->SetNumberOfTuples(n);
+      // With a texture the lighting modulates it; without, it shades the organ's colour.
+      const double base[3] = { this->Texturing ? 1.0 : organ->BaseColor[0],
+        this->Texturing ? 1.0 : organ->BaseColor[1],
+        this->Texturing ? 1.0 : organ->BaseColor[2] };
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double p[3], nv[3], l[3], v[3], h[3];
+        mesh->GetPoint(i, p);
+        normals->GetTuple(i, nv);
+        for (int a = 0; a < 3; ++a)
+        {
+          l[a] = light[a] - p[a];
+          v[a] = camera[a] - p[a];
+        }
+        vtkMath::Normalize(l);
+        vtkMath::Normalize(v);
+        for (int a = 0; a < 3; ++a)
+        {
+          h[a] = l[a] + v[a];
+        }
+        vtkMath::Normalize(h);
+        const double diffuse = std::max(0.0, vtkMath::Dot(nv, l));
+        const double specular =
+          diffuse > 0 ? std::pow(std::max(0.0, vtkMath::Dot(nv, h)), SpecularPower) : 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double value = base[c] * (Ambient + Diffuse * diffuse * intensity * lightColor[c]) +
+            Specular * specular * intensity * lightColor[c];
+          colors->SetTypedComponent(
+            i, c, static_cast<unsigned char>(std::lround(255 * std::min(1.0, value))));
+        }
+      }
+      colors->Modified();
+    }
+  }
+
+  static void OnRender(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    static_cast<Internals*>(clientData)->BakeGouraud();
+  }
+};
+
+vtkRARealisticScene::vtkRARealisticScene()
+  : Impl(new Internals)
+{
+  Internals& d = *this->Impl;
+  d.Light->SetLightTypeToSceneLight();
+  d.Light->SetPositional(true);
+  d.Light->SetConeAngle(180);
+  d.Light->SetAttenuationValues(1, 0, 0);
+  d.Renderer->AddLight(d.Light);
+  d.Renderer->SetAutomaticLightCreation(false);
+  d.Renderer->SetBackground(0.08, 0.09, 0.11);
+  d.Renderer->SetBackground2(0.28, 0.30, 0.34);
+  d.Renderer->GradientBackgroundOn();
+  d.BeforeRender->SetCallback(&Internals::OnRender);
+  d.BeforeRender->SetClientData(&d);
+  d.Renderer->AddObserver(vtkCommand::StartEvent, d.BeforeRender);
+}
+
+vtkRARealisticScene::~vtkRARealisticScene() = default;
+
+void vtkRARealisticScene::AddOrgan(vtkPolyData* mesh, const char* organ)
+{
+  Internals& d = *this->Impl;
+  auto o = std::make_unique<Internals::Organ>();
+  vtkNew<vtkRASurfaceTexturing> texturing;
+  texturing->SetInputData(mesh);
+  texturing->Update();
+  o->Mesh = vtkSmartPointer<vtkPolyData>::New();
+  o->Mesh->DeepCopy(texturing->GetOutput());
+  if (o->Mesh->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The " << (organ ? organ : "organ") << " mesh has no triangles.");
+    return;
+  }
+  o->VertexColors->SetName("GouraudLighting");
+  o->Mesh->GetPointData()->AddArray(o->VertexColors);
+  vtkNew<vtkRAOrganTextureSource> textures;
+  textures->SetOrgan(organ ? organ : "generic");
+  textures->Update();
+  o->Color = MakeTexture(textures->GetColorOutput(), true);
+  o->Normal = MakeTexture(textures->GetNormalOutput(), false);
+  vtkRAOrganTextureSource::GetOrganColor(organ, o->BaseColor);
+  o->Mapper->SetInputData(o->Mesh);
+  o->Actor->SetMapper(o->Mapper);
+  d.Renderer->AddActor(o->Actor);
+  d.Organs.push_back(std::move(o));
+  d.Apply();
+  this->Modified();
+}
+
+void vtkRARealisticScene::SetShading(int shading)
+{
+  this->Impl->Shading = std::max(0, std::min(2, shading));
+  this->Impl->Apply();
+  this->Modified();
+}
+
+int vtkRARealisticScene::GetShading() const
+{
+  return this->Impl->Shading;
+}
+
+void vtkRARealisticScene::SetTexturing(bool on)
+{
+  this->Impl->Texturing = on;
+  this->Impl->Apply();
+  this->Modified();
+}
+
+bool vtkRARealisticScene::GetTexturing() const
+{
+  return this->Impl->Texturing;
+}
+
+void vtkRARealisticScene::SetLightIntensity(double intensity)
+{
+  this->Impl->Light->SetIntensity(intensity);
+}
+
+void vtkRARealisticScene::SetLightColor(double r, double g, double b)
+{
+  this->Impl->Light->SetColor(r, g, b);
+}
+
+vtkRenderer* vtkRARealisticScene::GetRenderer() const
+{
+  return this->Impl->Renderer;
+}
+
+vtkLight* vtkRARealisticScene::GetLight() const
+{
+  return this->Impl->Light;
+}
+
+void vtkRARealisticScene::ResetView()
+{
+  Internals& d = *this->Impl;
+  double bounds[6];
+  d.Renderer->ComputeVisiblePropBounds(bounds);
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    d.Centre[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+  }
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  // The patient faces the viewer (anterior, -y in LPS, toward the camera), head up (+z).
+  vtkCamera* camera = d.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(d.Centre);
+  camera->SetPosition(d.Centre[0], d.Centre[1] - 3 * size, d.Centre[2]);
+  camera->SetViewUp(0, 0, 1);
+  d.Renderer->ResetCamera();
+  // The light above and to the side of the camera.
+  d.Light->SetFocalPoint(d.Centre);
+  d.Light->SetPosition(d.Centre[0] + 1.2 * size, d.Centre[1] - 2 * size, d.Centre[2] + 1.5 * size);
+}
+
+void vtkRARealisticScene::MoveLight(double azimuth, double elevation, double distanceFactor)
+{
+  Internals& d = *this->Impl;
+  double p[3];
+  d.Light->GetPosition(p);
+  double r[3] = { p[0] - d.Centre[0], p[1] - d.Centre[1], p[2] - d.Centre[2] };
+  // Azimuth about the patient's long axis (z), elevation toward it.
+  const double a = vtkMath::RadiansFromDegrees(azimuth);
+  const double x = r[0] * std::cos(a) - r[1] * std::sin(a);
+  const double y = r[0] * std::sin(a) + r[1] * std::cos(a);
+  r[0] = x;
+  r[1] = y;
+  const double horizontal = std::hypot(r[0], r[1]);
+  const double length = vtkMath::Norm(r);
+  double e = std::atan2(r[2], horizontal) + vtkMath::RadiansFromDegrees(elevation);
+  e = std::max(-1.5, std::min(1.5, e));
+  const double scale = horizontal > 0 ? length * std::cos(e) / horizontal : 0;
+  r[0] *= scale;
+  r[1] *= scale;
+  r[2] = length * std::sin(e);
+  for (int c = 0; c < 3; ++c)
+  {
+    r[c] *= distanceFactor;
+  }
+  d.Light->SetPosition(d.Centre[0] + r[0], d.Centre[1] + r[1], d.Centre[2] + r[2]);
+  this->Modified();
+}
+
+void vtkRARealisticScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Organs: " << this->Impl->Organs.size() << "\n";
+  os << indent << "Shading: " << this->Impl->Shading << "\n";
+  os << indent << "Texturing: " << this->Impl->Texturing << "\n";
+}

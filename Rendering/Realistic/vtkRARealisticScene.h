@@ -1,0 +1,85 @@
+/**
+ * \class vtkRARealisticScene
+ * \brief Organs in one renderer with the paper's shading modes (§6.1): OpenGL-default Gouraud,
+ * per-pixel Phong and bump shading, optional texture mapping (§6.3), and a movable light.
+ *
+ * Each organ gets texture coordinates and tangents (vtkRASurfaceTexturing), its procedural
+ * colour texture and normal map (vtkRAOrganTextureSource) and its colour. Shading modes:
+ *  - Gouraud: lighting evaluated at the vertices (diffuse + Blinn-Phong specular, on the CPU into
+ *    vertex colours, re-evaluated whenever the camera or the light moves) and interpolated across
+ *    triangles — what fixed-function OpenGL did;
+ *  - Phong: VTK's per-fragment lighting with interpolated normals;
+ *  - Bump: Phong with the organ's normal map in tangent space.
+ * The light is a positional scene light; MoveLight() turns it around the scene's centre and
+ * toward or away from it.
+ */
+#ifndef vtkRARealisticScene_h
+#define vtkRARealisticScene_h
+
+#include "RapidAnatomyRenderingRealisticModule.h"
+#include "vtkObject.h"
+
+#include <memory>
+
+class vtkLight;
+class vtkPolyData;
+class vtkRenderer;
+
+class RAPIDANATOMYRENDERINGREALISTIC_EXPORT vtkRARealisticScene : public vtkObject
+{
+public:
+  static vtkRARealisticScene* New();
+  vtkTypeMacro(vtkRARealisticScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Shading
+  {
+    Gouraud = 0,
+    Phong = 1,
+    Bump = 2
+  };
+
+  /// Adds an organ; \a organ picks its look ("liver", "gallbladder", else generic).
+  void AddOrgan(vtkPolyData* mesh, const char* organ);
+
+  ///@{
+  /// The shading mode (Gouraud, Phong, Bump). Default Phong.
+  void SetShading(int shading);
+  int GetShading() const;
+  ///@}
+
+  ///@{
+  /// Texture mapping on or off. Default on.
+  void SetTexturing(bool on);
+  bool GetTexturing() const;
+  ///@}
+
+  ///@{
+  /// Light intensity and colour.
+  void SetLightIntensity(double intensity);
+  void SetLightColor(double r, double g, double b);
+  ///@}
+
+  /// Turns the light by \a azimuth and \a elevation degrees around the scene's centre and scales
+  /// its distance by \a distanceFactor (< 1: toward the organs).
+  void MoveLight(double azimuth, double elevation, double distanceFactor = 1.0);
+
+  vtkRenderer* GetRenderer() const;
+  vtkLight* GetLight() const;
+
+  /// Places the camera and the light for the organs added (front view, light above the camera).
+  void ResetView();
+
+protected:
+  vtkRARealisticScene();
+  ~vtkRARealisticScene() override;
+
+private:
+  vtkRARealisticScene(const vtkRARealisticScene&) = delete;
+  void operator=(const vtkRARealisticScene&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
