@@ -12,7 +12,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info segment edit contours phantom surface build demo simplify remesh)
+foreach (sub IN ITEMS info segment edit view contours phantom surface build demo simplify remesh)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -40,6 +40,29 @@ if (RA_GLTFPACK)
     -- ${RA_GLTFPACK} -v -i "${work}/demo/liver/model.glb" -o "${work}/demo-liver-packed.glb")
   set_tests_properties(CLI.GltfpackAcceptsDemo PROPERTIES DEPENDS CLI.Demo)
 endif ()
+find_program(RA_XVFB_RUN xvfb-run)
+# The viewer (issue 6): a screenshot per shading mode and a timed orbit under Xvfb; clear errors
+# without a display and for the shadow modes still to come.
+ra_cli_test(Bad.ViewWithoutDisplay --fail --stderr "no X display.*xvfb-run"
+  -- env -u DISPLAY ${ra} view "${work}/demo/liver/model.vtp" --screenshot "${work}/view-none.png")
+ra_cli_test(Bad.ViewShadowsNotYet --fail --stderr "shadow pass is not built yet"
+  -- ${ra} view "${work}/demo/liver/model.vtp" --shadows jittered --screenshot "${work}/view-none.png")
+ra_cli_test(Bad.ViewEmptyMesh --fail --stderr "no such file|no triangles"
+  -- ${ra} view "${work}/no-such-mesh.vtp" --screenshot "${work}/view-none.png")
+set_tests_properties(CLI.Bad.ViewWithoutDisplay CLI.Bad.ViewShadowsNotYet PROPERTIES DEPENDS CLI.Demo)
+if (RA_XVFB_RUN)
+  foreach (mode IN ITEMS gouraud phong bump)
+    ra_cli_test(ViewScreenshot.${mode} --present "${work}/view-${mode}.png"
+      -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+         "${work}/demo/gallbladder/model.vtp" --shading ${mode} --texture --size 640 480
+         --screenshot "${work}/view-${mode}.png")
+    set_tests_properties(CLI.ViewScreenshot.${mode} PROPERTIES DEPENDS CLI.Demo)
+  endforeach ()
+  ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture']"
+    -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+       --max-detail --size 320 240 --frames 12)
+  set_tests_properties(CLI.ViewFrames PROPERTIES DEPENDS CLI.Demo)
+endif ()
 # The demo segments both organs from the phantom's CT (issue 5) before building them.
 ra_cli_test(DemoSegmentsFromTheCT
   --json "[o['stages'][0]['name'] for o in d['organs']] == ['segmentation'] * 2 and [o['stages'][0]['method'] for o in d['organs']] == ['deformation', 'propagation'] and all(o['stages'][0]['dice_vs_phantom_labels'] >= 0.85 for o in d['organs'])"
@@ -57,7 +80,6 @@ ra_cli_test(Bad.EditsNeedPropagation --fail --stderr "use --method propagation"
 # Xvfb (the drag itself is tested in Rendering/ContourEditing).
 ra_cli_test(Bad.EditWithoutDisplay --fail --stderr "no X display" --absent "${work}/edits.vtp"
   -- env -u DISPLAY ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz")
-find_program(RA_XVFB_RUN xvfb-run)
 if (RA_XVFB_RUN)
   ra_cli_test(EditPlayback
     --json "d['slice'] == 7 and d['edited_slices'] == 0"

@@ -161,12 +161,6 @@ void AddViewCommand(CLI::App& app)
       {
         CheckOutputFile(o->Screenshot);
       }
-      const char* display = std::getenv("DISPLAY");
-      if (!display || !*display)
-      {
-        throw CommandError("no X display: run under xvfb-run (e.g. xvfb-run -a rapid-anatomy view "
-                           "... --screenshot out.png), or from a desktop session");
-      }
       vtkNew<vtkRARealisticScene> scene;
       for (const std::string& path : o->Meshes)
       {
@@ -181,6 +175,12 @@ void AddViewCommand(CLI::App& app)
       scene->SetTexturing(o->Texture || o->MaximumDetail);
       scene->ResetView();
 
+      const char* display = std::getenv("DISPLAY");
+      if (!display || !*display)
+      {
+        throw CommandError("no X display: run under xvfb-run (e.g. xvfb-run -a rapid-anatomy view "
+                           "... --screenshot out.png), or from a desktop session");
+      }
       vtkNew<vtkRenderWindow> window;
       window->SetSize(o->Size[0], o->Size[1]);
       window->SetWindowName("rapid-anatomy view");

@@ -2,3 +2,14 @@ rapidanatomy_add_gtest(TestRenderingRealistic
   SOURCES TestRealistic.cxx
   LIBRARIES RapidAnatomy::RenderingRealistic RapidAnatomy::FiltersIO VTK::FiltersSources
     VTK::CommonDataModel TinyGLTF::TinyGLTF)
+# Rendering tests draw with OpenGL: under xvfb-run (Debian's VTK renders through X only).
+find_program(RA_XVFB_RUN xvfb-run)
+add_executable(TestRenderingRealisticImages TestRealisticRendering.cxx)
+target_link_libraries(TestRenderingRealisticImages PRIVATE RapidAnatomy::RenderingRealistic
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel
+  RapidAnatomyTestSupport)
+if (RA_XVFB_RUN)
+  add_test(NAME TestRenderingRealisticImages.ShadingModes
+    COMMAND ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticImages>)
+  set_tests_properties(TestRenderingRealisticImages.ShadingModes PROPERTIES LABELS unit)
+endif ()
