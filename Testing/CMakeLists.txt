@@ -45,11 +45,9 @@ find_program(RA_XVFB_RUN xvfb-run)
 # without a display and for the shadow modes still to come.
 ra_cli_test(Bad.ViewWithoutDisplay --fail --stderr "no X display.*xvfb-run"
   -- env -u DISPLAY ${ra} view "${work}/demo/liver/model.vtp" --screenshot "${work}/view-none.png")
-ra_cli_test(Bad.ViewShadowsNotYet --fail --stderr "shadow pass is not built yet"
-  -- ${ra} view "${work}/demo/liver/model.vtp" --shadows jittered --screenshot "${work}/view-none.png")
 ra_cli_test(Bad.ViewEmptyMesh --fail --stderr "no such file|no triangles"
   -- ${ra} view "${work}/no-such-mesh.vtp" --screenshot "${work}/view-none.png")
-set_tests_properties(CLI.Bad.ViewWithoutDisplay CLI.Bad.ViewShadowsNotYet PROPERTIES DEPENDS CLI.Demo)
+set_tests_properties(CLI.Bad.ViewWithoutDisplay PROPERTIES DEPENDS CLI.Demo)
 if (RA_XVFB_RUN)
   foreach (mode IN ITEMS gouraud phong bump)
     ra_cli_test(ViewScreenshot.${mode} --present "${work}/view-${mode}.png"
@@ -58,7 +56,14 @@ if (RA_XVFB_RUN)
          --screenshot "${work}/view-${mode}.png")
     set_tests_properties(CLI.ViewScreenshot.${mode} PROPERTIES DEPENDS CLI.Demo)
   endforeach ()
-  ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture']"
+  foreach (shadows IN ITEMS hard box jittered)
+    ra_cli_test(ViewShadows.${shadows} --present "${work}/view-shadows-${shadows}.png"
+      -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+         "${work}/demo/gallbladder/model.vtp" --shadows ${shadows} --size 640 480
+         --screenshot "${work}/view-shadows-${shadows}.png")
+    set_tests_properties(CLI.ViewShadows.${shadows} PROPERTIES DEPENDS CLI.Demo)
+  endforeach ()
+  ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture'] and d['shadows'] == 'jittered'"
     -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
        --max-detail --size 320 240 --frames 12)
   set_tests_properties(CLI.ViewFrames PROPERTIES DEPENDS CLI.Demo)

@@ -83,6 +83,11 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   {
     self->Scene->SetShading(key[0] - '1');
   }
+  else if (key == "s")
+  {
+    // none -> hard -> box -> jittered -> none
+    self->Scene->SetShadows(self->Scene->GetShadows() == 2 ? -1 : self->Scene->GetShadows() + 1);
+  }
   else if (key == "t")
   {
     self->Scene->SetTexturing(!self->Scene->GetTexturing());
@@ -111,10 +116,14 @@ void OnRendered(vtkObject* caller, unsigned long, void* clientData, void*)
   auto* self = static_cast<Interactive*>(clientData);
   const double seconds = static_cast<vtkRenderer*>(caller)->GetLastRenderTimeInSeconds();
   static const char* const modes[] = { "Gouraud", "Phong", "bump" };
+  static const char* const shadows[] = {
+    "", " + hard shadows", " + box PCF shadows", " + jittered PCF shadows"
+  };
   std::ostringstream text;
   text << modes[self->Scene->GetShading()] << (self->Scene->GetTexturing() ? " + texture" : "")
-       << "   " << static_cast<int>(seconds > 0 ? 1.0 / seconds : 0) << " fps"
-       << "   [1/2/3 shading, t texture, arrows/+/- light]";
+       << shadows[self->Scene->GetShadows() + 1] << "   "
+       << static_cast<int>(seconds > 0 ? 1.0 / seconds : 0) << " fps"
+       << "   [1/2/3 shading, s shadows, t texture, arrows/+/- light]";
   self->Readout->SetInput(text.str().c_str());
 }
 }
@@ -136,11 +145,12 @@ void AddViewCommand(CLI::App& app)
   cmd
     ->add_option("--shadows",
       o->Shadows,
-      "none (hard, box and jittered come with issue 6's "
-      "shadow pass)")
+      "none, hard, box (uniform PCF) or jittered (rotated Poisson-disk PCF); default none")
     ->check(CLI::IsMember({ "none", "hard", "box", "jittered" }));
   cmd->add_flag("--texture", o->Texture, "Texture mapping");
-  cmd->add_flag("--max-detail", o->MaximumDetail, "Bump shading with texture");
+  cmd->add_flag("--max-detail",
+    o->MaximumDetail,
+    "Maximum detail: bump shading, jittered soft shadows and texture");
   cmd->add_option("--size", o->Size, "Window size W H")->expected(2);
   cmd->add_option("--screenshot", o->Screenshot, "Render off screen into this PNG and exit");
   cmd
@@ -152,11 +162,6 @@ void AddViewCommand(CLI::App& app)
   cmd->callback(
     [o]()
     {
-      if (o->Shadows != "none")
-      {
-        throw CommandError(
-          "--shadows " + o->Shadows + ": the shadow pass is not built yet; use --shadows none");
-      }
       if (!o->Screenshot.empty())
       {
         CheckOutputFile(o->Screenshot);
@@ -173,6 +178,12 @@ void AddViewCommand(CLI::App& app)
       }
       scene->SetShading(o->MaximumDetail ? vtkRARealisticScene::Bump : ShadingOf(o->Shading));
       scene->SetTexturing(o->Texture || o->MaximumDetail);
+      const std::string shadows = o->MaximumDetail ? "jittered" : o->Shadows;
+      scene->SetShadows(shadows == "hard"
+          ? vtkRARealisticScene::HardShadows
+          : (shadows == "box" ? vtkRARealisticScene::BoxShadows
+                              : (shadows == "jittered" ? vtkRARealisticScene::JitteredShadows
+                                                       : vtkRARealisticScene::NoShadows)));
       scene->ResetView();
 
       const char* display = std::getenv("DISPLAY");
@@ -208,7 +219,7 @@ void AddViewCommand(CLI::App& app)
           { "size", o->Size },
           { "shading", modes[scene->GetShading()] },
           { "texture", scene->GetTexturing() },
-          { "shadows", o->Shadows } };
+          { "shadows", shadows } };
         std::cout << result.dump(2) << std::endl;
       }
       if (!o->Screenshot.empty())

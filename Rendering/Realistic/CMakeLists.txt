@@ -1,2 +1,2 @@
 vtk_module_add_module(RapidAnatomy::RenderingRealistic
-  CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene)
+  CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene vtkRAShadowMapPass)

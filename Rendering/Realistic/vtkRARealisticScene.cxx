@@ -1,11 +1,13 @@
 #include "vtkRARealisticScene.h"
 
 #include "vtkRAOrganTextureSource.h"
+#include "vtkRAShadowMapPass.h"
 #include "vtkRASurfaceTexturing.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCameraPass.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -15,7 +17,10 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderPassCollection.h"
 #include "vtkRenderer.h"
+#include "vtkSequencePass.h"
+#include "vtkShadowMapBakerPass.h"
 #include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -59,6 +64,22 @@ struct vtkRARealisticScene::Internals
   vtkNew<vtkLight> Light;
   vtkNew<vtkCallbackCommand> BeforeRender;
   int Shading = Phong;
+  int Shadows = NoShadows;
+  vtkNew<vtkRAShadowMapPass> ShadowPass;
+  vtkNew<vtkCameraPass> CameraPass;
+  double Radius = 1;
+
+  /// The light's cone just covers the organs' bounding sphere from where the light is.
+  void AimLight()
+  {
+    double p[3];
+    this->Light->GetPosition(p);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, this->Centre));
+    this->Light->SetFocalPoint(this->Centre);
+    const double half =
+      d > this->Radius ? vtkMath::DegreesFromRadians(std::asin(this->Radius / d)) : 80.0;
+    this->Light->SetConeAngle(std::min(80.0, half * 1.15));
+  }
   bool Texturing = true;
   double Centre[3] = { 0, 0, 0 };
 
@@ -172,7 +193,18 @@ vtkRARealisticScene::vtkRARealisticScene()
   Internals& d = *this->Impl;
   d.Light->SetLightTypeToSceneLight();
   d.Light->SetPositional(true);
-  d.Light->SetConeAngle(180);
+  d.Light->SetConeAngle(60);
+  d.Light->SetExponent(0);
+  // Shadowed surfaces keep a little of the light (skin and tissue scatter): not pitch black.
+  d.Light->SetShadowAttenuation(0.85);
+  {
+    vtkNew<vtkSequencePass> sequence;
+    vtkNew<vtkRenderPassCollection> passes;
+    passes->AddItem(d.ShadowPass->GetShadowMapBakerPass());
+    passes->AddItem(d.ShadowPass);
+    sequence->SetPasses(passes);
+    d.CameraPass->SetDelegatePass(sequence);
+  }
   d.Light->SetAttenuationValues(1, 0, 0);
   d.Renderer->AddLight(d.Light);
   d.Renderer->SetAutomaticLightCreation(false);
@@ -240,6 +272,32 @@ bool vtkRARealisticScene::GetTexturing() const
   return this->Impl->Texturing;
 }
 
+void vtkRARealisticScene::SetShadows(int filter)
+{
+  Internals& d = *this->Impl;
+  d.Shadows = std::max(-1, std::min(2, filter));
+  if (d.Shadows == NoShadows)
+  {
+    d.Renderer->SetPass(nullptr);
+  }
+  else
+  {
+    d.ShadowPass->SetFilter(d.Shadows);
+    d.Renderer->SetPass(d.CameraPass);
+  }
+  this->Modified();
+}
+
+int vtkRARealisticScene::GetShadows() const
+{
+  return this->Impl->Shadows;
+}
+
+vtkRAShadowMapPass* vtkRARealisticScene::GetShadowPass() const
+{
+  return this->Impl->ShadowPass;
+}
+
 void vtkRARealisticScene::SetLightIntensity(double intensity)
 {
   this->Impl->Light->SetIntensity(intensity);
@@ -282,8 +340,19 @@ void vtkRARealisticScene::ResetView()
   camera->SetViewUp(0, 0, 1);
   d.Renderer->ResetCamera();
   // The light above and to the side of the camera.
-  d.Light->SetFocalPoint(d.Centre);
+  d.Radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   d.Light->SetPosition(d.Centre[0] + 1.2 * size, d.Centre[1] - 2 * size, d.Centre[2] + 1.5 * size);
+  d.AimLight();
+}
+
+void vtkRARealisticScene::SetLightPosition(double x, double y, double z)
+{
+  this->Impl->Light->SetPosition(x, y, z);
+  this->Impl->AimLight();
+  this->Modified();
 }
 
 void vtkRARealisticScene::MoveLight(double azimuth, double elevation, double distanceFactor)
@@ -311,6 +380,7 @@ void vtkRARealisticScene::MoveLight(double azimuth, double elevation, double dis
     r[c] *= distanceFactor;
   }
   d.Light->SetPosition(d.Centre[0] + r[0], d.Centre[1] + r[1], d.Centre[2] + r[2]);
+  d.AimLight();
   this->Modified();
 }
 

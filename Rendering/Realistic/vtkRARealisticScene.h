@@ -10,8 +10,9 @@
  *    triangles — what fixed-function OpenGL did;
  *  - Phong: VTK's per-fragment lighting with interpolated normals;
  *  - Bump: Phong with the organ's normal map in tangent space.
- * The light is a positional scene light; MoveLight() turns it around the scene's centre and
- * toward or away from it.
+ * The light is a positional scene light aimed at the organs, a spot whose cone just covers them
+ * (what the shadow map needs); MoveLight() turns it around the scene's centre and toward or away
+ * from it. Shadows (§6.2) come from vtkRAShadowMapPass: hard, box-filtered or jittered PCF.
  */
 #ifndef vtkRARealisticScene_h
 #define vtkRARealisticScene_h
@@ -24,6 +25,7 @@
 class vtkLight;
 class vtkPolyData;
 class vtkRenderer;
+class vtkRAShadowMapPass;
 
 class RAPIDANATOMYRENDERINGREALISTIC_EXPORT vtkRARealisticScene : public vtkObject
 {
@@ -54,11 +56,33 @@ public:
   bool GetTexturing() const;
   ///@}
 
+  enum ShadowFilter
+  {
+    NoShadows = -1,
+    HardShadows = 0,
+    BoxShadows = 1,
+    JitteredShadows = 2
+  };
+
+  ///@{
+  /// Shadows (vtkRAShadowMapPass filters; NoShadows: none). Default NoShadows. Shadows darken
+  /// the per-pixel lighting of the Phong and bump modes; Gouraud lighting is evaluated at the
+  /// vertices, before any shadow map exists.
+  void SetShadows(int filter);
+  int GetShadows() const;
+  ///@}
+
+  /// The shadow pass, for its map size, radius and bias.
+  vtkRAShadowMapPass* GetShadowPass() const;
+
   ///@{
   /// Light intensity and colour.
   void SetLightIntensity(double intensity);
   void SetLightColor(double r, double g, double b);
   ///@}
+
+  /// Puts the light at \a x, \a y, \a z (patient mm), aimed at the organs.
+  void SetLightPosition(double x, double y, double z);
 
   /// Turns the light by \a azimuth and \a elevation degrees around the scene's centre and scales
   /// its distance by \a distanceFactor (< 1: toward the organs).

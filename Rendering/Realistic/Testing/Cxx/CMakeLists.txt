@@ -6,7 +6,8 @@ rapidanatomy_add_gtest(TestRenderingRealistic
 find_program(RA_XVFB_RUN xvfb-run)
 add_executable(TestRenderingRealisticImages TestRealisticRendering.cxx)
 target_link_libraries(TestRenderingRealisticImages PRIVATE RapidAnatomy::RenderingRealistic
-  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel
+  VTK::FiltersSources VTK::FiltersCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel
+  VTK::IOImage
   RapidAnatomyTestSupport)
 if (RA_XVFB_RUN)
   add_test(NAME TestRenderingRealisticImages.ShadingModes

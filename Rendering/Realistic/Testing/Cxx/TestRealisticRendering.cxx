@@ -1,14 +1,18 @@
 // The shading modes rendered (OpenGL under Xvfb): non-image assertions on what each mode is for.
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRARealisticScene.h"
+#include "vtkRAShadowMapPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
@@ -137,4 +141,138 @@ TEST(RealisticRendering, LightMovesTheShading)
   const double rAfter = std::hypot(after[0], after[1], after[2]);
   EXPECT_NEAR(rAfter, 0.5 * rBefore, 1e-6 * rBefore);
   EXPECT_NEAR(before[2], 2 * after[2], 1e-6 * rBefore); // same elevation angle, half the distance
+}
+
+namespace
+{
+/// A ball hovering over a slab, lit from straight above: the slab's middle lies in the ball's
+/// shadow. Returns the luminance image seen from the front-top.
+vtkSmartPointer<vtkImageData> ShadowScene(int filter)
+{
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(30);
+  ball->SetCenter(0, 0, 80);
+  ball->SetThetaResolution(48);
+  ball->SetPhiResolution(32);
+  ball->Update();
+  vtkNew<vtkCubeSource> slab;
+  slab->SetBounds(-150, 150, -150, 150, -10, 0);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(slab->GetOutputPort());
+  triangles->Update();
+  vtkNew<vtkRARealisticScene> scene;
+  scene->AddOrgan(ball->GetOutput(), "generic");
+  scene->AddOrgan(triangles->GetOutput(), "generic");
+  scene->SetTexturing(false);
+  scene->ResetView();
+  scene->GetRenderer()->GradientBackgroundOff();
+  scene->GetRenderer()->SetBackground(0, 0, 0);
+  vtkCamera* camera = scene->GetRenderer()->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, -500, 600);
+  camera->SetViewUp(0, 0, 1);
+  scene->GetRenderer()->ResetCameraClippingRange();
+  scene->SetLightPosition(0, 0, 600);
+  scene->SetShadows(filter);
+  scene->GetShadowPass()->SetFilterRadius(4);
+  vtkNew<vtkRenderWindow> window;
+  window->OffScreenRenderingOn();
+  window->SetSize(400, 400);
+  window->AddRenderer(scene->GetRenderer());
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  if (const char* dump = getenv("RA_DUMP"))
+  {
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputData(image);
+    png->SetFileName((std::string(dump) + std::to_string(filter) + ".png").c_str());
+    png->Write();
+  }
+  return image;
+}
+
+/// Luminance of the pixel where world point \a p appears (same camera as ShadowScene).
+double At(vtkImageData* image, int i, int j)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  return Luminance(image->GetPointData()->GetScalars(), i + static_cast<vtkIdType>(dims[0]) * j);
+}
+
+/// Along the image's middle column, from bottom to top: the luminance profile.
+std::vector<double> Column(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  std::vector<double> profile;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    profile.push_back(At(image, dims[0] / 2, j));
+  }
+  return profile;
+}
+}
+
+TEST(RealisticRendering, ShadowedPointIsDarker)
+{
+  auto lit = ShadowScene(vtkRARealisticScene::NoShadows);
+  for (int filter : { vtkRARealisticScene::HardShadows,
+         vtkRARealisticScene::BoxShadows,
+         vtkRARealisticScene::JitteredShadows })
+  {
+    auto shadowed = ShadowScene(filter);
+    // The slab point straight below the ball, and one far from its shadow (the slab's front).
+    const std::vector<double> with = Column(shadowed), without = Column(lit);
+    // The pixel the shadow darkens most, relative to its unshadowed luminance.
+    double ratio = 1, darkest = 0, darkestWithout = 0;
+    for (std::size_t j = 0; j < with.size(); ++j)
+    {
+      if (without[j] > 20 && with[j] / without[j] < ratio)
+      {
+        ratio = with[j] / without[j];
+        darkest = with[j];
+        darkestWithout = without[j];
+      }
+    }
+    std::cout << "filter " << filter << ": most shadowed slab pixel " << darkest << " ("
+              << darkestWithout << " without shadows)\n";
+    EXPECT_LT(ratio, 0.5) << filter;
+    // Away from the shadow (the slab's near edge, bottom rows) nothing changes much.
+    EXPECT_NEAR(with[60], without[60], 0.1 * without[60] + 2) << filter;
+  }
+}
+
+TEST(RealisticRendering, JitteredPenumbraIsWiderThanHard)
+{
+  auto count = [](const std::vector<double>& p)
+  {
+    // Pixels between the shadow's and the lit slab's luminance along the column: the penumbra.
+    double lo = 1e9, hi = 0;
+    for (double v : p)
+    {
+      if (v > 2)
+      {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    int n = 0;
+    for (double v : p)
+    {
+      n += v > lo + 0.2 * (hi - lo) && v < lo + 0.8 * (hi - lo);
+    }
+    return n;
+  };
+  const int hard = count(Column(ShadowScene(vtkRARealisticScene::HardShadows)));
+  const int box = count(Column(ShadowScene(vtkRARealisticScene::BoxShadows)));
+  const int jittered = count(Column(ShadowScene(vtkRARealisticScene::JitteredShadows)));
+  std::cout << "penumbra pixels along the column: hard " << hard << ", box " << box << ", jittered "
+            << jittered << "\n";
+  EXPECT_GT(jittered, hard);
+  EXPECT_GT(box, hard);
 }
