@@ -30,3 +30,8 @@ target_link_libraries(ra-benchmark-segmentation PRIVATE
   VTK::ImagingCore VTK::ImagingMorphological VTK::CommonDataModel)
 target_compile_definitions(ra-benchmark-segmentation PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
+
+add_executable(ra-benchmark-rendering BenchmarkRendering.cxx)
+target_link_libraries(ra-benchmark-rendering PRIVATE
+  RapidAnatomy::RenderingRealistic VTK::FiltersCore VTK::IOXML VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::CommonDataModel)
