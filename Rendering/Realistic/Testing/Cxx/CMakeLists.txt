@@ -14,3 +14,16 @@ if (RA_XVFB_RUN)
     COMMAND ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticImages>)
   set_tests_properties(TestRenderingRealisticImages.ShadingModes PROPERTIES LABELS unit)
 endif ()
+
+add_executable(TestRenderingRealisticBaselines TestRealisticBaselines.cxx)
+target_link_libraries(TestRenderingRealisticBaselines PRIVATE RapidAnatomy::RenderingRealistic
+  RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersReconstruction
+  RapidAnatomy::FiltersMeshProcessing VTK::ImagingCore VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel RapidAnatomyTestSupport)
+target_compile_definitions(TestRenderingRealisticBaselines PRIVATE
+  RA_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+if (RA_XVFB_RUN)
+  add_test(NAME TestRenderingRealisticBaselines.Images
+    COMMAND ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticBaselines>)
+  set_tests_properties(TestRenderingRealisticBaselines.Images PROPERTIES LABELS unit)
+endif ()

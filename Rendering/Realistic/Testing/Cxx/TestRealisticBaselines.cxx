@@ -1,0 +1,154 @@
+// Image regression tests: every shading mode, shadow filter and the maximum-detail preset on a
+// real organ mesh (the phantom's liver and gallbladder, reconstructed), against baseline PNGs in
+// Testing/Data/Baseline with an explicit threshold. RA_UPDATE_BASELINES=1 rewrites them.
+#include "RASurfaceChecks.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkImageDifference.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkRAAbdominalPhantomSource.h"
+#include "vtkRARealisticScene.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace
+{
+struct Mode
+{
+  const char* Name;
+  int Shading;
+  bool Texture;
+  int Shadows;
+};
+
+const Mode Modes[] = {
+  { "Gouraud", vtkRARealisticScene::Gouraud, false, vtkRARealisticScene::NoShadows },
+  { "Phong", vtkRARealisticScene::Phong, false, vtkRARealisticScene::NoShadows },
+  { "Bump", vtkRARealisticScene::Bump, false, vtkRARealisticScene::NoShadows },
+  { "HardShadows", vtkRARealisticScene::Phong, false, vtkRARealisticScene::HardShadows },
+  { "BoxShadows", vtkRARealisticScene::Phong, false, vtkRARealisticScene::BoxShadows },
+  { "JitteredShadows", vtkRARealisticScene::Phong, false, vtkRARealisticScene::JitteredShadows },
+  { "MaximumDetail", vtkRARealisticScene::Bump, true, vtkRARealisticScene::JitteredShadows },
+};
+
+// Explicit threshold on vtkImageDifference's thresholded error (VTK's regression metric).
+constexpr double Threshold = 10.0;
+
+class Organs
+{
+public:
+  static const Organs& Get()
+  {
+    static Organs organs;
+    return organs;
+  }
+  vtkSmartPointer<vtkPolyData> Liver, Gallbladder;
+
+private:
+  Organs()
+  {
+    vtkNew<vtkRAAbdominalPhantomSource> phantom;
+    phantom->SetDimensions(128, 128);
+    phantom->SetPixelSpacing(3.0);
+    phantom->SetSliceSpacing(3.0);
+    phantom->SetNumberOfSlices(40);
+    phantom->Update();
+    auto* labels = vtkImageData::SafeDownCast(phantom->GetOutputDataObject(1));
+    this->Liver =
+      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Liver))
+        .Surface;
+    this->Gallbladder =
+      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Gallbladder))
+        .Surface;
+  }
+};
+
+vtkSmartPointer<vtkImageData> Render(const Mode& mode)
+{
+  vtkNew<vtkRARealisticScene> scene;
+  scene->AddOrgan(Organs::Get().Liver, "liver");
+  scene->AddOrgan(Organs::Get().Gallbladder, "gallbladder");
+  scene->SetShading(mode.Shading);
+  scene->SetTexturing(mode.Texture);
+  scene->SetShadows(mode.Shadows);
+  scene->ResetView();
+  scene->MoveLight(-40, 0);
+  vtkNew<vtkRenderWindow> window;
+  window->OffScreenRenderingOn();
+  window->SetMultiSamples(0);
+  window->SetSize(320, 240);
+  window->AddRenderer(scene->GetRenderer());
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+std::string Baseline(const char* name)
+{
+  return std::string(RA_BASELINE_DIR) + "/TestRealistic" + name + ".png";
+}
+
+double Difference(vtkImageData* image, const std::string& baseline)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  // Per-pixel colour differences up to 10 (of 255 per channel, summed) are rasterisation noise;
+  // no shifting or averaging: a missing shadow or bump pattern must show.
+  vtkNew<vtkImageDifference> difference;
+  difference->SetThreshold(10);
+  difference->AllowShiftOff();
+  difference->AveragingOff();
+  difference->SetInputData(image);
+  difference->SetImageConnection(reader->GetOutputPort());
+  difference->Update();
+  return difference->GetThresholdedError();
+}
+}
+
+TEST(RealisticBaselines, EveryModeMatchesItsBaseline)
+{
+  for (const Mode& mode : Modes)
+  {
+    auto image = Render(mode);
+    const std::string baseline = Baseline(mode.Name);
+    if (std::getenv("RA_UPDATE_BASELINES"))
+    {
+      vtkNew<vtkPNGWriter> png;
+      png->SetInputData(image);
+      png->SetFileName(baseline.c_str());
+      png->Write();
+    }
+    ASSERT_TRUE(std::filesystem::exists(baseline)) << baseline;
+    const double error = Difference(image, baseline);
+    std::cout << mode.Name << ": thresholded error " << error << " (threshold " << Threshold
+              << ")\n";
+    EXPECT_LE(error, Threshold) << mode.Name;
+  }
+}
+
+TEST(RealisticBaselines, ModesAreToldApart)
+{
+  // The comparison can fail: each mode's picture is far from the other modes' baselines.
+  const Mode& phong = Modes[1];
+  auto image = Render(phong);
+  for (const char* other : { "Bump", "HardShadows", "MaximumDetail" })
+  {
+    const double error = Difference(image, Baseline(other));
+    std::cout << "Phong against " << other << ": " << error << "\n";
+    EXPECT_GT(error, 2 * Threshold) << other;
+  }
+}
