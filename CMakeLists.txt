@@ -40,7 +40,8 @@ set(RAPIDANATOMY_VTK_COMPONENTS
   ImagingMorphological
   IOCore IOXML IOGeometry IOPLY IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage RenderingFreeType)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS})
+find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS}
+  OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta ITKSmoothing ITKDistanceMap)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml)
@@ -75,6 +76,43 @@ vtk_module_build(
   VERSION "${PROJECT_VERSION}"
   SOVERSION "0"
   TEST_DIRECTORY_NAME "Testing")
+
+# The Python package: every module wrapped with VTK's own wrapper, importable next to Debian's
+# python3-vtk9 as `rapidanatomy` (see the README for PYTHONPATH from a build tree).
+option(RAPIDANATOMY_WRAP_PYTHON "Build the rapidanatomy Python package" ON)
+if (RAPIDANATOMY_WRAP_PYTHON)
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+  if (TARGET VTK::WrapPython AND TARGET VTK::WrappingPythonCore AND Python3_FOUND)
+    vtk_module_python_default_destination(RAPIDANATOMY_PYTHON_DESTINATION)
+    vtk_module_wrap_python(
+      MODULES ${rapidanatomy_modules}
+      TARGET RapidAnatomy::Python
+      WRAPPED_MODULES rapidanatomy_wrapped_modules
+      INSTALL_HEADERS OFF
+      BUILD_STATIC OFF
+      PYTHON_PACKAGE "rapidanatomy"
+      MODULE_DESTINATION "${RAPIDANATOMY_PYTHON_DESTINATION}"
+      LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+    set(rapidanatomy_python_imports "")
+    foreach (module IN LISTS rapidanatomy_wrapped_modules)
+      get_property(library TARGET "${module}" PROPERTY OUTPUT_NAME)
+      if (NOT library)
+        string(REPLACE "RapidAnatomy::" "RapidAnatomy" library "${module}")
+      endif ()
+      string(APPEND rapidanatomy_python_imports "from .${library} import *\n")
+    endforeach ()
+    file(GENERATE
+      OUTPUT "${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION}/rapidanatomy/__init__.py"
+      CONTENT "\"\"\"RapidAnatomy: patient-specific organ models from CT as VTK filters.\"\"\"\nimport vtkmodules.all  # noqa: F401 (VTK's classes first: ours derive from them)\n${rapidanatomy_python_imports}")
+    install(FILES "${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION}/rapidanatomy/__init__.py"
+      DESTINATION "${RAPIDANATOMY_PYTHON_DESTINATION}/rapidanatomy" COMPONENT python)
+    set(RAPIDANATOMY_HAVE_PYTHON ON)
+    message(STATUS "RapidAnatomy: Python package in ${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION}")
+  else ()
+    set(RAPIDANATOMY_HAVE_PYTHON OFF)
+    message(STATUS "RapidAnatomy: VTK's Python wrapping or Python 3 headers missing; no Python package")
+  endif ()
+endif ()
 
 # A package file for find_package(RapidAnatomy), in the build tree and installed.
 set(rapidanatomy_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/rapidanatomy")

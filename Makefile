@@ -12,7 +12,7 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libvtk9-dev python3-vtk9 libinsighttoolkit5-dev libgdcm-dev libgdcm-tools zlib1g-dev \
   libcgal-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev libgtest-dev tetgen \
   libmeshoptimizer-dev libeigen3-dev libopencv-dev xvfb xauth \
-  libtinygltf-dev gltfpack
+  libtinygltf-dev gltfpack python3-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)

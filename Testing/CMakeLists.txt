@@ -232,3 +232,25 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(ContoursBowel --stderr "wrote 98 contours" --present "${work}/bowel-contours.vtp"
     -- ${ra} contours --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/bowel-contours.vtp")
 endif ()
+
+# Python (issue 7): the rapidanatomy package composed by hand, with the interpreter that has VTK.
+if (RAPIDANATOMY_HAVE_PYTHON)
+  set(ra_python "")
+  foreach (candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+    if (candidate AND NOT ra_python)
+      execute_process(COMMAND "${candidate}" -c "import vtkmodules"
+        RESULT_VARIABLE ra_python_result OUTPUT_QUIET ERROR_QUIET)
+      if (ra_python_result EQUAL 0)
+        set(ra_python "${candidate}")
+      endif ()
+    endif ()
+  endforeach ()
+  if (ra_python)
+    add_test(NAME Python.Pipeline
+      COMMAND "${ra_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_pipeline.py")
+    set_tests_properties(Python.Pipeline PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION};RA_TEST_DATA_DIR=${RAPIDANATOMY_DATA_DIR}")
+  else ()
+    message(STATUS "RapidAnatomy: no Python with VTK (python3-vtk9); Python tests not registered")
+  endif ()
+endif ()
