@@ -12,7 +12,8 @@
 #include "vtkRARealisticScene.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkWindowToImageFilter.h"
+
+#include "RARenderCapture.h"
 
 #include <gtest/gtest.h>
 
@@ -81,18 +82,7 @@ vtkSmartPointer<vtkImageData> Render(const Mode& mode)
   scene->SetShadows(mode.Shadows);
   scene->ResetView();
   scene->MoveLight(-40, 0);
-  vtkNew<vtkRenderWindow> window;
-  window->OffScreenRenderingOn();
-  window->SetMultiSamples(0);
-  window->SetSize(320, 240);
-  window->AddRenderer(scene->GetRenderer());
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  auto image = ratest::Capture(scene->GetRenderer(), 320, 240);
   return image;
 }
 

@@ -13,7 +13,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
-#include "vtkWindowToImageFilter.h"
+
+#include "RARenderCapture.h"
 
 #include <gtest/gtest.h>
 
@@ -36,17 +37,7 @@ vtkSmartPointer<vtkImageData> Render(int shading, bool texture)
   scene->ResetView();
   scene->GetRenderer()->GradientBackgroundOff();
   scene->GetRenderer()->SetBackground(0, 0, 0);
-  vtkNew<vtkRenderWindow> window;
-  window->OffScreenRenderingOn();
-  window->SetSize(300, 300);
-  window->AddRenderer(scene->GetRenderer());
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  auto image = ratest::Capture(scene->GetRenderer(), 300, 300);
   return image;
 }
 
@@ -175,17 +166,7 @@ vtkSmartPointer<vtkImageData> ShadowScene(int filter)
   scene->SetLightPosition(0, 0, 600);
   scene->SetShadows(filter);
   scene->GetShadowPass()->SetFilterRadius(4);
-  vtkNew<vtkRenderWindow> window;
-  window->OffScreenRenderingOn();
-  window->SetSize(400, 400);
-  window->AddRenderer(scene->GetRenderer());
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  auto image = ratest::Capture(scene->GetRenderer(), 400, 400);
   if (const char* dump = getenv("RA_DUMP"))
   {
     vtkNew<vtkPNGWriter> png;
