@@ -133,6 +133,12 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   options.Iterations =
     completed ? std::min(this->ImprovementIterations, 3) : std::max(this->ImprovementIterations, 8);
   this->RemainingBadTriangles = ra::ImproveMesh(editable, options);
+  if (this->RemainingBadTriangles > 0)
+  {
+    // Said, not hidden: the mesh is valid but not all of it is as well shaped as asked.
+    vtkWarningMacro(<< this->RemainingBadTriangles << " triangles remain outside the angle bounds ["
+                    << this->MinimumAngle << ", " << this->MaximumAngle << "] degrees.");
+  }
 
   output->ShallowCopy(ra::ExportTriangleMesh(editable.X, editable.LiveTriangles()));
   vtkNew<vtkDoubleArray> length;
