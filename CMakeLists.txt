@@ -39,7 +39,7 @@ set(RAPIDANATOMY_VTK_COMPONENTS
   FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore ImagingGeneral ImagingStencil
   ImagingMorphological
   IOCore IOXML IOGeometry IOPLY IOLegacy
-  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage RenderingFreeType)
+  RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage RenderingFreeType RenderingAnnotation)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS}
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(ITK 5.2 REQUIRED COMPONENTS

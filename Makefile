@@ -43,8 +43,14 @@ build: configure
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The report's pictures need an X display: Xvfb (installed by deps) stands in on a headless machine.
+REPORT := $(BUILD)/bin/rapid-anatomy report $(DEMO_DIR)/liver $(DEMO_DIR)/gallbladder --output $(DEMO_DIR)/report.html
+
 demo: build
 	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
+	@if [ -z "$$DISPLAY" ] && command -v xvfb-run >/dev/null 2>&1; then \
+	  echo xvfb-run $(REPORT); xvfb-run -a -s "-screen 0 1280x1024x24" $(REPORT); \
+	else echo $(REPORT); $(REPORT); fi
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

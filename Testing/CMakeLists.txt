@@ -12,7 +12,7 @@ function (ra_cli_test name)
 endfunction ()
 
 ra_cli_test(Help --stdout "info" --stdout "contours" -- ${ra} --help)
-foreach (sub IN ITEMS info segment edit view contours phantom surface build demo simplify remesh)
+foreach (sub IN ITEMS info segment edit view report contours phantom surface build demo simplify remesh)
   ra_cli_test(Help.${sub} --stdout "Usage|OPTIONS" -- ${ra} ${sub} --help)
 endforeach ()
 ra_cli_test(NoSubcommand --fail -- ${ra})
@@ -45,6 +45,9 @@ find_program(RA_XVFB_RUN xvfb-run)
 # without a display and for the shadow modes still to come.
 ra_cli_test(Bad.ViewWithoutDisplay --fail --stderr "no X display.*xvfb-run"
   -- env -u DISPLAY ${ra} view "${work}/demo/liver/model.vtp" --screenshot "${work}/view-none.png")
+ra_cli_test(Bad.ReportNotABuild --fail --stderr "no such file .*build folder" --absent "${work}/bad-report.html"
+  -- ${ra} report "${work}/phantom" --output "${work}/bad-report.html")
+set_tests_properties(CLI.Bad.ReportNotABuild PROPERTIES DEPENDS CLI.Phantom)
 ra_cli_test(Bad.ViewEmptyMesh --fail --stderr "no such file|no triangles"
   -- ${ra} view "${work}/no-such-mesh.vtp" --screenshot "${work}/view-none.png")
 set_tests_properties(CLI.Bad.ViewWithoutDisplay PROPERTIES DEPENDS CLI.Demo)
@@ -63,6 +66,16 @@ if (RA_XVFB_RUN)
          --screenshot "${work}/view-shadows-${shadows}.png")
     set_tests_properties(CLI.ViewShadows.${shadows} PROPERTIES DEPENDS CLI.Demo)
   endforeach ()
+  # The report (issue 7): one self-contained page; its table has a row per stage, its images
+  # decode (checked by Testing/check-report.py).
+  ra_cli_test(ReportDemo --json "d['rows'] == 12 and d['pictures']"
+    --present "${work}/demo-report.html"
+    -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} report "${work}/demo/liver"
+       "${work}/demo/gallbladder" --output "${work}/demo-report.html")
+  set_tests_properties(CLI.ReportDemo PROPERTIES DEPENDS CLI.Demo)
+  add_test(NAME CLI.ReportDemoReads
+    COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/check-report.py" "${work}/demo-report.html" 12 4)
+  set_tests_properties(CLI.ReportDemoReads PROPERTIES DEPENDS CLI.ReportDemo LABELS cli)
   ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture'] and d['shadows'] == 'jittered'"
     -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
        --max-detail --size 320 240 --frames 12)

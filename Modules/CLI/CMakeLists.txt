@@ -11,7 +11,8 @@ add_executable(rapid-anatomy
   RACommandSegment.cxx
   RACommandEdit.cxx
   RACommandExport.cxx
-  RACommandView.cxx)
+  RACommandView.cxx
+  RACommandReport.cxx)
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
@@ -24,6 +25,8 @@ target_link_libraries(rapid-anatomy PRIVATE
   VTK::RenderingCore
   VTK::RenderingOpenGL2
   VTK::RenderingFreeType
+  VTK::RenderingAnnotation
+  VTK::IOCore
   VTK::IOImage
   VTK::IOXML
   VTK::IOGeometry

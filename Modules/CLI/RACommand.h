@@ -209,6 +209,7 @@ void AddRemeshCommand(CLI::App& app);
 void AddSegmentCommand(CLI::App& app);
 void AddEditCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 }
 
 #endif

@@ -62,6 +62,7 @@ int main(int argc, char** argv)
   ra::AddSegmentCommand(app);
   ra::AddEditCommand(app);
   ra::AddViewCommand(app);
+  ra::AddReportCommand(app);
   ra::AddContoursCommand(app);
   ra::AddPhantomCommand(app);
   ra::AddSurfaceCommand(app);

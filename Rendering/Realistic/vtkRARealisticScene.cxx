@@ -237,7 +237,8 @@ void vtkRARealisticScene::AddOrgan(vtkPolyData* mesh, const char* organ)
   vtkNew<vtkRAOrganTextureSource> textures;
   textures->SetOrgan(organ ? organ : "generic");
   textures->Update();
-  o->Color = MakeTexture(textures->GetColorOutput(), true);
+  // The texture holds display colours, like the material colour: no sRGB decoding.
+  o->Color = MakeTexture(textures->GetColorOutput(), false);
   o->Normal = MakeTexture(textures->GetNormalOutput(), false);
   vtkRAOrganTextureSource::GetOrganColor(organ, o->BaseColor);
   o->Mapper->SetInputData(o->Mesh);
@@ -339,12 +340,13 @@ void vtkRARealisticScene::ResetView()
   camera->SetPosition(d.Centre[0], d.Centre[1] - 3 * size, d.Centre[2]);
   camera->SetViewUp(0, 0, 1);
   d.Renderer->ResetCamera();
-  // The light above and to the side of the camera.
   d.Radius = 0.5 *
     std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  d.Light->SetPosition(d.Centre[0] + 1.2 * size, d.Centre[1] - 2 * size, d.Centre[2] + 1.5 * size);
+  // Near the viewer, a little to the side and above: the organs' front is lit and their shadows
+  // fall mostly behind them, as an operating light does.
+  d.Light->SetPosition(d.Centre[0] + 0.6 * size, d.Centre[1] - 2.5 * size, d.Centre[2] + 1.2 * size);
   d.AimLight();
 }
 
