@@ -2,6 +2,7 @@
 // self-contained HTML page (images embedded), readable offline.
 #include "RACommand.h"
 
+#include "vtkActor.h"
 #include "vtkBase64Utilities.h"
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
@@ -17,7 +18,6 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
-#include "vtkActor.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVersion.h"
 #include "vtkWindowToImageFilter.h"
@@ -45,11 +45,20 @@ std::string Escape(const std::string& text)
   {
     switch (c)
     {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -173,8 +182,8 @@ std::string HistogramSVG(const nlohmann::json& bins)
     const double bh = v > 0 ? std::max(1.0, h * v / most) : 0.0;
     const bool bad = i < 3 || i >= 12; // outside [30, 120] degrees
     s << "<rect x='" << 12 * i << "' y='" << h - bh << "' width='11' height='" << bh << "' fill='"
-      << (bad ? "#c0392b" : "#2e86c1") << "'><title>" << 10 * i << "-" << 10 * (i + 1) << "°: "
-      << v << "</title></rect>";
+      << (bad ? "#c0392b" : "#2e86c1") << "'><title>" << 10 * i << "-" << 10 * (i + 1) << "°: " << v
+      << "</title></rect>";
   }
   s << "<text x='0' y='" << h + 12 << "' font-size='10'>0°</text><text x='" << w - 24 << "' y='"
     << h + 12 << "' font-size='10'>180°</text></svg>";
@@ -259,7 +268,8 @@ void AddReportCommand(CLI::App& app)
         {
           throw CommandError(path + ": not a build report");
         }
-        const std::string organ = report.value("organ", std::filesystem::path(dir).filename().string());
+        const std::string organ =
+          report.value("organ", std::filesystem::path(dir).filename().string());
         for (const auto& stage : report["stages"])
         {
           table << "<tr><td>" << Escape(organ) << "</td><td>" << Escape(stage.value("name", ""))
@@ -278,8 +288,8 @@ void AddReportCommand(CLI::App& app)
         {
           if (stage.contains("angle_histogram_10deg"))
           {
-            sections << "<figure>" << HistogramSVG(stage["angle_histogram_10deg"])
-                     << "<figcaption>" << Escape(stage.value("name", "")) << "</figcaption></figure>";
+            sections << "<figure>" << HistogramSVG(stage["angle_histogram_10deg"]) << "<figcaption>"
+                     << Escape(stage.value("name", "")) << "</figcaption></figure>";
           }
         }
         sections << "</div>";
@@ -292,7 +302,8 @@ void AddReportCommand(CLI::App& app)
           if (std::filesystem::exists(dir + "/surface_initial.vtp"))
           {
             double largest = 0;
-            const std::string map = DistancePicture(model, ReadMesh(dir + "/surface_initial.vtp"), largest);
+            const std::string map =
+              DistancePicture(model, ReadMesh(dir + "/surface_initial.vtp"), largest);
             sections << "<figure><img alt='" << Escape(organ) << " distance map' src='" << map
                      << "'><figcaption>distance to the reconstructed surface (largest "
                      << Number(largest, 2) << " mm)</figcaption></figure>";
@@ -328,10 +339,9 @@ void AddReportCommand(CLI::App& app)
       {
         throw CommandError(*output + ": " + error);
       }
-      std::cout << nlohmann::json{ { "report", *output }, { "rows", rows },
-                     { "pictures", pictures } }
-                     .dump(2)
-                << std::endl;
+      std::cout << nlohmann::json{
+        { "report", *output }, { "rows", rows }, { "pictures", pictures }
+      }.dump(2) << std::endl;
     });
 }
 }
