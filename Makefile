@@ -14,15 +14,24 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libmeshoptimizer-dev libeigen3-dev libopencv-dev xvfb xauth \
   libtinygltf-dev gltfpack python3-dev
 
+# Only the tests need these: a headless browser opens the HTML report.
+TEST_PACKAGES := chromium
+
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 
-.PHONY: all deps configure build test demo install format clean
+.PHONY: all deps test-deps install-packages configure build test demo install format clean
 
 all: build
 
 deps:
-	@missing=""; for p in $(PACKAGES); do \
+	@$(MAKE) --no-print-directory install-packages LIST="$(PACKAGES)"
+
+test-deps:
+	@$(MAKE) --no-print-directory install-packages LIST="$(TEST_PACKAGES)"
+
+install-packages:
+	@missing=""; for p in $(LIST); do \
 	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -40,7 +49,7 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: test-deps build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The report's pictures need an X display: Xvfb (installed by deps) stands in on a headless machine.

@@ -76,6 +76,13 @@ if (RA_XVFB_RUN)
   add_test(NAME CLI.ReportDemoReads
     COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/check-report.py" "${work}/demo-report.html" 12 4)
   set_tests_properties(CLI.ReportDemoReads PROPERTIES DEPENDS CLI.ReportDemo LABELS cli)
+  find_program(RA_CHROMIUM NAMES chromium chromium-browser)
+  if (RA_CHROMIUM)
+    add_test(NAME CLI.ReportOpensInChromium
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/chromium-check.sh" "${RA_CHROMIUM}"
+        "${work}/demo-report.html" 12 4)
+    set_tests_properties(CLI.ReportOpensInChromium PROPERTIES DEPENDS CLI.ReportDemo LABELS cli)
+  endif ()
   ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture'] and d['shadows'] == 'jittered'"
     -- ${RA_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
        --max-detail --size 320 240 --frames 12)

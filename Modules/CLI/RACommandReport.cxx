@@ -312,19 +312,25 @@ void AddReportCommand(CLI::App& app)
         sections << "</section>\n";
       }
       std::ostringstream html;
-      html << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>RapidAnatomy "
-              "report</title><style>body{font-family:sans-serif;margin:2em;color:#222}"
-              "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;"
-              "text-align:right}td:first-child,td:nth-child(2){text-align:left}"
-              "figure{display:inline-block;margin:0 1em 1em 0}.histograms figure{margin:0 .5em 0 0}"
-              "figcaption{font-size:.8em;color:#555}</style></head><body>\n"
-           << "<h1>RapidAnatomy report</h1>\n<p class='machine'>Machine: " << Escape(Machine())
-           << "</p>\n<table id='stages'><thead><tr><th>organ</th><th>stage</th><th>seconds</th>"
-              "<th>vertices</th><th>faces</th><th>min angle °</th><th>max angle °</th>"
-              "<th>watertight</th><th>self-intersections</th></tr></thead><tbody>\n"
-           << table.str() << "</tbody></table>\n"
-           << "<p>Histograms: corner angles in 10° bins, red outside [30°, 120°].</p>\n"
-           << sections.str() << "</body></html>\n";
+      html
+        << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>RapidAnatomy "
+           "report</title><style>body{font-family:sans-serif;margin:2em;color:#222}"
+           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;"
+           "text-align:right}td:first-child,td:nth-child(2){text-align:left}"
+           "figure{display:inline-block;margin:0 1em 1em 0}.histograms figure{margin:0 .5em 0 0}"
+           "figcaption{font-size:.8em;color:#555}</style></head><body>\n"
+        << "<h1>RapidAnatomy report</h1>\n<p class='machine'>Machine: " << Escape(Machine())
+        << "</p>\n<table id='stages'><thead><tr><th>organ</th><th>stage</th><th>seconds</th>"
+           "<th>vertices</th><th>faces</th><th>min angle °</th><th>max angle °</th>"
+           "<th>watertight</th><th>self-intersections</th></tr></thead><tbody>\n"
+        << table.str() << "</tbody></table>\n"
+        << "<p>Histograms: corner angles in 10° bins, red outside [30°, 120°].</p>\n"
+        << sections.str()
+        // For readers that check the page (a headless browser test): how many images decoded.
+        << "<script>window.addEventListener('load',function(){var n=0;"
+           "document.querySelectorAll('img').forEach(function(i){if(i.complete&&i.naturalWidth>0)"
+           "n++;});document.body.setAttribute('data-images-decoded',n);});</script>\n"
+        << "</body></html>\n";
       vtkRAAtomicFile file(*output);
       {
         std::ofstream out(file.GetTemporaryPath(), std::ios::binary);
