@@ -34,7 +34,7 @@ namespace
 {
 constexpr double Ambient = 0.15, Diffuse = 0.85, Specular = 0.25, SpecularPower = 30;
 
-vtkSmartPointer<vtkTexture> MakeTexture(vtkImageData* image, bool color)
+vtkSmartPointer<vtkTexture> MakeTexture(vtkImageData* image, bool color, double anisotropy)
 {
   auto copy = vtkSmartPointer<vtkImageData>::New();
   copy->DeepCopy(image);
@@ -43,6 +43,7 @@ vtkSmartPointer<vtkTexture> MakeTexture(vtkImageData* image, bool color)
   texture->RepeatOn();
   texture->InterpolateOn();
   texture->MipmapOn();
+  texture->SetMaximumAnisotropicFiltering(static_cast<float>(anisotropy));
   texture->SetUseSRGBColorSpace(color);
   return texture;
 }
@@ -65,6 +66,7 @@ struct vtkRARealisticScene::Internals
   vtkNew<vtkCallbackCommand> BeforeRender;
   int Shading = Phong;
   int Shadows = NoShadows;
+  double Anisotropy = 1;
   vtkNew<vtkRAShadowMapPass> ShadowPass;
   vtkNew<vtkCameraPass> CameraPass;
   double Radius = 1;
@@ -238,8 +240,8 @@ void vtkRARealisticScene::AddOrgan(vtkPolyData* mesh, const char* organ)
   textures->SetOrgan(organ ? organ : "generic");
   textures->Update();
   // The texture holds display colours, like the material colour: no sRGB decoding.
-  o->Color = MakeTexture(textures->GetColorOutput(), false);
-  o->Normal = MakeTexture(textures->GetNormalOutput(), false);
+  o->Color = MakeTexture(textures->GetColorOutput(), false, d.Anisotropy);
+  o->Normal = MakeTexture(textures->GetNormalOutput(), false, d.Anisotropy);
   vtkRAOrganTextureSource::GetOrganColor(organ, o->BaseColor);
   o->Mapper->SetInputData(o->Mesh);
   o->Actor->SetMapper(o->Mapper);
@@ -287,6 +289,23 @@ void vtkRARealisticScene::SetShadows(int filter)
     d.Renderer->SetPass(d.CameraPass);
   }
   this->Modified();
+}
+
+void vtkRARealisticScene::SetTextureAnisotropy(double anisotropy)
+{
+  Internals& d = *this->Impl;
+  d.Anisotropy = std::max(1.0, anisotropy);
+  for (auto& organ : d.Organs)
+  {
+    organ->Color->SetMaximumAnisotropicFiltering(static_cast<float>(d.Anisotropy));
+    organ->Normal->SetMaximumAnisotropicFiltering(static_cast<float>(d.Anisotropy));
+  }
+  this->Modified();
+}
+
+double vtkRARealisticScene::GetTextureAnisotropy() const
+{
+  return this->Impl->Anisotropy;
 }
 
 int vtkRARealisticScene::GetShadows() const
@@ -346,7 +365,8 @@ void vtkRARealisticScene::ResetView()
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   // Near the viewer, a little to the side and above: the organs' front is lit and their shadows
   // fall mostly behind them, as an operating light does.
-  d.Light->SetPosition(d.Centre[0] + 0.6 * size, d.Centre[1] - 2.5 * size, d.Centre[2] + 1.2 * size);
+  d.Light->SetPosition(
+    d.Centre[0] + 0.6 * size, d.Centre[1] - 2.5 * size, d.Centre[2] + 1.2 * size);
   d.AimLight();
 }
 

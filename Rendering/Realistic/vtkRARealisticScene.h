@@ -72,6 +72,14 @@ public:
   int GetShadows() const;
   ///@}
 
+  ///@{
+  /// Anisotropic filtering of the textures (1: trilinear mipmaps only). Default 1: VTK's 4 costs
+  /// a software renderer twice the frame time for little gain on organ-sized textures; raise it
+  /// on a GPU.
+  void SetTextureAnisotropy(double anisotropy);
+  double GetTextureAnisotropy() const;
+  ///@}
+
   /// The shadow pass, for its map size, radius and bias.
   vtkRAShadowMapPass* GetShadowPass() const;
 

@@ -57,7 +57,8 @@ public:
   ///@}
 
   ///@{
-  /// Taps of the jittered filter (at most 32). Default 16.
+  /// Taps of the jittered filter (at most 32). Default 8: with the per-pixel rotation, the noise
+  /// of 8 taps reads as a soft edge, at half the cost of 16.
   vtkSetClampMacro(JitteredTaps, int, 1, 32);
   vtkGetMacro(JitteredTaps, int);
   ///@}
@@ -92,7 +93,7 @@ protected:
   int Filter = Jittered;
   double FilterRadius = 6.0;
   int BoxSize = 4;
-  int JitteredTaps = 16;
+  int JitteredTaps = 8;
   double DepthBias = 0.002;
 
 private:

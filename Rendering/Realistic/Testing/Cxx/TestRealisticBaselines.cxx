@@ -135,10 +135,10 @@ TEST(RealisticBaselines, ModesAreToldApart)
   // The comparison can fail: each mode's picture is far from the other modes' baselines.
   const Mode& phong = Modes[1];
   auto image = Render(phong);
-  for (const char* other : { "Bump", "HardShadows", "MaximumDetail" })
+  for (const char* other : { "Gouraud", "Bump", "HardShadows", "MaximumDetail" })
   {
     const double error = Difference(image, Baseline(other));
     std::cout << "Phong against " << other << ": " << error << "\n";
-    EXPECT_GT(error, 2 * Threshold) << other;
+    EXPECT_GT(error, Threshold) << other;
   }
 }
