@@ -237,29 +237,24 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
       TINYGLTF_TYPE_SCALAR,
       indices.size());
-    const int target = TINYGLTF_TARGET_ARRAY_BUFFER;
-    primitive.attributes["POSITION"] = AddAccessor(model,
-      AddView(model, positions.data(), positions.size() * 4, target),
-      TINYGLTF_COMPONENT_TYPE_FLOAT,
-      TINYGLTF_TYPE_VEC3,
-      n,
-      lo,
-      hi);
-    primitive.attributes["NORMAL"] = AddAccessor(model,
-      AddView(model, normals.data(), normals.size() * 4, target),
-      TINYGLTF_COMPONENT_TYPE_FLOAT,
-      TINYGLTF_TYPE_VEC3,
-      n);
-    primitive.attributes["TEXCOORD_0"] = AddAccessor(model,
-      AddView(model, uvs.data(), uvs.size() * 4, target),
-      TINYGLTF_COMPONENT_TYPE_FLOAT,
-      TINYGLTF_TYPE_VEC2,
-      n);
-    primitive.attributes["TANGENT"] = AddAccessor(model,
-      AddView(model, tangents.data(), tangents.size() * 4, target),
-      TINYGLTF_COMPONENT_TYPE_FLOAT,
-      TINYGLTF_TYPE_VEC4,
-      n);
+    // Vertex attributes: float arrays, one buffer view each.
+    auto attribute = [&](const std::vector<float>& values,
+                       int type,
+                       std::vector<double> min = {},
+                       std::vector<double> max = {})
+    {
+      return AddAccessor(model,
+        AddView(model, values.data(), values.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+        TINYGLTF_COMPONENT_TYPE_FLOAT,
+        type,
+        n,
+        std::move(min),
+        std::move(max));
+    };
+    primitive.attributes["POSITION"] = attribute(positions, TINYGLTF_TYPE_VEC3, lo, hi);
+    primitive.attributes["NORMAL"] = attribute(normals, TINYGLTF_TYPE_VEC3);
+    primitive.attributes["TEXCOORD_0"] = attribute(uvs, TINYGLTF_TYPE_VEC2);
+    primitive.attributes["TANGENT"] = attribute(tangents, TINYGLTF_TYPE_VEC4);
 
     tinygltf::Material material;
     material.name = organ.Name;
