@@ -190,9 +190,10 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   }
   // The same checks as the other filters, with the initial segmentation's first voxel of organ as
   // the seed.
-  Mask start(FromImage(initial).G, 0);
+  Mask start;
   {
     const Scalar values = FromImage(initial);
+    start = Mask(values.G, 0);
     for (std::size_t n = 0; n < start.V.size(); ++n)
     {
       start.V[n] = values.V[n] != 0 ? 1 : 0;

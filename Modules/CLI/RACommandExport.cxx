@@ -15,23 +15,6 @@ namespace ra
 {
 namespace
 {
-/// The look an organ name asks for ("Liver", "liver_ct" -> liver).
-std::string LookName(std::string name)
-{
-  std::transform(name.begin(),
-    name.end(),
-    name.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* organ : { "liver", "gallbladder" })
-  {
-    if (name.find(organ) != std::string::npos)
-    {
-      return organ;
-    }
-  }
-  return "generic";
-}
-
 /// A file-name-safe organ name.
 std::string NodeName(const std::string& name)
 {
@@ -49,7 +32,7 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std
   vtkNew<vtkRASurfaceTexturing> texturing;
   texturing->SetInputData(mesh);
   Execute(texturing, "texture coordinates", name);
-  const std::string look = LookName(name);
+  const std::string look = vtkRAOrganTextureSource::GetLookName(name.c_str());
   vtkNew<vtkRAOrganTextureSource> textures;
   textures->SetOrgan(look.c_str());
   textures->Update();

@@ -43,24 +43,6 @@ struct ViewOptions
   int Frames = 0;
 };
 
-std::string OrganOf(const std::string& path)
-{
-  std::string name = std::filesystem::path(path).parent_path().filename().string() + "/" +
-    std::filesystem::path(path).filename().string();
-  std::transform(name.begin(),
-    name.end(),
-    name.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* organ : { "liver", "gallbladder" })
-  {
-    if (name.find(organ) != std::string::npos)
-    {
-      return organ;
-    }
-  }
-  return "generic";
-}
-
 int ShadingOf(const std::string& name)
 {
   return name == "gouraud"
@@ -174,7 +156,9 @@ void AddViewCommand(CLI::App& app)
         {
           throw CommandError(path + ": the mesh has no triangles to show");
         }
-        scene->AddOrgan(mesh, OrganOf(path).c_str());
+        // The look comes from the file's folder and name ("liver/model.vtp").
+        const std::filesystem::path file(path);
+        scene->AddOrgan(mesh, (file.parent_path().filename() / file.filename()).string().c_str());
       }
       scene->SetShading(o->MaximumDetail ? vtkRARealisticScene::Bump : ShadingOf(o->Shading));
       scene->SetTexturing(o->Texture || o->MaximumDetail);

@@ -9,6 +9,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -32,11 +33,17 @@ const Look Looks[] = {
   { "generic", { 0.80, 0.50, 0.46 }, 0.25, 0.3, 4 },
 };
 
-const Look& LookOf(const std::string& organ)
+/// The look a name asks for: the first organ it mentions, case-insensitively ("Liver",
+/// "ts-liver/model.vtp" -> liver), else the generic tissue.
+const Look& LookOf(std::string organ)
 {
+  std::transform(organ.begin(),
+    organ.end(),
+    organ.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   for (const Look& look : Looks)
   {
-    if (organ == look.Organ)
+    if (organ.find(look.Organ) != std::string::npos)
     {
       return look;
     }
@@ -79,6 +86,11 @@ void vtkRAOrganTextureSource::GetOrganColor(const char* organ, double rgb[3])
 {
   const Look& look = LookOf(organ ? organ : "");
   std::copy(look.Color, look.Color + 3, rgb);
+}
+
+const char* vtkRAOrganTextureSource::GetLookName(const char* name)
+{
+  return LookOf(name ? name : "").Organ;
 }
 
 vtkImageData* vtkRAOrganTextureSource::GetColorOutput()

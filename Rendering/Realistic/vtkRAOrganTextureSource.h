@@ -26,7 +26,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The organ whose look is made. Default "generic".
+  /// The organ whose look is made (any name; see GetLookName). Default "generic".
   vtkSetStdStringFromCharMacro(Organ);
   vtkGetCharFromStdStringMacro(Organ);
   ///@}
@@ -48,6 +48,10 @@ public:
   vtkSetClampMacro(BumpDepth, double, 0.0, 20.0);
   vtkGetMacro(BumpDepth, double);
   ///@}
+
+  /// The look a name asks for: "liver" or "gallbladder" when the name mentions one
+  /// (case-insensitive, so file names and ROI names work), else "generic".
+  static const char* GetLookName(const char* name);
 
   /// The organ's base colour (sRGB in [0, 1]), also used without a texture.
   static void GetOrganColor(const char* organ, double rgb[3]);

@@ -41,7 +41,8 @@ public:
     Bump = 2
   };
 
-  /// Adds an organ; \a organ picks its look ("liver", "gallbladder", else generic).
+  /// Adds an organ; \a organ (any name or file name mentioning "liver" or "gallbladder", else
+  /// generic tissue) picks its look.
   void AddOrgan(vtkPolyData* mesh, const char* organ);
 
   ///@{

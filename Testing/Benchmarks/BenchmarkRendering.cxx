@@ -39,17 +39,6 @@ double FramesPerSecond(vtkRenderer* renderer, int frames, int width, int height)
   return frames / seconds;
 }
 
-std::string OrganOf(const std::string& path)
-{
-  for (const char* organ : { "liver", "gallbladder" })
-  {
-    if (path.find(organ) != std::string::npos)
-    {
-      return organ;
-    }
-  }
-  return "generic";
-}
 }
 
 int main(int argc, char* argv[])
@@ -146,7 +135,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkRARealisticScene> scene;
     for (std::size_t i = 0; i < meshes.size(); ++i)
     {
-      scene->AddOrgan(meshes[i], OrganOf(paths[i]).c_str());
+      scene->AddOrgan(meshes[i], paths[i].c_str()); // the look from the file name
     }
     scene->SetShading(mode.Shading);
     scene->SetTexturing(mode.Texture);

@@ -84,6 +84,11 @@ TEST(Realistic, TexturesAreSeededAndTile)
     EXPECT_LT(MeanStep(t, 127, 0), 2.0 * MeanStep(t, 63, 64) + 1.0)
       << (normal ? "normal" : "color");
   }
+  // Names pick looks the way users name files and ROIs.
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("ts-liver/model.vtp"), "liver");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Gallbladder_planCT"), "gallbladder");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Stomach_duo_planCT"), "generic");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName(nullptr), "generic");
   // Liver and gallbladder look different.
   double liver[3], gallbladder[3];
   vtkRAOrganTextureSource::GetOrganColor("liver", liver);
