@@ -42,16 +42,9 @@ set(RAPIDANATOMY_VTK_COMPONENTS
   RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets FiltersTexture IOImage RenderingFreeType RenderingAnnotation)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${RAPIDANATOMY_VTK_COMPONENTS}
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
-find_package(ITK 5.2 REQUIRED COMPONENTS
-  ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta ITKSmoothing ITKDistanceMap)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ml)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(TinyGLTF REQUIRED)
-find_package(GDCM REQUIRED)
-find_package(ZLIB REQUIRED)
-find_package(CGAL 5.5 REQUIRED)
+# The filter modules' own dependencies, shared with the ParaView plugin's separate build.
+include(cmake/RapidAnatomyDependencies.cmake)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 if (BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(cmake/RapidAnatomyTesting.cmake)
@@ -120,6 +113,36 @@ configure_file(cmake/RapidAnatomyConfig.cmake.in
   "${CMAKE_BINARY_DIR}/${rapidanatomy_cmake_dir}/RapidAnatomyConfig.cmake" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${rapidanatomy_cmake_dir}/RapidAnatomyConfig.cmake"
   DESTINATION "${rapidanatomy_cmake_dir}")
+
+# The ParaView plugin (Modules/ParaView): the filter modules once more against ParaView's own VTK,
+# so a separate project, built here as an external project. `make test` switches it on.
+option(RAPIDANATOMY_PARAVIEW_PLUGIN "Build the ParaView plugin (needs Debian's paraview-dev)" OFF)
+set(RAPIDANATOMY_PARAVIEW_PYTHON_ROOT "" CACHE PATH
+  "Where python3-paraview is unpacked (dpkg-deb -x) when it cannot be installed beside python3-vtk9")
+if (RAPIDANATOMY_PARAVIEW_PLUGIN)
+  include(ExternalProject)
+  set(RAPIDANATOMY_PARAVIEW_PLUGIN_DIR "${CMAKE_BINARY_DIR}/paraview-plugin")
+  ExternalProject_Add(RapidAnatomyParaViewPlugin
+    SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Modules/ParaView"
+    BINARY_DIR "${RAPIDANATOMY_PARAVIEW_PLUGIN_DIR}"
+    CMAKE_ARGS
+      "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+      "-DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}"
+      "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+      "-DRAPIDANATOMY_PARAVIEW_PYTHON_ROOT=${RAPIDANATOMY_PARAVIEW_PYTHON_ROOT}"
+    INSTALL_COMMAND ""
+    # Its sources are the filter modules': let its own build decide what is out of date.
+    BUILD_ALWAYS ON
+    USES_TERMINAL_BUILD OFF)
+  find_program(RAPIDANATOMY_PVPYTHON pvpython
+    HINTS "${RAPIDANATOMY_PARAVIEW_PYTHON_ROOT}/usr/bin" NO_DEFAULT_PATH)
+  find_program(RAPIDANATOMY_PVPYTHON pvpython)
+  if (NOT RAPIDANATOMY_PVPYTHON)
+    message(FATAL_ERROR "RapidAnatomy: RAPIDANATOMY_PARAVIEW_PLUGIN is on but there is no pvpython "
+      "(python3-paraview, installed or unpacked in RAPIDANATOMY_PARAVIEW_PYTHON_ROOT) to test it")
+  endif ()
+  message(STATUS "RapidAnatomy: ParaView plugin in ${RAPIDANATOMY_PARAVIEW_PLUGIN_DIR}, tested with ${RAPIDANATOMY_PVPYTHON}")
+endif ()
 
 add_subdirectory(Modules)
 if (BUILD_TESTING)

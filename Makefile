@@ -14,8 +14,13 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libmeshoptimizer-dev libeigen3-dev libopencv-dev xvfb xauth \
   libtinygltf-dev gltfpack python3-dev
 
-# Only the tests need these: a headless browser opens the HTML report.
-TEST_PACKAGES := chromium
+# Only the tests need these: a headless browser opens the HTML report; ParaView builds and runs
+# the plugin.
+TEST_PACKAGES := chromium paraview paraview-dev
+
+# pvpython comes in python3-paraview, which conflicts with python3-vtk9 (both ship `vtkmodules`)
+# and so with libvtk9-dev: it is unpacked into the build tree instead of installed.
+PARAVIEW_PYTHON := $(BUILD)/paraview-python
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
@@ -29,6 +34,16 @@ deps:
 
 test-deps:
 	@$(MAKE) --no-print-directory install-packages LIST="$(TEST_PACKAGES)"
+	@if [ ! -x $(PARAVIEW_PYTHON)/usr/bin/pvpython ]; then \
+	  echo "Unpacking python3-paraview (pvpython) into $(PARAVIEW_PYTHON)"; \
+	  rm -rf $(PARAVIEW_PYTHON).part && mkdir -p $(PARAVIEW_PYTHON).part && \
+	  version=$$(dpkg-query -W -f='$${Version}' paraview) && \
+	  (cd $(PARAVIEW_PYTHON).part && { apt-get download -qq "python3-paraview=$$version" || \
+	    { $(SUDO) apt-get update -qq && apt-get download -qq "python3-paraview=$$version"; }; }) && \
+	  dpkg-deb -x $(PARAVIEW_PYTHON).part/python3-paraview_*.deb $(PARAVIEW_PYTHON).part/root && \
+	  rm -rf $(PARAVIEW_PYTHON) && mv $(PARAVIEW_PYTHON).part/root $(PARAVIEW_PYTHON) && \
+	  rm -rf $(PARAVIEW_PYTHON).part; \
+	fi
 
 install-packages:
 	@missing=""; for p in $(LIST); do \
@@ -49,7 +64,11 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: test-deps build
+# The tests build the ParaView plugin too (a second build of the filter modules, against
+# ParaView's VTK).
+test: test-deps configure
+	cmake $(BUILD) -DRAPIDANATOMY_PARAVIEW_PLUGIN=ON -DRAPIDANATOMY_PARAVIEW_PYTHON_ROOT=$(abspath $(PARAVIEW_PYTHON))
+	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The report's pictures need an X display: Xvfb (installed by deps) stands in on a headless machine.

@@ -274,3 +274,18 @@ if (RAPIDANATOMY_HAVE_PYTHON)
     message(STATUS "RapidAnatomy: no Python with VTK (python3-vtk9); Python tests not registered")
   endif ()
 endif ()
+
+# ParaView (issue 7): the plugin loaded by pvpython, its proxies checked against the classes, the
+# chain built from them on the phantom and, with data, on the TotalSegmentator liver.
+if (RAPIDANATOMY_PARAVIEW_PLUGIN)
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  add_test(NAME ParaView.Pipeline
+    COMMAND "${RAPIDANATOMY_PVPYTHON}"
+      "${CMAKE_SOURCE_DIR}/Modules/ParaView/Testing/test_paraview_pipeline.py"
+      --plugin "${RAPIDANATOMY_PARAVIEW_PLUGIN_DIR}"
+      --data "$<$<BOOL:${RAPIDANATOMY_HAVE_DATA}>:${RAPIDANATOMY_DATA_DIR}>"
+      --output "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  # ParaView reports a proxy's XML mistakes (unknown domains, commands) as logged errors only.
+  set_tests_properties(ParaView.Pipeline PROPERTIES LABELS paraview
+    FAIL_REGULAR_EXPRESSION "ERR\\|")
+endif ()

@@ -295,6 +295,8 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
   addField("Genus", this->Genus);
   addField("Volume", this->Volume);
   addField("Area", this->Area);
+  addField("MeanDistance", this->MeanDistance);
+  addField("HausdorffDistance", this->HausdorffDistance);
   return 1;
 }
 

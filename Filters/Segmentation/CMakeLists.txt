@@ -1,8 +1,8 @@
 # The organ presets are compiled in: the library needs no resource file at run time.
-file(READ "${CMAKE_SOURCE_DIR}/Resources/organ-presets.json" RA_ORGAN_PRESETS_JSON)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/../../Resources/organ-presets.json" RA_ORGAN_PRESETS_JSON)
 configure_file(vtkRAOrganPresetTable.h.in "${CMAKE_CURRENT_BINARY_DIR}/vtkRAOrganPresetTable.h" @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  "${CMAKE_SOURCE_DIR}/Resources/organ-presets.json")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../Resources/organ-presets.json")
 
 vtk_module_add_module(RapidAnatomy::FiltersSegmentation
   CLASSES vtkRAOrganPreset vtkRAMixtureOfGaussiansSegmentation vtkRAPropagationLearningSegmentation

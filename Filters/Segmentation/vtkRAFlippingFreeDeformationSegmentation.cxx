@@ -1,6 +1,7 @@
 #include "vtkRAFlippingFreeDeformationSegmentation.h"
 
 #include "RASeedCheck.h"
+#include "RASliceRaster.h"
 #include "RAVolume.h"
 #include "vtkRALabelMapToContours.h"
 #include "vtkRAMeshQuality.h"
@@ -13,15 +14,12 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkImageStencilToImage.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataToImageStencil.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -545,51 +543,25 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   vtkSmartPointer<vtkPolyData> surface = MakePolyData(x, triangles);
   surfaceOut->ShallowCopy(surface);
 
-  // The interior on the CT's grid. The stencil works on axis-aligned grids, so the surface is
-  // taken into the image's frame (origin kept, direction undone) first.
-  vtkMatrix3x3* direction = ct->GetDirectionMatrix();
-  const double* origin = ct->GetOrigin();
+  // The interior on the CT's grid: the surface in the box's continuous voxel coordinates
+  // (direction, origin, spacing and extent undone), filled slice by slice.
+  const int* extent = ct->GetExtent();
   std::vector<Vec> local(nv);
   for (int i = 0; i < nv; ++i)
   {
-    const Vec d = Sub(x[i], Vec{ origin[0], origin[1], origin[2] });
-    for (int r = 0; r < 3; ++r)
+    ct->TransformPhysicalPointToContinuousIndex(x[i].data(), local[i].data());
+    for (int a = 0; a < 3; ++a)
     {
-      local[i][r] = origin[r];
-      for (int c = 0; c < 3; ++c)
-      {
-        local[i][r] += direction->GetElement(c, r) * d[c];
-      }
+      local[i][a] -= extent[2 * a] + box.Lo[a];
     }
   }
-  vtkNew<vtkPolyDataToImageStencil> stencil;
-  stencil->SetInputData(MakePolyData(local, triangles));
-  stencil->SetOutputOrigin(ct->GetOrigin());
-  stencil->SetOutputSpacing(ct->GetSpacing());
-  const int* extent = ct->GetExtent();
-  const int boxExtent[6] = { extent[0] + box.Lo[0],
-    extent[0] + box.Hi[0],
-    extent[2] + box.Lo[1],
-    extent[2] + box.Hi[1],
-    extent[4] + box.Lo[2],
-    extent[4] + box.Hi[2] };
-  stencil->SetOutputWholeExtent(boxExtent);
-  vtkNew<vtkImageStencilToImage> image;
-  image->SetInputConnection(stencil->GetOutputPort());
-  image->SetInsideValue(1);
-  image->SetOutsideValue(0);
-  image->SetOutputScalarTypeToUnsignedChar();
-  image->Update();
+  Mask inside(
+    Grid{ { box.Hi[0] - box.Lo[0] + 1, box.Hi[1] - box.Lo[1] + 1, box.Hi[2] - box.Lo[2] + 1 },
+      g.Spacing },
+    0);
+  RasterizeClosedSurface(local, triangles, inside.G.Dims, inside.V);
   Mask result(g, 0);
-  {
-    const Scalar values = FromImage(image->GetOutput());
-    Mask inside(values.G, 0);
-    for (std::size_t n = 0; n < inside.V.size(); ++n)
-    {
-      inside.V[n] = values.V[n] != 0 ? 1 : 0;
-    }
-    Paste(inside, box, result);
-  }
+  Paste(inside, box, result);
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, labelsOut);
   this->UpdateProgress(1.0);
