@@ -244,9 +244,17 @@ if (RAPIDANATOMY_HAVE_DATA)
         "${work}/tetgen-liver")
     set_tests_properties(CLI.TetgenAcceptsLiver PROPERTIES DEPENDS CLI.BuildLiver LABELS cli)
   endif ()
+  # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
+  # than the model's edge length, where advancing fronts meet folded before.
   ra_cli_test(BuildBowel
-    --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0"
+    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing']"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
+  if (TETGEN)
+    add_test(NAME CLI.TetgenAcceptsBowel
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-bowel/model.vtp"
+        "${work}/tetgen-bowel")
+    set_tests_properties(CLI.TetgenAcceptsBowel PROPERTIES DEPENDS CLI.BuildBowel LABELS cli)
+  endif ()
   ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
     -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
   ra_cli_test(ContoursBowel --stderr "wrote 98 contours" --present "${work}/bowel-contours.vtp"
@@ -279,11 +287,15 @@ endif ()
 # chain built from them on the phantom and, with data, on the TotalSegmentator liver.
 if (RAPIDANATOMY_PARAVIEW_PLUGIN)
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  # (No empty arguments: pvpython aborts on one it "cannot decode".)
+  set(ra_paraview_data "")
+  if (RAPIDANATOMY_HAVE_DATA)
+    set(ra_paraview_data --data "${RAPIDANATOMY_DATA_DIR}")
+  endif ()
   add_test(NAME ParaView.Pipeline
     COMMAND "${RAPIDANATOMY_PVPYTHON}"
       "${CMAKE_SOURCE_DIR}/Modules/ParaView/Testing/test_paraview_pipeline.py"
-      --plugin "${RAPIDANATOMY_PARAVIEW_PLUGIN_DIR}"
-      --data "$<$<BOOL:${RAPIDANATOMY_HAVE_DATA}>:${RAPIDANATOMY_DATA_DIR}>"
+      --plugin "${RAPIDANATOMY_PARAVIEW_PLUGIN_DIR}" ${ra_paraview_data}
       --output "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
   # ParaView reports a proxy's XML mistakes (unknown domains, commands) as logged errors only.
   set_tests_properties(ParaView.Pipeline PROPERTIES LABELS paraview

@@ -225,7 +225,7 @@ bool EditableMesh::Flip(int a, int b, double cosMaxTurn)
   return true;
 }
 
-int EditableMesh::Split(int a, int b)
+int EditableMesh::Split(int a, int b, bool untangle)
 {
   int t1, c, t2, d;
   if (!EdgeTriangles(a, b, t1, c, t2, d))
@@ -235,9 +235,24 @@ int EditableMesh::Split(int a, int b)
   Vec3 p, n;
   const int hint = this->Place((X[a] + X[b]) * 0.5, Hint[a], p, n);
   const int nv = static_cast<int>(X.size());
-  if (!StaysClear({ { a, nv, c }, { b, nv, d }, { nv, b, c }, { nv, a, d } },
-        { { X[a], p, X[c] }, { X[b], p, X[d] }, { p, X[b], X[c] }, { p, X[a], X[d] } },
-        { t1, t2 }))
+  const std::vector<std::array<int, 3>> ids = {
+    { a, nv, c }, { b, nv, d }, { nv, b, c }, { nv, a, d }
+  };
+  const std::vector<std::array<Vec3, 3>> corners = {
+    { X[a], p, X[c] }, { X[b], p, X[d] }, { p, X[b], X[c] }, { p, X[a], X[d] }
+  };
+  if (untangle)
+  {
+    const int before = Clashes({ T[t1], T[t2] },
+      { { X[T[t1][0]], X[T[t1][1]], X[T[t1][2]] }, { X[T[t2][0]], X[T[t2][1]], X[T[t2][2]] } },
+      { t1, t2 },
+      1 << 20);
+    if (Clashes(ids, corners, { t1, t2 }, before) >= before)
+    {
+      return -1;
+    }
+  }
+  else if (!StaysClear(ids, corners, { t1, t2 }))
   {
     return -1;
   }
@@ -411,6 +426,201 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   {
     Reindex(t);
   }
+  return true;
+}
+
+bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle)
+{
+  // The link of v as one loop, in the orientation of its triangles (each gives edge a -> b).
+  const std::vector<int>& star = Star[v];
+  const int n = static_cast<int>(star.size());
+  if (n < 3 || n > 16)
+  {
+    return false;
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (int t : star)
+  {
+    const auto& f = T[t];
+    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+    edges.push_back({ f[(k + 1) % 3], f[(k + 2) % 3] });
+  }
+  std::vector<int> loop = { edges[0].first };
+  for (int step = 0; step < n; ++step)
+  {
+    const int from = loop.back();
+    const auto next = std::find_if(
+      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
+    if (next == edges.end())
+    {
+      return false;
+    }
+    loop.push_back(next->second);
+  }
+  if (loop.back() != loop.front())
+  {
+    return false;
+  }
+  loop.pop_back();
+  std::vector<int> sorted = loop;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  {
+    return false; // v is pinched: its link passes a vertex twice
+  }
+  // Ear clipping in the tangent plane at v; ears that are convex there, hold no other loop
+  // vertex, add no existing edge, and face the surface, the best smallest angle first.
+  const Vec3 normal = Normal[v];
+  const Vec3 u =
+    Normalized(Cross(normal, std::abs(normal[0]) < 0.9 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 }));
+  const Vec3 w = Cross(normal, u);
+  auto flat = [&](int i) {
+    return std::array<double, 2>{ Dot(X[i] - X[v], u), Dot(X[i] - X[v], w) };
+  };
+  auto turn = [&](int a, int b, int c)
+  {
+    const auto p = flat(a), q = flat(b), r = flat(c);
+    return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+  };
+  auto connected = [&](int a, int b)
+  {
+    for (int t : Star[a])
+    {
+      for (int x : T[t])
+      {
+        if (x == b)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  std::vector<std::array<int, 3>> ids;
+  std::vector<std::array<Vec3, 3>> corners;
+  std::vector<int> polygon = loop;
+  while (polygon.size() > 3)
+  {
+    const int m = static_cast<int>(polygon.size());
+    int best = -1;
+    double bestAngle = -1;
+    for (int i = 0; i < m; ++i)
+    {
+      const int a = polygon[(i + m - 1) % m], b = polygon[i], c = polygon[(i + 1) % m];
+      if (turn(a, b, c) <= 0 || connected(a, c) || !Faces(X[a], X[b], X[c], a, b, c, cosMaxTurn))
+      {
+        continue;
+      }
+      bool empty = true;
+      for (int j = 0; j < m && empty; ++j)
+      {
+        const int x = polygon[j];
+        if (x != a && x != b && x != c)
+        {
+          empty = !(turn(a, b, x) > 0 && turn(b, c, x) > 0 && turn(c, a, x) > 0);
+        }
+      }
+      const auto angles = Angles(X[a], X[b], X[c]);
+      const double smallest = std::min({ angles[0], angles[1], angles[2] });
+      if (empty && smallest > bestAngle)
+      {
+        best = i;
+        bestAngle = smallest;
+      }
+    }
+    if (best < 0)
+    {
+      return false;
+    }
+    const int a = polygon[(best + m - 1) % m], b = polygon[best], c = polygon[(best + 1) % m];
+    ids.push_back({ a, b, c });
+    corners.push_back({ X[a], X[b], X[c] });
+    polygon.erase(polygon.begin() + best);
+  }
+  const int a = polygon[0], b = polygon[1], c = polygon[2];
+  if (turn(a, b, c) <= 0 || !Faces(X[a], X[b], X[c], a, b, c, cosMaxTurn))
+  {
+    return false;
+  }
+  for (int t : Star[a])
+  {
+    const auto& f = T[t];
+    const bool hasB = f[0] == b || f[1] == b || f[2] == b;
+    const bool hasC = f[0] == c || f[1] == c || f[2] == c;
+    if (hasB && hasC)
+    {
+      return false; // abc is a face already (v sat on a tetrahedron's side)
+    }
+  }
+  ids.push_back({ a, b, c });
+  corners.push_back({ X[a], X[b], X[c] });
+  // Every loop vertex keeps three neighbours at least.
+  for (int x : loop)
+  {
+    int uses = 0;
+    for (const auto& f : ids)
+    {
+      uses += f[0] == x || f[1] == x || f[2] == x;
+    }
+    if (static_cast<int>(Star[x].size()) - 2 + uses < 3)
+    {
+      return false;
+    }
+  }
+  if (untangle)
+  {
+    std::vector<std::array<int, 3>> oldIds;
+    std::vector<std::array<Vec3, 3>> oldCorners;
+    for (int t : star)
+    {
+      oldIds.push_back(T[t]);
+      oldCorners.push_back({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+    }
+    // Not more than before: a removal takes a vertex away, so a chain of them ends, and the
+    // first of two neighbouring removals may not separate anything yet.
+    const int before = Clashes(oldIds, oldCorners, star, 1 << 20);
+    if (Clashes(ids, corners, star, before + 1) > before)
+    {
+      return false;
+    }
+  }
+  else if (!StaysClear(ids, corners, star))
+  {
+    return false;
+  }
+  // n - 2 new triangles take the slots of the first n - 2 of the star; the last two die.
+  const std::vector<int> slots = star;
+  for (int t : slots)
+  {
+    for (int x : T[t])
+    {
+      if (x != v)
+      {
+        auto& s = Star[x];
+        s.erase(std::remove(s.begin(), s.end(), t), s.end());
+      }
+    }
+  }
+  for (size_t i = 0; i < slots.size(); ++i)
+  {
+    const int t = slots[i];
+    if (i < ids.size())
+    {
+      T[t] = ids[i];
+      for (int x : T[t])
+      {
+        Star[x].push_back(t);
+      }
+      Reindex(t);
+    }
+    else
+    {
+      Unindex(t);
+      Dead[t] = 1;
+    }
+  }
+  Star[v].clear();
+  VertexDead[v] = 1;
   return true;
 }
 

@@ -28,7 +28,10 @@ public:
   /// surface (the virtual geometry's normals at its corners); the same rule guards every edit.
   bool Flip(int a, int b, double cosMaxTurn);
   /// Inserts a vertex on edge ab, on the virtual geometry near its midpoint. Returns it, or -1.
-  int Split(int a, int b);
+  /// With \a untangle, a split is also taken when its four triangles cut through fewer others
+  /// than the two they replace (smaller triangles follow the surface closer where two sheets of
+  /// it come within the target length of each other).
+  int Split(int a, int b, bool untangle = false);
   /// Merges b into a, moved to \a x (projected). Refused unless the link condition holds and no
   /// triangle of the stars folds or turns more than \a maxTurn.
   bool Collapse(int a, int b, const Vec3& x, double cosMaxTurn);
@@ -41,6 +44,13 @@ public:
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)
     const;
+  /// Removes v and fills its star's hole with triangles between its neighbours (ear clipping
+  /// in v's tangent plane, best smallest angle first). Refused when the hole's outline is not
+  /// one simple loop there, a new edge exists already, a new triangle would turn more than
+  /// acos(\a cosMaxTurn) from the surface, or (unless \a untangle lets through a removal that
+  /// leaves no more intersections than before) the new triangles would cut through others.
+  /// Folded or pinched spots where fronts were forced shut are undone this way.
+  bool RemoveVertex(int v, double cosMaxTurn, bool untangle = false);
   /// Puts v back where an earlier Move found it (no projection, no checks).
   void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
 

@@ -267,7 +267,43 @@ public:
         const int a = f[k], b = f[(k + 1) % 3];
         done = M.Collapse(a, b, (M.X[a] + M.X[b]) * 0.5, std::cos(60.0 / Degrees));
       }
+      // A fold where fronts were forced shut: take out a corner and fill its star's hole flat.
+      for (int t : { pair.first, pair.second })
+      {
+        for (int k = 0; k < 3 && !done && !M.Dead[t]; ++k)
+        {
+          done = M.RemoveVertex(M.T[t][k], std::cos(60.0 / Degrees), true);
+        }
+      }
+      // Where two sheets of the surface come closer than the triangles' sagitta, no move along
+      // the sheets separates them: smaller triangles, on the virtual geometry, do.
+      for (int t : { pair.first, pair.second })
+      {
+        if (done || M.Dead[t])
+        {
+          continue;
+        }
+        const auto f = M.T[t];
+        int k = 0;
+        for (int e = 1; e < 3; ++e)
+        {
+          if (Norm2(M.X[f[e]] - M.X[f[(e + 1) % 3]]) > Norm2(M.X[f[k]] - M.X[f[(k + 1) % 3]]))
+          {
+            k = e;
+          }
+        }
+        done = M.Split(f[k], f[(k + 1) % 3], true) >= 0;
+      }
     }
+  }
+
+  /// Pairs of triangles still cutting through each other.
+  int CountIntersections()
+  {
+    Untangled = false;
+    const int n = static_cast<int>(Intersections().size());
+    Untangled = n == 0;
+    return n;
   }
 
   /// One round of repairs on the triangles outside the bounds; returns how many were bad.
@@ -353,6 +389,19 @@ public:
       {
         continue;
       }
+      // 2b. A triangle turned over: take out a corner and fill its star's hole flat.
+      if (Score(t) < 0)
+      {
+        bool removed = false;
+        for (int k = 0; k < 3 && !removed; ++k)
+        {
+          removed = M.RemoveVertex(f[k], std::cos(35.0 / Degrees));
+        }
+        if (removed)
+        {
+          continue;
+        }
+      }
       // 3. A needle: collapse its shortest edge when that leaves a better neighbourhood.
       {
         const int a = f[(small + 1) % 3], b = f[(small + 2) % 3];
@@ -399,7 +448,7 @@ int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maxi
   return bad;
 }
 
-int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
+ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
 {
   Improver improver(mesh, options);
   for (int i = 0; i < options.Iterations; ++i)
@@ -409,7 +458,8 @@ int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
     improver.FlipForValence();
     improver.Smooth();
   }
-  for (int round = 0; round < 4; ++round)
+  // Each round that finds nothing to untangle ends them (the flag makes later calls free).
+  for (int round = 0; round < 12; ++round)
   {
     improver.ResolveIntersections();
   }
@@ -423,6 +473,9 @@ int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
     stale = now < best ? 0 : stale + 1;
     best = std::min(best, now);
   }
-  return CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+  ImprovementResult result;
+  result.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+  result.Intersections = improver.CountIntersections();
+  return result;
 }
 }

@@ -17,8 +17,15 @@ struct ImprovementOptions
   int RepairRounds = 40;
 };
 
-/// Improves \a mesh in place; returns the number of triangles still outside the angle bounds.
-int ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options);
+struct ImprovementResult
+{
+  int BadTriangles = 0;  ///< still outside the angle bounds
+  int Intersections = 0; ///< pairs of triangles still cutting through each other
+};
+
+/// Improves \a mesh in place. Every edit keeps the mesh clear of self-intersections; those it
+/// started with (where advancing fronts met) are worked away, and the count left is returned.
+ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options);
 
 /// Triangles of \a mesh outside the angle bounds.
 int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle);

@@ -13,6 +13,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <memory>
+
 vtkStandardNewMacro(vtkRAAdvancingFrontRemeshing);
 
 int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
@@ -125,14 +127,33 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   }
   this->UpdateProgress(0.5);
 
-  ra::EditableMesh editable(geometry, std::move(points), std::move(triangles));
   ra::ImprovementOptions options;
   options.EdgeLength = h;
   options.MinimumAngle = this->MinimumAngle;
   options.MaximumAngle = this->MaximumAngle;
   options.Iterations =
     completed ? std::min(this->ImprovementIterations, 3) : std::max(this->ImprovementIterations, 8);
-  this->RemainingBadTriangles = ra::ImproveMesh(editable, options);
+  auto editable =
+    std::make_unique<ra::EditableMesh>(geometry, std::move(points), std::move(triangles));
+  ra::ImprovementResult result = ra::ImproveMesh(*editable, options);
+  if (result.Intersections > 0 && completed)
+  {
+    // Where the fronts met the mesh still cuts through itself. The input is clear and every
+    // edit keeps a mesh clear, so remeshing it by local operations gives a valid mesh.
+    vtkWarningMacro("The advancing front's mesh still cuts through itself in "
+      << result.Intersections << " places; remeshing the input by local operations instead.");
+    options.Iterations = std::max(this->ImprovementIterations, 8);
+    editable = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
+    result = ra::ImproveMesh(*editable, options);
+    this->AdvancingFrontCompleted = false;
+  }
+  this->RemainingBadTriangles = result.BadTriangles;
+  this->RemainingSelfIntersections = result.Intersections;
+  if (result.Intersections > 0)
+  {
+    vtkWarningMacro(<< result.Intersections
+                    << " pairs of triangles cut through each other (the input did already).");
+  }
   if (this->RemainingBadTriangles > 0)
   {
     // Said, not hidden: the mesh is valid but not all of it is as well shaped as asked.
@@ -140,7 +161,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
                     << this->MinimumAngle << ", " << this->MaximumAngle << "] degrees.");
   }
 
-  output->ShallowCopy(ra::ExportTriangleMesh(editable.X, editable.LiveTriangles()));
+  output->ShallowCopy(ra::ExportTriangleMesh(editable->X, editable->LiveTriangles()));
   vtkNew<vtkDoubleArray> length;
   length->SetName("TargetEdgeLength");
   length->InsertNextValue(h);
@@ -163,4 +184,5 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdvancingFrontAttempts: " << this->AdvancingFrontAttempts << "\n";
   os << indent << "FrontSelfIntersections: " << this->FrontSelfIntersections << "\n";
   os << indent << "RemainingBadTriangles: " << this->RemainingBadTriangles << "\n";
+  os << indent << "RemainingSelfIntersections: " << this->RemainingSelfIntersections << "\n";
 }

@@ -16,9 +16,12 @@
  *    outside [MinimumAngle, MaximumAngle] (angle-improving flips, smoothing of their vertices,
  *    collapse of slivers, splits of caps) until none is left or no repair helps.
  *
- * If the front cannot complete (it never failed on the project's data; the count is reported in
- * GetAdvancingFrontCompleted), the improvement runs on the input itself, which still gives a
- * valid mesh, and a warning says so.
+ * Where fronts meet, triangles may cut through each other; the improvement works them away
+ * (vertex moves, collapses, and splits that bring the triangles closer to the virtual geometry
+ * where two sheets of the surface come within the target length). If the front cannot complete,
+ * or its mesh still cuts through itself after the improvement, the improvement runs on the
+ * input itself instead (GetAdvancingFrontCompleted() is then false and a warning says so): every
+ * edit keeps a mesh clear, so a clear input gives a clear output.
  *
  * Input: a closed, 2-manifold, consistently oriented triangle mesh (the output of the
  * reconstruction or of vtkRAQuadricSimplification); anything else is an error. Point and cell
@@ -76,6 +79,8 @@ public:
   vtkGetMacro(AdvancingFrontAttempts, int);
   vtkGetMacro(FrontSelfIntersections, vtkIdType);
   vtkGetMacro(RemainingBadTriangles, vtkIdType);
+  /// Pairs of triangles that cut through each other in the output: 0 unless the input had some.
+  vtkGetMacro(RemainingSelfIntersections, vtkIdType);
   ///@}
 
 protected:
@@ -96,6 +101,7 @@ protected:
   int AdvancingFrontAttempts = 0;
   vtkIdType FrontSelfIntersections = 0;
   vtkIdType RemainingBadTriangles = 0;
+  vtkIdType RemainingSelfIntersections = 0;
 
 private:
   vtkRAAdvancingFrontRemeshing(const vtkRAAdvancingFrontRemeshing&) = delete;

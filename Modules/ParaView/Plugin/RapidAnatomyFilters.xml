@@ -587,6 +587,11 @@
         <SimpleIdTypeInformationHelper />
         <Documentation>After an update: triangles left outside the angle bounds.</Documentation>
       </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="RemainingSelfIntersections"
+                            command="GetRemainingSelfIntersections" information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>After an update: pairs of output triangles that cut through each other (0 unless the input had some).</Documentation>
+      </IdTypeVectorProperty>
       <Hints>
         <ShowInMenu category="RapidAnatomy" />
       </Hints>
