@@ -230,7 +230,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     --json "'warning' in d"
     -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-210.8,364.3 -o "${work}/not-liver.nii.gz")
   ra_cli_test(BuildLiver
-    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3"
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
     --present "${work}/build-liver/surface_simplified.vtp"
     --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
@@ -247,7 +247,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
   # than the model's edge length, where advancing fronts meet folded before.
   ra_cli_test(BuildBowel
-    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing']"
+    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
   if (TETGEN)
     add_test(NAME CLI.TetgenAcceptsBowel

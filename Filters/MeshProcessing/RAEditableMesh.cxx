@@ -429,7 +429,10 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   return true;
 }
 
-bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle)
+bool EditableMesh::RemoveVertex(int v,
+  double cosMaxTurn,
+  bool untangle,
+  const std::function<bool(const std::vector<std::array<Vec3, 3>>&)>& accept)
 {
   // The link of v as one loop, in the orientation of its triangles (each gives edge a -> b).
   const std::vector<int>& star = Star[v];
@@ -566,6 +569,10 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle)
     {
       return false;
     }
+  }
+  if (accept && !accept(corners))
+  {
+    return false;
   }
   if (untangle)
   {

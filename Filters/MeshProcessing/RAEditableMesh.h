@@ -8,6 +8,7 @@
 #include "RAVirtualGeometry.h"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace ra
@@ -50,7 +51,11 @@ public:
   /// acos(\a cosMaxTurn) from the surface, or (unless \a untangle lets through a removal that
   /// leaves no more intersections than before) the new triangles would cut through others.
   /// Folded or pinched spots where fronts were forced shut are undone this way.
-  bool RemoveVertex(int v, double cosMaxTurn, bool untangle = false);
+  /// \a accept, when given, sees the fill's triangles (corners) first and may refuse them.
+  bool RemoveVertex(int v,
+    double cosMaxTurn,
+    bool untangle = false,
+    const std::function<bool(const std::vector<std::array<Vec3, 3>>&)>& accept = nullptr);
   /// Puts v back where an earlier Move found it (no projection, no checks).
   void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
 

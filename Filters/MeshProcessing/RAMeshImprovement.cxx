@@ -341,7 +341,7 @@ public:
         {
           const double old = std::min(Score(t1), Score(t2));
           const double now = std::min(Score(M.X[a], M.X[d], M.X[c]), Score(M.X[b], M.X[c], M.X[d]));
-          flipped = now > old && M.Flip(a, b, std::cos(25.0 / Degrees));
+          flipped = now > old && M.Flip(a, b, Turn(25.0));
         }
       }
       if (flipped)
@@ -375,7 +375,7 @@ public:
           {
             const Vec3 old = M.X[v], oldNormal = M.Normal[v];
             const int oldHint = M.Hint[v];
-            if (M.Move(v, x, std::cos(45.0 / Degrees)) && StarScore(v, M.X[v]) > current + 1e-6)
+            if (M.Move(v, x, Turn(45.0)) && StarScore(v, M.X[v]) > current + 1e-6)
             {
               moved = true;
               break;
@@ -389,13 +389,25 @@ public:
       {
         continue;
       }
-      // 2b. A triangle turned over: take out a corner and fill its star's hole flat.
-      if (Score(t) < 0)
+      // 2b. Take out a corner and fill its star's hole, when the fill is better than the star
+      // (a triangle turned over, or a low-valence corner on a crease where no move is allowed).
       {
         bool removed = false;
         for (int k = 0; k < 3 && !removed; ++k)
         {
-          removed = M.RemoveVertex(f[k], std::cos(35.0 / Degrees));
+          const double before = StarScore(f[k], M.X[f[k]]);
+          removed = M.RemoveVertex(f[k],
+            Turn(35.0),
+            false,
+            [&](const std::vector<std::array<Vec3, 3>>& fill)
+            {
+              double worst = HUGE_VAL;
+              for (const auto& c : fill)
+              {
+                worst = std::min(worst, Score(c[0], c[1], c[2]));
+              }
+              return worst > before + 1e-6;
+            });
         }
         if (removed)
         {
@@ -408,7 +420,7 @@ public:
         const Vec3 mid = (M.X[a] + M.X[b]) * 0.5;
         const double shortest = Distance(M.X[a], M.X[b]);
         const double longest = Distance(M.X[f[(big + 1) % 3]], M.X[f[(big + 2) % 3]]);
-        if (shortest < 0.8 * longest && M.Collapse(a, b, mid, std::cos(35.0 / Degrees)))
+        if (shortest < 0.8 * longest && M.Collapse(a, b, mid, Turn(35.0)))
         {
           continue;
         }
@@ -421,16 +433,22 @@ public:
         if (v >= 0)
         {
           // Settle the new vertex among its neighbours.
-          M.Move(v, TangentialCentroid(v, nb), std::cos(45.0 / Degrees));
+          M.Move(v, TangentialCentroid(v, nb), Turn(45.0));
         }
       }
     }
     return static_cast<int>(bad.size());
   }
 
+  /// The largest turn from the surface a repair may give a triangle, as the edits want it.
+  /// Relax widens it for the triangles left on sharp creases, whose neighbours turn that much
+  /// already.
+  double Turn(double degrees) const { return std::cos(std::min(degrees + Relax, 75.0) / Degrees); }
+
   EditableMesh& M;
   const ImprovementOptions& O;
   bool Untangled = false;
+  double Relax = 0; ///< degrees
 };
 }
 
@@ -472,10 +490,16 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     const int now = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
     stale = now < best ? 0 : stale + 1;
     best = std::min(best, now);
+    if (stale == 3 && improver.Relax < 45)
+    {
+      improver.Relax += 15;
+      stale = 0;
+    }
   }
   ImprovementResult result;
   result.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
   result.Intersections = improver.CountIntersections();
+  result.Degenerate = CountBadTriangles(mesh, 1.0, 179.0);
   return result;
 }
 }

@@ -21,6 +21,7 @@ struct ImprovementResult
 {
   int BadTriangles = 0;  ///< still outside the angle bounds
   int Intersections = 0; ///< pairs of triangles still cutting through each other
+  int Degenerate = 0;    ///< triangles with an angle below 1 or above 179 degrees
 };
 
 /// Improves \a mesh in place. Every edit keeps the mesh clear of self-intersections; those it

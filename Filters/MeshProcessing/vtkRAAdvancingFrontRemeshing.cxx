@@ -138,14 +138,25 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   ra::ImprovementResult result = ra::ImproveMesh(*editable, options);
   if (result.Intersections > 0 && completed)
   {
-    // Where the fronts met the mesh still cuts through itself. The input is clear and every
-    // edit keeps a mesh clear, so remeshing it by local operations gives a valid mesh.
-    vtkWarningMacro("The advancing front's mesh still cuts through itself in "
-      << result.Intersections << " places; remeshing the input by local operations instead.");
+    // Where the fronts met the mesh still cuts through itself. Remeshing the input by local
+    // operations (each keeps a mesh clear) may do better there: the better of the two is kept,
+    // fewer intersecting or degenerate triangles first, then fewer outside the angle bounds.
     options.Iterations = std::max(this->ImprovementIterations, 8);
-    editable = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
-    result = ra::ImproveMesh(*editable, options);
-    this->AdvancingFrontCompleted = false;
+    auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
+    const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
+    auto rank = [](const ra::ImprovementResult& r)
+    { return std::make_pair(r.Intersections + r.Degenerate, r.BadTriangles); };
+    const bool better = rank(other) < rank(result);
+    vtkWarningMacro("The advancing front's mesh still cuts through itself in "
+      << result.Intersections << " places; "
+      << (better ? "remeshing the input by local operations did better and is kept."
+                 : "remeshing the input by local operations did not do better."));
+    if (better)
+    {
+      editable = std::move(local);
+      result = other;
+      this->AdvancingFrontCompleted = false;
+    }
   }
   this->RemainingBadTriangles = result.BadTriangles;
   this->RemainingSelfIntersections = result.Intersections;

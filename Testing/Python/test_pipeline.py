@@ -74,8 +74,8 @@ class Pipeline(unittest.TestCase):
         self.assertLessEqual(quality.GetMeanDistance(), 0.3)
         self.assertLess(abs(quality.GetNumberOfTriangles() - 12000), 2400)
         self.assertTrue(progress and max(progress) == 1.0, "progress events from the remeshing")
-        self.assertGreater(quality.GetMinimumAngle(), 15.0)
-        self.assertLess(quality.GetMaximumAngle(), 125.0)
+        self.assertGreaterEqual(quality.GetMinimumAngle(), 30.0)
+        self.assertLessEqual(quality.GetMaximumAngle(), 120.0)
 
         simplification = ra.vtkRAQuadricSimplification()
         simplification.SetInputConnection(surface.GetOutputPort())

@@ -209,7 +209,8 @@ class RealLiver(unittest.TestCase):
         self.assertEqual(field(mesh, "SelfIntersections"), 0)
         self.assertLess(abs(mesh.GetNumberOfCells() - 12000), 2400)
         self.assertLessEqual(field(mesh, "MeanDistance"), 0.3)
-        self.assertGreater(field(mesh, "MinimumAngle"), 15.0)
+        self.assertGreaterEqual(field(mesh, "MinimumAngle"), 30.0)
+        self.assertLessEqual(field(mesh, "MaximumAngle"), 120.0)
 
         out = os.path.join(ARGS.output, "paraview-liver.vtp")
         if os.path.exists(out):

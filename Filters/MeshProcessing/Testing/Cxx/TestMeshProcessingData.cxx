@@ -81,7 +81,7 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
   {
     const char* File;
     double MinDice;
-    bool AngleBounds; ///< [30, 120] reached (see the issue 4 notes for the liver)
+    bool HausdorffBound; ///< within 1.5 mm (not yet for the liver: see the issue 4 notes)
   };
   for (const Case& c : { Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, false },
          Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true } })
@@ -99,10 +99,11 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
     EXPECT_LE(q.Mean, 0.3) << c.File << ": mean distance to the reconstruction, mm";
     const ratest::Fidelity f = ratest::Compare(model, organ.Labels, 1);
     EXPECT_GE(f.Dice, c.MinDice) << c.File;
-    if (c.AngleBounds)
+    EXPECT_GE(q.MinAngle, 30.0) << c.File;
+    EXPECT_LE(q.MaxAngle, 120.0) << c.File;
+    EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0) << c.File;
+    if (c.HausdorffBound)
     {
-      EXPECT_GE(q.MinAngle, 30.0) << c.File;
-      EXPECT_LE(q.MaxAngle, 120.0) << c.File;
       EXPECT_LE(q.Hausdorff, 1.5) << c.File;
     }
     std::cout << c.File << ": " << q.Faces << " faces, angles [" << q.MinAngle << ", " << q.MaxAngle
