@@ -249,6 +249,15 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(BuildBowel
     --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
+  # Where the advancing front ends with folds it cannot mend (a frog organ, a breast case's
+  # lung), the model is still closed and free of self-intersections, only less well shaped.
+  foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+      "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
+    list(POP_FRONT case name)
+    ra_cli_test(Build${name}IsValid
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing'"
+      -- ${ra} build ${case} --output "${work}/build-${name}")
+  endforeach ()
   if (TETGEN)
     add_test(NAME CLI.TetgenAcceptsBowel
       COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-bowel/model.vtp"

@@ -429,10 +429,7 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   return true;
 }
 
-bool EditableMesh::RemoveVertex(int v,
-  double cosMaxTurn,
-  bool untangle,
-  const std::function<bool(const std::vector<std::array<Vec3, 3>>&)>& accept)
+bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const Accept& accept)
 {
   // The link of v as one loop, in the orientation of its triangles (each gives edge a -> b).
   const std::vector<int>& star = Star[v];
@@ -629,6 +626,25 @@ bool EditableMesh::RemoveVertex(int v,
   Star[v].clear();
   VertexDead[v] = 1;
   return true;
+}
+
+void EditableMesh::CopyStateFrom(const EditableMesh& other)
+{
+  X = other.X;
+  Normal = other.Normal;
+  Hint = other.Hint;
+  T = other.T;
+  Dead = other.Dead;
+  VertexDead = other.VertexDead;
+  Star = other.Star;
+  Grid = other.Grid;
+  Boxes = other.Boxes;
+  QueryStamp = other.QueryStamp;
+  Replaced = other.Replaced;
+  QueryCounter = other.QueryCounter;
+  ReplacedStamp = other.ReplacedStamp;
+  Mark = other.Mark;
+  Stamp = other.Stamp;
 }
 
 void EditableMesh::Restore(int v, const Vec3& x, const Vec3& normal, int hint)

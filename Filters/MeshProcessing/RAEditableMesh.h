@@ -20,6 +20,10 @@ public:
     std::vector<Vec3> points,
     std::vector<std::array<int, 3>> triangles);
 
+  /// A last say on a vertex removal: sees the corners of the triangles it would make, may
+  /// refuse them.
+  using Accept = std::function<bool(const std::vector<std::array<Vec3, 3>>&)>;
+
   /// Edge (a, b): the triangle holding the directed edge a->b and the one holding b->a, with their
   /// far corners. False if the edge is not an inner edge of the mesh.
   bool EdgeTriangles(int a, int b, int& t1, int& c, int& t2, int& d) const;
@@ -51,11 +55,13 @@ public:
   /// acos(\a cosMaxTurn) from the surface, or (unless \a untangle lets through a removal that
   /// leaves no more intersections than before) the new triangles would cut through others.
   /// Folded or pinched spots where fronts were forced shut are undone this way.
-  /// \a accept, when given, sees the fill's triangles (corners) first and may refuse them.
   bool RemoveVertex(int v,
     double cosMaxTurn,
     bool untangle = false,
-    const std::function<bool(const std::vector<std::array<Vec3, 3>>&)>& accept = nullptr);
+    const Accept& accept = nullptr);
+  /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
+  /// kept to go back to).
+  void CopyStateFrom(const EditableMesh& other);
   /// Puts v back where an earlier Move found it (no projection, no checks).
   void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace ra
 {
@@ -297,10 +298,14 @@ public:
     }
   }
 
-  /// Pairs of triangles still cutting through each other.
+  /// Pairs of triangles still cutting through each other (none, without a scan, once a scan
+  /// found none: every edit keeps a clear mesh clear).
   int CountIntersections()
   {
-    Untangled = false;
+    if (Untangled)
+    {
+      return 0;
+    }
     const int n = static_cast<int>(Intersections().size());
     Untangled = n == 0;
     return n;
@@ -481,25 +486,47 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   {
     improver.ResolveIntersections();
   }
-  int best = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+  // Repairs are local and greedy, and on a hard surface a round can leave more bad triangles
+  // than it mended: the best mesh seen (fewest intersecting, then degenerate, then bad
+  // triangles) is kept and is what the improvement returns.
+  auto measure = [&]()
+  {
+    ImprovementResult r;
+    r.Intersections = improver.CountIntersections();
+    r.Degenerate = CountBadTriangles(mesh, 1.0, 179.0);
+    r.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+    return r;
+  };
+  auto rank = [](const ImprovementResult& r)
+  { return std::make_tuple(r.Intersections, r.Degenerate, r.BadTriangles); };
+  ImprovementResult best = measure();
+  EditableMesh kept(mesh);
   int stale = 0;
-  for (int round = 0; round < options.RepairRounds && best > 0 && stale < 8; ++round)
+  for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
   {
     improver.Repair();
     improver.ResolveIntersections();
-    const int now = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
-    stale = now < best ? 0 : stale + 1;
-    best = std::min(best, now);
+    const ImprovementResult now = measure();
+    if (rank(now) < rank(best))
+    {
+      best = now;
+      kept.CopyStateFrom(mesh);
+      stale = 0;
+    }
+    else
+    {
+      ++stale;
+    }
     if (stale == 3 && improver.Relax < 45)
     {
       improver.Relax += 15;
       stale = 0;
     }
   }
-  ImprovementResult result;
-  result.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
-  result.Intersections = improver.CountIntersections();
-  result.Degenerate = CountBadTriangles(mesh, 1.0, 179.0);
-  return result;
+  if (rank(measure()) > rank(best))
+  {
+    mesh.CopyStateFrom(kept);
+  }
+  return best;
 }
 }
