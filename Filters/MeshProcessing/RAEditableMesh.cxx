@@ -628,6 +628,31 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
   return true;
 }
 
+int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
+{
+  Box box;
+  box.Add(x - Vec3{ radius, radius, radius });
+  box.Add(x + Vec3{ radius, radius, radius });
+  int best = -1;
+  double bestDistance = radius * radius;
+  Grid.Query(box,
+    QueryStamp,
+    QueryCounter,
+    [&](int t)
+    {
+      const Vec3 &a = X[T[t][0]], &b = X[T[t][1]], &c = X[T[t][2]];
+      double u, v, w;
+      const double d = ClosestPointOnTriangle(x, a, b, c, u, v, w);
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        best = t;
+        closest = a * u + b * v + c * w;
+      }
+    });
+  return best;
+}
+
 void EditableMesh::CopyStateFrom(const EditableMesh& other)
 {
   X = other.X;

@@ -311,6 +311,54 @@ public:
     return n;
   }
 
+  /// Pulls the mesh onto the input's vertices that lie farther than Tolerance from it (thin
+  /// features the target length cuts across): the nearest corner of the nearest triangle moves
+  /// onto the vertex, or half-way, when its star stays as well shaped as it was (or within the
+  /// bounds). Returns how many vertices were too far before.
+  int PullTowardInput()
+  {
+    if (!O.Input || O.Tolerance <= 0)
+    {
+      return 0;
+    }
+    int far = 0;
+    const double tolerance2 = O.Tolerance * O.Tolerance;
+    for (const Vec3& r : *O.Input)
+    {
+      Vec3 closest;
+      const int t = M.Nearest(r, 2.0 * O.EdgeLength, closest);
+      if (t < 0 || Norm2(closest - r) <= tolerance2)
+      {
+        continue;
+      }
+      ++far;
+      int v = M.T[t][0];
+      for (int k = 1; k < 3; ++k)
+      {
+        if (Norm2(M.X[M.T[t][k]] - r) < Norm2(M.X[v] - r))
+        {
+          v = M.T[t][k];
+        }
+      }
+      const double bound = std::min(StarScore(v, M.X[v]), 1.0);
+      const Vec3 old = M.X[v], oldNormal = M.Normal[v];
+      const int oldHint = M.Hint[v];
+      for (double step : { 1.0, 0.5 })
+      {
+        const Vec3 x = old + (r - old) * step;
+        if (StarScore(v, x) >= bound && M.Move(v, x, Turn(45.0)))
+        {
+          if (StarScore(v, M.X[v]) >= bound)
+          {
+            break;
+          }
+          M.Restore(v, old, oldNormal, oldHint); // the projection made it worse
+        }
+      }
+    }
+    return far;
+  }
+
   /// One round of repairs on the triangles outside the bounds; returns how many were bad.
   int Repair()
   {
@@ -485,6 +533,14 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   for (int round = 0; round < 12; ++round)
   {
     improver.ResolveIntersections();
+  }
+  // A few passes: a pulled vertex can leave a neighbour the nearest to another far vertex.
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    if (improver.PullTowardInput() == 0)
+    {
+      break;
+    }
   }
   // Repairs are local and greedy, and on a hard surface a round can leave more bad triangles
   // than it mended: the best mesh seen (fewest intersecting, then degenerate, then bad

@@ -15,6 +15,11 @@ struct ImprovementOptions
   double MaximumAngle = 120;
   int Iterations = 6; ///< rounds of split / collapse / flip / smooth
   int RepairRounds = 40;
+  /// The surface being remeshed (its vertices): where one lies farther than Tolerance from the
+  /// mesh, the nearest mesh vertex is pulled onto it when that keeps its star within the angle
+  /// bounds. Null: no pulling.
+  const std::vector<Vec3>* Input = nullptr;
+  double Tolerance = 0; ///< mm
 };
 
 struct ImprovementResult

@@ -133,6 +133,10 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   options.MaximumAngle = this->MaximumAngle;
   options.Iterations =
     completed ? std::min(this->ImprovementIterations, 3) : std::max(this->ImprovementIterations, 8);
+  // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
+  // the mesh is pulled onto input vertices farther than half an edge from it.
+  options.Input = &mesh.Points;
+  options.Tolerance = 0.5 * h;
   auto editable =
     std::make_unique<ra::EditableMesh>(geometry, std::move(points), std::move(triangles));
   ra::ImprovementResult result = ra::ImproveMesh(*editable, options);

@@ -12,7 +12,9 @@
  *    fronts); a candidate triangle is taken only if it crosses no front edge and covers no front
  *    vertex. The mesh is complete when the front is empty.
  * 3. Quality improvement on the virtual geometry: edge splits and collapses toward the target
- *    length, valence-driven flips, tangential smoothing; then repairs aimed at the triangles
+ *    length, valence-driven flips, tangential smoothing; mesh vertices pulled onto the input's
+ *    vertices that lie more than half an edge away (thin features the target length would cut
+ *    across), where their stars keep their shape; then repairs aimed at the triangles
  *    outside [MinimumAngle, MaximumAngle] (angle-improving flips, smoothing of their vertices,
  *    collapse of slivers, splits of caps) until none is left or no repair helps.
  *
