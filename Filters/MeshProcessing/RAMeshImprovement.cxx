@@ -583,6 +583,15 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   {
     mesh.CopyStateFrom(kept);
   }
-  return best;
+  // Once more with the repairs' widest turn limits: creases held some vertices back before.
+  improver.Relax = 45;
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    if (improver.PullTowardInput() == 0)
+    {
+      break;
+    }
+  }
+  return measure();
 }
 }
