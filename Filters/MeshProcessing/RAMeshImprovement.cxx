@@ -218,6 +218,22 @@ public:
     return pairs;
   }
 
+  /// The edge (f[k], f[k + 1]) of triangle f that is the longest, or the shortest.
+  int Edge(const std::array<int, 3>& f, bool longest) const
+  {
+    int k = 0;
+    for (int e = 1; e < 3; ++e)
+    {
+      const double here = Norm2(M.X[f[e]] - M.X[f[(e + 1) % 3]]);
+      const double best = Norm2(M.X[f[k]] - M.X[f[(k + 1) % 3]]);
+      if (longest ? here > best : here < best)
+      {
+        k = e;
+      }
+    }
+    return k;
+  }
+
   /// Moves apart triangles that cut through each other (where the fronts met): their corners
   /// toward their neighbours' centroid, else their shortest edges collapsed. Every edit is
   /// checked to leave the stars clear, so one that succeeds has separated the pair there.
@@ -257,14 +273,7 @@ public:
           continue;
         }
         const auto f = M.T[t];
-        int k = 0;
-        for (int e = 1; e < 3; ++e)
-        {
-          if (Norm2(M.X[f[e]] - M.X[f[(e + 1) % 3]]) < Norm2(M.X[f[k]] - M.X[f[(k + 1) % 3]]))
-          {
-            k = e;
-          }
-        }
+        const int k = Edge(f, false);
         const int a = f[k], b = f[(k + 1) % 3];
         done = M.Collapse(a, b, (M.X[a] + M.X[b]) * 0.5, std::cos(60.0 / Degrees));
       }
@@ -285,14 +294,7 @@ public:
           continue;
         }
         const auto f = M.T[t];
-        int k = 0;
-        for (int e = 1; e < 3; ++e)
-        {
-          if (Norm2(M.X[f[e]] - M.X[f[(e + 1) % 3]]) > Norm2(M.X[f[k]] - M.X[f[(k + 1) % 3]]))
-          {
-            k = e;
-          }
-        }
+        const int k = Edge(f, true);
         done = M.Split(f[k], f[(k + 1) % 3], true) >= 0;
       }
     }
