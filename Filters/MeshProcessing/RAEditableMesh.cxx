@@ -111,6 +111,23 @@ bool EditableMesh::StaysClear(const std::vector<std::array<int, 3>>& ids,
   return this->Clashes(ids, corners, replaced, 1) == 0;
 }
 
+bool EditableMesh::ClashesLess(const std::vector<std::array<int, 3>>& ids,
+  const std::vector<std::array<Vec3, 3>>& corners,
+  const std::vector<int>& replaced,
+  bool orAsMany)
+{
+  std::vector<std::array<int, 3>> oldIds;
+  std::vector<std::array<Vec3, 3>> oldCorners;
+  for (int t : replaced)
+  {
+    oldIds.push_back(T[t]);
+    oldCorners.push_back({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+  }
+  const int before = Clashes(oldIds, oldCorners, replaced, 1 << 20);
+  const int after = Clashes(ids, corners, replaced, before + 1);
+  return orAsMany ? after <= before : after < before;
+}
+
 int EditableMesh::Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const
 {
   Vec3 patchNormal;
@@ -241,18 +258,7 @@ int EditableMesh::Split(int a, int b, bool untangle)
   const std::vector<std::array<Vec3, 3>> corners = {
     { X[a], p, X[c] }, { X[b], p, X[d] }, { p, X[b], X[c] }, { p, X[a], X[d] }
   };
-  if (untangle)
-  {
-    const int before = Clashes({ T[t1], T[t2] },
-      { { X[T[t1][0]], X[T[t1][1]], X[T[t1][2]] }, { X[T[t2][0]], X[T[t2][1]], X[T[t2][2]] } },
-      { t1, t2 },
-      1 << 20);
-    if (Clashes(ids, corners, { t1, t2 }, before) >= before)
-    {
-      return -1;
-    }
-  }
-  else if (!StaysClear(ids, corners, { t1, t2 }))
+  if (untangle ? !ClashesLess(ids, corners, { t1, t2 }) : !StaysClear(ids, corners, { t1, t2 }))
   {
     return -1;
   }
@@ -398,8 +404,8 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
     return false;
   }
   {
-    std::vector<std::array<int, 3>> ids, oldIds;
-    std::vector<std::array<Vec3, 3>> corners, oldCorners;
+    std::vector<std::array<int, 3>> ids;
+    std::vector<std::array<Vec3, 3>> corners;
     for (int t : Star[v])
     {
       std::array<Vec3, 3> c3;
@@ -409,11 +415,9 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
       }
       ids.push_back(T[t]);
       corners.push_back(c3);
-      oldCorners.push_back({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
     }
     // Untangling accepts a move that leaves fewer intersections than before, not only none.
-    const int before = untangle ? Clashes(ids, oldCorners, Star[v], 1 << 20) : 1;
-    if (Clashes(ids, corners, Star[v], before) >= before)
+    if (untangle ? !ClashesLess(ids, corners, Star[v]) : !StaysClear(ids, corners, Star[v]))
     {
       Normal[v] = old;
       return false;
@@ -571,24 +575,9 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
   {
     return false;
   }
-  if (untangle)
-  {
-    std::vector<std::array<int, 3>> oldIds;
-    std::vector<std::array<Vec3, 3>> oldCorners;
-    for (int t : star)
-    {
-      oldIds.push_back(T[t]);
-      oldCorners.push_back({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
-    }
-    // Not more than before: a removal takes a vertex away, so a chain of them ends, and the
-    // first of two neighbouring removals may not separate anything yet.
-    const int before = Clashes(oldIds, oldCorners, star, 1 << 20);
-    if (Clashes(ids, corners, star, before + 1) > before)
-    {
-      return false;
-    }
-  }
-  else if (!StaysClear(ids, corners, star))
+  // Untangling takes no more intersections than before: a removal takes a vertex away, so a
+  // chain of them ends, and the first of two neighbouring removals may not separate anything yet.
+  if (untangle ? !ClashesLess(ids, corners, star, true) : !StaysClear(ids, corners, star))
   {
     return false;
   }

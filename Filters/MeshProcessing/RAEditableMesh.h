@@ -97,6 +97,12 @@ private:
   bool StaysClear(const std::vector<std::array<int, 3>>& ids,
     const std::vector<std::array<Vec3, 3>>& corners,
     const std::vector<int>& replaced);
+  /// Untangling: would the triangles \a ids at \a corners cut through fewer others than the
+  /// \a replaced ones do now (with \a orAsMany, no more)?
+  bool ClashesLess(const std::vector<std::array<int, 3>>& ids,
+    const std::vector<std::array<Vec3, 3>>& corners,
+    const std::vector<int>& replaced,
+    bool orAsMany = false);
   /// Keeps the spatial index current after triangle t changed (or was born).
   void Reindex(int t);
   void Unindex(int t);
