@@ -617,7 +617,7 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
   return true;
 }
 
-int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
+int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest, bool any)
 {
   Box box;
   box.Add(x - Vec3{ radius, radius, radius });
@@ -629,6 +629,10 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
     QueryCounter,
     [&](int t)
     {
+      if (any && best >= 0)
+      {
+        return;
+      }
       const Vec3 &a = X[T[t][0]], &b = X[T[t][1]], &c = X[T[t][2]];
       double u, v, w;
       const double d = ClosestPointOnTriangle(x, a, b, c, u, v, w);

@@ -59,8 +59,9 @@ public:
     double cosMaxTurn,
     bool untangle = false,
     const Accept& accept = nullptr);
-  /// The live triangle nearest to \a x within \a radius (or -1), and its closest point.
-  int Nearest(const Vec3& x, double radius, Vec3& closest);
+  /// The live triangle nearest to \a x within \a radius (or -1), and its closest point; with
+  /// \a any, the first one found within the radius.
+  int Nearest(const Vec3& x, double radius, Vec3& closest, bool any = false);
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
   /// kept to go back to).
   void CopyStateFrom(const EditableMesh& other);

@@ -327,7 +327,12 @@ public:
     const double tolerance2 = O.Tolerance * O.Tolerance;
     for (const Vec3& r : *O.Input)
     {
+      // Most vertices have the mesh within the tolerance: a search that small says so cheaply.
       Vec3 closest;
+      if (M.Nearest(r, O.Tolerance, closest, true) >= 0)
+      {
+        continue;
+      }
       const int t = M.Nearest(r, 2.0 * O.EdgeLength, closest);
       if (t < 0 || Norm2(closest - r) <= tolerance2)
       {
