@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace ra
 {
@@ -313,11 +312,23 @@ public:
     return n;
   }
 
-  /// Pulls the mesh onto the input's vertices that lie farther than Tolerance from it (thin
-  /// features the target length cuts across): the nearest corner of the nearest triangle moves
-  /// onto the vertex, or half-way, when its star stays as well shaped as it was (or within the
-  /// bounds). Returns how many vertices were too far before.
-  int PullTowardInput()
+  /// Pulls the mesh onto the input's vertices that lie farther than Tolerance from it, in up to
+  /// \a passes passes (a pulled vertex can leave a neighbour the nearest to another far vertex).
+  void PullTowardInput(int passes)
+  {
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      if (PullOnce() == 0)
+      {
+        return;
+      }
+    }
+  }
+
+  /// One pass of PullTowardInput (thin features the target length cuts across): the nearest
+  /// corner of the nearest triangle moves onto the vertex, or half-way, when its star stays as
+  /// well shaped as it was (or within the bounds). Returns how many vertices were too far.
+  int PullOnce()
   {
     if (!O.Input || O.Tolerance <= 0)
     {
@@ -541,14 +552,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   {
     improver.ResolveIntersections();
   }
-  // A few passes: a pulled vertex can leave a neighbour the nearest to another far vertex.
-  for (int pass = 0; pass < 3; ++pass)
-  {
-    if (improver.PullTowardInput() == 0)
-    {
-      break;
-    }
-  }
+  improver.PullTowardInput(3);
   // Repairs are local and greedy, and on a hard surface a round can leave more bad triangles
   // than it mended: the best mesh seen (fewest intersecting, then degenerate, then bad
   // triangles) is kept and is what the improvement returns.
@@ -560,8 +564,6 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     r.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
     return r;
   };
-  auto rank = [](const ImprovementResult& r)
-  { return std::make_tuple(r.Intersections, r.Degenerate, r.BadTriangles); };
   ImprovementResult best = measure();
   EditableMesh kept(mesh);
   int stale = 0;
@@ -570,7 +572,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     improver.Repair();
     improver.ResolveIntersections();
     const ImprovementResult now = measure();
-    if (rank(now) < rank(best))
+    if (now < best)
     {
       best = now;
       kept.CopyStateFrom(mesh);
@@ -586,19 +588,13 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       stale = 0;
     }
   }
-  if (rank(measure()) > rank(best))
+  if (best < measure())
   {
     mesh.CopyStateFrom(kept);
   }
   // Once more with the repairs' widest turn limits: creases held some vertices back before.
   improver.Relax = 45;
-  for (int pass = 0; pass < 3; ++pass)
-  {
-    if (improver.PullTowardInput() == 0)
-    {
-      break;
-    }
-  }
+  improver.PullTowardInput(3);
   return measure();
 }
 }

@@ -6,6 +6,8 @@
 
 #include "RAEditableMesh.h"
 
+#include <tuple>
+
 namespace ra
 {
 struct ImprovementOptions
@@ -27,10 +29,18 @@ struct ImprovementResult
   int BadTriangles = 0;  ///< still outside the angle bounds
   int Intersections = 0; ///< pairs of triangles still cutting through each other
   int Degenerate = 0;    ///< triangles with an angle below 1 or above 179 degrees
+
+  /// Which of two meshes is better: fewer intersecting, then degenerate, then bad triangles.
+  bool operator<(const ImprovementResult& o) const
+  {
+    return std::tie(Intersections, Degenerate, BadTriangles) <
+      std::tie(o.Intersections, o.Degenerate, o.BadTriangles);
+  }
 };
 
-/// Improves \a mesh in place. Every edit keeps the mesh clear of self-intersections; those it
-/// started with (where advancing fronts met) are worked away, and the count left is returned.
+/// Improves \a mesh in place. Every edit keeps the mesh clear of self-intersections (as the
+/// mesh's own intersection test sees them); those it started with (where advancing fronts met)
+/// are worked away, and the count left is returned.
 ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options);
 
 /// Triangles of \a mesh outside the angle bounds.

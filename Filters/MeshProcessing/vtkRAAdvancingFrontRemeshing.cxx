@@ -143,14 +143,11 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   if (result.Intersections > 0 && completed)
   {
     // Where the fronts met the mesh still cuts through itself. Remeshing the input by local
-    // operations (each keeps a mesh clear) may do better there: the better of the two is kept,
-    // fewer intersecting or degenerate triangles first, then fewer outside the angle bounds.
+    // operations (each keeps a mesh clear) may do better there: the better of the two is kept.
     options.Iterations = std::max(this->ImprovementIterations, 8);
     auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
     const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
-    auto rank = [](const ra::ImprovementResult& r)
-    { return std::make_pair(r.Intersections + r.Degenerate, r.BadTriangles); };
-    const bool better = rank(other) < rank(result);
+    const bool better = other < result;
     vtkWarningMacro("The advancing front's mesh still cuts through itself in "
       << result.Intersections << " places; "
       << (better ? "remeshing the input by local operations did better and is kept."
@@ -166,8 +163,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->RemainingSelfIntersections = result.Intersections;
   if (result.Intersections > 0)
   {
-    vtkWarningMacro(<< result.Intersections
-                    << " pairs of triangles cut through each other (the input did already).");
+    vtkWarningMacro(<< result.Intersections << " pairs of triangles still cut through each other.");
   }
   if (this->RemainingBadTriangles > 0)
   {
