@@ -6,6 +6,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -14,22 +15,59 @@ namespace ra
 {
 namespace
 {
-struct PointHash
+/// The outgoing directed edges of every vertex, in compressed rows: the edges leaving v are
+/// To[Start[v]] ... To[Start[v + 1] - 1], each in triangle Face[...]. A vertex has one outgoing
+/// edge per triangle it is a corner of, so its row length is its triangle count. Built by two
+/// counting passes, it answers "which triangle has edge (u, v)" by scanning one short row, with
+/// none of the hashing an edge map costs on half a million edges.
+struct OutgoingEdges
 {
-  size_t operator()(const Vec3& p) const
-  {
-    const std::hash<double> h;
-    return h(p.X) ^ (h(p.Y) * 0x9e3779b97f4a7c15ULL) ^ (h(p.Z) * 0xc2b2ae3d27d4eb4fULL);
-  }
-};
-struct PointEqual
-{
-  bool operator()(const Vec3& a, const Vec3& b) const
-  {
-    return a.X == b.X && a.Y == b.Y && a.Z == b.Z;
-  }
-};
+  std::vector<int> Start, To, Face;
 
+  OutgoingEdges(size_t points, const std::vector<std::array<int, 3>>& triangles)
+    : Start(points + 1, 0)
+    , To(3 * triangles.size())
+    , Face(3 * triangles.size())
+  {
+    for (const auto& t : triangles)
+    {
+      for (int v : t)
+      {
+        ++Start[v + 1];
+      }
+    }
+    for (size_t v = 0; v < points; ++v)
+    {
+      Start[v + 1] += Start[v];
+    }
+    std::vector<int> cursor(Start.begin(), Start.end() - 1);
+    for (size_t f = 0; f < triangles.size(); ++f)
+    {
+      const auto& t = triangles[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int slot = cursor[t[k]]++;
+        To[slot] = t[(k + 1) % 3];
+        Face[slot] = static_cast<int>(f);
+      }
+    }
+  }
+
+  int Degree(int v) const { return Start[v + 1] - Start[v]; }
+
+  /// The triangle with directed edge (u, v), or -1.
+  int Find(int u, int v) const
+  {
+    for (int e = Start[u]; e < Start[u + 1]; ++e)
+    {
+      if (To[e] == v)
+      {
+        return Face[e];
+      }
+    }
+    return -1;
+  }
+};
 }
 
 std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMesh& mesh)
@@ -46,10 +84,11 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     return "the mesh has triangle strips; convert them to triangles first (vtkTriangleFilter)";
   }
   // Merge points at identical coordinates: files written as triangle soups (STL) repeat them.
-  std::unordered_map<Vec3, int, PointHash, PointEqual> index;
-  index.reserve(points->GetNumberOfPoints());
-  std::vector<int> remap(points->GetNumberOfPoints(), -1);
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  // Sorting the points by coordinates puts equal ones side by side; each takes the smallest id
+  // of its run as its representative.
+  const vtkIdType inputPoints = points->GetNumberOfPoints();
+  std::vector<Vec3> xyz(inputPoints);
+  for (vtkIdType i = 0; i < inputPoints; ++i)
   {
     double x[3];
     points->GetPoint(i, x);
@@ -59,7 +98,25 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
       s << "point " << i << " has a NaN or infinite coordinate";
       return s.str();
     }
+    xyz[i] = Vec3(x[0], x[1], x[2]);
   }
+  std::vector<int> order(inputPoints);
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b)
+  {
+    const Vec3 &p = xyz[a], &q = xyz[b];
+    return p.X != q.X ? p.X < q.X : (p.Y != q.Y ? p.Y < q.Y : (p.Z != q.Z ? p.Z < q.Z : a < b));
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> representative(inputPoints);
+  for (size_t n = 0; n < order.size(); ++n)
+  {
+    const Vec3 &p = xyz[order[n]], &q = xyz[order[n > 0 ? n - 1 : 0]];
+    const bool same = n > 0 && p.X == q.X && p.Y == q.Y && p.Z == q.Z;
+    representative[order[n]] = same ? representative[order[n - 1]] : order[n];
+  }
+  // Output vertices are numbered in the order the triangles first use them.
+  std::vector<int> remap(inputPoints, -1), vertexOfRepresentative(inputPoints, -1);
   const vtkIdType* ids;
   vtkIdType npts;
   vtkIdType cell = 0;
@@ -67,19 +124,17 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
   {
     if (remap[id] < 0)
     {
-      double x[3];
-      points->GetPoint(id, x);
-      const Vec3 p(x[0], x[1], x[2]);
-      auto it = index.emplace(p, static_cast<int>(mesh.Points.size()));
-      if (it.second)
+      int& vertex = vertexOfRepresentative[representative[id]];
+      if (vertex < 0)
       {
-        mesh.Points.push_back(p);
+        vertex = static_cast<int>(mesh.Points.size());
+        mesh.Points.push_back(xyz[id]);
       }
       else
       {
         ++mesh.MergedPoints;
       }
-      remap[id] = it.first->second;
+      remap[id] = vertex;
     }
     return remap[id];
   };
@@ -114,41 +169,29 @@ std::string CheckTriangleMesh(size_t points,
   int* boundaryEdges)
 {
   int boundary = 0;
-  // Edges: each directed edge once (consistent orientation), each undirected edge at most twice.
-  std::unordered_map<uint64_t, int> directed; // directed edge -> triangle
-  directed.reserve(triangles.size() * 3);
-  for (size_t f = 0; f < triangles.size(); ++f)
+  const OutgoingEdges edges(points, triangles);
+  // Edges: each directed edge once (consistent orientation), so each undirected edge at most
+  // twice. A vertex's row sorted shows a repeated edge as two equal neighbours.
+  std::vector<int> row;
+  for (size_t v = 0; v < points; ++v)
   {
-    const auto& t = triangles[f];
-    for (int k = 0; k < 3; ++k)
+    row.assign(edges.To.begin() + edges.Start[v], edges.To.begin() + edges.Start[v + 1]);
+    std::sort(row.begin(), row.end());
+    const auto repeated = std::adjacent_find(row.begin(), row.end());
+    if (repeated != row.end())
     {
-      if (!directed.emplace(EdgeKey(t[k], t[(k + 1) % 3]), static_cast<int>(f)).second)
-      {
-        std::ostringstream s;
-        s << "the edge between points " << t[k] << " and " << t[(k + 1) % 3]
-          << " is used twice in the same direction (a non-manifold edge or inconsistently "
-             "oriented triangles)";
-        return s.str();
-      }
+      std::ostringstream s;
+      s << "the edge between points " << v << " and " << *repeated
+        << " is used twice in the same direction (a non-manifold edge or inconsistently "
+           "oriented triangles)";
+      return s.str();
     }
   }
-  // Vertex manifoldness: the triangles around each vertex form one fan. Walk it from one triangle
-  // through the opposite directed edges and compare the count with the vertex's degree.
-  std::vector<int> degree(points, 0), first(points, -1);
-  for (size_t f = 0; f < triangles.size(); ++f)
+  for (size_t u = 0; u < points; ++u)
   {
-    for (int v : triangles[f])
+    for (int e = edges.Start[u]; e < edges.Start[u + 1]; ++e)
     {
-      ++degree[v];
-      first[v] = static_cast<int>(f);
-    }
-  }
-  for (size_t f = 0; f < triangles.size(); ++f)
-  {
-    const auto& t = triangles[f];
-    for (int k = 0; k < 3; ++k)
-    {
-      boundary += directed.count(EdgeKey(t[(k + 1) % 3], t[k])) == 0;
+      boundary += edges.Find(edges.To[e], static_cast<int>(u)) < 0;
     }
   }
   if (boundaryEdges)
@@ -161,56 +204,53 @@ std::string CheckTriangleMesh(size_t points,
     s << "the mesh is open (" << boundary << " boundary edges); a closed surface is needed";
     return s.str();
   }
+  // Vertex manifoldness: the triangles around each vertex form one fan. Walk it from one triangle
+  // through the opposite directed edges and compare the count with the vertex's degree.
   for (size_t v = 0; v < points; ++v)
   {
-    if (degree[v] == 0)
+    const int degree = edges.Degree(static_cast<int>(v));
+    if (degree == 0)
     {
       continue;
     }
-    // Turn around v: in triangle (v, a, b) the next triangle is the one with directed edge (v, b)
-    // reversed... i.e. containing (b, v). Count until back at the start or at a boundary; on a
-    // boundary, walk the other way too.
+    const int first = edges.Face[edges.Start[v]];
+    // Triangle (v, a, b) has edges (b, v) and (v, a): the next one forward is the neighbour
+    // across the first, with edge (v, b); backward, across the second, with edge (a, v).
     auto next = [&](int f, bool forward) -> int
     {
       const auto& t = triangles[f];
       const int k = t[0] == static_cast<int>(v) ? 0 : (t[1] == static_cast<int>(v) ? 1 : 2);
-      const int other = forward ? t[(k + 2) % 3] : t[(k + 1) % 3];
-      auto it = directed.find(
-        forward ? EdgeKey(static_cast<int>(v), other) : EdgeKey(other, static_cast<int>(v)));
-      return it == directed.end() ? -1 : it->second;
+      return forward ? edges.Find(static_cast<int>(v), t[(k + 2) % 3])
+                     : edges.Find(t[(k + 1) % 3], static_cast<int>(v));
     };
     int count = 1;
     bool closed = false;
-    for (int f = next(first[v], true); f >= 0; f = next(f, true))
+    for (int f = next(first, true); f >= 0; f = next(f, true))
     {
-      if (f == first[v])
+      if (f == first)
       {
         closed = true;
         break;
       }
-      if (++count > degree[v])
+      if (++count > degree)
       {
         break;
       }
     }
     if (!closed)
     {
-      for (int f = next(first[v], false); f >= 0 && count <= degree[v]; f = next(f, false))
+      for (int f = next(first, false); f >= 0 && count <= degree; f = next(f, false))
       {
         ++count;
       }
     }
-    if (count != degree[v])
+    if (count != degree)
     {
       std::ostringstream s;
-      s << "point " << v << " is a non-manifold vertex (" << degree[v]
+      s << "point " << v << " is a non-manifold vertex (" << degree
         << " triangles meet there in more than one fan)";
       return s.str();
     }
-  }
-  if (boundaryEdges)
-  {
-    *boundaryEdges = boundary;
   }
   return {};
 }

@@ -9,7 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-#include <queue>
+#include <algorithm>
 #include <sstream>
 #include <unordered_map>
 
@@ -91,12 +91,77 @@ struct Quadric
   }
 };
 
+/// A queued collapse: the edge, its ends' versions when it was costed (a later change to either
+/// end makes it stale), and the placement, computed once when queued.
 struct Candidate
 {
-  double Cost;
   int A, B;
   uint32_t VersionA, VersionB;
-  bool operator<(const Candidate& o) const { return Cost > o.Cost; } // min-heap
+  Vec3 Position;
+  double Cost;
+};
+
+/// Cheapest-first queue of candidates. The binary heap orders (cost, slot) keys while the
+/// candidates stay in a pool whose slots are reused: sifting, a large part of the
+/// simplification's time, moves a third of the memory a heap of whole candidates would.
+class CandidateQueue
+{
+public:
+  void Reserve(size_t n)
+  {
+    Heap.reserve(n);
+    Pool.reserve(n);
+  }
+  bool Empty() const { return Heap.empty(); }
+  void Push(const Candidate& c)
+  {
+    uint32_t slot;
+    if (Free.empty())
+    {
+      slot = static_cast<uint32_t>(Pool.size());
+      Pool.push_back(c);
+    }
+    else
+    {
+      slot = Free.back();
+      Free.pop_back();
+      Pool[slot] = c;
+    }
+    Heap.push_back({ c.Cost, slot });
+    std::push_heap(Heap.begin(), Heap.end(), Later());
+  }
+  /// Removes the cheapest candidate and returns it.
+  Candidate Pop()
+  {
+    std::pop_heap(Heap.begin(), Heap.end(), Later());
+    const uint32_t slot = Heap.back().Slot;
+    Heap.pop_back();
+    Free.push_back(slot);
+    return Pool[slot];
+  }
+  /// Makes a heap of everything pushed with PushUnordered (linear time).
+  void PushUnordered(const Candidate& c)
+  {
+    Heap.push_back({ c.Cost, static_cast<uint32_t>(Pool.size()) });
+    Pool.push_back(c);
+  }
+  void Order() { std::make_heap(Heap.begin(), Heap.end(), Later()); }
+
+private:
+  struct Key
+  {
+    double Cost;
+    uint32_t Slot;
+  };
+  // A min-heap on cost alone: equal costs (flat regions have many) come out in the order the
+  // heap's own sifting gives them.
+  struct Later
+  {
+    bool operator()(const Key& a, const Key& b) const { return a.Cost > b.Cost; }
+  };
+  std::vector<Key> Heap;
+  std::vector<Candidate> Pool;
+  std::vector<uint32_t> Free;
 };
 
 enum class Verdict
@@ -173,7 +238,8 @@ public:
 
   Candidate MakeCandidate(int a, int b) const
   {
-    return { this->Placement(a, b).second, a, b, Version[a], Version[b] };
+    const auto placement = this->Placement(a, b);
+    return { a, b, Version[a], Version[b], placement.first, placement.second };
   }
 
   /// Collapses edge ab into \a p when every rule allows it.
@@ -534,10 +600,10 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       }
     }
 
-    std::priority_queue<Candidate> heap;
+    CandidateQueue queue;
     {
-      std::vector<Candidate> initial;
-      initial.reserve(3 * nf / 2 + 16);
+      // Each collapse queues a candidate per neighbour: about six per collapse at most.
+      queue.Reserve(3 * nf / 2 + 16);
       for (size_t f = 0; f < nf; ++f)
       {
         for (int k = 0; k < 3; ++k)
@@ -545,11 +611,11 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
           const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
           if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(ra::EdgeKey(v, u))))
           {
-            initial.push_back(s.MakeCandidate(u, v));
+            queue.PushUnordered(s.MakeCandidate(u, v));
           }
         }
       }
-      heap = std::priority_queue<Candidate>(std::less<Candidate>(), std::move(initial));
+      queue.Order();
     }
     s.UseGrid = checkIntersections;
     vtkIdType gridFaces = s.Faces;
@@ -566,7 +632,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     vtkIdType nextProgress = 0;
     while (s.Faces > target)
     {
-      if (heap.empty())
+      if (queue.Empty())
       {
         if (retry.empty() || collapsedSinceRetry == 0)
         {
@@ -576,28 +642,26 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
         {
           if (!s.VertexDead[c.A] && !s.VertexDead[c.B])
           {
-            heap.push(s.MakeCandidate(c.A, c.B));
+            queue.Push(s.MakeCandidate(c.A, c.B));
           }
         }
         retry.clear();
         collapsedSinceRetry = 0;
         continue;
       }
-      const Candidate c = heap.top();
-      heap.pop();
+      const Candidate c = queue.Pop();
       if (s.VertexDead[c.A] || s.VertexDead[c.B] || s.Version[c.A] != c.VersionA ||
         s.Version[c.B] != c.VersionB)
       {
         continue;
       }
-      const auto placement = s.Placement(c.A, c.B);
       const double weight = s.Q[c.A].Weight + s.Q[c.B].Weight;
-      const double error2 = weight > 0 ? placement.second / weight : 0.0;
+      const double error2 = weight > 0 ? c.Cost / weight : 0.0;
       if (maxError2 > 0 && error2 > maxError2)
       {
         continue;
       }
-      switch (s.Collapse(c.A, c.B, placement.first))
+      switch (s.Collapse(c.A, c.B, c.Position))
       {
         case Verdict::Topology:
           ++this->RejectedByTopology;
@@ -619,7 +683,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       s.Neighbours(c.A, neighbours);
       for (int v : neighbours)
       {
-        heap.push(s.MakeCandidate(c.A, v));
+        queue.Push(s.MakeCandidate(c.A, v));
       }
       // Triangles grow as the mesh coarsens; a grid rebuilt at each quartering of the face count
       // keeps a few of them per cell.
