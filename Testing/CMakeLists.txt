@@ -247,15 +247,17 @@ if (RAPIDANATOMY_HAVE_DATA)
   # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
   # than the model's edge length, where advancing fronts meet folded before.
   ra_cli_test(BuildBowel
-    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
+    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
-  # Where the advancing front ends with folds it cannot mend (a frog organ, a breast case's
-  # lung), the model is still closed and free of self-intersections, only less well shaped.
+  # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
+  # organ, a breast case's lung, genus 4), the model is still closed, free of self-intersections
+  # and of the reconstruction's topology, only less well shaped.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+      "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
       "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing'"
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   if (TETGEN)

@@ -1,6 +1,7 @@
 #include "RAEditableMesh.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace ra
 {
@@ -433,75 +434,41 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   return true;
 }
 
-bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const Accept& accept)
+bool EditableMesh::FillHole(const std::vector<int>& loop,
+  const Vec3& origin,
+  const Vec3& normal,
+  double cosMaxTurn,
+  const std::vector<int>& removed,
+  std::vector<std::array<int, 3>>& ids,
+  std::vector<std::array<Vec3, 3>>& corners) const
 {
-  // The link of v as one loop, in the orientation of its triangles (each gives edge a -> b).
-  const std::vector<int>& star = Star[v];
-  const int n = static_cast<int>(star.size());
-  if (n < 3 || n > 16)
-  {
-    return false;
-  }
-  std::vector<std::pair<int, int>> edges;
-  for (int t : star)
-  {
-    const auto& f = T[t];
-    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-    edges.push_back({ f[(k + 1) % 3], f[(k + 2) % 3] });
-  }
-  std::vector<int> loop = { edges[0].first };
-  for (int step = 0; step < n; ++step)
-  {
-    const int from = loop.back();
-    const auto next = std::find_if(
-      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
-    if (next == edges.end())
-    {
-      return false;
-    }
-    loop.push_back(next->second);
-  }
-  if (loop.back() != loop.front())
-  {
-    return false;
-  }
-  loop.pop_back();
-  std::vector<int> sorted = loop;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-  {
-    return false; // v is pinched: its link passes a vertex twice
-  }
-  // Ear clipping in the tangent plane at v; ears that are convex there, hold no other loop
-  // vertex, add no existing edge, and face the surface, the best smallest angle first.
-  const Vec3 normal = Normal[v];
+  ids.clear();
+  corners.clear();
   const Vec3 u =
     Normalized(Cross(normal, std::abs(normal[0]) < 0.9 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 }));
   const Vec3 w = Cross(normal, u);
   auto flat = [&](int i) {
-    return std::array<double, 2>{ Dot(X[i] - X[v], u), Dot(X[i] - X[v], w) };
+    return std::array<double, 2>{ Dot(X[i] - origin, u), Dot(X[i] - origin, w) };
   };
   auto turn = [&](int a, int b, int c)
   {
     const auto p = flat(a), q = flat(b), r = flat(c);
     return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
   };
+  auto kept = [&](int t) { return std::find(removed.begin(), removed.end(), t) == removed.end(); };
+  // Is ab an edge of a triangle that stays?
   auto connected = [&](int a, int b)
   {
     for (int t : Star[a])
     {
-      for (int x : T[t])
+      const auto& f = T[t];
+      if ((f[0] == b || f[1] == b || f[2] == b) && kept(t))
       {
-        if (x == b)
-        {
-          return true;
-        }
+        return true;
       }
     }
     return false;
   };
-  std::vector<std::array<int, 3>> ids;
-  std::vector<std::array<Vec3, 3>> corners;
   std::vector<int> polygon = loop;
   while (polygon.size() > 3)
   {
@@ -551,13 +518,221 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
     const auto& f = T[t];
     const bool hasB = f[0] == b || f[1] == b || f[2] == b;
     const bool hasC = f[0] == c || f[1] == c || f[2] == c;
-    if (hasB && hasC)
+    if (hasB && hasC && kept(t))
     {
-      return false; // abc is a face already (v sat on a tetrahedron's side)
+      return false; // abc is a face already (the hole sat on a tetrahedron's side)
     }
   }
   ids.push_back({ a, b, c });
   corners.push_back({ X[a], X[b], X[c] });
+  return true;
+}
+
+bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
+  double cosMaxTurn,
+  bool untangle)
+{
+  if (region.size() < 2 || region.size() > 200)
+  {
+    return false;
+  }
+  auto inRegion = [&](int t) { return std::find(region.begin(), region.end(), t) != region.end(); };
+  // The outline: edges whose other triangle is outside, head to tail in the triangles'
+  // orientation.
+  std::vector<std::pair<int, int>> edges;
+  std::vector<int> vertices;
+  for (int t : region)
+  {
+    if (Dead[t])
+    {
+      return false;
+    }
+    const auto& f = T[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = f[k], b = f[(k + 1) % 3];
+      vertices.push_back(a);
+      int t1, c, t2, d;
+      if (!EdgeTriangles(a, b, t1, c, t2, d))
+      {
+        return false;
+      }
+      if (!inRegion(t2))
+      {
+        edges.push_back({ a, b });
+      }
+    }
+  }
+  if (edges.size() < 3)
+  {
+    return false;
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  std::vector<int> loop = { edges[0].first };
+  for (size_t step = 0; step < edges.size(); ++step)
+  {
+    const int from = loop.back();
+    const auto next = std::find_if(
+      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
+    if (next == edges.end())
+    {
+      return false;
+    }
+    loop.push_back(next->second);
+  }
+  if (loop.back() != loop.front())
+  {
+    return false;
+  }
+  loop.pop_back();
+  std::vector<int> sorted = loop;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ||
+    sorted.size() != edges.size())
+  {
+    return false; // more than one loop, or one that passes a vertex twice
+  }
+  // A disk: its inner vertices lie in the region only, and V - E + F = 1.
+  std::vector<int> inner;
+  std::set_difference(
+    vertices.begin(), vertices.end(), sorted.begin(), sorted.end(), std::back_inserter(inner));
+  for (int v : inner)
+  {
+    for (int t : Star[v])
+    {
+      if (!inRegion(t))
+      {
+        return false;
+      }
+    }
+  }
+  const size_t innerEdges = (3 * region.size() - edges.size()) / 2;
+  if (static_cast<long>(vertices.size()) - static_cast<long>(innerEdges + edges.size()) +
+      static_cast<long>(region.size()) !=
+    1)
+  {
+    return false;
+  }
+  Vec3 centre, normal;
+  for (int v : vertices)
+  {
+    centre += X[v];
+    normal += Normal[v];
+  }
+  centre = centre / static_cast<double>(vertices.size());
+  if (!(Norm(normal) > 0))
+  {
+    return false;
+  }
+  normal = Normalized(normal);
+  std::vector<std::array<int, 3>> ids;
+  std::vector<std::array<Vec3, 3>> corners;
+  if (!FillHole(loop, centre, normal, cosMaxTurn, region, ids, corners))
+  {
+    return false;
+  }
+  for (int x : loop)
+  {
+    int uses = 0, before = 0;
+    for (const auto& f : ids)
+    {
+      uses += f[0] == x || f[1] == x || f[2] == x;
+    }
+    for (int t : Star[x])
+    {
+      before += !inRegion(t);
+    }
+    if (before + uses < 3)
+    {
+      return false;
+    }
+  }
+  if (untangle ? !ClashesLess(ids, corners, region) : !StaysClear(ids, corners, region))
+  {
+    return false;
+  }
+  // The fill has loop - 2 triangles, the region as many plus two per inner vertex: the fill
+  // takes the region's first slots and the rest die with the inner vertices.
+  for (int t : region)
+  {
+    for (int x : T[t])
+    {
+      auto& star = Star[x];
+      star.erase(std::remove(star.begin(), star.end(), t), star.end());
+    }
+  }
+  for (size_t i = 0; i < region.size(); ++i)
+  {
+    const int t = region[i];
+    if (i < ids.size())
+    {
+      T[t] = ids[i];
+      for (int x : T[t])
+      {
+        Star[x].push_back(t);
+      }
+      Reindex(t);
+    }
+    else
+    {
+      Unindex(t);
+      Dead[t] = 1;
+    }
+  }
+  for (int v : inner)
+  {
+    Star[v].clear();
+    VertexDead[v] = 1;
+  }
+  return true;
+}
+
+bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const Accept& accept)
+{
+  // The link of v as one loop, in the orientation of its triangles (each gives edge a -> b).
+  const std::vector<int>& star = Star[v];
+  const int n = static_cast<int>(star.size());
+  if (n < 3 || n > 16)
+  {
+    return false;
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (int t : star)
+  {
+    const auto& f = T[t];
+    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+    edges.push_back({ f[(k + 1) % 3], f[(k + 2) % 3] });
+  }
+  std::vector<int> loop = { edges[0].first };
+  for (int step = 0; step < n; ++step)
+  {
+    const int from = loop.back();
+    const auto next = std::find_if(
+      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
+    if (next == edges.end())
+    {
+      return false;
+    }
+    loop.push_back(next->second);
+  }
+  if (loop.back() != loop.front())
+  {
+    return false;
+  }
+  loop.pop_back();
+  std::vector<int> sorted = loop;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  {
+    return false; // v is pinched: its link passes a vertex twice
+  }
+  std::vector<std::array<int, 3>> ids;
+  std::vector<std::array<Vec3, 3>> corners;
+  if (!FillHole(loop, X[v], Normal[v], cosMaxTurn, star, ids, corners))
+  {
+    return false;
+  }
   // Every loop vertex keeps three neighbours at least.
   for (int x : loop)
   {

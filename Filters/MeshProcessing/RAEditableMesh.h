@@ -59,6 +59,13 @@ public:
     double cosMaxTurn,
     bool untangle = false,
     const Accept& accept = nullptr);
+  /// Replaces the triangles \a region, a disk (one outline, inner vertices in no other
+  /// triangle), by an ear-clipped fill of its outline in the plane across its mean normal; the
+  /// inner vertices go. Refused as RemoveVertex's fill is (an outline that does not clip in that
+  /// plane, an existing edge, a turned triangle, intersections; with \a untangle, fewer than
+  /// the region has). Folds where fronts closed over each other, wider than one vertex's star,
+  /// are undone this way; the fill's long edges are left to the refinement.
+  bool RetriangulateRegion(const std::vector<int>& region, double cosMaxTurn, bool untangle);
   /// The live triangle nearest to \a x within \a radius (or -1), and its closest point; with
   /// \a any, the first one found within the radius.
   int Nearest(const Vec3& x, double radius, Vec3& closest, bool any = false);
@@ -83,6 +90,18 @@ public:
 private:
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
   int Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const;
+
+  /// Ear clipping of a hole's outline \a loop (in the orientation of the triangles it bounded)
+  /// in the plane through \a origin across \a normal: ears convex there, holding no other loop
+  /// vertex, adding no edge a triangle outside \a removed has, facing the surface; the best
+  /// smallest angle first. False when the outline does not clip so.
+  bool FillHole(const std::vector<int>& loop,
+    const Vec3& origin,
+    const Vec3& normal,
+    double cosMaxTurn,
+    const std::vector<int>& removed,
+    std::vector<std::array<int, 3>>& ids,
+    std::vector<std::array<Vec3, 3>>& corners) const;
 
   /// Would moving v to x keep every triangle of its star (but \a skip1, \a skip2) unfolded?
   bool StarStaysValid(int v, const Vec3& x, int skip1, int skip2, double cosMaxTurn) const;

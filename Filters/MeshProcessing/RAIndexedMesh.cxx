@@ -255,6 +255,43 @@ std::string CheckTriangleMesh(size_t points,
   return {};
 }
 
+Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles)
+{
+  std::vector<int> parent(points);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  std::vector<char> used(points, 0);
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      used[t[k]] = 1;
+      parent[root(t[k])] = root(t[(k + 1) % 3]);
+    }
+  }
+  Topology topology;
+  long vertices = 0;
+  for (size_t v = 0; v < points; ++v)
+  {
+    if (used[v])
+    {
+      ++vertices;
+      topology.Components += root(static_cast<int>(v)) == static_cast<int>(v);
+    }
+  }
+  // A closed mesh has 3F / 2 edges.
+  const long faces = static_cast<long>(triangles.size());
+  topology.EulerCharacteristic = vertices - 3 * faces / 2 + faces;
+  return topology;
+}
+
 void RefineLongEdges(IndexedMesh& mesh, double maxLength)
 {
   auto& P = mesh.Points;

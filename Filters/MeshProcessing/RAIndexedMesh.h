@@ -42,6 +42,20 @@ std::string CheckTriangleMesh(size_t points,
   bool requireClosed,
   int* boundaryEdges = nullptr);
 
+/// The topology of a closed triangle mesh: its connected parts and its Euler characteristic
+/// V - E + F (2 per sphere-like part, 2 less per handle), counting only vertices in use.
+struct Topology
+{
+  int Components = 0;
+  long EulerCharacteristic = 0;
+  bool operator==(const Topology& o) const
+  {
+    return Components == o.Components && EulerCharacteristic == o.EulerCharacteristic;
+  }
+  bool operator!=(const Topology& o) const { return !(*this == o); }
+};
+Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles);
+
 /// Bisects edges longer than \a maxLength at their midpoints (longest edge first, both triangles of
 /// the edge) until none is left: the surface does not change, its triangles get no larger than the
 /// scale of the work done on it. The mesh must be closed and oriented.

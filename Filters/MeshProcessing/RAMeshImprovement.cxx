@@ -296,7 +296,44 @@ public:
         const int k = Edge(f, true);
         done = M.Split(f[k], f[(k + 1) % 3], true) >= 0;
       }
+      // A fold wider than one star (a front closed over itself): the triangles within one to
+      // three rings of a triangle of the pair, filled anew.
+      for (int t : { pair.first, pair.second })
+      {
+        std::vector<int> region = { t };
+        for (int ring = 0; ring < 3 && !done && !M.Dead[t]; ++ring)
+        {
+          region = Grown(region);
+          done = M.RetriangulateRegion(region, std::cos(60.0 / Degrees), true);
+          Refilled = Refilled || done;
+        }
+      }
     }
+  }
+
+  /// \a region and the triangles that share a vertex with it.
+  std::vector<int> Grown(const std::vector<int>& region) const
+  {
+    std::vector<int> out = region;
+    for (int t : region)
+    {
+      for (int v : M.T[t])
+      {
+        out.insert(out.end(), M.Star[v].begin(), M.Star[v].end());
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  /// One round of the size, valence and smoothing edits that follow the front.
+  void Refine()
+  {
+    SplitLong();
+    CollapseShort();
+    FlipForValence();
+    Smooth();
   }
 
   /// Pairs of triangles still cutting through each other (none, without a scan, once a scan
@@ -519,7 +556,8 @@ public:
   EditableMesh& M;
   const ImprovementOptions& O;
   bool Untangled = false;
-  double Relax = 0; ///< degrees
+  bool Refilled = false; ///< regions were filled anew, with long edges
+  double Relax = 0;      ///< degrees
 };
 }
 
@@ -542,14 +580,20 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   Improver improver(mesh, options);
   for (int i = 0; i < options.Iterations; ++i)
   {
-    improver.SplitLong();
-    improver.CollapseShort();
-    improver.FlipForValence();
-    improver.Smooth();
+    improver.Refine();
   }
   // Each round that finds nothing to untangle ends them (the flag makes later calls free).
   for (int round = 0; round < 12; ++round)
   {
+    improver.ResolveIntersections();
+  }
+  if (improver.Refilled)
+  {
+    // Filled folds have the outline's long chords: brought to size like the rest.
+    for (int i = 0; i < 2; ++i)
+    {
+      improver.Refine();
+    }
     improver.ResolveIntersections();
   }
   improver.PullTowardInput(3);

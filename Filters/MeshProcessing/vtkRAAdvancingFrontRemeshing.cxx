@@ -68,91 +68,120 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
 
   // Large input triangles (the caps and slivers of a reconstruction) would make large patches:
   // bisect them to the target size first (the surface is unchanged).
+  const ra::Topology topology = ra::ClosedMeshTopology(mesh.Points.size(), mesh.Triangles);
   ra::RefineLongEdges(mesh, h);
   ra::VirtualGeometry geometry;
   geometry.Build(mesh.Points, mesh.Triangles, h);
   this->UpdateProgress(0.1);
 
-  // Where the fronts meet depends on where they start; a front that had to force its last holes
-  // shut (folds, pinched vertices) is tried again from other seeds, and the first clean mesh wins.
-  std::vector<ra::Vec3> points;
-  std::vector<std::array<int, 3>> triangles;
-  std::string why;
-  bool completed = false;
-  int bestRank = 3; // 0 clean, 1 closed and manifold but self-intersecting, 2 broken
-  for (int attempt = 0; attempt < 4 && bestRank > 0; ++attempt)
+  // Where the fronts meet depends on where they start: a front that had to force its last holes
+  // shut is tried again from other seeds, and the first clean one wins. Fronts that closed but
+  // cut through themselves are kept, fewest crossings first, for the improvement to mend.
+  struct Front
   {
-    std::vector<ra::Vec3> p;
-    std::vector<std::array<int, 3>> t;
+    std::vector<ra::Vec3> Points;
+    std::vector<std::array<int, 3>> Triangles;
+    size_t Crossings = 0;
+    int Attempt = 0;
+  };
+  std::vector<Front> tangled;
+  std::unique_ptr<Front> clean;
+  std::string why;
+  for (int attempt = 0; attempt < 4 && !clean; ++attempt)
+  {
+    Front front;
+    front.Attempt = attempt;
     std::string reason;
-    bool ok = ra::AdvancingFrontTriangulation(geometry, h, attempt, p, t, reason);
+    bool ok =
+      ra::AdvancingFrontTriangulation(geometry, h, attempt, front.Points, front.Triangles, reason);
     if (ok)
     {
-      reason = ra::CheckTriangleMesh(p.size(), t, true);
+      reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
       ok = reason.empty();
     }
-    int rank = ok ? 0 : 2;
+    // Fronts closing across a narrow tunnel or gap would fill a handle or join two parts.
+    if (ok && ra::ClosedMeshTopology(front.Points.size(), front.Triangles) != topology)
+    {
+      reason = "the front's mesh has another genus or number of parts than the input";
+      ok = false;
+    }
     this->AdvancingFrontAttempts = attempt + 1;
-    const size_t crossings = ok ? ra::CountSelfIntersections(p, t, h) : 0;
-    if (crossings > 0)
+    if (!ok)
     {
-      rank = 1;
-      reason = "self-intersections where the fronts met";
-    }
-    if (rank < bestRank)
-    {
-      bestRank = rank;
-      this->FrontSelfIntersections = static_cast<vtkIdType>(crossings);
-      points = std::move(p);
-      triangles = std::move(t);
       why = reason;
+      continue;
+    }
+    front.Crossings = ra::CountSelfIntersections(front.Points, front.Triangles, h);
+    if (front.Crossings == 0)
+    {
+      clean = std::make_unique<Front>(std::move(front));
+    }
+    else
+    {
+      why = "self-intersections where the fronts met";
+      tangled.push_back(std::move(front));
     }
   }
-  completed = bestRank == 0;
-  this->FrontTriangles = static_cast<vtkIdType>(triangles.size());
-  this->AdvancingFrontCompleted = completed;
-  if (bestRank == 1)
-  {
-    // Closed and manifold but touching itself in places: the improvement below moves those
-    // triangles apart more cheaply than starting over from the input.
-    completed = true;
-  }
-  if (!completed)
-  {
-    vtkWarningMacro("The advancing front did not complete (" << why << ", " << triangles.size()
-                                                             << " triangles); remeshing the "
-                                                                "input by local operations.");
-    points = mesh.Points;
-    triangles = mesh.Triangles;
-  }
+  std::stable_sort(tangled.begin(),
+    tangled.end(),
+    [](const Front& x, const Front& y) { return x.Crossings < y.Crossings; });
   this->UpdateProgress(0.5);
 
   ra::ImprovementOptions options;
   options.EdgeLength = h;
   options.MinimumAngle = this->MinimumAngle;
   options.MaximumAngle = this->MaximumAngle;
-  options.Iterations =
-    completed ? std::min(this->ImprovementIterations, 3) : std::max(this->ImprovementIterations, 8);
   // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
   // the mesh is pulled onto input vertices farther than half an edge from it.
   options.Input = &mesh.Points;
   options.Tolerance = 0.5 * h;
-  auto editable =
-    std::make_unique<ra::EditableMesh>(geometry, std::move(points), std::move(triangles));
-  ra::ImprovementResult result = ra::ImproveMesh(*editable, options);
-  if (result.Intersections > 0 && completed)
+
+  // The clean front improved; else the tangled ones, until one comes out clear.
+  std::unique_ptr<ra::EditableMesh> editable;
+  ra::ImprovementResult result;
+  options.Iterations = std::min(this->ImprovementIterations, 3);
+  auto improve = [&](const Front& front)
   {
-    // Where the fronts met the mesh still cuts through itself. Remeshing the input by local
-    // operations (each keeps a mesh clear) may do better there: the better of the two is kept.
+    auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
+    const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
+    if (!editable || r < result)
+    {
+      editable = std::move(candidate);
+      result = r;
+      this->FrontTriangles = static_cast<vtkIdType>(front.Triangles.size());
+      this->FrontSelfIntersections = static_cast<vtkIdType>(front.Crossings);
+    }
+  };
+  if (clean)
+  {
+    improve(*clean);
+  }
+  for (size_t i = 0; i < tangled.size() && (!editable || result.Intersections > 0); ++i)
+  {
+    improve(tangled[i]);
+  }
+  this->AdvancingFrontCompleted = editable != nullptr;
+  if (!editable || result.Intersections > 0)
+  {
+    // No front completed, or every front's mesh still cuts through itself where the fronts met.
+    // Remeshing the input by local operations (each keeps a mesh clear) is kept if it does
+    // better.
     options.Iterations = std::max(this->ImprovementIterations, 8);
     auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
     const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
-    const bool better = other < result;
-    vtkWarningMacro("The advancing front's mesh still cuts through itself in "
-      << result.Intersections << " places; "
-      << (better ? "remeshing the input by local operations did better and is kept."
-                 : "remeshing the input by local operations did not do better."));
-    if (better)
+    if (!editable)
+    {
+      vtkWarningMacro("The advancing front did not complete ("
+        << why << "); remeshing the input by local operations.");
+    }
+    else
+    {
+      vtkWarningMacro("The advancing front's mesh still cuts through itself in "
+        << result.Intersections << " places; "
+        << (other < result ? "remeshing the input by local operations did better and is kept."
+                           : "remeshing the input by local operations did not do better."));
+    }
+    if (!editable || other < result)
     {
       editable = std::move(local);
       result = other;

@@ -19,11 +19,14 @@
  *    collapse of slivers, splits of caps) until none is left or no repair helps.
  *
  * Where fronts meet, triangles may cut through each other; the improvement works them away
- * (vertex moves, collapses, and splits that bring the triangles closer to the virtual geometry
- * where two sheets of the surface come within the target length). If the front cannot complete,
- * or its mesh still cuts through itself after the improvement, the improvement runs on the
- * input itself instead (GetAdvancingFrontCompleted() is then false and a warning says so): every
- * edit keeps a mesh clear, so a clear input gives a clear output.
+ * (vertex moves, collapses and removals, splits that bring the triangles closer to the virtual
+ * geometry where two sheets of the surface come within the target length, and folds wider than
+ * one vertex's star filled anew). Fronts from up to four seeds are tried until one closes clean;
+ * failing that, those that closed are improved, fewest crossings first, until one comes out
+ * clear. If no front completes, or every front's mesh still cuts through itself after the
+ * improvement, the improvement runs on the input itself instead (GetAdvancingFrontCompleted()
+ * is then false and a warning says so): every edit keeps a mesh clear, so a clear input gives a
+ * clear output.
  *
  * Input: a closed, 2-manifold, consistently oriented triangle mesh (the output of the
  * reconstruction or of vtkRAQuadricSimplification); anything else is an error. Point and cell
@@ -76,8 +79,8 @@ public:
   vtkGetMacro(AdvancingFrontCompleted, bool);
   vtkGetMacro(EffectiveEdgeLength, double);
   vtkGetMacro(FrontTriangles, vtkIdType);
-  /// Seeds tried before a clean front (1 when the first one was), and the self-intersections the
-  /// kept front had (0 for a clean one) before the improvement.
+  /// Seeds tried (1 when the first front was clean), and the triangles and self-intersections
+  /// of the front kept, before the improvement (0 and 0 when none was).
   vtkGetMacro(AdvancingFrontAttempts, int);
   vtkGetMacro(FrontSelfIntersections, vtkIdType);
   vtkGetMacro(RemainingBadTriangles, vtkIdType);

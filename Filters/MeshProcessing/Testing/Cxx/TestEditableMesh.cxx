@@ -1,0 +1,114 @@
+// The remesher's private kernel: the topology of closed meshes, and the editable mesh's fill of a
+// region (how folds where fronts closed over each other are undone).
+#include "RAMeshFixtures.h"
+
+#include "RAEditableMesh.h"
+#include "RAIndexedMesh.h"
+#include "RAVirtualGeometry.h"
+
+#include <algorithm>
+
+namespace
+{
+struct SphereOnItself
+{
+  ra::IndexedMesh Mesh;
+  ra::VirtualGeometry Geometry;
+  SphereOnItself()
+  {
+    EXPECT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 16), true, Mesh), "");
+    Geometry.Build(Mesh.Points, Mesh.Triangles);
+  }
+};
+
+/// Triangles sharing a vertex with \a region, and \a region.
+std::vector<int> Grown(const ra::EditableMesh& mesh, std::vector<int> region)
+{
+  const std::vector<int> inner = region;
+  for (int t : inner)
+  {
+    for (int v : mesh.T[t])
+    {
+      region.insert(region.end(), mesh.Star[v].begin(), mesh.Star[v].end());
+    }
+  }
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  return region;
+}
+}
+
+TEST(MeshTopology, SpheresAndTori)
+{
+  ra::IndexedMesh sphere, torus;
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 12), true, sphere), "");
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Torus(10, 3, 16), true, torus), "");
+  const ra::Topology s = ra::ClosedMeshTopology(sphere.Points.size(), sphere.Triangles);
+  const ra::Topology t = ra::ClosedMeshTopology(torus.Points.size(), torus.Triangles);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.EulerCharacteristic, 2);
+  EXPECT_EQ(t.Components, 1);
+  EXPECT_EQ(t.EulerCharacteristic, 0);
+  // Two parts, one of them a torus: 2 + 0.
+  std::vector<std::array<int, 3>> both = sphere.Triangles;
+  const int offset = static_cast<int>(sphere.Points.size());
+  for (auto f : torus.Triangles)
+  {
+    both.push_back({ f[0] + offset, f[1] + offset, f[2] + offset });
+  }
+  const ra::Topology b = ra::ClosedMeshTopology(sphere.Points.size() + torus.Points.size(), both);
+  EXPECT_EQ(b.Components, 2);
+  EXPECT_EQ(b.EulerCharacteristic, 2);
+  EXPECT_NE(b, s);
+}
+
+TEST(EditableMesh, RegionFilledAnewStaysAClosedManifold)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  const size_t before = mesh.LiveTriangles().size();
+  // Two rings around a triangle: a disk with inner vertices, which go.
+  const std::vector<int> region = Grown(mesh, Grown(mesh, { 40 }));
+  ASSERT_TRUE(mesh.RetriangulateRegion(region, std::cos(vtkMath::RadiansFromDegrees(60.0)), false));
+  const auto live = mesh.LiveTriangles();
+  EXPECT_LT(live.size(), before);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
+  const ra::Topology topology = ra::ClosedMeshTopology(mesh.X.size(), live);
+  EXPECT_EQ(topology.Components, 1);
+  EXPECT_EQ(topology.EulerCharacteristic, 2);
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+}
+
+TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  // A band around the sphere (an annulus: two outlines) and two separate triangles.
+  std::vector<int> band;
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    double z = 0;
+    for (int v : mesh.T[t])
+    {
+      z += mesh.X[v].Z / 3.0;
+    }
+    if (std::abs(z) < 1.5)
+    {
+      band.push_back(static_cast<int>(t));
+    }
+  }
+  ASSERT_GT(band.size(), 10u);
+  const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
+  EXPECT_FALSE(mesh.RetriangulateRegion(band, cos60, false));
+  int far = -1;
+  for (size_t t = 0; t < mesh.T.size() && far < 0; ++t)
+  {
+    if (ra::Distance(mesh.X[mesh.T[t][0]], mesh.X[mesh.T[0][0]]) > 15)
+    {
+      far = static_cast<int>(t);
+    }
+  }
+  ASSERT_GE(far, 0);
+  EXPECT_FALSE(mesh.RetriangulateRegion({ 0, far }, cos60, false));
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+}
