@@ -92,7 +92,9 @@ public:
         Norm(AreaVector(Geometry.Points()[t[0]], Geometry.Points()[t[1]], Geometry.Points()[t[2]]));
     }
     const double expected = area / (std::sqrt(3.0) / 4.0 * H * H);
-    const size_t limit = static_cast<size_t>(20 * expected) + 1000;
+    // A front that completes takes under twice as many steps as it makes triangles (measured on
+    // organs, lungs, bowel, frog tissue); one that has not after four times is stuck in places.
+    const size_t limit = static_cast<size_t>(4 * expected) + 1000;
     size_t steps = 0;
     // One front per connected part of the surface (two lungs, a kidney and its cyst...).
     const auto& neighbours = Geometry.Neighbours();
@@ -123,6 +125,7 @@ public:
       this->Seed(part[(static_cast<size_t>(SeedChoice) * 7919u) % part.size()]);
       this->Grow(limit, steps);
     }
+    this->CloseSmallLoops();
     points = X;
     triangles = T;
     if (AliveEdges > 0)
@@ -482,6 +485,56 @@ private:
       v = Edges[Out[v][0]].B;
     } while (v != a && ++n < 64);
     return n + 1;
+  }
+
+  /// Leftover front loops of a few edges, which no ear closes without repeating a mesh edge (both
+  /// diagonals of a quadrilateral taken already), are closed by a fan around a new vertex: new
+  /// edges only, so the mesh stays a closed manifold, whatever the fan's shape; the improvement
+  /// then reshapes it and untangles it.
+  void CloseSmallLoops()
+  {
+    for (size_t e = 0; e < Edges.size() && AliveEdges > 0; ++e)
+    {
+      if (!Edges[e].Alive)
+      {
+        continue;
+      }
+      std::vector<int> loop = { static_cast<int>(e) };
+      bool closed = false;
+      while (loop.size() <= 12)
+      {
+        const int v = Edges[loop.back()].B;
+        if (Out[v].size() != 1 || In[v].size() != 1)
+        {
+          break; // a pinched loop: its vertices have more than one way on
+        }
+        if (Out[v][0] == loop.front())
+        {
+          closed = true;
+          break;
+        }
+        loop.push_back(Out[v][0]);
+      }
+      if (!closed || loop.size() < 3)
+      {
+        continue;
+      }
+      Vec3 centre;
+      for (int x : loop)
+      {
+        centre += X[Edges[x].A];
+      }
+      Vec3 p, n;
+      const auto at =
+        Geometry.Project(centre / static_cast<double>(loop.size()), Hint[Edges[loop[0]].A], p, n);
+      const int c = NewVertex(p, Geometry.FrameNormal(at), at.Triangle);
+      for (int x : loop)
+      {
+        const int a = Edges[x].A, b = Edges[x].B;
+        RemoveFrontEdge(x);
+        AddTriangle(b, a, c);
+      }
+    }
   }
 
   /// Unmeshed angle at b between front edges a->b and b->y.

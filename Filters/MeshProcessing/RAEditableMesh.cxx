@@ -259,6 +259,16 @@ int EditableMesh::Split(int a, int b, bool untangle)
   const std::vector<std::array<Vec3, 3>> corners = {
     { X[a], p, X[c] }, { X[b], p, X[d] }, { p, X[b], X[c] }, { p, X[a], X[d] }
   };
+  // The projection of the midpoint can land next to a corner (a patch over a sliver): the split
+  // would make needles or zero-area triangles, which touch their neighbours.
+  for (const auto& t : corners)
+  {
+    const auto angle = Angles(t[0], t[1], t[2]);
+    if (std::min({ angle[0], angle[1], angle[2] }) < MinimumSplitAngle)
+    {
+      return -1;
+    }
+  }
   if (untangle ? !ClashesLess(ids, corners, { t1, t2 }) : !StaysClear(ids, corners, { t1, t2 }))
   {
     return -1;

@@ -127,6 +127,9 @@ private:
   void Reindex(int t);
   void Unindex(int t);
 
+  /// The smallest angle a split may make, radians (one degree).
+  static constexpr double MinimumSplitAngle = 1.0 * 3.14159265358979323846 / 180.0;
+
   const VirtualGeometry& Geometry;
   TriangleGrid Grid; ///< of the live triangles, for the self-intersection checks
   std::vector<Box> Boxes;

@@ -137,8 +137,9 @@ inline bool SegmentCrossesTriangle(const Vec3& p,
 }
 
 /// Do triangles (i0, i1, i2) and (j0, j1, j2) with positions \a p, \a q intersect anywhere other
-/// than in the vertices they share? Triangles sharing an edge are taken as not intersecting (only
-/// a fold-over, which the callers rule out with normal checks, could make them).
+/// than in the vertices they share? Two distinct vertices at the same position count as contact.
+/// Triangles sharing an edge are taken as not intersecting (only a fold-over, which the callers
+/// rule out with normal checks, could make them).
 inline bool TrianglesIntersect(const std::array<int, 3>& i,
   const std::array<Vec3, 3>& p,
   const std::array<int, 3>& j,
@@ -160,6 +161,18 @@ inline bool TrianglesIntersect(const std::array<int, 3>& i,
   if (shared >= 2)
   {
     return false;
+  }
+  // Distinct vertices at one position touch (points projected onto the same corner of a flat
+  // mesh land there exactly); the orientation tests below would round that contact either way.
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      if (i[a] != j[b] && p[a].X == q[b].X && p[a].Y == q[b].Y && p[a].Z == q[b].Z)
+      {
+        return true;
+      }
+    }
   }
   // Early out (Moeller): all corners of one triangle strictly on one side of the other's plane.
   auto oneSide = [](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, int skip)
