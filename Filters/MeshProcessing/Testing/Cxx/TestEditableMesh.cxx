@@ -112,3 +112,19 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   EXPECT_FALSE(mesh.RetriangulateRegion({ 0, far }, cos60, false));
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
+
+TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
+{
+  const ra::Vec3 o(0, 0, 0), a(1, 0, 0), b(0, 1, 0), c(-1, 0, 0.5), d(0, -1, 0.5);
+  // The same corner position under two ids: the triangles touch there (CGAL counts it).
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 3, 4, 5 }, { o, c, d }));
+  // One vertex, shared: meeting there is what neighbours do.
+  EXPECT_FALSE(ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 0, 4, 5 }, { o, c, d }));
+  // Apart, and crossing.
+  EXPECT_FALSE(
+    ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 3, 4, 5 }, { ra::Vec3(0, 0, 1), c, d }));
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, a, b },
+    { 3, 4, 5 },
+    { ra::Vec3(0.2, 0.2, -1), ra::Vec3(0.3, 0.2, 1), ra::Vec3(0.2, 0.3, 1) }));
+}
