@@ -1,7 +1,7 @@
 vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
   CLASSES vtkRAMeshQuality vtkRAQuadricSimplification vtkRAAdvancingFrontRemeshing
   SOURCES RAIndexedMesh.cxx RAVirtualGeometry.cxx RAEditableMesh.cxx RAAdvancingFront.cxx
-    RAMeshImprovement.cxx
+    RAMeshImprovement.cxx RATriangleIntersection.cxx
   PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h RAEditableMesh.h
     RAAdvancingFront.h RAMeshImprovement.h)
 # CGAL (self-intersection test) stays inside the .cxx file.

@@ -114,103 +114,16 @@ inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
   return angle;
 }
 
-/// Sign of the volume of tetrahedron (a, b, c, d): > 0 when d is above abc.
-inline double Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
-{
-  return Dot(Cross(b - a, c - a), d - a);
-}
-
-/// True when the open segment pq passes through the interior of triangle abc (not coplanar).
-inline bool SegmentCrossesTriangle(const Vec3& p,
-  const Vec3& q,
-  const Vec3& a,
-  const Vec3& b,
-  const Vec3& c)
-{
-  const double sp = Orient3D(a, b, c, p), sq = Orient3D(a, b, c, q);
-  if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0) || sp == sq)
-  {
-    return false;
-  }
-  const double s1 = Orient3D(p, q, a, b), s2 = Orient3D(p, q, b, c), s3 = Orient3D(p, q, c, a);
-  return (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
-}
-
 /// Do triangles (i0, i1, i2) and (j0, j1, j2) with positions \a p, \a q intersect anywhere other
-/// than in the vertices they share? Two distinct vertices at the same position count as contact.
-/// Triangles sharing an edge are taken as not intersecting (only a fold-over, which the callers
-/// rule out with normal checks, could make them).
-inline bool TrianglesIntersect(const std::array<int, 3>& i,
+/// than in the vertices they share? The triangles are closed: touching counts, two distinct
+/// vertices at one position count, and triangles sharing an edge count when folded flat onto each
+/// other; degenerate triangles are taken as their sides. The same answers as CGAL's
+/// self-intersection test: exact predicates, after a floating-point rejection of clearly
+/// separated pairs (RATriangleIntersection.cxx).
+bool TrianglesIntersect(const std::array<int, 3>& i,
   const std::array<Vec3, 3>& p,
   const std::array<int, 3>& j,
-  const std::array<Vec3, 3>& q)
-{
-  int shared = 0, si = -1, sj = -1;
-  for (int a = 0; a < 3; ++a)
-  {
-    for (int b = 0; b < 3; ++b)
-    {
-      if (i[a] == j[b])
-      {
-        ++shared;
-        si = a;
-        sj = b;
-      }
-    }
-  }
-  if (shared >= 2)
-  {
-    return false;
-  }
-  // Distinct vertices at one position touch (points projected onto the same corner of a flat
-  // mesh land there exactly); the orientation tests below would round that contact either way.
-  for (int a = 0; a < 3; ++a)
-  {
-    for (int b = 0; b < 3; ++b)
-    {
-      if (i[a] != j[b] && p[a].X == q[b].X && p[a].Y == q[b].Y && p[a].Z == q[b].Z)
-      {
-        return true;
-      }
-    }
-  }
-  // Early out (Moeller): all corners of one triangle strictly on one side of the other's plane.
-  auto oneSide = [](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, int skip)
-  {
-    const Vec3 n = Cross(b[1] - b[0], b[2] - b[0]);
-    int above = 0, below = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      if (k != skip)
-      {
-        const double d = Dot(n, a[k] - b[0]);
-        above += d > 0;
-        below += d < 0;
-      }
-    }
-    return above == 0 || below == 0 ? (above + below == (skip < 0 ? 3 : 2)) : false;
-  };
-  if (oneSide(p, q, si) || oneSide(q, p, sj))
-  {
-    return false;
-  }
-  if (shared == 1)
-  {
-    // Two triangles meeting at a vertex intersect elsewhere only if the edge opposite the shared
-    // vertex of one of them pierces the other.
-    return SegmentCrossesTriangle(p[(si + 1) % 3], p[(si + 2) % 3], q[0], q[1], q[2]) ||
-      SegmentCrossesTriangle(q[(sj + 1) % 3], q[(sj + 2) % 3], p[0], p[1], p[2]);
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    if (SegmentCrossesTriangle(p[k], p[(k + 1) % 3], q[0], q[1], q[2]) ||
-      SegmentCrossesTriangle(q[k], q[(k + 1) % 3], p[0], p[1], p[2]))
-    {
-      return true;
-    }
-  }
-  return false;
-}
+  const std::array<Vec3, 3>& q);
 
 /// Closest point of triangle abc to x as barycentric coordinates (u, v, w); returns the squared
 /// distance (Ericson, Real-Time Collision Detection, 5.1.5).

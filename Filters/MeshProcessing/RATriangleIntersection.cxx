@@ -1,0 +1,131 @@
+// The triangle-pair test every mesh-processing check shares (RAMeshGeometry.h), in one translation
+// unit because its exact branch instantiates CGAL's kernel.
+#include "RAMeshGeometry.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+namespace ra
+{
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+K::Point_3 ToPoint(const Vec3& x)
+{
+  return { x.X, x.Y, x.Z };
+}
+
+/// Closed segment pq against closed triangle abc, either of them possibly degenerate.
+bool SegmentMeetsTriangle(const K::Point_3& p,
+  const K::Point_3& q,
+  const K::Point_3& a,
+  const K::Point_3& b,
+  const K::Point_3& c)
+{
+  if (CGAL::collinear(a, b, c))
+  {
+    // A triangle flattened to a segment (or a point): its longest side stands for it.
+    const K::Segment_3 sides[3] = { { a, b }, { b, c }, { c, a } };
+    for (const auto& side : sides)
+    {
+      if (p == q ? (side.is_degenerate() ? side.source() == p : side.has_on(p))
+                 : (side.is_degenerate() ? K::Segment_3(p, q).has_on(side.source())
+                                         : CGAL::do_intersect(K::Segment_3(p, q), side)))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  const K::Triangle_3 t(a, b, c);
+  return p == q ? t.has_on(p) : CGAL::do_intersect(K::Segment_3(p, q), t);
+}
+
+bool ClosedTrianglesMeet(const std::array<K::Point_3, 3>& p, const std::array<K::Point_3, 3>& q)
+{
+  if (!CGAL::collinear(p[0], p[1], p[2]) && !CGAL::collinear(q[0], q[1], q[2]))
+  {
+    return CGAL::do_intersect(K::Triangle_3(p[0], p[1], p[2]), K::Triangle_3(q[0], q[1], q[2]));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (SegmentMeetsTriangle(p[k], p[(k + 1) % 3], q[0], q[1], q[2]) ||
+      SegmentMeetsTriangle(q[k], q[(k + 1) % 3], p[0], p[1], p[2]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+bool TrianglesIntersect(const std::array<int, 3>& i,
+  const std::array<Vec3, 3>& p,
+  const std::array<int, 3>& j,
+  const std::array<Vec3, 3>& q)
+{
+  int shared = 0, si[2] = { -1, -1 }, sj[2] = { -1, -1 };
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      if (i[a] == j[b] && shared < 2)
+      {
+        si[shared] = a;
+        sj[shared] = b;
+        ++shared;
+      }
+    }
+  }
+  // Fast rejection: the corners of one triangle (but the shared ones) clearly on one side of the
+  // other's plane, by more than floating-point error could move them.
+  auto apart = [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const int* skip)
+  {
+    const Vec3 n = Cross(b[1] - b[0], b[2] - b[0]);
+    const double scale = Norm(n);
+    int above = 0, below = 0, counted = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (k == skip[0] || k == skip[1])
+      {
+        continue;
+      }
+      ++counted;
+      const Vec3 d = a[k] - b[0];
+      const double margin = 1e-10 * scale * (Norm(d) + Norm(b[1] - b[0]) + Norm(b[2] - b[0]));
+      const double s = Dot(n, d);
+      above += s > margin;
+      below += s < -margin;
+    }
+    return counted > 0 && (above == counted || below == counted);
+  };
+  if (shared < 2 && (apart(p, q, si) || apart(q, p, sj)))
+  {
+    return false;
+  }
+  const std::array<K::Point_3, 3> P = { ToPoint(p[0]), ToPoint(p[1]), ToPoint(p[2]) };
+  const std::array<K::Point_3, 3> Q = { ToPoint(q[0]), ToPoint(q[1]), ToPoint(q[2]) };
+  if (shared == 0)
+  {
+    // Closed triangles: touching counts, and so do distinct vertices at one position.
+    return ClosedTrianglesMeet(P, Q);
+  }
+  if (shared == 1)
+  {
+    // Triangles meeting at a vertex meet elsewhere only where the side opposite the vertex of one
+    // of them reaches the other.
+    const int a = si[0], b = sj[0];
+    return SegmentMeetsTriangle(P[(a + 1) % 3], P[(a + 2) % 3], Q[0], Q[1], Q[2]) ||
+      SegmentMeetsTriangle(Q[(b + 1) % 3], Q[(b + 2) % 3], P[0], P[1], P[2]);
+  }
+  // Sharing an edge uv: they overlap only folded flat onto each other, the far corners in one
+  // plane with uv and on the same side of it.
+  const K::Point_3& u = P[si[0]];
+  const K::Point_3& v = P[si[1]];
+  const K::Point_3& c = P[3 - si[0] - si[1]];
+  const K::Point_3& d = Q[3 - sj[0] - sj[1]];
+  return CGAL::coplanar(u, v, c, d) && !CGAL::collinear(u, v, c) && !CGAL::collinear(u, v, d) &&
+    CGAL::coplanar_orientation(u, v, c, d) == CGAL::POSITIVE;
+}
+}
