@@ -254,6 +254,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   # and of the reconstruction's topology, only less well shaped.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
+      "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
       "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid

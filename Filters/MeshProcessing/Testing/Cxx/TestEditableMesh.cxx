@@ -128,3 +128,28 @@ TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
     { 3, 4, 5 },
     { ra::Vec3(0.2, 0.2, -1), ra::Vec3(0.3, 0.2, 1), ra::Vec3(0.2, 0.3, 1) }));
 }
+
+TEST(TriangleIntersection, ClosedTrianglesAsCGALSeesThem)
+{
+  const ra::Vec3 o(0, 0, 0), a(2, 0, 0), b(0, 2, 0);
+  // Coplanar overlap, no shared ids.
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, a, b },
+    { 3, 4, 5 },
+    { ra::Vec3(0.5, 0.5, 0), ra::Vec3(3, 0.5, 0), ra::Vec3(0.5, 3, 0) }));
+  // A corner resting on the other's interior (axis-aligned staircases do this exactly).
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, a, b },
+    { 3, 4, 5 },
+    { ra::Vec3(0.5, 0.5, 0), ra::Vec3(0.5, 0.5, 1), ra::Vec3(1, 0.5, 1) }));
+  // Sharing edge o-a: folded flat onto each other, and at a right angle.
+  EXPECT_TRUE(
+    ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 1, 0, 6 }, { a, o, ra::Vec3(1, 1, 0) }));
+  EXPECT_FALSE(
+    ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 1, 0, 6 }, { a, o, ra::Vec3(1, 0, 1) }));
+  // A zero-area triangle (a segment) through the other.
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, a, b },
+    { 3, 4, 5 },
+    { ra::Vec3(0.5, 0.5, -1), ra::Vec3(0.5, 0.5, 1), ra::Vec3(0.5, 0.5, 0.5) }));
+}
