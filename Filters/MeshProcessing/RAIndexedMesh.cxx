@@ -255,7 +255,10 @@ std::string CheckTriangleMesh(size_t points,
   return {};
 }
 
-Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles)
+namespace
+{
+/// Union-find over vertices joined by the triangles: the root of each vertex.
+std::vector<int> VertexParts(size_t points, const std::vector<std::array<int, 3>>& triangles)
 {
   std::vector<int> parent(points);
   std::iota(parent.begin(), parent.end(), 0);
@@ -267,14 +270,55 @@ Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>
     }
     return v;
   };
+  for (const auto& t : triangles)
+  {
+    parent[root(t[0])] = root(t[1]);
+    parent[root(t[1])] = root(t[2]);
+  }
+  for (size_t v = 0; v < points; ++v)
+  {
+    parent[v] = root(static_cast<int>(v));
+  }
+  return parent;
+}
+}
+
+std::vector<IndexedMesh> ConnectedParts(const IndexedMesh& mesh)
+{
+  const std::vector<int> root = VertexParts(mesh.Points.size(), mesh.Triangles);
+  std::vector<int> partOfRoot(mesh.Points.size(), -1), local(mesh.Points.size(), -1);
+  std::vector<IndexedMesh> parts;
+  for (const auto& t : mesh.Triangles)
+  {
+    int& part = partOfRoot[root[t[0]]];
+    if (part < 0)
+    {
+      part = static_cast<int>(parts.size());
+      parts.emplace_back();
+    }
+    IndexedMesh& m = parts[part];
+    std::array<int, 3> f;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (local[t[k]] < 0)
+      {
+        local[t[k]] = static_cast<int>(m.Points.size());
+        m.Points.push_back(mesh.Points[t[k]]);
+      }
+      f[k] = local[t[k]];
+    }
+    m.Triangles.push_back(f);
+  }
+  return parts;
+}
+
+Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles)
+{
+  const std::vector<int> root = VertexParts(points, triangles);
   std::vector<char> used(points, 0);
   for (const auto& t : triangles)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      used[t[k]] = 1;
-      parent[root(t[k])] = root(t[(k + 1) % 3]);
-    }
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
   }
   Topology topology;
   long vertices = 0;
@@ -283,7 +327,7 @@ Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>
     if (used[v])
     {
       ++vertices;
-      topology.Components += root(static_cast<int>(v)) == static_cast<int>(v);
+      topology.Components += root[v] == static_cast<int>(v);
     }
   }
   // A closed mesh has 3F / 2 edges.

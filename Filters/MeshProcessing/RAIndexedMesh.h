@@ -56,6 +56,10 @@ struct Topology
 };
 Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles);
 
+/// The connected parts of \a mesh (triangles sharing a vertex are in one part), each with its
+/// own points, in the order of their first triangles.
+std::vector<IndexedMesh> ConnectedParts(const IndexedMesh& mesh);
+
 /// Bisects edges longer than \a maxLength at their midpoints (longest edge first, both triangles of
 /// the edge) until none is left: the surface does not change, its triangles get no larger than the
 /// scale of the work done on it. The mesh must be closed and oriented.

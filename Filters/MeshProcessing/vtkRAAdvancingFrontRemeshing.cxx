@@ -14,8 +14,202 @@
 #include "vtkPolyData.h"
 
 #include <memory>
+#include <sstream>
 
 vtkStandardNewMacro(vtkRAAdvancingFrontRemeshing);
+
+namespace
+{
+/// The filter's settings a part is remeshed with.
+struct PartSettings
+{
+  double EdgeLength;
+  double MinimumAngle, MaximumAngle;
+  int ImprovementIterations;
+};
+
+/// What remeshing one closed part gave.
+struct PartRemesh
+{
+  std::vector<ra::Vec3> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  ra::ImprovementResult Result;
+  bool FrontCompleted = false;
+  int Attempts = 0;
+  vtkIdType FrontTriangles = 0, FrontCrossings = 0;
+  std::string Fallback; ///< why local operations replaced the front, if they did
+};
+
+double SurfaceArea(const std::vector<ra::Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  double area = 0;
+  for (const auto& t : triangles)
+  {
+    area += 0.5 * ra::Norm(ra::AreaVector(points[t[0]], points[t[1]], points[t[2]]));
+  }
+  return area;
+}
+
+/// Fronts from up to four seeds, their improvement, and (with \a local) the fall-back to local
+/// operations, on one closed surface (one connected part, or the whole mesh). Without \a local,
+/// a surface the fronts fail on comes back with Fallback said and no triangles.
+PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local)
+{
+  const double h = settings.EdgeLength;
+  PartRemesh out;
+  // Large input triangles (the caps and slivers of a reconstruction) would make large patches:
+  // bisect them to the target size first (the surface is unchanged).
+  const ra::Topology topology = ra::ClosedMeshTopology(mesh.Points.size(), mesh.Triangles);
+  const double area = SurfaceArea(mesh.Points, mesh.Triangles);
+  ra::RefineLongEdges(mesh, h);
+  ra::VirtualGeometry geometry;
+  geometry.Build(mesh.Points, mesh.Triangles, h);
+
+  // Where the fronts meet depends on where they start: a front that had to force its last holes
+  // shut is tried again from other seeds, and the first clean one wins. Fronts that closed but
+  // cut through themselves are kept, fewest crossings first, for the improvement to mend.
+  struct Front
+  {
+    std::vector<ra::Vec3> Points;
+    std::vector<std::array<int, 3>> Triangles;
+    size_t Crossings = 0;
+    int Attempt = 0;
+  };
+  std::vector<Front> tangled;
+  std::unique_ptr<Front> clean;
+  std::string why;
+  for (int attempt = 0; attempt < 4 && !clean; ++attempt)
+  {
+    Front front;
+    front.Attempt = attempt;
+    std::string reason;
+    bool ok =
+      ra::AdvancingFrontTriangulation(geometry, h, attempt, front.Points, front.Triangles, reason);
+    if (ok)
+    {
+      reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
+      ok = reason.empty();
+    }
+    // Fronts closing across a narrow tunnel or gap would fill a handle or join two parts; fronts
+    // meeting across a thin neck could close with part of the surface left uncovered.
+    if (ok && ra::ClosedMeshTopology(front.Points.size(), front.Triangles) != topology)
+    {
+      reason = "the front's mesh has another genus or number of parts than the input";
+      ok = false;
+    }
+    if (ok && SurfaceArea(front.Points, front.Triangles) < 0.85 * area)
+    {
+      reason = "the front closed with part of the surface left uncovered";
+      ok = false;
+    }
+    out.Attempts = attempt + 1;
+    if (!ok)
+    {
+      why = reason;
+      continue;
+    }
+    front.Crossings = ra::CountSelfIntersections(front.Points, front.Triangles, h);
+    if (front.Crossings == 0)
+    {
+      clean = std::make_unique<Front>(std::move(front));
+    }
+    else
+    {
+      why = "self-intersections where the fronts met";
+      tangled.push_back(std::move(front));
+    }
+  }
+  std::stable_sort(tangled.begin(),
+    tangled.end(),
+    [](const Front& x, const Front& y) { return x.Crossings < y.Crossings; });
+
+  ra::ImprovementOptions options;
+  options.EdgeLength = h;
+  options.MinimumAngle = settings.MinimumAngle;
+  options.MaximumAngle = settings.MaximumAngle;
+  // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
+  // the mesh is pulled onto input vertices farther than half an edge from it.
+  options.Input = &mesh.Points;
+  options.Tolerance = 0.5 * h;
+
+  // The clean front improved; else the tangled ones, until one comes out clear.
+  std::unique_ptr<ra::EditableMesh> editable;
+  ra::ImprovementResult result;
+  options.Iterations = std::min(settings.ImprovementIterations, 3);
+  auto improve = [&](const Front& front)
+  {
+    auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
+    const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
+    // A front that met itself across a thin neck leaves what lies beyond uncovered (a frog
+    // organ's protrusion, 6 mm long): every input vertex must have the mesh within two edges.
+    ra::Vec3 closest;
+    for (const ra::Vec3& x : mesh.Points)
+    {
+      if (candidate->Nearest(x, 2 * h, closest, true) < 0)
+      {
+        why = "the front closed with part of the surface left uncovered";
+        return;
+      }
+    }
+    if (!editable || r < result)
+    {
+      editable = std::move(candidate);
+      result = r;
+      out.FrontTriangles = static_cast<vtkIdType>(front.Triangles.size());
+      out.FrontCrossings = static_cast<vtkIdType>(front.Crossings);
+    }
+  };
+  if (clean)
+  {
+    improve(*clean);
+  }
+  for (size_t i = 0; i < tangled.size() && (!editable || result.Intersections > 0); ++i)
+  {
+    improve(tangled[i]);
+  }
+  out.FrontCompleted = editable != nullptr;
+  if ((!editable || result.Intersections > 0) && !local)
+  {
+    out.Fallback = "the advancing front fell short";
+    out.FrontCompleted = false;
+    return out;
+  }
+  if (!editable || result.Intersections > 0)
+  {
+    // No front completed, or every front's mesh still cuts through itself where the fronts met.
+    // Remeshing the input by local operations (each keeps a mesh clear) is kept if it does
+    // better.
+    options.Iterations = std::max(settings.ImprovementIterations, 8);
+    auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
+    const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
+    std::ostringstream message;
+    if (!editable)
+    {
+      message << "The advancing front did not complete (" << why
+              << "); remeshing the input by local operations.";
+    }
+    else
+    {
+      message << "The advancing front's mesh still cuts through itself in " << result.Intersections
+              << " places; "
+              << (other < result ? "remeshing the input by local operations did better and is kept."
+                                 : "remeshing the input by local operations did not do better.");
+    }
+    out.Fallback = message.str();
+    if (!editable || other < result)
+    {
+      editable = std::move(local);
+      result = other;
+      out.FrontCompleted = false;
+    }
+  }
+  out.Result = result;
+  out.Points = editable->X;
+  out.Triangles = editable->LiveTriangles();
+  return out;
+}
+}
 
 int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
@@ -28,6 +222,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->AdvancingFrontAttempts = 0;
   this->FrontSelfIntersections = 0;
   this->RemainingBadTriangles = 0;
+  this->RemainingSelfIntersections = 0;
   this->EffectiveEdgeLength = 0;
   ra::IndexedMesh mesh;
   const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
@@ -66,133 +261,71 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   }
   this->EffectiveEdgeLength = h;
 
-  // Large input triangles (the caps and slivers of a reconstruction) would make large patches:
-  // bisect them to the target size first (the surface is unchanged).
-  const ra::Topology topology = ra::ClosedMeshTopology(mesh.Points.size(), mesh.Triangles);
-  ra::RefineLongEdges(mesh, h);
-  ra::VirtualGeometry geometry;
-  geometry.Build(mesh.Points, mesh.Triangles, h);
-  this->UpdateProgress(0.1);
+  // Fronts over the whole surface first. Where they fail (a tunnel a front would close, a fold it
+  // cannot mend) and the surface has several parts, the parts are remeshed one by one: a part
+  // the fronts fail on falls back to local operations alone, the others keep their front mesh.
+  PartSettings settings{ h, this->MinimumAngle, this->MaximumAngle, this->ImprovementIterations };
+  std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
+  std::vector<PartRemesh> remeshed = { RemeshPart(mesh, settings, parts.size() == 1) };
+  this->UpdateProgress(0.4);
+  std::vector<ra::Vec3> points = remeshed[0].Points;
+  std::vector<std::array<int, 3>> triangles = remeshed[0].Triangles;
+  if (!remeshed[0].Fallback.empty() && parts.size() > 1)
+  {
+    remeshed.clear();
+    points.clear();
+    triangles.clear();
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      remeshed.push_back(RemeshPart(parts[i], settings, true));
+      const int offset = static_cast<int>(points.size());
+      points.insert(points.end(), remeshed.back().Points.begin(), remeshed.back().Points.end());
+      for (const auto& t : remeshed.back().Triangles)
+      {
+        triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+      }
+      this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
+    }
+    // Parts closer than an edge length to each other could have been remeshed into each other.
+    if (ra::CountSelfIntersections(points, triangles, h) > 0)
+    {
+      remeshed = { RemeshPart(mesh, settings, true) };
+      points = remeshed[0].Points;
+      triangles = remeshed[0].Triangles;
+    }
+  }
 
-  // Where the fronts meet depends on where they start: a front that had to force its last holes
-  // shut is tried again from other seeds, and the first clean one wins. Fronts that closed but
-  // cut through themselves are kept, fewest crossings first, for the improvement to mend.
-  struct Front
+  this->AdvancingFrontCompleted = true;
+  size_t fallbacks = 0;
+  const PartRemesh* firstFallback = nullptr;
+  for (const PartRemesh& r : remeshed)
   {
-    std::vector<ra::Vec3> Points;
-    std::vector<std::array<int, 3>> Triangles;
-    size_t Crossings = 0;
-    int Attempt = 0;
-  };
-  std::vector<Front> tangled;
-  std::unique_ptr<Front> clean;
-  std::string why;
-  for (int attempt = 0; attempt < 4 && !clean; ++attempt)
-  {
-    Front front;
-    front.Attempt = attempt;
-    std::string reason;
-    bool ok =
-      ra::AdvancingFrontTriangulation(geometry, h, attempt, front.Points, front.Triangles, reason);
-    if (ok)
+    this->AdvancingFrontCompleted = this->AdvancingFrontCompleted && r.FrontCompleted;
+    this->FrontTriangles += r.FrontTriangles;
+    this->FrontSelfIntersections += r.FrontCrossings;
+    this->AdvancingFrontAttempts = std::max(this->AdvancingFrontAttempts, r.Attempts);
+    this->RemainingBadTriangles += r.Result.BadTriangles;
+    this->RemainingSelfIntersections += r.Result.Intersections;
+    if (!r.Fallback.empty())
     {
-      reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
-      ok = reason.empty();
-    }
-    // Fronts closing across a narrow tunnel or gap would fill a handle or join two parts.
-    if (ok && ra::ClosedMeshTopology(front.Points.size(), front.Triangles) != topology)
-    {
-      reason = "the front's mesh has another genus or number of parts than the input";
-      ok = false;
-    }
-    this->AdvancingFrontAttempts = attempt + 1;
-    if (!ok)
-    {
-      why = reason;
-      continue;
-    }
-    front.Crossings = ra::CountSelfIntersections(front.Points, front.Triangles, h);
-    if (front.Crossings == 0)
-    {
-      clean = std::make_unique<Front>(std::move(front));
-    }
-    else
-    {
-      why = "self-intersections where the fronts met";
-      tangled.push_back(std::move(front));
+      firstFallback = firstFallback ? firstFallback : &r;
+      ++fallbacks;
     }
   }
-  std::stable_sort(tangled.begin(),
-    tangled.end(),
-    [](const Front& x, const Front& y) { return x.Crossings < y.Crossings; });
-  this->UpdateProgress(0.5);
-
-  ra::ImprovementOptions options;
-  options.EdgeLength = h;
-  options.MinimumAngle = this->MinimumAngle;
-  options.MaximumAngle = this->MaximumAngle;
-  // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
-  // the mesh is pulled onto input vertices farther than half an edge from it.
-  options.Input = &mesh.Points;
-  options.Tolerance = 0.5 * h;
-
-  // The clean front improved; else the tangled ones, until one comes out clear.
-  std::unique_ptr<ra::EditableMesh> editable;
-  ra::ImprovementResult result;
-  options.Iterations = std::min(this->ImprovementIterations, 3);
-  auto improve = [&](const Front& front)
+  if (fallbacks > 0 && remeshed.size() == 1)
   {
-    auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
-    const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
-    if (!editable || r < result)
-    {
-      editable = std::move(candidate);
-      result = r;
-      this->FrontTriangles = static_cast<vtkIdType>(front.Triangles.size());
-      this->FrontSelfIntersections = static_cast<vtkIdType>(front.Crossings);
-    }
-  };
-  if (clean)
-  {
-    improve(*clean);
+    vtkWarningMacro(<< firstFallback->Fallback);
   }
-  for (size_t i = 0; i < tangled.size() && (!editable || result.Intersections > 0); ++i)
+  else if (fallbacks > 0)
   {
-    improve(tangled[i]);
+    vtkWarningMacro("In " << fallbacks << " of " << remeshed.size()
+                          << " parts of the surface the advancing front fell short (the first: "
+                          << firstFallback->Fallback << ")");
   }
-  this->AdvancingFrontCompleted = editable != nullptr;
-  if (!editable || result.Intersections > 0)
+  if (this->RemainingSelfIntersections > 0)
   {
-    // No front completed, or every front's mesh still cuts through itself where the fronts met.
-    // Remeshing the input by local operations (each keeps a mesh clear) is kept if it does
-    // better.
-    options.Iterations = std::max(this->ImprovementIterations, 8);
-    auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
-    const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
-    if (!editable)
-    {
-      vtkWarningMacro("The advancing front did not complete ("
-        << why << "); remeshing the input by local operations.");
-    }
-    else
-    {
-      vtkWarningMacro("The advancing front's mesh still cuts through itself in "
-        << result.Intersections << " places; "
-        << (other < result ? "remeshing the input by local operations did better and is kept."
-                           : "remeshing the input by local operations did not do better."));
-    }
-    if (!editable || other < result)
-    {
-      editable = std::move(local);
-      result = other;
-      this->AdvancingFrontCompleted = false;
-    }
-  }
-  this->RemainingBadTriangles = result.BadTriangles;
-  this->RemainingSelfIntersections = result.Intersections;
-  if (result.Intersections > 0)
-  {
-    vtkWarningMacro(<< result.Intersections << " pairs of triangles still cut through each other.");
+    vtkWarningMacro(<< this->RemainingSelfIntersections
+                    << " pairs of triangles still cut through each other.");
   }
   if (this->RemainingBadTriangles > 0)
   {
@@ -201,7 +334,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
                     << this->MinimumAngle << ", " << this->MaximumAngle << "] degrees.");
   }
 
-  output->ShallowCopy(ra::ExportTriangleMesh(editable->X, editable->LiveTriangles()));
+  output->ShallowCopy(ra::ExportTriangleMesh(points, triangles));
   vtkNew<vtkDoubleArray> length;
   length->SetName("TargetEdgeLength");
   length->InsertNextValue(h);
