@@ -261,6 +261,11 @@ if (RAPIDANATOMY_HAVE_DATA)
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
+  # 160 parts, some of which no front covers: each part is remeshed on its own, none left
+  # uncovered (a front that met itself across a neck once cut a 35 mm piece off).
+  ra_cli_test(BuildFrogOrgan1CoversEveryPart
+    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4"
+    -- ${ra} build --labels "${data}/frog-tissue/frogtissue.mhd" --label 1 --output "${work}/build-frog1")
   if (TETGEN)
     add_test(NAME CLI.TetgenAcceptsBowel
       COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-bowel/model.vtp"
