@@ -283,6 +283,21 @@ std::vector<int> VertexParts(size_t points, const std::vector<std::array<int, 3>
 }
 }
 
+std::vector<std::array<int, 3>> EdgeNeighbours(size_t points,
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  const OutgoingEdges edges(points, triangles);
+  std::vector<std::array<int, 3>> across(triangles.size());
+  for (size_t f = 0; f < triangles.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      across[f][k] = edges.Find(triangles[f][(k + 1) % 3], triangles[f][k]);
+    }
+  }
+  return across;
+}
+
 std::vector<IndexedMesh> ConnectedParts(const IndexedMesh& mesh)
 {
   const std::vector<int> root = VertexParts(mesh.Points.size(), mesh.Triangles);
@@ -340,15 +355,18 @@ void RefineLongEdges(IndexedMesh& mesh, double maxLength)
 {
   auto& P = mesh.Points;
   auto& T = mesh.Triangles;
-  std::unordered_map<uint64_t, int> owner; // directed edge -> triangle
-  owner.reserve(3 * T.size());
-  for (size_t t = 0; t < T.size(); ++t)
+  std::vector<std::array<int, 3>> across = EdgeNeighbours(P.size(), T);
+  // Triangle x's edge (p, q) has triangle \a to across it now.
+  auto repoint = [&](int x, int p, int q, int to)
   {
-    for (int k = 0; k < 3; ++k)
+    for (int e = 0; x >= 0 && e < 3; ++e)
     {
-      owner[EdgeKey(T[t][k], T[t][(k + 1) % 3])] = static_cast<int>(t);
+      if (T[x][e] == p && T[x][(e + 1) % 3] == q)
+      {
+        across[x][e] = to;
+      }
     }
-  }
+  };
   const double max2 = maxLength * maxLength;
   std::vector<int> work(T.size());
   std::iota(work.begin(), work.end(), 0);
@@ -368,20 +386,17 @@ void RefineLongEdges(IndexedMesh& mesh, double maxLength)
         k = e;
       }
     }
-    if (longest <= max2)
+    const int u = across[t][k];
+    if (longest <= max2 || u < 0)
     {
-      continue;
+      continue; // short enough, or a boundary (not expected on closed meshes)
     }
     const int a = T[t][k], b = T[t][(k + 1) % 3], c = T[t][(k + 2) % 3];
-    auto twin = owner.find(EdgeKey(b, a));
-    if (twin == owner.end())
-    {
-      continue; // a boundary: not expected on closed meshes
-    }
-    const int u = twin->second;
-    const auto& tu = T[u];
-    const int j = tu[0] == b ? 0 : (tu[1] == b ? 1 : 2);
-    const int d = tu[(j + 2) % 3];
+    const int j = T[u][0] == b ? 0 : (T[u][1] == b ? 1 : 2);
+    const int d = T[u][(j + 2) % 3];
+    // Outer neighbours, across (b, c), (c, a) of t and (a, d), (d, b) of u.
+    const int tbc = across[t][(k + 1) % 3], tca = across[t][(k + 2) % 3];
+    const int uad = across[u][(j + 1) % 3], udb = across[u][(j + 2) % 3];
     const int m = static_cast<int>(P.size());
     P.push_back((P[a] + P[b]) * 0.5);
     // t = (a, b, c) -> (a, m, c) and (m, b, c); u = (b, a, d) -> (b, m, d) and (m, a, d).
@@ -390,20 +405,12 @@ void RefineLongEdges(IndexedMesh& mesh, double maxLength)
     T.push_back({ m, b, c });
     T[u] = { b, m, d };
     T.push_back({ m, a, d });
-    owner.erase(EdgeKey(a, b));
-    owner.erase(EdgeKey(b, a));
-    owner[EdgeKey(a, m)] = t;
-    owner[EdgeKey(m, c)] = t;
-    owner[EdgeKey(c, a)] = t;
-    owner[EdgeKey(m, b)] = t2;
-    owner[EdgeKey(b, c)] = t2;
-    owner[EdgeKey(c, m)] = t2;
-    owner[EdgeKey(b, m)] = u;
-    owner[EdgeKey(m, d)] = u;
-    owner[EdgeKey(d, b)] = u;
-    owner[EdgeKey(m, a)] = u2;
-    owner[EdgeKey(a, d)] = u2;
-    owner[EdgeKey(d, m)] = u2;
+    across[t] = { u2, t2, tca };
+    across.push_back({ u, tbc, t });
+    across[u] = { t2, u2, udb };
+    across.push_back({ t, uad, u });
+    repoint(tbc, c, b, t2);
+    repoint(uad, d, a, u2);
     for (int x : { t, t2, u, u2 })
     {
       work.push_back(x);

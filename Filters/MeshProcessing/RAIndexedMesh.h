@@ -56,6 +56,10 @@ struct Topology
 };
 Topology ClosedMeshTopology(size_t points, const std::vector<std::array<int, 3>>& triangles);
 
+/// For each triangle, the triangle across each edge k (corners k, k + 1), or -1 on a boundary.
+std::vector<std::array<int, 3>> EdgeNeighbours(size_t points,
+  const std::vector<std::array<int, 3>>& triangles);
+
 /// The connected parts of \a mesh (triangles sharing a vertex are in one part), each with its
 /// own points, in the order of their first triangles.
 std::vector<IndexedMesh> ConnectedParts(const IndexedMesh& mesh);

@@ -1,6 +1,6 @@
 #include "RAVirtualGeometry.h"
 
-#include <unordered_map>
+#include "RAIndexedMesh.h"
 
 namespace ra
 {
@@ -53,24 +53,7 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   this->MeanEdge = nt ? edges / (3.0 * nt) : 1.0;
 
   // Adjacency across edges.
-  std::unordered_map<uint64_t, int> directed;
-  directed.reserve(3 * nt);
-  for (size_t f = 0; f < nt; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      directed.emplace(EdgeKey(T[f][k], T[f][(k + 1) % 3]), static_cast<int>(f));
-    }
-  }
-  this->Neighbour.assign(nt, { -1, -1, -1 });
-  for (size_t f = 0; f < nt; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      auto it = directed.find(EdgeKey(T[f][(k + 1) % 3], T[f][k]));
-      Neighbour[f][k] = it == directed.end() ? -1 : it->second;
-    }
-  }
+  this->Neighbour = EdgeNeighbours(P.size(), T);
 
   // Triangles around each vertex (compressed rows).
   this->FanStart.assign(P.size() + 1, 0);
@@ -123,77 +106,10 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
     }
   }
 
-  // Control nets.
-  this->Patches.resize(nt);
-  for (size_t f = 0; f < nt; ++f)
-  {
-    const Vec3 p[3] = { P[T[f][0]], P[T[f][1]], P[T[f][2]] };
-    const Vec3 n[3] = { N[T[f][0]], N[T[f][1]], N[T[f][2]] };
-    // Cubic PN net c[i][j][k] (i + j + k = 3): edge points in the corners' tangent planes.
-    Vec3 c[4][4][4];
-    auto edgePoint = [&](int i, int j)
-    { return (p[i] * 2.0 + p[j] - n[i] * Dot(p[j] - p[i], n[i])) / 3.0; };
-    c[3][0][0] = p[0];
-    c[0][3][0] = p[1];
-    c[0][0][3] = p[2];
-    c[2][1][0] = edgePoint(0, 1);
-    c[1][2][0] = edgePoint(1, 0);
-    c[0][2][1] = edgePoint(1, 2);
-    c[0][1][2] = edgePoint(2, 1);
-    c[1][0][2] = edgePoint(2, 0);
-    c[2][0][1] = edgePoint(0, 2);
-    const Vec3 e =
-      (c[2][1][0] + c[1][2][0] + c[0][2][1] + c[0][1][2] + c[1][0][2] + c[2][0][1]) / 6.0;
-    const Vec3 v = (p[0] + p[1] + p[2]) / 3.0;
-    c[1][1][1] = e + (e - v) * 0.5;
-    // Degree elevation to quartic.
-    Patch& patch = Patches[f];
-    for (int k = 0; k <= 4; ++k)
-    {
-      for (int j = 0; j + k <= 4; ++j)
-      {
-        const int i = 4 - j - k;
-        Vec3 q;
-        if (i > 0)
-        {
-          q += c[i - 1][j][k] * i;
-        }
-        if (j > 0)
-        {
-          q += c[i][j - 1][k] * j;
-        }
-        if (k > 0)
-        {
-          q += c[i][j][k - 1] * k;
-        }
-        patch.Net[Index(i, j, k)] = q / 4.0;
-      }
-    }
-    // Interior points, one copy per edge: the cross-boundary control vectors of the edge's row
-    // made perpendicular to the shared edge normal at the matching third of the edge.
-    // Interior point m has exponent 2 at corner m; its copies serve edges (m, m+1) and (m, m+2).
-    for (int m = 0; m < 3; ++m)
-    {
-      for (int s = 0; s < 2; ++s)
-      {
-        const int a = (m + 1 + s) % 3; // the edge (m, a)
-        const int b = (m + 2 - s) % 3; // the far corner
-        int ex[3];
-        ex[m] = 2;
-        ex[a] = 1;
-        ex[b] = 1;
-        int ref[3]; // the boundary point of the same column: one step from b toward m
-        ref[m] = 3;
-        ref[a] = 1;
-        ref[b] = 0;
-        const Vec3 qi = patch.Net[Index(ex[0], ex[1], ex[2])];
-        const Vec3 qr = patch.Net[Index(ref[0], ref[1], ref[2])];
-        const Vec3 nt = EdgeNormal(p[m], n[m], p[a], n[a], 1.0 / 3.0);
-        const Vec3 d = qi - qr;
-        patch.Interior[m][s] = qr + d - nt * Dot(d, nt);
-      }
-    }
-  }
+  // Control nets are built when a patch is first evaluated: a remesh coarser than its input
+  // touches a fraction of them, and all of them at once would be half a kilobyte per triangle.
+  this->PatchOf.assign(nt, -1);
+  this->Built.clear();
 
   // Spatial index of the flat triangles, for locating without a hint.
   this->Grid.Reset(this->MeanEdge, nt);
@@ -204,6 +120,83 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
     this->Grid.Insert(static_cast<int>(f), this->Boxes[f]);
   }
   this->Stamp.assign(nt, 0);
+}
+
+const VirtualGeometry::Patch& VirtualGeometry::PatchAt(int f) const
+{
+  if (PatchOf[f] >= 0)
+  {
+    return Built[PatchOf[f]];
+  }
+  PatchOf[f] = static_cast<int>(Built.size());
+  Built.emplace_back();
+  const Vec3 p[3] = { P[T[f][0]], P[T[f][1]], P[T[f][2]] };
+  const Vec3 n[3] = { N[T[f][0]], N[T[f][1]], N[T[f][2]] };
+  // Cubic PN net c[i][j][k] (i + j + k = 3): edge points in the corners' tangent planes.
+  Vec3 c[4][4][4];
+  auto edgePoint = [&](int i, int j)
+  { return (p[i] * 2.0 + p[j] - n[i] * Dot(p[j] - p[i], n[i])) / 3.0; };
+  c[3][0][0] = p[0];
+  c[0][3][0] = p[1];
+  c[0][0][3] = p[2];
+  c[2][1][0] = edgePoint(0, 1);
+  c[1][2][0] = edgePoint(1, 0);
+  c[0][2][1] = edgePoint(1, 2);
+  c[0][1][2] = edgePoint(2, 1);
+  c[1][0][2] = edgePoint(2, 0);
+  c[2][0][1] = edgePoint(0, 2);
+  const Vec3 e =
+    (c[2][1][0] + c[1][2][0] + c[0][2][1] + c[0][1][2] + c[1][0][2] + c[2][0][1]) / 6.0;
+  const Vec3 v = (p[0] + p[1] + p[2]) / 3.0;
+  c[1][1][1] = e + (e - v) * 0.5;
+  // Degree elevation to quartic.
+  Patch& patch = Built.back();
+  for (int k = 0; k <= 4; ++k)
+  {
+    for (int j = 0; j + k <= 4; ++j)
+    {
+      const int i = 4 - j - k;
+      Vec3 q;
+      if (i > 0)
+      {
+        q += c[i - 1][j][k] * i;
+      }
+      if (j > 0)
+      {
+        q += c[i][j - 1][k] * j;
+      }
+      if (k > 0)
+      {
+        q += c[i][j][k - 1] * k;
+      }
+      patch.Net[Index(i, j, k)] = q / 4.0;
+    }
+  }
+  // Interior points, one copy per edge: the cross-boundary control vectors of the edge's row
+  // made perpendicular to the shared edge normal at the matching third of the edge.
+  // Interior point m has exponent 2 at corner m; its copies serve edges (m, m+1) and (m, m+2).
+  for (int m = 0; m < 3; ++m)
+  {
+    for (int s = 0; s < 2; ++s)
+    {
+      const int a = (m + 1 + s) % 3; // the edge (m, a)
+      const int b = (m + 2 - s) % 3; // the far corner
+      int ex[3];
+      ex[m] = 2;
+      ex[a] = 1;
+      ex[b] = 1;
+      int ref[3]; // the boundary point of the same column: one step from b toward m
+      ref[m] = 3;
+      ref[a] = 1;
+      ref[b] = 0;
+      const Vec3 qi = patch.Net[Index(ex[0], ex[1], ex[2])];
+      const Vec3 qr = patch.Net[Index(ref[0], ref[1], ref[2])];
+      const Vec3 nt = EdgeNormal(p[m], n[m], p[a], n[a], 1.0 / 3.0);
+      const Vec3 d = qi - qr;
+      patch.Interior[m][s] = qr + d - nt * Dot(d, nt);
+    }
+  }
+  return Built.back();
 }
 
 Vec3 VirtualGeometry::FrameNormal(const Location& at) const
@@ -300,7 +293,7 @@ VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
 
 void VirtualGeometry::Evaluate(const Location& at, Vec3& point, Vec3& normal) const
 {
-  const Patch& patch = Patches[at.Triangle];
+  const Patch& patch = PatchAt(at.Triangle);
   const double b[3] = { at.U, at.V, at.W };
   // Blend the interior copies (Gregory): near edge (m, a) the copy serving that edge wins.
   std::array<Vec3, 15> net = patch.Net;

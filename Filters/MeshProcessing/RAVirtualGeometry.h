@@ -77,7 +77,11 @@ private:
   std::vector<std::array<int, 3>> T;
   std::vector<std::array<int, 3>> Neighbour; ///< across edge k (corners k, k+1)
   std::vector<int> FanStart, Fan;            ///< triangles around each vertex
-  std::vector<Patch> Patches;
+  /// The patch of triangle f, its control net built on first use (the reference lasts until
+  /// the next call).
+  const Patch& PatchAt(int f) const;
+  mutable std::vector<int> PatchOf; ///< index into Built, or -1
+  mutable std::vector<Patch> Built;
   mutable TriangleGrid Grid;
   std::vector<Box> Boxes;
   double MeanEdge = 1;

@@ -146,7 +146,9 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     ra::Vec3 closest;
     for (const ra::Vec3& x : mesh.Points)
     {
-      if (candidate->Nearest(x, 2 * h, closest, true) < 0)
+      // Almost every vertex has the mesh within half an edge: a small box answers first.
+      if (candidate->Nearest(x, 0.5 * h, closest, true) < 0 &&
+        candidate->Nearest(x, 2 * h, closest, true) < 0)
       {
         why = "the front closed with part of the surface left uncovered";
         return;
