@@ -110,6 +110,7 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   // touches a fraction of them, and all of them at once would be half a kilobyte per triangle.
   this->PatchOf.assign(nt, -1);
   this->Built.clear();
+  this->Built.reserve(nt / 4);
 
   // Spatial index of the flat triangles, for locating without a hint.
   this->Grid.Reset(this->MeanEdge, nt);
