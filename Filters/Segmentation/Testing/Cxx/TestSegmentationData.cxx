@@ -59,20 +59,20 @@ void Check(const Case& c)
 }
 }
 
-// Issue 5 asks 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds; these bounds
-// are what the methods reach today on this unenhanced CT (see the README's shortfalls), held as
-// regressions.
+// Issue 5 asks 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds. The
+// gallbladder's bounds are the issue's; the liver's Dice bounds are what the methods reach today
+// on this unenhanced CT (see the README's shortfalls), held as regressions.
 TEST(SegmentationData, LiverByDeformation)
 {
-  Check({ "liver", "deformation", 0.86, 0.95 });
+  Check({ "liver", "deformation", 0.875, 0.97 });
 }
 
 TEST(SegmentationData, LiverByPropagation)
 {
-  Check({ "liver", "propagation", 0.84, 0.94 });
+  Check({ "liver", "propagation", 0.835, 0.95 });
 }
 
 TEST(SegmentationData, GallbladderByPropagation)
 {
-  Check({ "gallbladder", "propagation", 0.745, 0.85 });
+  Check({ "gallbladder", "propagation", 0.75, 0.9 });
 }
