@@ -11,7 +11,11 @@
  * component's posterior is at least MinimumPosterior and whose intensity lies in
  * [LowerIntensity, UpperIntensity] are kept; an opening by a ball of OpeningRadius mm cuts the
  * thin bridges to touching organs of similar density, the connected part that holds the seed is
- * kept, a closing by ClosingRadius mm and hole filling restore vessels and the boundary.
+ * kept, a closing by ClosingRadius mm and hole filling restore vessels and the boundary. The
+ * mixture is then fitted again around the centre of that result (its voxel nearest its
+ * centroid), and the organ segmented again, until the organ's component takes the same
+ * intensities as the round before (at most four rounds): wherever the seed lies in the organ,
+ * the model and the result are the ones fitted around the organ's middle.
  *
  * Input: a CT in Hounsfield units (any scalar type, any direction matrix). Output: a uint8 label
  * map on the same grid (1 = organ). The seed is in patient (LPS) mm. Errors: a seed outside the
