@@ -444,6 +444,67 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   return true;
 }
 
+bool EditableMesh::ChainOutline(const std::vector<std::pair<int, int>>& edges,
+  std::vector<int>& loop)
+{
+  loop.clear();
+  if (edges.empty())
+  {
+    return false;
+  }
+  loop.push_back(edges[0].first);
+  for (size_t step = 0; step < edges.size(); ++step)
+  {
+    const int from = loop.back();
+    const auto next = std::find_if(
+      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
+    if (next == edges.end())
+    {
+      return false;
+    }
+    loop.push_back(next->second);
+  }
+  if (loop.back() != loop.front())
+  {
+    return false;
+  }
+  loop.pop_back();
+  std::vector<int> sorted = loop;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+void EditableMesh::ReplaceTriangles(const std::vector<int>& old,
+  const std::vector<std::array<int, 3>>& ids)
+{
+  for (int t : old)
+  {
+    for (int x : T[t])
+    {
+      auto& star = Star[x];
+      star.erase(std::remove(star.begin(), star.end(), t), star.end());
+    }
+  }
+  for (size_t i = 0; i < old.size(); ++i)
+  {
+    const int t = old[i];
+    if (i < ids.size())
+    {
+      T[t] = ids[i];
+      for (int x : T[t])
+      {
+        Star[x].push_back(t);
+      }
+      Reindex(t);
+    }
+    else
+    {
+      Unindex(t);
+      Dead[t] = 1;
+    }
+  }
+}
+
 bool EditableMesh::FillHole(const std::vector<int>& loop,
   const Vec3& origin,
   const Vec3& normal,
@@ -579,30 +640,13 @@ bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   }
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  std::vector<int> loop = { edges[0].first };
-  for (size_t step = 0; step < edges.size(); ++step)
-  {
-    const int from = loop.back();
-    const auto next = std::find_if(
-      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
-    if (next == edges.end())
-    {
-      return false;
-    }
-    loop.push_back(next->second);
-  }
-  if (loop.back() != loop.front())
-  {
-    return false;
-  }
-  loop.pop_back();
-  std::vector<int> sorted = loop;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ||
-    sorted.size() != edges.size())
+  std::vector<int> loop;
+  if (!ChainOutline(edges, loop))
   {
     return false; // more than one loop, or one that passes a vertex twice
   }
+  std::vector<int> sorted = loop;
+  std::sort(sorted.begin(), sorted.end());
   // A disk: its inner vertices lie in the region only, and V - E + F = 1.
   std::vector<int> inner;
   std::set_difference(
@@ -662,34 +706,8 @@ bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   {
     return false;
   }
-  // The fill has loop - 2 triangles, the region as many plus two per inner vertex: the fill
-  // takes the region's first slots and the rest die with the inner vertices.
-  for (int t : region)
-  {
-    for (int x : T[t])
-    {
-      auto& star = Star[x];
-      star.erase(std::remove(star.begin(), star.end(), t), star.end());
-    }
-  }
-  for (size_t i = 0; i < region.size(); ++i)
-  {
-    const int t = region[i];
-    if (i < ids.size())
-    {
-      T[t] = ids[i];
-      for (int x : T[t])
-      {
-        Star[x].push_back(t);
-      }
-      Reindex(t);
-    }
-    else
-    {
-      Unindex(t);
-      Dead[t] = 1;
-    }
-  }
+  // The fill has loop - 2 triangles, the region as many plus two per inner vertex.
+  ReplaceTriangles(region, ids);
   for (int v : inner)
   {
     Star[v].clear();
@@ -714,26 +732,8 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
     const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
     edges.push_back({ f[(k + 1) % 3], f[(k + 2) % 3] });
   }
-  std::vector<int> loop = { edges[0].first };
-  for (int step = 0; step < n; ++step)
-  {
-    const int from = loop.back();
-    const auto next = std::find_if(
-      edges.begin(), edges.end(), [&](const std::pair<int, int>& e) { return e.first == from; });
-    if (next == edges.end())
-    {
-      return false;
-    }
-    loop.push_back(next->second);
-  }
-  if (loop.back() != loop.front())
-  {
-    return false;
-  }
-  loop.pop_back();
-  std::vector<int> sorted = loop;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  std::vector<int> loop;
+  if (!ChainOutline(edges, loop))
   {
     return false; // v is pinched: its link passes a vertex twice
   }
@@ -767,36 +767,7 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
     return false;
   }
   // n - 2 new triangles take the slots of the first n - 2 of the star; the last two die.
-  const std::vector<int> slots = star;
-  for (int t : slots)
-  {
-    for (int x : T[t])
-    {
-      if (x != v)
-      {
-        auto& s = Star[x];
-        s.erase(std::remove(s.begin(), s.end(), t), s.end());
-      }
-    }
-  }
-  for (size_t i = 0; i < slots.size(); ++i)
-  {
-    const int t = slots[i];
-    if (i < ids.size())
-    {
-      T[t] = ids[i];
-      for (int x : T[t])
-      {
-        Star[x].push_back(t);
-      }
-      Reindex(t);
-    }
-    else
-    {
-      Unindex(t);
-      Dead[t] = 1;
-    }
-  }
+  ReplaceTriangles(std::vector<int>(star), ids);
   Star[v].clear();
   VertexDead[v] = 1;
   return true;

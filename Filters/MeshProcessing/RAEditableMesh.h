@@ -91,6 +91,12 @@ private:
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
   int Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const;
 
+  /// Chains directed edges head to tail into \a loop: false unless they make one loop that
+  /// passes no vertex twice and uses every edge.
+  static bool ChainOutline(const std::vector<std::pair<int, int>>& edges, std::vector<int>& loop);
+  /// Puts triangles \a ids (no more than \a old has) in the slots of \a old; the slots left
+  /// over die. Stars and the spatial index follow.
+  void ReplaceTriangles(const std::vector<int>& old, const std::vector<std::array<int, 3>>& ids);
   /// Ear clipping of a hole's outline \a loop (in the orientation of the triangles it bounded)
   /// in the plane through \a origin across \a normal: ears convex there, holding no other loop
   /// vertex, adding no edge a triangle outside \a removed has, facing the surface; the best
