@@ -129,9 +129,11 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   options.MinimumAngle = settings.MinimumAngle;
   options.MaximumAngle = settings.MaximumAngle;
   // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
-  // the mesh is pulled onto input vertices farther than half an edge from it.
+  // the mesh is pulled onto input vertices farther than 0.4 edge from it (half an edge left the
+  // liver's rims 1.55 mm off at 2.2 mm edges; 0.4 brings them to 1.3 mm with the same angles,
+  // 0.3 pulls the bowel's vertices out of shape).
   options.Input = &mesh.Points;
-  options.Tolerance = 0.5 * h;
+  options.Tolerance = 0.4 * h;
 
   // The clean front improved; else the tangled ones, until one comes out clear.
   std::unique_ptr<ra::EditableMesh> editable;

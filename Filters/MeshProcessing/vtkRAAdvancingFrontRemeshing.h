@@ -13,7 +13,7 @@
  *    vertex. The mesh is complete when the front is empty.
  * 3. Quality improvement on the virtual geometry: edge splits and collapses toward the target
  *    length, valence-driven flips, tangential smoothing; mesh vertices pulled onto the input's
- *    vertices that lie more than half an edge away (thin features the target length would cut
+ *    vertices that lie more than 0.4 edge away (thin features the target length would cut
  *    across), where their stars keep their shape; then repairs aimed at the triangles
  *    outside [MinimumAngle, MaximumAngle] (angle-improving flips, smoothing of their vertices,
  *    collapse of slivers, splits of caps) until none is left or no repair helps.
