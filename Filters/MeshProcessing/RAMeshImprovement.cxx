@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace ra
 {
@@ -351,30 +352,33 @@ public:
 
   /// Pulls the mesh onto the input's vertices that lie farther than Tolerance from it, in up to
   /// \a passes passes (a pulled vertex can leave a neighbour the nearest to another far vertex).
+  /// Passes after the first look again only at the vertices that were far: the pulls move the
+  /// mesh toward the input, so a vertex within the tolerance stays there.
   void PullTowardInput(int passes)
-  {
-    for (int pass = 0; pass < passes; ++pass)
-    {
-      if (PullOnce() == 0)
-      {
-        return;
-      }
-    }
-  }
-
-  /// One pass of PullTowardInput (thin features the target length cuts across): the nearest
-  /// corner of the nearest triangle moves onto the vertex, or half-way, when its star stays as
-  /// well shaped as it was (or within the bounds). Returns how many vertices were too far.
-  int PullOnce()
   {
     if (!O.Input || O.Tolerance <= 0)
     {
-      return 0;
+      return;
     }
-    int far = 0;
-    const double tolerance2 = O.Tolerance * O.Tolerance;
-    for (const Vec3& r : *O.Input)
+    std::vector<int> far(O.Input->size());
+    std::iota(far.begin(), far.end(), 0);
+    for (int pass = 0; pass < passes && !far.empty(); ++pass)
     {
+      far = PullOnce(far);
+    }
+  }
+
+  /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
+  /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
+  /// half-way, when its star stays as well shaped as it was (or within the bounds). Returns the
+  /// vertices that were too far.
+  std::vector<int> PullOnce(const std::vector<int>& candidates)
+  {
+    std::vector<int> far;
+    const double tolerance2 = O.Tolerance * O.Tolerance;
+    for (int i : candidates)
+    {
+      const Vec3& r = (*O.Input)[i];
       // Most vertices have the mesh within the tolerance: a search that small says so cheaply.
       Vec3 closest;
       if (M.Nearest(r, O.Tolerance, closest, true) >= 0)
@@ -386,7 +390,7 @@ public:
       {
         continue;
       }
-      ++far;
+      far.push_back(i);
       int v = M.T[t][0];
       for (int k = 1; k < 3; ++k)
       {
