@@ -92,8 +92,10 @@ public:
         Norm(AreaVector(Geometry.Points()[t[0]], Geometry.Points()[t[1]], Geometry.Points()[t[2]]));
     }
     const double expected = area / (std::sqrt(3.0) / 4.0 * H * H);
-    // A front that completes takes under twice as many steps as it makes triangles (measured on
-    // organs, lungs, bowel, frog tissue); one that has not after four times is stuck in places.
+    // A front that completes takes under twice as many steps as the expected triangle count
+    // (1.4-1.9 on the eight cases measured: liver, bowel, stomach, the pancreas case's left lung,
+    // the breast case's body and left lung, frog organs 1 and 10); one not done after four times
+    // is stuck in places.
     const size_t limit = static_cast<size_t>(4 * expected) + 1000;
     size_t steps = 0;
     // One front per connected part of the surface (two lungs, a kidney and its cyst...).

@@ -444,6 +444,21 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
   return true;
 }
 
+std::vector<int> EditableMesh::Grown(const std::vector<int>& region) const
+{
+  std::vector<int> out = region;
+  for (int t : region)
+  {
+    for (int v : T[t])
+    {
+      out.insert(out.end(), Star[v].begin(), Star[v].end());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 bool EditableMesh::ChainOutline(const std::vector<std::pair<int, int>>& edges,
   std::vector<int>& loop)
 {

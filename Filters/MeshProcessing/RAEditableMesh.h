@@ -75,6 +75,8 @@ public:
   /// Puts v back where an earlier Move found it (no projection, no checks).
   void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
 
+  /// \a region and the live triangles that share a vertex with it (one ring more), sorted.
+  std::vector<int> Grown(const std::vector<int>& region) const;
   /// Distinct neighbours of v, in no particular order.
   void Neighbours(int v, std::vector<int>& out) const;
   /// Live triangles, compacted.

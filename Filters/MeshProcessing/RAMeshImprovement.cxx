@@ -304,28 +304,12 @@ public:
         std::vector<int> region = { t };
         for (int ring = 0; ring < 3 && !done && !M.Dead[t]; ++ring)
         {
-          region = Grown(region);
+          region = M.Grown(region);
           done = M.RetriangulateRegion(region, std::cos(60.0 / Degrees), true);
           Refilled = Refilled || done;
         }
       }
     }
-  }
-
-  /// \a region and the triangles that share a vertex with it.
-  std::vector<int> Grown(const std::vector<int>& region) const
-  {
-    std::vector<int> out = region;
-    for (int t : region)
-    {
-      for (int v : M.T[t])
-      {
-        out.insert(out.end(), M.Star[v].begin(), M.Star[v].end());
-      }
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
   }
 
   /// One round of the size, valence and smoothing edits that follow the front.

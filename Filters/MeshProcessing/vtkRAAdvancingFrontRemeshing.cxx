@@ -74,7 +74,6 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     std::vector<ra::Vec3> Points;
     std::vector<std::array<int, 3>> Triangles;
     size_t Crossings = 0;
-    int Attempt = 0;
   };
   std::vector<Front> tangled;
   std::unique_ptr<Front> clean;
@@ -82,7 +81,6 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   for (int attempt = 0; attempt < 4 && !clean; ++attempt)
   {
     Front front;
-    front.Attempt = attempt;
     std::string reason;
     bool ok =
       ra::AdvancingFrontTriangulation(geometry, h, attempt, front.Points, front.Triangles, reason);

@@ -6,8 +6,6 @@
 #include "RAIndexedMesh.h"
 #include "RAVirtualGeometry.h"
 
-#include <algorithm>
-
 namespace
 {
 struct SphereOnItself
@@ -20,22 +18,6 @@ struct SphereOnItself
     Geometry.Build(Mesh.Points, Mesh.Triangles);
   }
 };
-
-/// Triangles sharing a vertex with \a region, and \a region.
-std::vector<int> Grown(const ra::EditableMesh& mesh, std::vector<int> region)
-{
-  const std::vector<int> inner = region;
-  for (int t : inner)
-  {
-    for (int v : mesh.T[t])
-    {
-      region.insert(region.end(), mesh.Star[v].begin(), mesh.Star[v].end());
-    }
-  }
-  std::sort(region.begin(), region.end());
-  region.erase(std::unique(region.begin(), region.end()), region.end());
-  return region;
-}
 }
 
 TEST(MeshTopology, SpheresAndTori)
@@ -68,7 +50,7 @@ TEST(EditableMesh, RegionFilledAnewStaysAClosedManifold)
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   const size_t before = mesh.LiveTriangles().size();
   // Two rings around a triangle: a disk with inner vertices, which go.
-  const std::vector<int> region = Grown(mesh, Grown(mesh, { 40 }));
+  const std::vector<int> region = mesh.Grown(mesh.Grown({ 40 }));
   ASSERT_TRUE(mesh.RetriangulateRegion(region, std::cos(vtkMath::RadiansFromDegrees(60.0)), false));
   const auto live = mesh.LiveTriangles();
   EXPECT_LT(live.size(), before);
