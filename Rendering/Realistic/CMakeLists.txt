@@ -1,2 +1,3 @@
 vtk_module_add_module(RapidAnatomy::RenderingRealistic
-  CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene vtkRAShadowMapPass)
+  CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene vtkRAShadowMapPass
+  vtkRAShadowMapBakerPass)

@@ -20,12 +20,15 @@
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSequencePass.h"
+#include "vtkShaderProperty.h"
 #include "vtkShadowMapBakerPass.h"
 #include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkRARealisticScene);
@@ -33,6 +36,24 @@ vtkStandardNewMacro(vtkRARealisticScene);
 namespace
 {
 constexpr double Ambient = 0.15, Diffuse = 0.85, Specular = 0.25, SpecularPower = 30;
+
+/// The line of VTK 9.1's fragment shader that writes the per-pixel lighting.
+const char* const PerPixelLightingResult =
+  "gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);";
+
+/// Gouraud's replacement: the lighting interpolated from the vertices, its direct (diffuse and
+/// specular) share darkened by the shadow factor that vtkRAShadowMapPass defines, if it runs.
+std::string GouraudLightingResult()
+{
+  std::ostringstream code;
+  code << "float raLit = 1.0;\n"
+       << "#ifdef RA_SHADOW_FACTOR\n"
+       << "  raLit = RA_SHADOW_FACTOR;\n"
+       << "#endif\n"
+       << "  gl_FragData[0] = vec4(vertexColorVSOutput.rgb * (1.0 - "
+       << Diffuse / (Ambient + Diffuse) << " * (1.0 - raLit)), opacity);";
+  return code.str();
+}
 
 vtkSmartPointer<vtkTexture> MakeTexture(vtkImageData* image, bool color, double anisotropy)
 {
@@ -105,14 +126,20 @@ struct vtkRARealisticScene::Internals
       property->SetSpecularPower(SpecularPower);
       property->RemoveTexture("normalTex");
       organ->Actor->SetTexture(this->Texturing ? organ->Color.Get() : nullptr);
+      vtkShaderProperty* shader = organ->Actor->GetShaderProperty();
+      shader->ClearFragmentShaderReplacement(PerPixelLightingResult, false);
       if (this->Shading == Gouraud)
       {
-        // Lit at the vertices (BakeGouraud), drawn unlit: the colours interpolate across faces.
-        property->LightingOff();
+        // Lit at the vertices (BakeGouraud): the colours interpolate across faces and replace the
+        // per-pixel result. The lighting stays on so that the fragment shader has the positions
+        // and normals a shadow lookup needs; the shadow, if any, scales the direct part.
+        property->LightingOn();
         organ->Mapper->ScalarVisibilityOn();
         organ->Mapper->SetColorModeToDirectScalars();
         organ->Mapper->SetScalarModeToUsePointFieldData();
         organ->Mapper->SelectColorArray("GouraudLighting");
+        shader->AddFragmentShaderReplacement(
+          PerPixelLightingResult, false, GouraudLightingResult(), false);
       }
       else
       {

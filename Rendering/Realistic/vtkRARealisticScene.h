@@ -7,7 +7,8 @@
  * colour texture and normal map (vtkRAOrganTextureSource) and its colour. Shading modes:
  *  - Gouraud: lighting evaluated at the vertices (diffuse + Blinn-Phong specular, on the CPU into
  *    vertex colours, re-evaluated whenever the camera or the light moves) and interpolated across
- *    triangles — what fixed-function OpenGL did;
+ *    triangles — what fixed-function OpenGL did (it replaces VTK's per-pixel result in the
+ *    fragment shader, which keeps the positions and normals the shadow lookup needs);
  *  - Phong: VTK's per-fragment lighting with interpolated normals;
  *  - Bump: Phong with the organ's normal map in tangent space.
  * The light is a positional scene light aimed at the organs, a spot whose cone just covers them
@@ -67,8 +68,9 @@ public:
 
   ///@{
   /// Shadows (vtkRAShadowMapPass filters; NoShadows: none). Default NoShadows. Shadows darken
-  /// the per-pixel lighting of the Phong and bump modes; Gouraud lighting is evaluated at the
-  /// vertices, before any shadow map exists.
+  /// the direct light per pixel in every mode: in Gouraud, the interpolated vertex lighting's
+  /// direct share (Diffuse / (Ambient + Diffuse) of it; the vertex colours do not keep the
+  /// ambient apart).
   void SetShadows(int filter);
   int GetShadows() const;
   ///@}

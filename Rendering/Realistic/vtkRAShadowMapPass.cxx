@@ -1,7 +1,9 @@
 #include "vtkRAShadowMapPass.h"
+#include "vtkRAShadowMapBakerPass.h"
 
 #include "vtkCamera.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapBakerPass.h"
@@ -90,6 +92,9 @@ vec2 calcShadow(in vec4 vert, in sampler2D shadowMap, in mat4 shadowTransform,
 
 vtkRAShadowMapPass::vtkRAShadowMapPass()
 {
+  // VTK's baker renders the light views at the window's aspect ratio, the lookup reads them at 1.
+  vtkNew<vtkRAShadowMapBakerPass> baker;
+  this->SetShadowMapBakerPass(baker);
   this->SetMapSize(2048);
 }
 
@@ -126,6 +131,9 @@ bool vtkRAShadowMapPass::PreReplaceShaderValues(std::string&,
   }
   declaration.replace(
     begin, (end == std::string::npos ? declaration.size() : end) - begin, PCFLookup);
+  // Shaders that replace VTK's lighting (the scene's Gouraud mode) find the first light's shadow
+  // factor under this name.
+  declaration += "\n#define RA_SHADOW_FACTOR factor0.r\n";
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Dec", declaration, false);
   // Normal-offset lookup: each fragment is looked up from a point moved off the surface along
   // its normal by about a filter footprint, so a curved organ does not shadow itself in the

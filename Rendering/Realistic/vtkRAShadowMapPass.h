@@ -4,8 +4,9 @@
  * jittered (rotated Poisson disk) soft shadows, as a VTK render pass.
  *
  * VTK 9.1's vtkShadowMapPass shades with an exponential shadow map; the paper filters depth
- * comparisons instead. This pass keeps VTK's shadow-map baking (vtkShadowMapBakerPass, one
- * depth map per shadow-casting light, self-shadowing and shadows between organs included) and
+ * comparisons instead. This pass keeps VTK's shadow-map baking (one depth map per
+ * shadow-casting light, self-shadowing and shadows between organs included), through
+ * vtkRAShadowMapBakerPass, which bakes at the aspect ratio the lookup assumes, and
  * replaces the lookup in the fragment shader: every tap compares the fragment's depth in the
  * light's view, looked up from a point moved off the surface along its normal by about the
  * filter's footprint (normal-offset shadow mapping: no acne on curved organs without a bias

@@ -2,7 +2,9 @@ rapidanatomy_add_gtest(TestRenderingRealistic
   SOURCES TestRealistic.cxx
   LIBRARIES RapidAnatomy::RenderingRealistic RapidAnatomy::FiltersIO VTK::FiltersSources
     VTK::CommonDataModel TinyGLTF::TinyGLTF)
-# Rendering tests draw with OpenGL: under xvfb-run (Debian's VTK renders through X only).
+# Rendering tests draw with OpenGL: under xvfb-run (Debian's VTK renders through X only). Each
+# test starts its search for a free display at its own number (-n): xvfb-run -a alone lets tests
+# that ctest -j starts together pick the same display, and one of them then fails to connect.
 find_program(RA_XVFB_RUN xvfb-run)
 add_executable(TestRenderingRealisticImages TestRealisticRendering.cxx)
 target_link_libraries(TestRenderingRealisticImages PRIVATE RapidAnatomy::RenderingRealistic
@@ -11,7 +13,7 @@ target_link_libraries(TestRenderingRealisticImages PRIVATE RapidAnatomy::Renderi
   RapidAnatomyTestSupport)
 if (RA_XVFB_RUN)
   add_test(NAME TestRenderingRealisticImages.ShadingModes
-    COMMAND ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticImages>)
+    COMMAND ${RA_XVFB_RUN} -a -n 130 -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticImages>)
   set_tests_properties(TestRenderingRealisticImages.ShadingModes PROPERTIES LABELS unit)
 endif ()
 
@@ -24,6 +26,6 @@ target_compile_definitions(TestRenderingRealisticBaselines PRIVATE
   RA_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 if (RA_XVFB_RUN)
   add_test(NAME TestRenderingRealisticBaselines.Images
-    COMMAND ${RA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticBaselines>)
+    COMMAND ${RA_XVFB_RUN} -a -n 140 -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingRealisticBaselines>)
   set_tests_properties(TestRenderingRealisticBaselines.Images PROPERTIES LABELS unit)
 endif ()

@@ -38,6 +38,7 @@ const Mode Modes[] = {
   { "BoxShadows", vtkRARealisticScene::Phong, false, vtkRARealisticScene::BoxShadows },
   { "JitteredShadows", vtkRARealisticScene::Phong, false, vtkRARealisticScene::JitteredShadows },
   { "MaximumDetail", vtkRARealisticScene::Bump, true, vtkRARealisticScene::JitteredShadows },
+  { "GouraudHardShadows", vtkRARealisticScene::Gouraud, false, vtkRARealisticScene::HardShadows },
 };
 
 // Explicit threshold on vtkImageDifference's thresholded error (VTK's regression metric).

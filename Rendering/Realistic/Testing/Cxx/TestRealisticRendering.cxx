@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace
@@ -138,7 +139,7 @@ namespace
 {
 /// A ball hovering over a slab, lit from straight above: the slab's middle lies in the ball's
 /// shadow. Returns the luminance image seen from the front-top.
-vtkSmartPointer<vtkImageData> ShadowScene(int filter)
+vtkSmartPointer<vtkImageData> ShadowScene(int filter, int shading = vtkRARealisticScene::Phong)
 {
   vtkNew<vtkSphereSource> ball;
   ball->SetRadius(30);
@@ -155,6 +156,7 @@ vtkSmartPointer<vtkImageData> ShadowScene(int filter)
   scene->AddOrgan(ball->GetOutput(), "generic");
   scene->AddOrgan(triangles->GetOutput(), "generic");
   scene->SetTexturing(false);
+  scene->SetShading(shading);
   scene->ResetView();
   scene->GetRenderer()->GradientBackgroundOff();
   scene->GetRenderer()->SetBackground(0, 0, 0);
@@ -201,30 +203,33 @@ std::vector<double> Column(vtkImageData* image)
 
 TEST(RealisticRendering, ShadowedPointIsDarker)
 {
-  auto lit = ShadowScene(vtkRARealisticScene::NoShadows);
-  for (int filter : { vtkRARealisticScene::HardShadows,
-         vtkRARealisticScene::BoxShadows,
-         vtkRARealisticScene::JitteredShadows })
+  for (int shading : { vtkRARealisticScene::Phong, vtkRARealisticScene::Gouraud })
   {
-    auto shadowed = ShadowScene(filter);
-    // The slab point straight below the ball, and one far from its shadow (the slab's front).
-    const std::vector<double> with = Column(shadowed), without = Column(lit);
-    // The pixel the shadow darkens most, relative to its unshadowed luminance.
-    double ratio = 1, darkest = 0, darkestWithout = 0;
-    for (std::size_t j = 0; j < with.size(); ++j)
+    auto lit = ShadowScene(vtkRARealisticScene::NoShadows, shading);
+    for (int filter : { vtkRARealisticScene::HardShadows,
+           vtkRARealisticScene::BoxShadows,
+           vtkRARealisticScene::JitteredShadows })
     {
-      if (without[j] > 20 && with[j] / without[j] < ratio)
+      auto shadowed = ShadowScene(filter, shading);
+      // The slab point straight below the ball, and one far from its shadow (the slab's front).
+      const std::vector<double> with = Column(shadowed), without = Column(lit);
+      // The pixel the shadow darkens most, relative to its unshadowed luminance.
+      double ratio = 1, darkest = 0, darkestWithout = 0;
+      for (std::size_t j = 0; j < with.size(); ++j)
       {
-        ratio = with[j] / without[j];
-        darkest = with[j];
-        darkestWithout = without[j];
+        if (without[j] > 20 && with[j] / without[j] < ratio)
+        {
+          ratio = with[j] / without[j];
+          darkest = with[j];
+          darkestWithout = without[j];
+        }
       }
+      std::cout << "shading " << shading << ", filter " << filter << ": most shadowed slab pixel "
+                << darkest << " (" << darkestWithout << " without shadows)\n";
+      EXPECT_LT(ratio, 0.5) << shading << " " << filter;
+      // Away from the shadow (the slab's near edge, bottom rows) nothing changes much.
+      EXPECT_NEAR(with[60], without[60], 0.1 * without[60] + 2) << shading << " " << filter;
     }
-    std::cout << "filter " << filter << ": most shadowed slab pixel " << darkest << " ("
-              << darkestWithout << " without shadows)\n";
-    EXPECT_LT(ratio, 0.5) << filter;
-    // Away from the shadow (the slab's near edge, bottom rows) nothing changes much.
-    EXPECT_NEAR(with[60], without[60], 0.1 * without[60] + 2) << filter;
   }
 }
 
@@ -256,4 +261,61 @@ TEST(RealisticRendering, JitteredPenumbraIsWiderThanHard)
             << jittered << "\n";
   EXPECT_GT(jittered, hard);
   EXPECT_GT(box, hard);
+}
+
+TEST(RealisticRendering, ConvexOrganCastsNoShadowOnItselfInAWideWindow)
+{
+  // A ball cannot shadow itself: with the light near the camera every pixel the light reaches
+  // stays as bright with shadows on. VTK 9.1's baker rendered the light's view at the window's
+  // aspect ratio while the lookup assumed a square map, which darkened bands of lit surface in
+  // any window that is not square, and a texture multiplied the baked depths by its colour,
+  // which put textured organs all in shadow (vtkRAShadowMapBakerPass).
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(60);
+  ball->SetThetaResolution(64);
+  ball->SetPhiResolution(48);
+  ball->Update();
+  struct Mode
+  {
+    int Filter, Shading;
+    bool Texture;
+  };
+  for (const Mode& mode :
+    { Mode{ vtkRARealisticScene::HardShadows, vtkRARealisticScene::Phong, false },
+      Mode{ vtkRARealisticScene::JitteredShadows, vtkRARealisticScene::Phong, true },
+      Mode{ vtkRARealisticScene::JitteredShadows, vtkRARealisticScene::Bump, true } })
+  {
+    const int filter = mode.Filter;
+    for (const std::array<int, 2>& size : { std::array<int, 2>{ 480, 270 }, { 270, 480 } })
+    {
+      vtkNew<vtkRARealisticScene> scene;
+      scene->AddOrgan(ball->GetOutput(), "liver");
+      scene->SetTexturing(mode.Texture);
+      scene->SetShading(mode.Shading);
+      scene->ResetView();
+      scene->GetRenderer()->GradientBackgroundOff();
+      scene->GetRenderer()->SetBackground(0, 0, 0);
+      auto lit = ratest::Capture(scene->GetRenderer(), size[0], size[1]);
+      scene->SetShadows(filter);
+      auto shadowed = ratest::Capture(scene->GetRenderer(), size[0], size[1]);
+      vtkDataArray* a = lit->GetPointData()->GetScalars();
+      vtkDataArray* b = shadowed->GetPointData()->GetScalars();
+      int surface = 0, darkened = 0;
+      for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      {
+        const double without = Luminance(a, i);
+        if (without > 30)
+        {
+          ++surface;
+          darkened += Luminance(b, i) < 0.8 * without;
+        }
+      }
+      std::cout << "filter " << filter << ", shading " << mode.Shading << ", texture "
+                << mode.Texture << ", " << size[0] << "x" << size[1] << ": " << darkened << " of "
+                << surface << " lit pixels darkened\n";
+      ASSERT_GT(surface, 5000);
+      EXPECT_LT(darkened, 0.01 * surface)
+        << filter << " " << mode.Shading << " " << mode.Texture << " " << size[0] << "x" << size[1];
+    }
+  }
 }
