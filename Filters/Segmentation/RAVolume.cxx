@@ -450,5 +450,117 @@ std::size_t Count(const Mask& mask)
   return static_cast<std::size_t>(
     std::count_if(mask.V.begin(), mask.V.end(), [](std::uint8_t v) { return v != 0; }));
 }
+
+void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, float upper)
+{
+  const Grid& g = mask.G;
+  const Box box = BoundingBox(mask);
+  if (box.Empty())
+  {
+    return;
+  }
+  // Two voxels around the mask hold every candidate and the layer beyond it.
+  Index3 lo, hi;
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::max(0, box.Lo[a] - 2);
+    hi[a] = std::min(g.Dims[a] - 1, box.Hi[a] + 2);
+  }
+  auto forEachVoxel = [&](auto&& f)
+  {
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          f(i, j, k, g.Offset(i, j, k));
+        }
+  };
+  auto anyFaceNeighbour = [&](int i, int j, int k, auto&& test)
+  {
+    const int at[3] = { i, j, k };
+    for (int a = 0; a < 2; ++a)
+    {
+      for (int d : { -1, 1 })
+      {
+        int n[3] = { at[0], at[1], at[2] };
+        n[a] += d;
+        if (n[a] >= 0 && n[a] < g.Dims[a] && test(g.Offset(n[0], n[1], n[2])))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  // The mask's boundary voxels, the candidates just outside it, and the layer beyond those.
+  enum : std::uint8_t
+  {
+    Edge = 1,
+    Candidate = 2,
+    Beyond = 4
+  };
+  std::vector<std::uint8_t> role(g.Size(), 0);
+  forEachVoxel(
+    [&](int i, int j, int k, std::size_t o)
+    {
+      const bool in = mask.V[o] != 0;
+      if (anyFaceNeighbour(i, j, k, [&](std::size_t n) { return (mask.V[n] != 0) != in; }))
+      {
+        role[o] = in ? Edge : Candidate;
+      }
+    });
+  forEachVoxel(
+    [&](int i, int j, int k, std::size_t o)
+    {
+      if (!mask.V[o] && role[o] == 0 &&
+        anyFaceNeighbour(i, j, k, [&](std::size_t n) { return role[n] == Candidate; }))
+      {
+        role[o] = Beyond;
+      }
+    });
+  std::vector<std::size_t> added;
+  forEachVoxel(
+    [&](int i, int j, int k, std::size_t o)
+    {
+      const float value = image.V[o];
+      if (role[o] != Candidate || value < lower || value > upper)
+      {
+        return;
+      }
+      double organ = 0, around = 0;
+      int organCount = 0, aroundCount = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          const Index3 n = { i + di, j + dj, k };
+          if (!g.Contains(n))
+          {
+            continue;
+          }
+          const std::size_t at = g.Offset(n[0], n[1], n[2]);
+          if (role[at] == Edge)
+          {
+            organ += image.V[at];
+            ++organCount;
+          }
+          else if (role[at] == Beyond)
+          {
+            around += image.V[at];
+            ++aroundCount;
+          }
+        }
+      }
+      if (organCount > 0 && aroundCount > 0 &&
+        std::abs(value - organ / organCount) <= std::abs(value - around / aroundCount))
+      {
+        added.push_back(o);
+      }
+    });
+  for (std::size_t o : added)
+  {
+    mask.V[o] = 1;
+  }
+}
 } // namespace seg
 } // namespace ra

@@ -105,6 +105,18 @@ Mask FillHoles(const Mask& mask);
 
 std::size_t Count(const Mask& mask);
 
+/// Adds to \a mask the voxels just outside it, in each axial slice, that are at least half
+/// organ. A voxel straddling the organ's edge takes the two tissues' intensities in proportion
+/// to how much of it each fills, so it is at least half organ when its intensity lies nearer the
+/// organ's than the surroundings': nearer the mean of the mask's boundary voxels in its 3x3
+/// in-slice neighbourhood than the mean of the voxels one layer further out there. Candidates
+/// are the voxels 4-adjacent to the mask in their slice with intensities in [\a lower,
+/// \a upper]; all are decided on the mask as given. A mask found by a boundary in the smoothed
+/// image, or by a smooth surface, leaves these out. In-slice only: across thick slices a voxel
+/// above the organ's last slice is too far from it to be judged so, and a one-voxel cap added
+/// there is a plate the contours turn into a thin sliver of surface.
+void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, float upper);
+
 /// An inclusive voxel box.
 struct Box
 {

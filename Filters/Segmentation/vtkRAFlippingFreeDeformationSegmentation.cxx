@@ -562,6 +562,12 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   RasterizeClosedSurface(local, triangles, inside.G.Dims, inside.V);
   Mask result(g, 0);
   Paste(inside, box, result);
+  // The surface follows the boundary of the smoothed image and is itself smooth: the voxels the
+  // organ half fills at its edge are decided on the CT's own values.
+  AddPartialVolumeBoundary(FromImage(ct),
+    result,
+    static_cast<float>(this->LowerIntensity),
+    static_cast<float>(this->UpperIntensity));
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, labelsOut);
   this->UpdateProgress(1.0);

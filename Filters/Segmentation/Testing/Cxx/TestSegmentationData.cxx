@@ -60,19 +60,21 @@ void Check(const Case& c)
 }
 
 // Issue 5 asks 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds. The
-// gallbladder's bounds are the issue's; the liver's Dice bounds are what the methods reach today
-// on this unenhanced CT (see the README's shortfalls), held as regressions.
+// bounds are what the methods reach today on this unenhanced CT (the gallbladder's above the
+// issue's; the liver's below it, see the README's shortfalls), held as regressions: the
+// partial-volume boundary (AddPartialVolumeBoundary) took the liver from 0.886 to 0.908 by
+// deformation and from 0.84 to 0.886 by propagation, the gallbladder from 0.757 to 0.825.
 TEST(SegmentationData, LiverByDeformation)
 {
-  Check({ "liver", "deformation", 0.875, 0.97 });
+  Check({ "liver", "deformation", 0.9, 0.97 });
 }
 
 TEST(SegmentationData, LiverByPropagation)
 {
-  Check({ "liver", "propagation", 0.835, 0.95 });
+  Check({ "liver", "propagation", 0.875, 0.95 });
 }
 
 TEST(SegmentationData, GallbladderByPropagation)
 {
-  Check({ "gallbladder", "propagation", 0.75, 0.9 });
+  Check({ "gallbladder", "propagation", 0.8, 0.9 });
 }
