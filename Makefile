@@ -77,7 +77,7 @@ REPORT := $(BUILD)/bin/rapid-anatomy report $(DEMO_DIR)/liver $(DEMO_DIR)/gallbl
 demo: build
 	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
 	@if [ -z "$$DISPLAY" ] && command -v xvfb-run >/dev/null 2>&1; then \
-	  echo xvfb-run $(REPORT); xvfb-run -a -s "-screen 0 1280x1024x24" $(REPORT); \
+	  echo xvfb-run $(REPORT); xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" $(REPORT); \
 	else echo $(REPORT); $(REPORT); fi
 
 install: build

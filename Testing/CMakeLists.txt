@@ -54,14 +54,14 @@ set_tests_properties(CLI.Bad.ViewWithoutDisplay PROPERTIES DEPENDS CLI.Demo)
 if (RA_XVFB_RUN)
   foreach (mode IN ITEMS gouraud phong bump)
     ra_cli_test(ViewScreenshot.${mode} --present "${work}/view-${mode}.png"
-      -- ${RA_XVFB_RUN} -a -n 160 -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+      -- ${RA_XVFB_RUN} -a -n 160 -s "-screen 0 1280x1024x24 -noreset" ${ra} view "${work}/demo/liver/model.vtp"
          "${work}/demo/gallbladder/model.vtp" --shading ${mode} --texture --size 640 480
          --screenshot "${work}/view-${mode}.png")
     set_tests_properties(CLI.ViewScreenshot.${mode} PROPERTIES DEPENDS CLI.Demo)
   endforeach ()
   foreach (shadows IN ITEMS hard box jittered)
     ra_cli_test(ViewShadows.${shadows} --present "${work}/view-shadows-${shadows}.png"
-      -- ${RA_XVFB_RUN} -a -n 170 -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+      -- ${RA_XVFB_RUN} -a -n 170 -s "-screen 0 1280x1024x24 -noreset" ${ra} view "${work}/demo/liver/model.vtp"
          "${work}/demo/gallbladder/model.vtp" --shadows ${shadows} --size 640 480
          --screenshot "${work}/view-shadows-${shadows}.png")
     set_tests_properties(CLI.ViewShadows.${shadows} PROPERTIES DEPENDS CLI.Demo)
@@ -70,7 +70,7 @@ if (RA_XVFB_RUN)
   # decode (checked by Testing/check-report.py).
   ra_cli_test(ReportDemo --json "d['rows'] == 12 and d['pictures']"
     --present "${work}/demo-report.html"
-    -- ${RA_XVFB_RUN} -a -n 180 -s "-screen 0 1280x1024x24" ${ra} report "${work}/demo/liver"
+    -- ${RA_XVFB_RUN} -a -n 180 -s "-screen 0 1280x1024x24 -noreset" ${ra} report "${work}/demo/liver"
        "${work}/demo/gallbladder" --output "${work}/demo-report.html")
   set_tests_properties(CLI.ReportDemo PROPERTIES DEPENDS CLI.Demo)
   add_test(NAME CLI.ReportDemoReads
@@ -84,7 +84,7 @@ if (RA_XVFB_RUN)
     set_tests_properties(CLI.ReportOpensInChromium PROPERTIES DEPENDS CLI.ReportDemo LABELS cli)
   endif ()
   ra_cli_test(ViewFrames --json "d['frames'] == 12 and d['fps'] > 0 and d['shading'] == 'bump' and d['texture'] and d['shadows'] == 'jittered'"
-    -- ${RA_XVFB_RUN} -a -n 190 -s "-screen 0 1280x1024x24" ${ra} view "${work}/demo/liver/model.vtp"
+    -- ${RA_XVFB_RUN} -a -n 190 -s "-screen 0 1280x1024x24 -noreset" ${ra} view "${work}/demo/liver/model.vtp"
        --max-detail --size 320 240 --frames 12)
   set_tests_properties(CLI.ViewFrames PROPERTIES DEPENDS CLI.Demo)
 endif ()
@@ -109,7 +109,7 @@ if (RA_XVFB_RUN)
   ra_cli_test(EditPlayback
     --json "d['slice'] == 7 and d['edited_slices'] == 0"
     --present "${work}/edits.vtp" --present "${work}/corrected.nii.gz"
-    -- ${RA_XVFB_RUN} -a -n 200 -s "-screen 0 1024x768x24" ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --slice 5 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz" --playback "${CMAKE_CURRENT_SOURCE_DIR}/edit-two-slices-up.log")
+    -- ${RA_XVFB_RUN} -a -n 200 -s "-screen 0 1024x768x24 -noreset" ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --slice 5 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz" --playback "${CMAKE_CURRENT_SOURCE_DIR}/edit-two-slices-up.log")
   set_tests_properties(CLI.EditPlayback PROPERTIES DEPENDS "CLI.Demo;CLI.Bad.EditWithoutDisplay")
 endif ()
 set_tests_properties(CLI.Bad.EditWithoutDisplay CLI.Bad.SeedSyntax CLI.Bad.SeedInAir CLI.Bad.SeedOutside CLI.Bad.EditsNeedPropagation

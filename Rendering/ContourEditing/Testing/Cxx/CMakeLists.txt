@@ -7,6 +7,6 @@ target_link_libraries(TestRenderingContourEditing PRIVATE RapidAnatomy::Renderin
   VTK::InteractionWidgets VTK::RenderingOpenGL2 VTK::RenderingCore RapidAnatomyTestSupport)
 if (RA_XVFB_RUN)
   add_test(NAME TestRenderingContourEditing.PlaybackEdit
-    COMMAND ${RA_XVFB_RUN} -a -n 150 -s "-screen 0 1024x768x24" $<TARGET_FILE:TestRenderingContourEditing>)
+    COMMAND ${RA_XVFB_RUN} -a -n 150 -s "-screen 0 1024x768x24 -noreset" $<TARGET_FILE:TestRenderingContourEditing>)
   set_tests_properties(TestRenderingContourEditing.PlaybackEdit PROPERTIES LABELS unit)
 endif ()
