@@ -123,7 +123,6 @@ Scalar Smooth(const Scalar& image, double sigma)
     filter->SetSigma(sigma);
     filter->SetOrder(itk::GaussianOrderEnum::ZeroOrder);
     filter->SetNormalizeAcrossScale(false);
-    filter->SetNumberOfWorkUnits(1);
     filter->Update();
     current = filter->GetOutput();
     current->DisconnectPipeline();
@@ -177,7 +176,6 @@ Scalar DistanceToMask(const Mask& mask)
   filter->SetInsideIsPositive(false);
   filter->SetSquaredDistance(false);
   filter->SetUseImageSpacing(true);
-  filter->SetNumberOfWorkUnits(1);
   filter->Update();
   Scalar distance = FromItk<float>(filter->GetOutput(), g);
   for (float& d : distance.V)
