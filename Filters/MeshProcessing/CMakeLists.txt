@@ -1,7 +1,8 @@
 vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
   CLASSES vtkRAMeshQuality vtkRAQuadricSimplification vtkRAAdvancingFrontRemeshing
   SOURCES RAIndexedMesh.cxx RAVirtualGeometry.cxx RAEditableMesh.cxx RAAdvancingFront.cxx
-    RAMeshImprovement.cxx RATriangleIntersection.cxx
+    RAMeshImprovement.cxx RATriangleIntersection.cxx RASelfIntersections.cxx
+  HEADERS RASelfIntersections.h
   PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h RAEditableMesh.h
     RAAdvancingFront.h RAMeshImprovement.h)
 # CGAL (self-intersection test) stays inside the .cxx file.

@@ -54,36 +54,52 @@ Volume<T> FromItk(TImage* image, const Grid& grid)
 }
 } // namespace
 
-Scalar FromImage(vtkImageData* image)
+Scalar FromImage(vtkImageData* image, const Box* part)
 {
-  Scalar volume;
   int dims[3];
   image->GetDimensions(dims);
   double spacing[3];
   image->GetSpacing(spacing);
+  Box box;
+  box.Hi = { dims[0] - 1, dims[1] - 1, dims[2] - 1 };
+  if (part)
+  {
+    box = *part;
+  }
+  Scalar volume;
   for (int a = 0; a < 3; ++a)
   {
-    volume.G.Dims[a] = dims[a];
+    volume.G.Dims[a] = box.Hi[a] - box.Lo[a] + 1;
     volume.G.Spacing[a] = spacing[a];
   }
   volume.V.resize(volume.G.Size());
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  const vtkIdType n = static_cast<vtkIdType>(volume.V.size());
   const int components = scalars->GetNumberOfComponents();
-  switch (scalars->GetDataType())
+  const std::size_t rowLength = static_cast<std::size_t>(volume.G.Dims[0]);
+  std::size_t out = 0;
+  for (int k = box.Lo[2]; k <= box.Hi[2]; ++k)
   {
-    vtkTemplateMacro({
-      const auto* values = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
-      for (vtkIdType i = 0; i < n; ++i)
+    for (int j = box.Lo[1]; j <= box.Hi[1]; ++j)
+    {
+      const vtkIdType first =
+        box.Lo[0] + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+      switch (scalars->GetDataType())
       {
-        volume.V[i] = static_cast<float>(values[i * components]);
+        vtkTemplateMacro({
+          const auto* values = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+          for (std::size_t i = 0; i < rowLength; ++i)
+          {
+            volume.V[out + i] = static_cast<float>(values[(first + i) * components]);
+          }
+        });
+        default:
+          for (std::size_t i = 0; i < rowLength; ++i)
+          {
+            volume.V[out + i] = static_cast<float>(scalars->GetComponent(first + i, 0));
+          }
       }
-    });
-    default:
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        volume.V[i] = static_cast<float>(scalars->GetComponent(i, 0));
-      }
+      out += rowLength;
+    }
   }
   return volume;
 }
@@ -447,6 +463,20 @@ std::size_t Count(const Mask& mask)
 {
   return static_cast<std::size_t>(
     std::count_if(mask.V.begin(), mask.V.end(), [](std::uint8_t v) { return v != 0; }));
+}
+
+void AddPartialVolumeBoundary(vtkImageData* image, Mask& mask, float lower, float upper)
+{
+  // Only the mask's box, two voxels wider on every side, is read and decided.
+  const double widest = *std::max_element(mask.G.Spacing.begin(), mask.G.Spacing.end());
+  const Box box = Grown(BoundingBox(mask), 2 * widest, mask.G);
+  if (box.Empty())
+  {
+    return;
+  }
+  Mask part = Crop(mask, box);
+  AddPartialVolumeBoundary(FromImage(image, &box), part, lower, upper);
+  Paste(part, box, mask);
 }
 
 void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, float upper)

@@ -68,8 +68,11 @@ struct Volume
 using Mask = Volume<std::uint8_t>;
 using Scalar = Volume<float>;
 
-/// The first component of \a image's scalars as floats (any scalar type).
-Scalar FromImage(vtkImageData* image);
+struct Box;
+
+/// The first component of \a image's scalars as floats (any scalar type), in \a part only when
+/// given.
+Scalar FromImage(vtkImageData* image, const Box* part = nullptr);
 
 /// A 0/1 mask as a uint8 vtkImageData with \a like's origin, spacing and direction.
 void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output);
@@ -116,6 +119,10 @@ std::size_t Count(const Mask& mask);
 /// above the organ's last slice is too far from it to be judged so, and a one-voxel cap added
 /// there is a plate the contours turn into a thin sliver of surface.
 void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, float upper);
+
+/// AddPartialVolumeBoundary on the CT \a image whose grid \a mask shares, reading only the
+/// part around the mask.
+void AddPartialVolumeBoundary(vtkImageData* image, Mask& mask, float lower, float upper);
 
 /// An inclusive voxel box.
 struct Box

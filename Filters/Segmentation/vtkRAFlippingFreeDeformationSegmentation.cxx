@@ -1,6 +1,7 @@
 #include "vtkRAFlippingFreeDeformationSegmentation.h"
 
 #include "RASeedCheck.h"
+#include "RASelfIntersections.h"
 #include "RASliceRaster.h"
 #include "RAVolume.h"
 #include "vtkRALabelMapToContours.h"
@@ -11,7 +12,6 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -230,7 +230,7 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   const Box box =
     Grown(BoundingBox(start), 4 * reach + 3 * this->SmoothingSigma + edge + 2 * voxel, g);
   const Mask startCrop = Crop(start, box);
-  const Scalar smoothed = Smooth(Crop(FromImage(ct), box), this->SmoothingSigma);
+  const Scalar smoothed = Smooth(FromImage(ct, &box), this->SmoothingSigma);
   {
     const Mask core = Erode(startCrop, voxel);
     const bool thin = Count(core) == 0;
@@ -315,6 +315,11 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
     }
   }
   const int nv = static_cast<int>(x.size());
+  std::vector<std::array<int, 3>> corners; // the triangles' corners, for the intersection search
+  for (const Triangle& t : triangles)
+  {
+    corners.push_back({ static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2]) });
+  }
   std::vector<std::set<int>> neighbours(nv);
   for (const Triangle& t : triangles)
   {
@@ -470,26 +475,19 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
     // Self-intersection avoidance: the moves of triangles that would intersect another are
     // held back (their vertices and neighbours, a ring wider each round) until none does.
     bool accepted = false;
+    std::vector<char> intersecting;
     for (int round = 0; round < 6 && !accepted; ++round)
     {
-      vtkNew<vtkRAMeshQuality> check;
-      check->SetInputData(MakePolyData(moved, triangles));
-      check->Update();
-      vtkDataArray* intersecting = check->GetOutput()->GetCellData()->GetArray("SelfIntersecting");
-      if (check->GetSelfIntersections() == 0)
+      if (ra::FindIntersectingTriangles(moved, corners, intersecting) == 0)
       {
         accepted = true;
-        break;
-      }
-      if (!intersecting)
-      {
         break;
       }
       ++this->AvoidedIntersections;
       std::vector<char> frozen(nv, 0);
       for (std::size_t t = 0; t < triangles.size(); ++t)
       {
-        if (intersecting->GetTuple1(static_cast<vtkIdType>(t)) != 0)
+        if (intersecting[t])
         {
           for (vtkIdType v : triangles[t])
           {
@@ -564,10 +562,8 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   Paste(inside, box, result);
   // The surface follows the boundary of the smoothed image and is itself smooth: the voxels the
   // organ half fills at its edge are decided on the CT's own values.
-  AddPartialVolumeBoundary(FromImage(ct),
-    result,
-    static_cast<float>(this->LowerIntensity),
-    static_cast<float>(this->UpperIntensity));
+  AddPartialVolumeBoundary(
+    ct, result, static_cast<float>(this->LowerIntensity), static_cast<float>(this->UpperIntensity));
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, labelsOut);
   this->UpdateProgress(1.0);

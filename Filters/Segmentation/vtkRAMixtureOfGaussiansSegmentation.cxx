@@ -70,15 +70,22 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   // Only the box that the organ can reach from the seed is read: three radii of a ball of the
   // largest plausible volume (an elongated organ seeded at one end still fits), plus what the
   // smoothing and the morphology need.
-  const Scalar full = FromImage(ct);
-  const Grid& fullGrid = full.G;
+  Grid fullGrid;
+  {
+    int dims[3];
+    ct->GetDimensions(dims);
+    double spacing[3];
+    ct->GetSpacing(spacing);
+    fullGrid.Dims = { dims[0], dims[1], dims[2] };
+    fullGrid.Spacing = { spacing[0], spacing[1], spacing[2] };
+  }
   const double reachOfOrgan = 3 * std::cbrt(3 * this->MaximumVolume * 1000 / (4 * vtkMath::Pi())) +
     3 * this->SmoothingSigma + 4 * this->OpeningRadius + this->ClosingRadius;
   Box outer;
   outer.Lo = seed;
   outer.Hi = seed;
   outer = Grown(outer, reachOfOrgan, fullGrid);
-  const Scalar smoothed = Smooth(Crop(full, outer), this->SmoothingSigma);
+  const Scalar smoothed = Smooth(FromImage(ct, &outer), this->SmoothingSigma);
   seed = { seed[0] - outer.Lo[0], seed[1] - outer.Lo[1], seed[2] - outer.Lo[2] };
   this->UpdateProgress(0.2);
   const double voxel = *std::max_element(smoothed.G.Spacing.begin(), smoothed.G.Spacing.end());

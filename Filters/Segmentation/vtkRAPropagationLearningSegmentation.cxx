@@ -532,10 +532,8 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
 
   // The classified regions, cleaned up in the smoothed slices, leave out the voxels the organ
   // half fills at its edge; edited slices stay as the user drew them.
-  AddPartialVolumeBoundary(FromImage(ct),
-    result,
-    static_cast<float>(this->LowerIntensity),
-    static_cast<float>(this->UpperIntensity));
+  AddPartialVolumeBoundary(
+    ct, result, static_cast<float>(this->LowerIntensity), static_cast<float>(this->UpperIntensity));
   for (const auto& edit : edited)
   {
     store(edit.first, edit.second);

@@ -256,12 +256,12 @@
         <Documentation>Organ voxels lie within this many robust deviations of its mean.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Stiffness" command="SetStiffness" number_of_elements="1"
-                            default_values="4">
+                            default_values="64">
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Weight of the Laplacian smoothness term.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
-                         number_of_elements="1" default_values="30">
+                         number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="0" max="10000" />
         <Documentation>Deformation steps at most.</Documentation>
       </IntVectorProperty>

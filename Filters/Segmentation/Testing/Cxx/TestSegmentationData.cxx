@@ -66,7 +66,7 @@ void Check(const Case& c)
 // deformation and from 0.84 to 0.886 by propagation, the gallbladder from 0.757 to 0.825.
 TEST(SegmentationData, LiverByDeformation)
 {
-  Check({ "liver", "deformation", 0.9, 0.97 });
+  Check({ "liver", "deformation", 0.91, 0.97 });
 }
 
 TEST(SegmentationData, LiverByPropagation)
