@@ -77,12 +77,19 @@ bool vtkRAOrganPreset::LoadFromJSON(const char* json, const char* organ)
     const double opening = row.at("opening_radius_mm").get<double>();
     const double closing = row.at("closing_radius_mm").get<double>();
     const std::string method = row.at("method").get<std::string>();
+    const double tilt = row.value("maximum_wall_tilt_deg", 60.0);
     if (window[0] >= window[1] || volume[0] > volume[1] || volume[0] < 0 || smoothing < 0 ||
       sampling <= 0 || opening < 0 || closing < 0 ||
       (method != "propagation" && method != "deformation"))
     {
       vtkErrorMacro("Organ preset \"" << organ << "\" has an empty window or volume range, a "
                                       << "negative length or an unknown method.");
+      return false;
+    }
+    if (!(tilt > 0 && tilt < 90))
+    {
+      vtkErrorMacro("Organ preset \"" << organ << "\": maximum_wall_tilt_deg " << tilt
+                                      << " is not between 0 and 90 degrees.");
       return false;
     }
     this->LowerIntensity = window[0];
@@ -93,6 +100,7 @@ bool vtkRAOrganPreset::LoadFromJSON(const char* json, const char* organ)
     this->SamplingRadius = sampling;
     this->OpeningRadius = opening;
     this->ClosingRadius = closing;
+    this->MaximumWallTilt = tilt;
     this->SetMethod(method.c_str());
     this->SetDescription(row.value("description", std::string()).c_str());
     this->SetName(organ);
@@ -118,5 +126,6 @@ void vtkRAOrganPreset::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
   os << indent << "SamplingRadius: " << this->SamplingRadius << "\n";
   os << indent << "OpeningRadius: " << this->OpeningRadius << "\n";
+  os << indent << "MaximumWallTilt: " << this->MaximumWallTilt << "\n";
   os << indent << "ClosingRadius: " << this->ClosingRadius << "\n";
 }

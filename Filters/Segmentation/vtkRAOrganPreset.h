@@ -47,6 +47,9 @@ public:
   vtkGetMacro(SamplingRadius, double);
   vtkGetMacro(OpeningRadius, double);
   vtkGetMacro(ClosingRadius, double);
+  /// How far from the scan axis the organ's walls lean, degrees (propagation's slice-to-slice
+  /// boundary shift is the slice gap times its tangent).
+  vtkGetMacro(MaximumWallTilt, double);
 
 protected:
   vtkRAOrganPreset();
@@ -67,6 +70,7 @@ protected:
   double SamplingRadius = 50;
   double OpeningRadius = 3;
   double ClosingRadius = 3;
+  double MaximumWallTilt = 60;
 
 private:
   vtkRAOrganPreset(const vtkRAOrganPreset&) = delete;

@@ -218,6 +218,7 @@ void vtkRAPropagationLearningSegmentation::SetPreset(vtkRAOrganPreset* preset)
   this->SetLowerIntensity(preset->GetLowerIntensity());
   this->SetUpperIntensity(preset->GetUpperIntensity());
   this->SetSmoothingSigma(preset->GetSmoothingSigma());
+  this->SetMaximumWallTilt(preset->GetMaximumWallTilt());
 }
 
 int vtkRAPropagationLearningSegmentation::FillInputPortInformation(int port, vtkInformation* info)
@@ -374,7 +375,7 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   }
   const double shift = this->MaximumBoundaryShift > 0
     ? this->MaximumBoundaryShift
-    : g.Spacing[2] * std::tan(vtkMath::RadiansFromDegrees(60.0));
+    : g.Spacing[2] * std::tan(vtkMath::RadiansFromDegrees(this->MaximumWallTilt));
   const double band = std::max(2.0 * std::max(g.Spacing[0], g.Spacing[1]), 5.0);
   const double pixel = std::max(g.Spacing[0], g.Spacing[1]);
   const int limit = this->MaximumSamplesPerClass;
@@ -559,6 +560,7 @@ void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
   os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
   os << indent << "MaximumBoundaryShift: " << this->MaximumBoundaryShift << "\n";
+  os << indent << "MaximumWallTilt: " << this->MaximumWallTilt << "\n";
   os << indent << "MinimumSliceArea: " << this->MinimumSliceArea << "\n";
   os << indent << "MaximumSamplesPerClass: " << this->MaximumSamplesPerClass << "\n";
   os << indent << "SVMC: " << this->SVMC << "\n";

@@ -74,9 +74,17 @@ public:
 
   ///@{
   /// How far the organ's boundary may move from one slice to the next, mm; 0 (default): the
-  /// slice spacing times tan 60°, the steepest wall a slice stack resolves.
+  /// slice spacing times the tangent of MaximumWallTilt.
   vtkSetClampMacro(MaximumBoundaryShift, double, 0.0, 1000.0);
   vtkGetMacro(MaximumBoundaryShift, double);
+  ///@}
+
+  ///@{
+  /// How far from the scan axis the organ's walls may lean, degrees, when MaximumBoundaryShift
+  /// is 0. Default 60; SetPreset takes the preset's (the liver's is 80: at 60 propagation lost a
+  /// fifth of its upper slices on the TotalSegmentator CT, Dice 0.878 against 0.90).
+  vtkSetClampMacro(MaximumWallTilt, double, 1.0, 89.0);
+  vtkGetMacro(MaximumWallTilt, double);
   ///@}
 
   ///@{
@@ -127,6 +135,7 @@ protected:
   double UpperIntensity = 250;
   double SmoothingSigma = 1.0;
   double MaximumBoundaryShift = 0;
+  double MaximumWallTilt = 60;
   double MinimumSliceArea = 20;
   int MaximumSamplesPerClass = 400;
   double SVMC = 2;

@@ -161,7 +161,14 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>
           How far the boundary may move from one slice to the next, mm; 0 (default): the slice
-          gap times tan 60 degrees.
+          gap times the tangent of MaximumWallTilt.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumWallTilt" command="SetMaximumWallTilt"
+                            number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="1" max="89" />
+        <Documentation>
+          How far from the scan axis the organ's walls may lean, degrees (the liver preset: 80).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumSliceArea" command="SetMinimumSliceArea"

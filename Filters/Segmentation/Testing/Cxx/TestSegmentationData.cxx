@@ -62,8 +62,11 @@ void Check(const Case& c)
 // Issue 5 asks 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds. The
 // bounds are what the methods reach today on this unenhanced CT (the gallbladder's above the
 // issue's; the liver's below it, see the README's shortfalls), held as regressions: the
-// partial-volume boundary (AddPartialVolumeBoundary) took the liver from 0.886 to 0.908 by
-// deformation and from 0.84 to 0.886 by propagation, the gallbladder from 0.757 to 0.825.
+// partial-volume boundary (AddPartialVolumeBoundary) took the liver from 0.886 to 0.903 by
+// deformation and from 0.84 to 0.878 by propagation, the gallbladder from 0.757 to 0.808; the
+// stiffer deformation took the liver to 0.914-0.917, the liver preset's wall tilt (80 degrees)
+// its propagation to 0.884-0.904, with seeds agreeing at 0.95 (the bound keeps the issue's 0.9
+// and a margin).
 TEST(SegmentationData, LiverByDeformation)
 {
   Check({ "liver", "deformation", 0.91, 0.97 });
@@ -71,7 +74,7 @@ TEST(SegmentationData, LiverByDeformation)
 
 TEST(SegmentationData, LiverByPropagation)
 {
-  Check({ "liver", "propagation", 0.875, 0.95 });
+  Check({ "liver", "propagation", 0.88, 0.93 });
 }
 
 TEST(SegmentationData, GallbladderByPropagation)
