@@ -90,6 +90,17 @@ TEST(Segmentation, PresetsComeFromTheTable)
   EXPECT_FALSE(preset->LoadFromJSON("{ not json", "liver"));
   EXPECT_FALSE(preset->LoadFromJSON(R"({"liver": {"intensity_window": [100, 0]}})", "liver"));
   EXPECT_EQ(log->Errors.size(), 2u);
+  // The wall tilt is optional (60 degrees) and must lie strictly between 0 and 90.
+  EXPECT_TRUE(preset->Load("liver"));
+  EXPECT_EQ(preset->GetMaximumWallTilt(), 80.0);
+  EXPECT_TRUE(preset->Load("gallbladder"));
+  EXPECT_EQ(preset->GetMaximumWallTilt(), 60.0);
+  const char* const tilted = R"({"x": {"intensity_window": [0, 100], "expected_volume_ml": [1, 2],
+    "smoothing_sigma_mm": 1, "sampling_radius_mm": 10, "opening_radius_mm": 1,
+    "closing_radius_mm": 1, "method": "propagation", "maximum_wall_tilt_deg": 95}})";
+  EXPECT_FALSE(preset->LoadFromJSON(tilted, "x"));
+  EXPECT_EQ(log->Errors.size(), 3u);
+  EXPECT_NE(log->Errors.back().find("maximum_wall_tilt_deg"), std::string::npos);
 }
 
 TEST(Segmentation, PhantomOrgansByEitherMethod)
