@@ -590,5 +590,143 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
     mask.V[o] = 1;
   }
 }
+
+void RemoveOutliersReachingOutside(const Scalar& image, Mask& mask, double deviations)
+{
+  const Grid& g = mask.G;
+  // The organ's own intensities: the voxels two layers in from its boundary (the mask itself when
+  // it is too thin to have them), robustly.
+  Mask core = mask;
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    Mask next = core;
+    for (int k = 0; k < g.Dims[2]; ++k)
+      for (int j = 0; j < g.Dims[1]; ++j)
+        for (int i = 0; i < g.Dims[0]; ++i)
+        {
+          if (!core(i, j, k))
+          {
+            continue;
+          }
+          const Index3 n[6] = { { i - 1, j, k },
+            { i + 1, j, k },
+            { i, j - 1, k },
+            { i, j + 1, k },
+            { i, j, k - 1 },
+            { i, j, k + 1 } };
+          for (const Index3& m : n)
+          {
+            if (!g.Contains(m) || !core(m[0], m[1], m[2]))
+            {
+              next(i, j, k) = 0;
+              break;
+            }
+          }
+        }
+    core.V.swap(next.V);
+  }
+  std::vector<float> values;
+  for (std::size_t n = 0; n < core.V.size(); ++n)
+  {
+    if (core.V[n])
+    {
+      values.push_back(image.V[n]);
+    }
+  }
+  if (values.size() < 27)
+  {
+    values.clear();
+    for (std::size_t n = 0; n < mask.V.size(); ++n)
+    {
+      if (mask.V[n])
+      {
+        values.push_back(image.V[n]);
+      }
+    }
+  }
+  if (values.empty())
+  {
+    return;
+  }
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const float median = values[values.size() / 2];
+  for (float& v : values)
+  {
+    v = std::abs(v - median);
+  }
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const float spread = std::max(1.0f, 1.4826f * values[values.size() / 2]);
+  auto odd = [&](std::size_t n) { return mask.V[n] && image.V[n] < median - deviations * spread; };
+  // Flood from the outside through the outlying voxels.
+  std::vector<std::size_t> front;
+  std::vector<std::uint8_t> removed(mask.V.size(), 0);
+  auto neighbours = [&](std::size_t n, auto&& f)
+  {
+    const int i = static_cast<int>(n % g.Dims[0]);
+    const int j = static_cast<int>((n / g.Dims[0]) % g.Dims[1]);
+    const int k = static_cast<int>(n / g.SliceSize());
+    const Index3 around[6] = { { i - 1, j, k },
+      { i + 1, j, k },
+      { i, j - 1, k },
+      { i, j + 1, k },
+      { i, j, k - 1 },
+      { i, j, k + 1 } };
+    for (const Index3& m : around)
+    {
+      f(m, g.Contains(m) ? g.Offset(m[0], m[1], m[2]) : std::size_t(-1));
+    }
+  };
+  for (std::size_t n = 0; n < mask.V.size(); ++n)
+  {
+    if (!odd(n))
+    {
+      continue;
+    }
+    bool outside = false;
+    neighbours(n,
+      [&](const Index3&, std::size_t m)
+      { outside = outside || m == std::size_t(-1) || !mask.V[m]; });
+    if (outside)
+    {
+      removed[n] = 1;
+      front.push_back(n);
+    }
+  }
+  while (!front.empty())
+  {
+    const std::size_t n = front.back();
+    front.pop_back();
+    neighbours(n,
+      [&](const Index3&, std::size_t m)
+      {
+        if (m != std::size_t(-1) && !removed[m] && odd(m))
+        {
+          removed[m] = 1;
+          front.push_back(m);
+        }
+      });
+  }
+  for (std::size_t n = 0; n < mask.V.size(); ++n)
+  {
+    if (removed[n])
+    {
+      mask.V[n] = 0;
+    }
+  }
+}
+
+void RemoveOutliersReachingOutside(vtkImageData* image, Mask& mask, double deviations)
+{
+  const double widest = *std::max_element(mask.G.Spacing.begin(), mask.G.Spacing.end());
+  const Box box = Grown(BoundingBox(mask), widest, mask.G);
+  if (box.Empty())
+  {
+    return;
+  }
+  Mask part = Crop(mask, box);
+  RemoveOutliersReachingOutside(FromImage(image, &box), part, deviations);
+  Paste(part, box, mask);
+}
+
 } // namespace seg
 } // namespace ra
