@@ -124,17 +124,6 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
 /// part around the mask.
 void AddPartialVolumeBoundary(vtkImageData* image, Mask& mask, float lower, float upper);
 
-/// Removes from \a mask the voxels darker than the organ by more than \a deviations robust
-/// standard deviations (median and deviation of the voxels two layers inside the mask) that the
-/// outside reaches through such voxels (6-connected): a smooth boundary spans the notches of fat
-/// and fluid along an organ, and these are them. Dark voxels enclosed by organ stay, and so do
-/// bright ones anywhere: enhanced vessels belong to an organ's mask.
-void RemoveOutliersReachingOutside(const Scalar& image, Mask& mask, double deviations);
-
-/// RemoveOutliersReachingOutside on the CT \a image whose grid \a mask shares, reading only the
-/// part around the mask.
-void RemoveOutliersReachingOutside(vtkImageData* image, Mask& mask, double deviations);
-
 /// An inclusive voxel box.
 struct Box
 {

@@ -560,9 +560,6 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   RasterizeClosedSurface(local, triangles, inside.G.Dims, inside.V);
   Mask result(g, 0);
   Paste(inside, box, result);
-  // A stiff smooth surface spans the notches of fat and fluid along the organ (at the hilum,
-  // between lobes); the voxels there clearly darker than the organ are given back.
-  RemoveOutliersReachingOutside(ct, result, 3.0);
   // The surface follows the boundary of the smoothed image and is itself smooth: the voxels the
   // organ half fills at its edge are decided on the CT's own values.
   AddPartialVolumeBoundary(

@@ -20,10 +20,8 @@
  *     back, or is refused.
  * It stops after MaximumIterations or when the mean move falls below a twentieth of a voxel.
  *
- * Output 0: the surface's interior as a uint8 label map on the CT's grid, less the notches of
- * clearly darker tissue the stiff surface spans (ra::seg::RemoveOutliersReachingOutside, 3
- * robust deviations), with the voxels the organ half fills at its edge added
- * (ra::seg::AddPartialVolumeBoundary). Output 1: the deformed
+ * Output 0: the surface's interior as a uint8 label map on the CT's grid, with the voxels the
+ * organ half fills at its edge added (ra::seg::AddPartialVolumeBoundary). Output 1: the deformed
  * surface (closed, 2-manifold, outward oriented, without self-intersections), patient LPS mm.
  */
 #ifndef vtkRAFlippingFreeDeformationSegmentation_h

@@ -67,28 +67,3 @@ TEST(PartialVolume, AnEmptyMaskStaysEmpty)
   ra::seg::AddPartialVolumeBoundary(s.Image, empty, -1000.0f, 1000.0f);
   EXPECT_EQ(ra::seg::Count(empty), 0u);
 }
-
-TEST(DarkNotches, AreRemovedWhereTheOutsideReachesThem)
-{
-  // A 20-voxel cube of organ (50 HU) the mask holds whole, with a notch of fat (-100 HU) cut into
-  // its +x face and a pocket of fat enclosed in its middle.
-  Grid grid{ { 30, 30, 30 }, { 1, 1, 1 } };
-  Scalar image(grid, -100.0f);
-  Mask labels(grid, 0);
-  for (int k = 5; k < 25; ++k)
-    for (int j = 5; j < 25; ++j)
-      for (int i = 5; i < 25; ++i)
-      {
-        const bool notch = i >= 20 && j >= 13 && j <= 16 && k >= 13 && k <= 16;
-        const bool pocket = i >= 9 && i <= 11 && j >= 9 && j <= 11 && k >= 9 && k <= 11;
-        const bool vessel = i >= 20 && j >= 7 && j <= 8 && k >= 7 && k <= 8; // bright, at the face
-        image(i, j, k) = notch || pocket ? -100.0f : (vessel ? 180.0f : 50.0f + (i + j + k) % 5);
-        labels(i, j, k) = 1;
-      }
-  const std::size_t before = ra::seg::Count(labels);
-  ra::seg::RemoveOutliersReachingOutside(image, labels, 3.0);
-  EXPECT_EQ(ra::seg::Count(labels), before - 5 * 4 * 4); // the notch only
-  EXPECT_EQ(labels(22, 14, 14), 0);
-  EXPECT_EQ(labels(10, 10, 10), 1); // the enclosed pocket stays
-  EXPECT_EQ(labels(22, 7, 7), 1);   // and so does the bright vessel
-}

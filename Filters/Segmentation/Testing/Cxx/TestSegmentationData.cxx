@@ -64,13 +64,12 @@ void Check(const Case& c)
 // issue's; the liver's below it, see the README's shortfalls), held as regressions: the
 // partial-volume boundary (AddPartialVolumeBoundary) took the liver from 0.886 to 0.903 by
 // deformation and from 0.84 to 0.878 by propagation, the gallbladder from 0.757 to 0.808; the
-// stiffer deformation took the liver to 0.914-0.917 and giving back the dark notches its surface
-// spans (RemoveOutliersReachingOutside) to 0.920-0.922, the liver preset's wall tilt (80 degrees)
+// stiffer deformation took the liver to 0.914-0.917, the liver preset's wall tilt (80 degrees)
 // its propagation to 0.884-0.904, with seeds agreeing at 0.95 (the bound keeps the 0.9
 // and a margin).
 TEST(SegmentationData, LiverByDeformation)
 {
-  Check({ "liver", "deformation", 0.915, 0.97 });
+  Check({ "liver", "deformation", 0.91, 0.97 });
 }
 
 TEST(SegmentationData, LiverByPropagation)
