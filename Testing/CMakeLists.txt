@@ -114,12 +114,9 @@ if (RA_XVFB_RUN)
 endif ()
 set_tests_properties(CLI.Bad.EditWithoutDisplay CLI.Bad.SeedSyntax CLI.Bad.SeedInAir CLI.Bad.SeedOutside CLI.Bad.EditsNeedPropagation
   PROPERTIES DEPENDS CLI.Demo)
-# Mesh processing on the demo's reconstructions (paper section 5). The phantom's segmented liver
-# has one-voxel fissures about 2 mm deep that a tenth of the faces cannot follow
-# (vtkQuadricDecimation at the same face count: 2.03 mm; the comparison with it is
-# TestFiltersMeshProcessingData's).
+# Mesh processing on the demo's reconstructions (paper section 5).
 ra_cli_test(SimplifyDemoLiver
-  --json "d['name'] == 'simplification' and d['faces'] <= 5200 and d['watertight'] and d['manifold'] and d['self_intersections'] == 0 and d['genus'] == 0 and d['hausdorff_to_previous_mm'] < 2.5"
+  --json "d['name'] == 'simplification' and d['faces'] <= 5200 and d['watertight'] and d['manifold'] and d['self_intersections'] == 0 and d['genus'] == 0 and d['hausdorff_to_previous_mm'] < 1.5"
   --present "${work}/demo-liver-simplified.vtp"
   -- ${ra} simplify --input "${work}/demo/liver/surface_initial.vtp" --ratio 0.1 --output "${work}/demo-liver-simplified.vtp")
 ra_cli_test(RemeshDemoGallbladder
