@@ -116,8 +116,8 @@ std::size_t Count(const Mask& mask);
 /// are the voxels 4-adjacent to the mask in their slice with intensities in [\a lower,
 /// \a upper]; all are decided on the mask as given. A mask found by a boundary in the smoothed
 /// image, or by a smooth surface, leaves these out. In-slice only: across thick slices a voxel
-/// above the organ's last slice is too far from it to be judged so, and a one-voxel cap added
-/// there is a plate the contours turn into a thin sliver of surface.
+/// beyond the organ's last slice is too far from it to be judged so (in 3-D the demo liver's
+/// surface came out rougher).
 void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, float upper);
 
 /// AddPartialVolumeBoundary on the CT \a image whose grid \a mask shares, reading only the
