@@ -487,12 +487,13 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
   {
     return;
   }
-  // Two voxels around the mask hold every candidate and the layer beyond it.
+  // Two voxels around the mask, in its slices, hold every candidate and the layer beyond it.
   Index3 lo, hi;
   for (int a = 0; a < 3; ++a)
   {
-    lo[a] = std::max(0, box.Lo[a] - 2);
-    hi[a] = std::min(g.Dims[a] - 1, box.Hi[a] + 2);
+    const int margin = a < 2 ? 2 : 0;
+    lo[a] = std::max(0, box.Lo[a] - margin);
+    hi[a] = std::min(g.Dims[a] - 1, box.Hi[a] + margin);
   }
   auto forEachVoxel = [&](auto&& f)
   {
@@ -503,7 +504,7 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
           f(i, j, k, g.Offset(i, j, k));
         }
   };
-  auto anyFaceNeighbour = [&](int i, int j, int k, auto&& test)
+  auto anyInSliceNeighbour = [&](int i, int j, int k, auto&& test)
   {
     const int at[3] = { i, j, k };
     for (int a = 0; a < 2; ++a)
@@ -532,7 +533,7 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
     [&](int i, int j, int k, std::size_t o)
     {
       const bool in = mask.V[o] != 0;
-      if (anyFaceNeighbour(i, j, k, [&](std::size_t n) { return (mask.V[n] != 0) != in; }))
+      if (anyInSliceNeighbour(i, j, k, [&](std::size_t n) { return (mask.V[n] != 0) != in; }))
       {
         role[o] = in ? Edge : Candidate;
       }
@@ -541,7 +542,7 @@ void AddPartialVolumeBoundary(const Scalar& image, Mask& mask, float lower, floa
     [&](int i, int j, int k, std::size_t o)
     {
       if (!mask.V[o] && role[o] == 0 &&
-        anyFaceNeighbour(i, j, k, [&](std::size_t n) { return role[n] == Candidate; }))
+        anyInSliceNeighbour(i, j, k, [&](std::size_t n) { return role[n] == Candidate; }))
       {
         role[o] = Beyond;
       }
