@@ -75,31 +75,29 @@ Scalar FromImage(vtkImageData* image, const Box* part)
   volume.V.resize(volume.G.Size());
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   const int components = scalars->GetNumberOfComponents();
-  const std::size_t rowLength = static_cast<std::size_t>(volume.G.Dims[0]);
-  std::size_t out = 0;
-  for (int k = box.Lo[2]; k <= box.Hi[2]; ++k)
+  // Row by row of the box: \a at(n) gives the first component of the image's n-th value.
+  auto copy = [&](auto&& at)
   {
-    for (int j = box.Lo[1]; j <= box.Hi[1]; ++j)
-    {
-      const vtkIdType first =
-        box.Lo[0] + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
-      switch (scalars->GetDataType())
+    std::size_t out = 0;
+    for (int k = box.Lo[2]; k <= box.Hi[2]; ++k)
+      for (int j = box.Lo[1]; j <= box.Hi[1]; ++j)
       {
-        vtkTemplateMacro({
-          const auto* values = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
-          for (std::size_t i = 0; i < rowLength; ++i)
-          {
-            volume.V[out + i] = static_cast<float>(values[(first + i) * components]);
-          }
-        });
-        default:
-          for (std::size_t i = 0; i < rowLength; ++i)
-          {
-            volume.V[out + i] = static_cast<float>(scalars->GetComponent(first + i, 0));
-          }
+        const vtkIdType first =
+          box.Lo[0] + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+        for (int i = 0; i < volume.G.Dims[0]; ++i)
+        {
+          volume.V[out++] = static_cast<float>(at(first + i));
+        }
       }
-      out += rowLength;
-    }
+  };
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro({
+      const auto* values = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+      copy([&](vtkIdType n) { return values[n * components]; });
+    });
+    default:
+      copy([&](vtkIdType n) { return scalars->GetComponent(n, 0); });
   }
   return volume;
 }
@@ -467,12 +465,16 @@ std::size_t Count(const Mask& mask)
 
 void AddPartialVolumeBoundary(vtkImageData* image, Mask& mask, float lower, float upper)
 {
-  // Only the mask's box, two voxels wider on every side, is read and decided.
-  const double widest = *std::max_element(mask.G.Spacing.begin(), mask.G.Spacing.end());
-  const Box box = Grown(BoundingBox(mask), 2 * widest, mask.G);
+  // Only the mask's box, two voxels wider in-plane (where the rule looks), is read and decided.
+  Box box = BoundingBox(mask);
   if (box.Empty())
   {
     return;
+  }
+  for (int a = 0; a < 2; ++a)
+  {
+    box.Lo[a] = std::max(0, box.Lo[a] - 2);
+    box.Hi[a] = std::min(mask.G.Dims[a] - 1, box.Hi[a] + 2);
   }
   Mask part = Crop(mask, box);
   AddPartialVolumeBoundary(FromImage(image, &box), part, lower, upper);

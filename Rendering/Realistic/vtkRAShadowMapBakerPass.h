@@ -7,7 +7,8 @@
  * ratio, but vtkShadowMapPass looks the map up through the light camera's projection at aspect
  * 1 (the map is square). In any window that is not square the two disagree: away from the
  * light's axis a fragment reads the depth of another point or the map's unwritten texels, and
- * lit surfaces turn dark in bands with straight edges (a third of a liver in a 4:3 window).
+ * lit surfaces turn dark in bands with straight edges (in a 4:3 window, 48% of the phantom
+ * liver's lit pixels stayed lit).
  * This baker gives the renderer a square viewport while it bakes, so the light views are
  * rendered at aspect 1. The baker writes the depth where the lighting goes, so a texture, applied
  * after the lighting, multiplied it by the texture's colour: textured organs came out all in

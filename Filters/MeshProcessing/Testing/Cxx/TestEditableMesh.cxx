@@ -4,7 +4,10 @@
 
 #include "RAEditableMesh.h"
 #include "RAIndexedMesh.h"
+#include "RASelfIntersections.h"
 #include "RAVirtualGeometry.h"
+
+#include <algorithm>
 
 namespace
 {
@@ -134,4 +137,32 @@ TEST(TriangleIntersection, ClosedTrianglesAsCGALSeesThem)
     { o, a, b },
     { 3, 4, 5 },
     { ra::Vec3(0.5, 0.5, -1), ra::Vec3(0.5, 0.5, 1), ra::Vec3(0.5, 0.5, 0.5) }));
+}
+
+TEST(TriangleIntersection, FindIntersectingTrianglesMarksCrossingsOnly)
+{
+  // A closed sphere has none; a triangle pushed through it from outside crosses two of its faces.
+  ra::IndexedMesh sphere;
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 16), true, sphere), "");
+  std::vector<std::array<double, 3>> points;
+  for (const ra::Vec3& p : sphere.Points)
+  {
+    points.push_back({ p.X, p.Y, p.Z });
+  }
+  std::vector<char> marked;
+  EXPECT_EQ(ra::FindIntersectingTriangles(points, sphere.Triangles, marked), 0u);
+  EXPECT_EQ(marked.size(), sphere.Triangles.size());
+  EXPECT_EQ(std::count(marked.begin(), marked.end(), 1), 0);
+
+  // A spike from the centre to beyond the sphere's surface, through one of its faces.
+  const int n = static_cast<int>(points.size());
+  points.push_back({ 0.3, 0.2, -0.5 });
+  points.push_back({ -0.2, 0.3, 0.5 });
+  points.push_back({ 15.0, 0.4, 0.1 });
+  auto triangles = sphere.Triangles;
+  triangles.push_back({ n, n + 1, n + 2 });
+  const std::size_t pairs = ra::FindIntersectingTriangles(points, triangles, marked);
+  EXPECT_GE(pairs, 1u);
+  EXPECT_EQ(marked.back(), 1);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(marked.begin(), marked.end(), 1)), pairs + 1);
 }
