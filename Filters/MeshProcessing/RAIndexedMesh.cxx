@@ -7,6 +7,8 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -84,8 +86,8 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     return "the mesh has triangle strips; convert them to triangles first (vtkTriangleFilter)";
   }
   // Merge points at identical coordinates: files written as triangle soups (STL) repeat them.
-  // Sorting the points by coordinates puts equal ones side by side; each takes the smallest id
-  // of its run as its representative.
+  // Each point takes the smallest id at its coordinates as its representative, found in an
+  // open-addressing hash table of the coordinates (a sort of the points cost three times as much).
   const vtkIdType inputPoints = points->GetNumberOfPoints();
   std::vector<Vec3> xyz(inputPoints);
   for (vtkIdType i = 0; i < inputPoints; ++i)
@@ -100,20 +102,46 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
     }
     xyz[i] = Vec3(x[0], x[1], x[2]);
   }
-  std::vector<int> order(inputPoints);
-  std::iota(order.begin(), order.end(), 0);
-  auto less = [&](int a, int b)
-  {
-    const Vec3 &p = xyz[a], &q = xyz[b];
-    return p.X != q.X ? p.X < q.X : (p.Y != q.Y ? p.Y < q.Y : (p.Z != q.Z ? p.Z < q.Z : a < b));
-  };
-  std::sort(order.begin(), order.end(), less);
   std::vector<int> representative(inputPoints);
-  for (size_t n = 0; n < order.size(); ++n)
   {
-    const Vec3 &p = xyz[order[n]], &q = xyz[order[n > 0 ? n - 1 : 0]];
-    const bool same = n > 0 && p.X == q.X && p.Y == q.Y && p.Z == q.Z;
-    representative[order[n]] = same ? representative[order[n - 1]] : order[n];
+    size_t size = 16;
+    while (size < 2 * static_cast<size_t>(inputPoints))
+    {
+      size *= 2;
+    }
+    std::vector<int> table(size, -1);
+    auto bits = [](double v)
+    {
+      v += 0.0; // -0 and +0 are the same coordinate
+      uint64_t b;
+      std::memcpy(&b, &v, sizeof b);
+      return b;
+    };
+    for (vtkIdType i = 0; i < inputPoints; ++i)
+    {
+      const Vec3& p = xyz[i];
+      uint64_t h = bits(p.X) * 0x9E3779B97F4A7C15ull;
+      h = (h ^ (h >> 29) ^ bits(p.Y)) * 0xBF58476D1CE4E5B9ull;
+      h = (h ^ (h >> 31) ^ bits(p.Z)) * 0x94D049BB133111EBull;
+      size_t slot = (h ^ (h >> 32)) & (size - 1);
+      while (true)
+      {
+        const int j = table[slot];
+        if (j < 0)
+        {
+          table[slot] = static_cast<int>(i);
+          representative[i] = static_cast<int>(i);
+          break;
+        }
+        const Vec3& q = xyz[j];
+        if (p.X == q.X && p.Y == q.Y && p.Z == q.Z)
+        {
+          representative[i] = j;
+          break;
+        }
+        slot = (slot + 1) & (size - 1);
+      }
+    }
   }
   // Output vertices are numbered in the order the triangles first use them.
   std::vector<int> remap(inputPoints, -1), vertexOfRepresentative(inputPoints, -1);
@@ -171,20 +199,22 @@ std::string CheckTriangleMesh(size_t points,
   int boundary = 0;
   const OutgoingEdges edges(points, triangles);
   // Edges: each directed edge once (consistent orientation), so each undirected edge at most
-  // twice. A vertex's row sorted shows a repeated edge as two equal neighbours.
-  std::vector<int> row;
+  // twice. A repeated edge is a neighbour seen twice in its vertex's row.
+  std::vector<uint32_t> seenFrom(points, 0);
   for (size_t v = 0; v < points; ++v)
   {
-    row.assign(edges.To.begin() + edges.Start[v], edges.To.begin() + edges.Start[v + 1]);
-    std::sort(row.begin(), row.end());
-    const auto repeated = std::adjacent_find(row.begin(), row.end());
-    if (repeated != row.end())
+    for (int e = edges.Start[v]; e < edges.Start[v + 1]; ++e)
     {
-      std::ostringstream s;
-      s << "the edge between points " << v << " and " << *repeated
-        << " is used twice in the same direction (a non-manifold edge or inconsistently "
-           "oriented triangles)";
-      return s.str();
+      const int to = edges.To[e];
+      if (seenFrom[to] == v + 1)
+      {
+        std::ostringstream s;
+        s << "the edge between points " << v << " and " << to
+          << " is used twice in the same direction (a non-manifold edge or inconsistently "
+             "oriented triangles)";
+        return s.str();
+      }
+      seenFrom[to] = static_cast<uint32_t>(v + 1);
     }
   }
   for (size_t u = 0; u < points; ++u)

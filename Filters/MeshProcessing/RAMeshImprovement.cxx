@@ -510,6 +510,18 @@ public:
           continue;
         }
       }
+      // 2c. The obtuse corner has only three triangles (on a ridge, their angles there sum to
+      // far more than 180 degrees): no move gives all three good angles, and a split of the
+      // opposite edge, settled, spreads the corner over four.
+      if (angle[big] * Degrees > 90.0 && M.Star[f[big]].size() == 3)
+      {
+        const int v = M.Split(f[(big + 1) % 3], f[(big + 2) % 3]);
+        if (v >= 0)
+        {
+          M.Move(v, TangentialCentroid(v, nb), Turn(45.0));
+          continue;
+        }
+      }
       // 3. A needle: collapse its shortest edge when that leaves a better neighbourhood.
       {
         const int a = f[(small + 1) % 3], b = f[(small + 2) % 3];

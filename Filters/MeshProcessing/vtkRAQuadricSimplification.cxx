@@ -10,6 +10,8 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cstring>
+#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -91,78 +93,59 @@ struct Quadric
   }
 };
 
-/// A queued collapse: the edge, its ends' versions when it was costed (a later change to either
-/// end makes it stale), and the placement, computed once when queued.
-struct Candidate
+/// An edge and the quadric error of collapsing it, costed when either end last changed.
+/// Rejected: a rule refused it, and its neighbourhood has not changed since.
+struct EdgeCost
 {
-  int A, B;
-  uint32_t VersionA, VersionB;
-  Vec3 Position;
   double Cost;
+  int A, B;
+  uint16_t Bucket; ///< CostBucket(Cost)
+  bool Rejected;
 };
 
-/// Cheapest-first queue of candidates. The binary heap orders (cost, slot) keys while the
-/// candidates stay in a pool whose slots are reused: sifting, a large part of the
-/// simplification's time, moves a third of the memory a heap of whole candidates would.
-class CandidateQueue
+/// The leading 16 bits of the cost as a float (exponent and 7 mantissa bits): costs within 1% of
+/// each other share a bucket, and buckets order as the costs do.
+uint16_t CostBucket(double cost)
 {
-public:
-  void Reserve(size_t n)
-  {
-    Heap.reserve(n);
-    Pool.reserve(n);
-  }
-  bool Empty() const { return Heap.empty(); }
-  void Push(const Candidate& c)
-  {
-    uint32_t slot;
-    if (Free.empty())
-    {
-      slot = static_cast<uint32_t>(Pool.size());
-      Pool.push_back(c);
-    }
-    else
-    {
-      slot = Free.back();
-      Free.pop_back();
-      Pool[slot] = c;
-    }
-    Heap.push_back({ c.Cost, slot });
-    std::push_heap(Heap.begin(), Heap.end(), Later());
-  }
-  /// Removes the cheapest candidate and returns it.
-  Candidate Pop()
-  {
-    std::pop_heap(Heap.begin(), Heap.end(), Later());
-    const uint32_t slot = Heap.back().Slot;
-    Heap.pop_back();
-    Free.push_back(slot);
-    return Pool[slot];
-  }
-  /// Makes a heap of everything pushed with PushUnordered (linear time).
-  void PushUnordered(const Candidate& c)
-  {
-    Heap.push_back({ c.Cost, static_cast<uint32_t>(Pool.size()) });
-    Pool.push_back(c);
-  }
-  void Order() { std::make_heap(Heap.begin(), Heap.end(), Later()); }
+  const float f = static_cast<float>(cost);
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return static_cast<uint16_t>(bits >> 16);
+}
 
-private:
-  struct Key
+/// Indices of the cheapest edges, at least \a take of them, cheapest bucket first (a counting
+/// sort: linear, where a comparison sort of the edges was a sixth of the simplification's work).
+void SelectCheapest(const std::vector<EdgeCost>& edges,
+  size_t candidates,
+  size_t take,
+  std::vector<size_t>& count,
+  std::vector<uint32_t>& order)
+{
+  count.assign(size_t(1) << 16, 0);
+  for (size_t i = 0; i < candidates; ++i)
   {
-    double Cost;
-    uint32_t Slot;
-  };
-  // A min-heap on cost alone: equal costs (flat regions have many) come out in the order the
-  // heap's own sifting gives them.
-  struct Later
+    ++count[edges[i].Bucket];
+  }
+  size_t total = 0, last = 0;
+  for (; last < count.size(); ++last)
   {
-    bool operator()(const Key& a, const Key& b) const { return a.Cost > b.Cost; }
-  };
-  std::vector<Key> Heap;
-  std::vector<Candidate> Pool;
-  std::vector<uint32_t> Free;
-};
+    const size_t n = count[last];
+    count[last] = total;
+    total += n;
+    if (total >= take)
+    {
+      break;
+    }
+  }
+  order.resize(total);
+  for (size_t i = 0; i < candidates; ++i)
+  {
+    if (edges[i].Bucket <= last)
+    {
+      order[count[edges[i].Bucket]++] = static_cast<uint32_t>(i);
+    }
+  }
+}
 
 enum class Verdict
 {
@@ -177,9 +160,7 @@ class Simplifier
 public:
   std::vector<Vec3> P;
   std::vector<std::array<int, 3>> T;
-  std::vector<std::vector<int>> VertexFaces;
   std::vector<Quadric> Q;
-  std::vector<uint32_t> Version;
   std::vector<char> FaceDead, VertexDead, OnBoundary;
   ra::TriangleGrid Grid;
   std::vector<ra::Box> Boxes; // of each face, kept current while the grid is used
@@ -187,7 +168,89 @@ public:
   double CosMaxTurn = 0.5;
   vtkIdType Faces = 0;
 
+  /// Within a pass: the vertices of the stars that collapses changed (Touched), and the
+  /// collapses' survivors (Moved) and ends (Locked).
+  std::vector<char> Touched, Moved, Locked;
+  std::vector<int> TouchedList, MovedList;
+
   std::array<Vec3, 3> Corners(int f) const { return { P[T[f][0]], P[T[f][1]], P[T[f][2]] }; }
+
+  void Init(size_t vertices, size_t faces)
+  {
+    Mark.assign(vertices, 0);
+    Touched.assign(vertices, 0);
+    Moved.assign(vertices, 0);
+    Locked.assign(vertices, 0);
+    FaceMark.assign(faces, 0);
+    QueryStamp.assign(faces, 0);
+  }
+
+  /// The faces around each vertex (compressed rows), from the live faces. Rebuilt between passes:
+  /// a collapse leaves the stars of its locked vertices stale, and no other star changes.
+  void BuildStars()
+  {
+    if (LiveFaces.empty())
+    {
+      LiveFaces.resize(T.size());
+      std::iota(LiveFaces.begin(), LiveFaces.end(), 0);
+    }
+    LiveFaces.erase(
+      std::remove_if(LiveFaces.begin(), LiveFaces.end(), [&](int f) { return FaceDead[f] != 0; }),
+      LiveFaces.end());
+    const size_t nv = P.size();
+    StarStart.assign(nv + 1, 0);
+    for (int f : LiveFaces)
+    {
+      for (int v : T[f])
+      {
+        ++StarStart[v + 1];
+      }
+    }
+    for (size_t v = 0; v < nv; ++v)
+    {
+      StarStart[v + 1] += StarStart[v];
+    }
+    StarFaces.resize(StarStart[nv]);
+    Cursor.assign(StarStart.begin(), StarStart.end() - 1);
+    for (int f : LiveFaces)
+    {
+      for (int v : T[f])
+      {
+        StarFaces[Cursor[v]++] = f;
+      }
+    }
+  }
+
+  template<typename F>
+  void ForEachStarFace(int v, F&& f) const
+  {
+    for (int i = StarStart[v], end = StarStart[v + 1]; i < end; ++i)
+    {
+      if (!FaceDead[StarFaces[i]])
+      {
+        f(StarFaces[i]);
+      }
+    }
+  }
+
+  /// Calls \a f(v) once for each neighbour v of \a a.
+  template<typename F>
+  void ForEachNeighbour(int a, F&& f)
+  {
+    const uint32_t stamp = ++Stamp;
+    ForEachStarFace(a,
+      [&](int face)
+      {
+        for (int v : T[face])
+        {
+          if (v != a && Mark[v] != stamp)
+          {
+            Mark[v] = stamp;
+            f(v);
+          }
+        }
+      });
+  }
 
   void BuildGrid()
   {
@@ -218,63 +281,77 @@ public:
   std::pair<Vec3, double> Placement(int a, int b) const
   {
     const Quadric q = Q[a] + Q[b];
-    const Vec3 pa = P[a], pb = P[b], mid = (pa + pb) * 0.5;
+    const Vec3 pa = P[a], pb = P[b], d = pb - pa;
     Vec3 x;
-    const double length2 = ra::Norm2(pb - pa);
-    if (!q.Minimum(x) || ra::Norm2(x - mid) > length2)
+    if (q.Minimum(x) && ra::Norm2(x - (pa + pb) * 0.5) <= ra::Norm2(d))
     {
-      // Minimise along the edge: q(pa + t (pb - pa)) is a quadratic in t.
-      const double f0 = q.Evaluate(pa), f1 = q.Evaluate(pb), fm = q.Evaluate(mid);
-      const double c2 = 2 * (f0 + f1) - 4 * fm, c1 = 4 * fm - 3 * f0 - f1;
-      double t = 0.5;
-      if (c2 > 1e-12 * (std::abs(f0) + std::abs(f1) + std::abs(fm) + 1e-300))
-      {
-        t = std::clamp(-c1 / (2 * c2), 0.0, 1.0);
-      }
-      x = pa + (pb - pa) * t;
+      return { x, std::max(0.0, q.Evaluate(x)) };
     }
-    return { x, std::max(0.0, q.Evaluate(x)) };
+    // Minimise along the edge: q(pa + t d) = f0 + 2 beta t + alpha t^2.
+    const Vec3 g(q.A00 * pa.X + q.A01 * pa.Y + q.A02 * pa.Z + q.B0,
+      q.A01 * pa.X + q.A11 * pa.Y + q.A12 * pa.Z + q.B1,
+      q.A02 * pa.X + q.A12 * pa.Y + q.A22 * pa.Z + q.B2);
+    const Vec3 ad(q.A00 * d.X + q.A01 * d.Y + q.A02 * d.Z,
+      q.A01 * d.X + q.A11 * d.Y + q.A12 * d.Z,
+      q.A02 * d.X + q.A12 * d.Y + q.A22 * d.Z);
+    const double f0 = ra::Dot(pa, g + Vec3(q.B0, q.B1, q.B2)) + q.C;
+    const double alpha = ra::Dot(d, ad), beta = ra::Dot(g, d);
+    const double f1 = f0 + 2 * beta + alpha, fm = f0 + beta + 0.25 * alpha;
+    double t = 0.5;
+    if (alpha > 1e-12 * (std::abs(f0) + std::abs(f1) + std::abs(fm) + 1e-300))
+    {
+      t = std::clamp(-beta / alpha, 0.0, 1.0);
+    }
+    return { pa + d * t, std::max(0.0, f0 + t * (2 * beta + t * alpha)) };
   }
 
-  Candidate MakeCandidate(int a, int b) const
+  void Cost(std::vector<EdgeCost>& edges, size_t begin, size_t end) const
   {
-    const auto placement = this->Placement(a, b);
-    return { a, b, Version[a], Version[b], placement.first, placement.second };
+    for (size_t i = begin; i < end; ++i)
+    {
+      EdgeCost& e = edges[i];
+      e.Cost = this->Placement(e.A, e.B).second;
+      e.Bucket = CostBucket(e.Cost);
+    }
   }
 
-  /// Collapses edge ab into \a p when every rule allows it.
+  /// Collapses edge ab into \a p when every rule allows it, and then locks the two stars' vertices
+  /// for the rest of the pass.
   Verdict Collapse(int a, int b, const Vec3& p)
   {
     // Faces of the edge, and the rest of the two stars.
     int shared[2], nShared = 0;
     Changed.clear();
-    for (int f : VertexFaces[a])
-    {
-      const auto& t = T[f];
-      if (t[0] == b || t[1] == b || t[2] == b)
+    bool tooMany = false;
+    ForEachStarFace(a,
+      [&](int f)
       {
-        if (nShared == 2)
+        const auto& t = T[f];
+        if (t[0] == b || t[1] == b || t[2] == b)
         {
-          return Verdict::Topology;
+          tooMany = tooMany || nShared == 2;
+          if (!tooMany)
+          {
+            shared[nShared++] = f;
+          }
         }
-        shared[nShared++] = f;
-      }
-      else
-      {
-        Changed.push_back(f);
-      }
-    }
-    if (nShared == 0)
+        else
+        {
+          Changed.push_back(f);
+        }
+      });
+    if (tooMany || nShared == 0)
     {
       return Verdict::Topology;
     }
-    for (int f : VertexFaces[b])
-    {
-      if (f != shared[0] && (nShared < 2 || f != shared[1]))
+    ForEachStarFace(b,
+      [&](int f)
       {
-        Changed.push_back(f);
-      }
-    }
+        if (f != shared[0] && (nShared < 2 || f != shared[1]))
+        {
+          Changed.push_back(f);
+        }
+      });
     // A collapse of an inner edge between two boundary vertices would pinch the surface; and a
     // closed surface cannot go below a tetrahedron.
     if ((nShared == 2 && OnBoundary[a] && OnBoundary[b]) || Faces - nShared < 4)
@@ -283,27 +360,29 @@ public:
     }
     // Link condition: the common neighbours of a and b are exactly the far corners of the edge's
     // faces.
-    ++Stamp;
-    for (int f : VertexFaces[a])
-    {
-      for (int v : T[f])
+    const uint32_t ofA = ++Stamp;
+    ForEachStarFace(a,
+      [&](int f)
       {
-        Mark[v] = Stamp;
-      }
-    }
+        for (int v : T[f])
+        {
+          Mark[v] = ofA;
+        }
+      });
     int common = 0;
     const uint32_t seen = ++Stamp;
-    for (int f : VertexFaces[b])
-    {
-      for (int v : T[f])
+    ForEachStarFace(b,
+      [&](int f)
       {
-        if (v != a && v != b && Mark[v] == seen - 1)
+        for (int v : T[f])
         {
-          Mark[v] = seen;
-          ++common;
+          if (v != a && v != b && Mark[v] == ofA)
+          {
+            Mark[v] = seen;
+            ++common;
+          }
         }
-      }
-    }
+      });
     if (common != nShared)
     {
       return Verdict::Topology;
@@ -339,135 +418,133 @@ public:
       NewCorners.push_back(c);
     }
 
-    // Intersections: new faces against their neighbours in space and against each other.
-    if (UseGrid)
+    if (UseGrid && this->IntersectsOthers(shared, nShared))
     {
-      ++Stamp;
-      for (int f : Changed)
-      {
-        FaceMark[f] = Stamp;
-      }
-      FaceMark[shared[0]] = Stamp;
-      FaceMark[shared[1 % nShared]] = Stamp;
-      const uint32_t skip = Stamp;
-      // One grid query for the union of the new faces' boxes, then box tests per face.
-      std::vector<ra::Box>& boxes = NewBoxes;
-      boxes.clear();
-      ra::Box all;
-      for (const auto& c : NewCorners)
-      {
-        boxes.push_back(ra::TriangleBox(c));
-        all.Add(boxes.back().Min);
-        all.Add(boxes.back().Max);
-      }
-      bool hit = false;
-      Grid.Query(all,
-        QueryStamp,
-        QueryCounter,
-        [&](int g)
-        {
-          if (hit || FaceMark[g] == skip)
-          {
-            return;
-          }
-          const ra::Box& gb = Boxes[g];
-          if (!all.Overlaps(gb))
-          {
-            return;
-          }
-          const auto q = Corners(g);
-          for (size_t i = 0; i < NewIds.size() && !hit; ++i)
-          {
-            hit =
-              boxes[i].Overlaps(gb) && ra::TrianglesIntersect(NewIds[i], NewCorners[i], T[g], q);
-          }
-        });
-      for (size_t i = 0; i < NewIds.size() && !hit; ++i)
-      {
-        for (size_t j = i + 1; j < NewIds.size() && !hit; ++j)
-        {
-          hit = boxes[i].Overlaps(boxes[j]) &&
-            ra::TrianglesIntersect(NewIds[i], NewCorners[i], NewIds[j], NewCorners[j]);
-        }
-      }
-      if (hit)
-      {
-        return Verdict::Intersection;
-      }
+      return Verdict::Intersection;
     }
 
-    // Apply.
-    for (int s = 0; s < nShared; ++s)
+    // Apply. The stars' vertices are marked first, while the stars are still current.
+    for (int v : { a, b })
     {
-      const int f = shared[s];
+      ForEachStarFace(v,
+        [&](int f)
+        {
+          for (int u : T[f])
+          {
+            if (!Touched[u])
+            {
+              Touched[u] = 1;
+              TouchedList.push_back(u);
+            }
+          }
+        });
+    }
+    Locked[a] = Locked[b] = 1;
+    for (int k = 0; k < nShared; ++k)
+    {
+      const int f = shared[k];
       if (UseGrid)
       {
         Grid.Remove(f, Boxes[f]);
       }
       FaceDead[f] = 1;
-      for (int v : T[f])
-      {
-        if (v != a && v != b)
-        {
-          auto& list = VertexFaces[v];
-          list.erase(std::find(list.begin(), list.end(), f));
-        }
-      }
     }
     for (size_t i = 0; i < Changed.size(); ++i)
     {
+      const int f = Changed[i];
       if (UseGrid)
       {
-        Grid.Remove(Changed[i], Boxes[Changed[i]]);
+        Grid.Remove(f, Boxes[f]);
+        Boxes[f] = NewBoxes[i];
+        Grid.Insert(f, Boxes[f]);
       }
-      T[Changed[i]] = NewIds[i];
+      T[f] = NewIds[i];
     }
     P[a] = p;
-    for (size_t i = 0; i < Changed.size(); ++i)
-    {
-      if (UseGrid)
-      {
-        Boxes[Changed[i]] = NewBoxes[i];
-        Grid.Insert(Changed[i], NewBoxes[i]);
-      }
-    }
-    VertexFaces[a] = Changed;
-    VertexFaces[b].clear();
-    VertexFaces[b].shrink_to_fit();
     VertexDead[b] = 1;
     OnBoundary[a] = OnBoundary[a] || OnBoundary[b];
     Q[a] += Q[b];
-    ++Version[a];
+    if (!Moved[a])
+    {
+      Moved[a] = 1;
+      MovedList.push_back(a);
+    }
     Faces -= nShared;
     return Verdict::Done;
   }
 
-  /// The distinct neighbours of \a a.
-  void Neighbours(int a, std::vector<int>& out)
+  /// Clears the pass's locks and moves.
+  void EndPass()
   {
-    out.clear();
-    ++Stamp;
-    for (int f : VertexFaces[a])
+    for (int v : TouchedList)
     {
-      for (int v : T[f])
-      {
-        if (v != a && Mark[v] != Stamp)
-        {
-          Mark[v] = Stamp;
-          out.push_back(v);
-        }
-      }
+      Touched[v] = 0;
     }
-  }
-
-  void Init(size_t vertices, size_t faces)
-  {
-    Mark.assign(vertices, 0);
-    FaceMark.assign(faces, 0);
-    QueryStamp.assign(faces, 0);
+    for (int v : MovedList)
+    {
+      Moved[v] = 0;
+      Locked[v] = 0;
+    }
+    TouchedList.clear();
+    MovedList.clear();
   }
 
 private:
+  /// Whether a new face (NewIds, NewCorners) crosses a face near it in space or another new face.
+  bool IntersectsOthers(const int* shared, int nShared)
+  {
+    const uint32_t skip = ++Stamp;
+    for (int f : Changed)
+    {
+      FaceMark[f] = skip;
+    }
+    for (int k = 0; k < nShared; ++k)
+    {
+      FaceMark[shared[k]] = skip;
+    }
+    // One grid query for the union of the new faces' boxes, then box tests per face.
+    NewBoxes.clear();
+    ra::Box all;
+    for (const auto& c : NewCorners)
+    {
+      NewBoxes.push_back(ra::TriangleBox(c));
+      all.Add(NewBoxes.back().Min);
+      all.Add(NewBoxes.back().Max);
+    }
+    bool hit = false;
+    Grid.Query(all,
+      QueryStamp,
+      QueryCounter,
+      [&](int g)
+      {
+        if (hit || FaceMark[g] == skip)
+        {
+          return;
+        }
+        const ra::Box& gb = Boxes[g];
+        if (!all.Overlaps(gb))
+        {
+          return;
+        }
+        const auto q = Corners(g);
+        for (size_t i = 0; i < NewIds.size() && !hit; ++i)
+        {
+          hit =
+            NewBoxes[i].Overlaps(gb) && ra::TrianglesIntersect(NewIds[i], NewCorners[i], T[g], q);
+        }
+      });
+    for (size_t i = 0; i < NewIds.size() && !hit; ++i)
+    {
+      for (size_t j = i + 1; j < NewIds.size() && !hit; ++j)
+      {
+        hit = NewBoxes[i].Overlaps(NewBoxes[j]) &&
+          ra::TrianglesIntersect(NewIds[i], NewCorners[i], NewIds[j], NewCorners[j]);
+      }
+    }
+    return hit;
+  }
+
+  std::vector<int> LiveFaces, StarStart, StarFaces, Cursor;
   std::vector<int> Changed;
   std::vector<std::array<int, 3>> NewIds;
   std::vector<std::array<Vec3, 3>> NewCorners;
@@ -528,7 +605,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
                                      << ": the mesh is copied unchanged.");
   }
 
-  // One pass: collapse cheapest first until the target; returns the warning to give, if any.
+  // One run: collapse cheapest first until the target; returns the warning to give, if any.
   std::vector<ra::Vec3> points;
   std::vector<std::array<int, 3>> kept;
   auto simplify = [&](bool checkIntersections) -> std::string
@@ -538,9 +615,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     s.T = mesh.Triangles;
     const size_t nv = s.P.size(), nf = s.T.size();
     s.Init(nv, nf);
-    s.VertexFaces.assign(nv, {});
     s.Q.assign(nv, Quadric());
-    s.Version.assign(nv, 0);
     s.FaceDead.assign(nf, 0);
     s.VertexDead.assign(nv, 0);
     s.OnBoundary.assign(nv, 0);
@@ -558,7 +633,6 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       for (int v : s.T[f])
       {
         s.Q[v] += q;
-        s.VertexFaces[v].push_back(static_cast<int>(f));
       }
     }
     // Boundary and feature edges hold their place through planes perpendicular to their faces.
@@ -600,23 +674,25 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       }
     }
 
-    CandidateQueue queue;
+    // Greedy collapse in passes (see the class comment). Within a pass only a collapse's survivor
+    // has a stale star (it gained the other end's faces) and stale edge costs, so its edges wait
+    // for the next pass; every other star, read through the live faces, and every other cost are
+    // current.
+    s.BuildStars();
+    std::vector<EdgeCost> edges;
+    edges.reserve(3 * nf / 2 + 16);
+    for (size_t u = 0; u < nv; ++u)
     {
-      // Each collapse queues a candidate per neighbour: about six per collapse at most.
-      queue.Reserve(3 * nf / 2 + 16);
-      for (size_t f = 0; f < nf; ++f)
-      {
-        for (int k = 0; k < 3; ++k)
+      s.ForEachNeighbour(static_cast<int>(u),
+        [&](int v)
         {
-          const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
-          if (u < v || (s.OnBoundary[u] && s.OnBoundary[v] && !directed.count(ra::EdgeKey(v, u))))
+          if (static_cast<int>(u) < v)
           {
-            queue.PushUnordered(s.MakeCandidate(u, v));
+            edges.push_back({ 0.0, static_cast<int>(u), v, 0, false });
           }
-        }
-      }
-      queue.Order();
+        });
     }
+    s.Cost(edges, 0, edges.size());
     s.UseGrid = checkIntersections;
     vtkIdType gridFaces = s.Faces;
     if (s.UseGrid)
@@ -624,67 +700,113 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
       s.BuildGrid();
     }
 
-    std::vector<Candidate> retry;
-    std::vector<int> neighbours;
-    vtkIdType collapsedSinceRetry = 0;
     const double maxError2 = this->MaximumError * this->MaximumError;
     const vtkIdType toRemove = std::max<vtkIdType>(1, inputFaces - target);
-    vtkIdType nextProgress = 0;
+    bool collapsedSinceRetry = true;
+    // Edges [0, candidates) may be taken; those after wait, refused with an unchanged
+    // neighbourhood.
+    size_t candidates = edges.size();
+    std::vector<EdgeCost> waiting;
+    std::vector<size_t> bucketCount;
+    std::vector<uint32_t> order;
     while (s.Faces > target)
     {
-      if (queue.Empty())
+      if (candidates == 0)
       {
-        if (retry.empty() || collapsedSinceRetry == 0)
+        // Every edge was refused: try them all once more when a collapse anywhere (a moved
+        // neighbour in space) may have changed the verdict.
+        if (!collapsedSinceRetry || edges.empty())
         {
           break;
         }
-        for (const Candidate& c : retry)
+        for (EdgeCost& e : edges)
         {
-          if (!s.VertexDead[c.A] && !s.VertexDead[c.B])
+          e.Rejected = false;
+        }
+        candidates = edges.size();
+        collapsedSinceRetry = false;
+        continue;
+      }
+      // About two faces go with each collapse: select as many edges as collapses are still
+      // needed. Stars overlap, so a pass takes only part of them and the next pass goes on.
+      const size_t take = std::min<size_t>(
+        candidates, static_cast<size_t>(std::max<vtkIdType>(1, (s.Faces - target + 1) / 2)));
+      SelectCheapest(edges, candidates, take, bucketCount, order);
+      vtkIdType collapsed = 0;
+      for (size_t i = 0; i < order.size() && s.Faces > target; ++i)
+      {
+        EdgeCost& e = edges[order[i]];
+        if (s.Locked[e.A] || s.Locked[e.B])
+        {
+          continue;
+        }
+        const auto placement = s.Placement(e.A, e.B);
+        const double weight = s.Q[e.A].Weight + s.Q[e.B].Weight;
+        const double error2 = weight > 0 ? placement.second / weight : 0.0;
+        if (maxError2 > 0 && error2 > maxError2)
+        {
+          e.Rejected = true;
+          continue;
+        }
+        switch (s.Collapse(e.A, e.B, placement.first))
+        {
+          case Verdict::Topology:
+            ++this->RejectedByTopology;
+            e.Rejected = true;
+            continue;
+          case Verdict::Normals:
+            ++this->RejectedByNormals;
+            e.Rejected = true;
+            continue;
+          case Verdict::Intersection:
+            ++this->RejectedByIntersection;
+            e.Rejected = true;
+            continue;
+          case Verdict::Done:
+            break;
+        }
+        ++collapsed;
+        this->LargestError = std::max(this->LargestError, std::sqrt(error2));
+      }
+      collapsedSinceRetry = collapsedSinceRetry || collapsed > 0;
+
+      // Next pass's edges: those of the moved vertices are costed afresh, those that lost an end
+      // go, and those next to a collapse may be tried again.
+      s.BuildStars();
+      waiting.clear();
+      size_t kept = 0;
+      for (const EdgeCost& e : edges)
+      {
+        if (s.VertexDead[e.A] || s.VertexDead[e.B] || s.Moved[e.A] || s.Moved[e.B])
+        {
+          continue;
+        }
+        if (e.Rejected && !s.Touched[e.A] && !s.Touched[e.B])
+        {
+          waiting.push_back(e);
+        }
+        else
+        {
+          edges[kept] = e;
+          edges[kept++].Rejected = false;
+        }
+      }
+      edges.resize(kept);
+      for (int a : s.MovedList)
+      {
+        s.ForEachNeighbour(a,
+          [&](int v)
           {
-            queue.Push(s.MakeCandidate(c.A, c.B));
-          }
-        }
-        retry.clear();
-        collapsedSinceRetry = 0;
-        continue;
+            if (!s.Moved[v] || a < v)
+            {
+              edges.push_back({ 0.0, a, v, 0, false });
+            }
+          });
       }
-      const Candidate c = queue.Pop();
-      if (s.VertexDead[c.A] || s.VertexDead[c.B] || s.Version[c.A] != c.VersionA ||
-        s.Version[c.B] != c.VersionB)
-      {
-        continue;
-      }
-      const double weight = s.Q[c.A].Weight + s.Q[c.B].Weight;
-      const double error2 = weight > 0 ? c.Cost / weight : 0.0;
-      if (maxError2 > 0 && error2 > maxError2)
-      {
-        continue;
-      }
-      switch (s.Collapse(c.A, c.B, c.Position))
-      {
-        case Verdict::Topology:
-          ++this->RejectedByTopology;
-          retry.push_back(c);
-          continue;
-        case Verdict::Normals:
-          ++this->RejectedByNormals;
-          retry.push_back(c);
-          continue;
-        case Verdict::Intersection:
-          ++this->RejectedByIntersection;
-          retry.push_back(c);
-          continue;
-        case Verdict::Done:
-          break;
-      }
-      ++collapsedSinceRetry;
-      this->LargestError = std::max(this->LargestError, std::sqrt(error2));
-      s.Neighbours(c.A, neighbours);
-      for (int v : neighbours)
-      {
-        queue.Push(s.MakeCandidate(c.A, v));
-      }
+      s.Cost(edges, kept, edges.size());
+      candidates = edges.size();
+      edges.insert(edges.end(), waiting.begin(), waiting.end());
+      s.EndPass();
       // Triangles grow as the mesh coarsens; a grid rebuilt at each quartering of the face count
       // keeps a few of them per cell.
       if (s.UseGrid && s.Faces * 4 < gridFaces)
@@ -692,15 +814,10 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
         gridFaces = s.Faces;
         s.BuildGrid();
       }
-      const vtkIdType done = inputFaces - s.Faces;
-      if (done >= nextProgress)
+      this->UpdateProgress(std::min(1.0, static_cast<double>(inputFaces - s.Faces) / toRemove));
+      if (this->GetAbortExecute())
       {
-        this->UpdateProgress(std::min(1.0, static_cast<double>(done) / toRemove));
-        nextProgress = done + toRemove / 50 + 1;
-        if (this->GetAbortExecute())
-        {
-          break;
-        }
+        break;
       }
     }
     std::ostringstream warning;

@@ -4,15 +4,22 @@
  * free of self-intersections (paper §5.1, after Garland and Heckbert 1997).
  *
  * Every vertex carries the area-weighted quadric of the planes of its triangles; edges are
- * collapsed cheapest first (a binary heap with lazy invalidation) to the point that minimises the
- * summed quadric. Unlike the original method, which may join unconnected parts, a collapse is
- * taken only when it keeps the surface what the reconstruction made it (as the paper requires):
+ * collapsed cheapest first to the point that minimises the summed quadric. The order is kept in
+ * passes rather than in a heap: each pass orders the edges by cost (a counting sort on the cost's
+ * leading bits) and takes them in turn, deferring to the next pass only the edges of the vertices
+ * that have just moved, whose costs changed. Every other edge's cost is still exact when its
+ * turn comes, so the order is the one-at-a-time greedy order up to those deferrals, and a pass is
+ * a few linear sweeps over compact arrays instead of scattered heap updates (on a 183k-face
+ * liver: 11 passes, and a Hausdorff error no worse than the heap's).
+ *
+ * Unlike the original method, which may join unconnected parts, a collapse is taken only when it
+ * keeps the surface what the reconstruction made it (as the paper requires):
  *  - the link condition holds (the two end points share exactly the neighbours of the edge's
  *    triangles), so the mesh stays 2-manifold and its genus does not change;
  *  - no triangle's normal turns by more than MaximumNormalChange (no fold-overs);
  *  - no new triangle intersects another triangle (checked against a uniform grid of triangles).
- * A rejected collapse is retried when the heap runs dry, as its neighbourhood may since have
- * changed.
+ * A rejected collapse is retried once a collapse has changed its neighbourhood, and all of them
+ * once more when nothing else is left.
  *
  * The target is a face count (TargetNumberOfFaces), a ratio of the input's (TargetReduction) or
  * an error bound (MaximumError, mm: the root-mean-square distance of a new vertex to the original
