@@ -344,15 +344,12 @@ void ForEachIntersectingPair(const std::vector<Vec3>& points,
   }
 }
 
-/// How many pairs of triangles intersect (ForEachIntersectingPair).
-inline size_t CountSelfIntersections(const std::vector<Vec3>& points,
+/// How many pairs of triangles intersect (as ForEachIntersectingPair finds them), on every core:
+/// the grid is a sorted list of (cell, triangle) entries, and each pair is tested only in the
+/// cell at the low corner of its boxes' overlap (RASelfIntersections.cxx).
+size_t CountSelfIntersections(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
-  double cell)
-{
-  size_t count = 0;
-  ForEachIntersectingPair(points, triangles, cell, nullptr, [&](int, int) { ++count; });
-  return count;
-}
+  double cell);
 }
 
 #endif

@@ -2,8 +2,105 @@
 
 #include "RAMeshGeometry.h"
 
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
 namespace ra
 {
+size_t CountSelfIntersections(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell)
+{
+  const double inverse = 1.0 / std::max(cell, 1e-12);
+  const size_t n = triangles.size();
+  std::vector<Box> boxes(n);
+  std::vector<std::array<int64_t, 3>> low(n);
+  struct Entry
+  {
+    uint64_t Cell;
+    int Triangle;
+    bool operator<(const Entry& o) const
+    {
+      return Cell != o.Cell ? Cell < o.Cell : Triangle < o.Triangle;
+    }
+  };
+  std::vector<Entry> entries;
+  entries.reserve(8 * n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    boxes[i] =
+      TriangleBox({ points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]] });
+    int64_t hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      low[i][a] = static_cast<int64_t>(std::floor(boxes[i].Min[a] * inverse));
+      hi[a] = static_cast<int64_t>(std::floor(boxes[i].Max[a] * inverse));
+    }
+    for (int64_t z = low[i][2]; z <= hi[2]; ++z)
+    {
+      for (int64_t y = low[i][1]; y <= hi[1]; ++y)
+      {
+        for (int64_t x = low[i][0]; x <= hi[0]; ++x)
+        {
+          entries.push_back({ CellKey(x, y, z), static_cast<int>(i) });
+        }
+      }
+    }
+  }
+  vtkSMPTools::Sort(entries.begin(), entries.end());
+  std::vector<size_t> runs; // where each cell's entries start
+  for (size_t e = 0; e < entries.size(); ++e)
+  {
+    if (e == 0 || entries[e].Cell != entries[e - 1].Cell)
+    {
+      runs.push_back(e);
+    }
+  }
+  runs.push_back(entries.size());
+  vtkSMPThreadLocal<size_t> found;
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(runs.size() - 1),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      size_t& count = found.Local();
+      for (vtkIdType r = first; r < last; ++r)
+      {
+        for (size_t e = runs[r]; e < runs[r + 1]; ++e)
+        {
+          const int i = entries[e].Triangle;
+          for (size_t g = e + 1; g < runs[r + 1]; ++g)
+          {
+            const int j = entries[g].Triangle;
+            // Boxes that overlap share every cell from the low corner of their overlap on;
+            // the pair is tested in that one.
+            if (!boxes[i].Overlaps(boxes[j]) ||
+              CellKey(std::max(low[i][0], low[j][0]),
+                std::max(low[i][1], low[j][1]),
+                std::max(low[i][2], low[j][2])) != entries[e].Cell)
+            {
+              continue;
+            }
+            const std::array<Vec3, 3> p = {
+              points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+            };
+            const std::array<Vec3, 3> q = {
+              points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+            };
+            count += TrianglesIntersect(triangles[i], p, triangles[j], q);
+          }
+        }
+      }
+    });
+  size_t total = 0;
+  for (size_t c : found)
+  {
+    total += c;
+  }
+  return total;
+}
+
 std::size_t FindIntersectingTriangles(const std::vector<std::array<double, 3>>& points,
   const std::vector<std::array<int, 3>>& triangles,
   std::vector<char>& intersecting)

@@ -8,6 +8,7 @@
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cstring>
@@ -175,14 +176,12 @@ public:
 
   std::array<Vec3, 3> Corners(int f) const { return { P[T[f][0]], P[T[f][1]], P[T[f][2]] }; }
 
-  void Init(size_t vertices, size_t faces)
+  void Init(size_t vertices)
   {
     Mark.assign(vertices, 0);
     Touched.assign(vertices, 0);
     Moved.assign(vertices, 0);
     Locked.assign(vertices, 0);
-    FaceMark.assign(faces, 0);
-    QueryStamp.assign(faces, 0);
   }
 
   /// The faces around each vertex (compressed rows), from the live faces. Rebuilt between passes:
@@ -254,6 +253,9 @@ public:
 
   void BuildGrid()
   {
+    // Scratch marks of the intersection tests (only a run with the grid makes them).
+    FaceMark.resize(T.size(), 0);
+    QueryStamp.resize(T.size(), 0);
     double area = 0;
     for (size_t f = 0; f < T.size(); ++f)
     {
@@ -305,28 +307,37 @@ public:
     return { pa + d * t, std::max(0.0, f0 + t * (2 * beta + t * alpha)) };
   }
 
+  /// Costs edges[begin, end) on every core: the placements are a fifth of the work, and each
+  /// reads only its two ends.
   void Cost(std::vector<EdgeCost>& edges, size_t begin, size_t end) const
   {
-    for (size_t i = begin; i < end; ++i)
-    {
-      EdgeCost& e = edges[i];
-      e.Cost = this->Placement(e.A, e.B).second;
-      e.Bucket = CostBucket(e.Cost);
-    }
+    vtkSMPTools::For(static_cast<vtkIdType>(begin),
+      static_cast<vtkIdType>(end),
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType i = first; i < last; ++i)
+        {
+          EdgeCost& e = edges[i];
+          e.Cost = this->Placement(e.A, e.B).second;
+          e.Bucket = CostBucket(e.Cost);
+        }
+      });
   }
 
   /// Collapses edge ab into \a p when every rule allows it, and then locks the two stars' vertices
   /// for the rest of the pass.
   Verdict Collapse(int a, int b, const Vec3& p)
   {
-    // Faces of the edge, and the rest of the two stars.
+    // Faces of the edge, and the rest of the two stars; a's neighbours marked on the way.
     int shared[2], nShared = 0;
     Changed.clear();
     bool tooMany = false;
+    const uint32_t ofA = ++Stamp;
     ForEachStarFace(a,
       [&](int f)
       {
         const auto& t = T[f];
+        Mark[t[0]] = Mark[t[1]] = Mark[t[2]] = ofA;
         if (t[0] == b || t[1] == b || t[2] == b)
         {
           tooMany = tooMany || nShared == 2;
@@ -340,47 +351,32 @@ public:
           Changed.push_back(f);
         }
       });
-    if (tooMany || nShared == 0)
-    {
-      return Verdict::Topology;
-    }
-    ForEachStarFace(b,
-      [&](int f)
-      {
-        if (f != shared[0] && (nShared < 2 || f != shared[1]))
-        {
-          Changed.push_back(f);
-        }
-      });
     // A collapse of an inner edge between two boundary vertices would pinch the surface; and a
     // closed surface cannot go below a tetrahedron.
-    if ((nShared == 2 && OnBoundary[a] && OnBoundary[b]) || Faces - nShared < 4)
+    if (tooMany || nShared == 0 || (nShared == 2 && OnBoundary[a] && OnBoundary[b]) ||
+      Faces - nShared < 4)
     {
       return Verdict::Topology;
     }
     // Link condition: the common neighbours of a and b are exactly the far corners of the edge's
     // faces.
-    const uint32_t ofA = ++Stamp;
-    ForEachStarFace(a,
-      [&](int f)
-      {
-        for (int v : T[f])
-        {
-          Mark[v] = ofA;
-        }
-      });
     int common = 0;
     const uint32_t seen = ++Stamp;
     ForEachStarFace(b,
       [&](int f)
       {
-        for (int v : T[f])
+        const auto& t = T[f];
+        for (int v : t)
         {
           if (v != a && v != b && Mark[v] == ofA)
           {
             Mark[v] = seen;
             ++common;
           }
+        }
+        if (f != shared[0] && (nShared < 2 || f != shared[1]))
+        {
+          Changed.push_back(f);
         }
       });
     if (common != nShared)
@@ -405,12 +401,13 @@ public:
         }
       }
       const Vec3 after = ra::AreaVector(c[0], c[1], c[2]);
-      const double nb = ra::Norm(before), na = ra::Norm(after);
-      if (!(na > 1e-12 * (ra::Norm2(c[1] - c[0]) + ra::Norm2(c[2] - c[0]))))
+      const double nb2 = ra::Norm2(before), na2 = ra::Norm2(after);
+      const double degenerate = 1e-12 * (ra::Norm2(c[1] - c[0]) + ra::Norm2(c[2] - c[0]));
+      if (!(na2 > degenerate * degenerate))
       {
         return Verdict::Normals;
       }
-      if (nb > 0 && ra::Dot(before, after) < CosMaxTurn * nb * na)
+      if (nb2 > 0 && ra::Dot(before, after) < CosMaxTurn * std::sqrt(nb2 * na2))
       {
         return Verdict::Normals;
       }
@@ -423,21 +420,25 @@ public:
       return Verdict::Intersection;
     }
 
-    // Apply. The stars' vertices are marked first, while the stars are still current.
-    for (int v : { a, b })
+    // Apply. The stars' vertices are marked first, while the faces still name them.
+    auto touch = [&](int f)
     {
-      ForEachStarFace(v,
-        [&](int f)
+      for (int u : T[f])
+      {
+        if (!Touched[u])
         {
-          for (int u : T[f])
-          {
-            if (!Touched[u])
-            {
-              Touched[u] = 1;
-              TouchedList.push_back(u);
-            }
-          }
-        });
+          Touched[u] = 1;
+          TouchedList.push_back(u);
+        }
+      }
+    };
+    for (int k = 0; k < nShared; ++k)
+    {
+      touch(shared[k]);
+    }
+    for (int f : Changed)
+    {
+      touch(f);
     }
     Locked[a] = Locked[b] = 1;
     for (int k = 0; k < nShared; ++k)
@@ -611,24 +612,30 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
   auto simplify = [&](bool checkIntersections) -> std::string
   {
     Simplifier s;
-    s.P = mesh.Points;
-    s.T = mesh.Triangles;
+    s.P = std::move(mesh.Points);
+    s.T = std::move(mesh.Triangles);
     const size_t nv = s.P.size(), nf = s.T.size();
-    s.Init(nv, nf);
+    s.Init(nv);
     s.Q.assign(nv, Quadric());
     s.FaceDead.assign(nf, 0);
     s.VertexDead.assign(nv, 0);
     s.OnBoundary.assign(nv, 0);
     s.Faces = inputFaces;
     s.CosMaxTurn = std::cos(vtkMath::RadiansFromDegrees(this->MaximumNormalChange));
-    std::vector<Vec3> normals(nf);
+    // Face normals are kept only for the boundary and feature quadrics below.
+    const bool holdEdges = mesh.BoundaryEdges > 0 || this->PreserveFeatures;
+    std::vector<Vec3> normals(holdEdges ? nf : 0);
     for (size_t f = 0; f < nf; ++f)
     {
       const auto c = s.Corners(static_cast<int>(f));
       const Vec3 n2 = ra::AreaVector(c[0], c[1], c[2]);
       const double area = 0.5 * ra::Norm(n2);
-      normals[f] = ra::Normalized(n2);
-      Quadric q = Quadric::Plane(normals[f], c[0], area);
+      const Vec3 n = ra::Normalized(n2);
+      if (holdEdges)
+      {
+        normals[f] = n;
+      }
+      Quadric q = Quadric::Plane(n, c[0], area);
       q.Weight = area;
       for (int v : s.T[f])
       {
@@ -637,7 +644,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     }
     // Boundary and feature edges hold their place through planes perpendicular to their faces.
     std::unordered_map<uint64_t, int> directed;
-    if (mesh.BoundaryEdges > 0 || this->PreserveFeatures)
+    if (holdEdges)
     {
       directed.reserve(3 * nf);
       for (size_t f = 0; f < nf; ++f)
@@ -853,6 +860,7 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     }
     if (ra::CountSelfIntersections(points, kept, kept.empty() ? 1.0 : edges / kept.size()) > 0)
     {
+      ra::ImportTriangleMesh(input, false, mesh); // the first run took its arrays
       this->RejectedByTopology = this->RejectedByNormals = 0;
       this->LargestError = 0.0;
       warning = simplify(true);

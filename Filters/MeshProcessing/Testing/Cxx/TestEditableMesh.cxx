@@ -166,3 +166,43 @@ TEST(TriangleIntersection, FindIntersectingTrianglesMarksCrossingsOnly)
   EXPECT_EQ(marked.back(), 1);
   EXPECT_EQ(static_cast<std::size_t>(std::count(marked.begin(), marked.end(), 1)), pairs + 1);
 }
+
+TEST(TriangleIntersection, CountSelfIntersectionsMatchesEveryPairTested)
+{
+  // A sphere with triangles strewn across its surface: the cell-list count must find each
+  // crossing pair exactly once, whatever the cell size, as testing all pairs does.
+  ra::IndexedMesh sphere;
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 16), true, sphere), "");
+  std::vector<ra::Vec3> points = sphere.Points;
+  auto triangles = sphere.Triangles;
+  for (int k = 0; k < 24; ++k)
+  {
+    const double a = 0.7 * k, b = 0.3 * k;
+    const ra::Vec3 c(
+      10 * std::cos(a) * std::cos(b), 10 * std::sin(a) * std::cos(b), 10 * std::sin(b));
+    const int n = static_cast<int>(points.size());
+    points.push_back(c * 0.8);
+    points.push_back(c * 1.2 + ra::Vec3(1.5, 0, 0));
+    points.push_back(c * 1.1 + ra::Vec3(0, 2, 1));
+    triangles.push_back({ n, n + 1, n + 2 });
+  }
+  size_t expected = 0;
+  for (size_t i = 0; i < triangles.size(); ++i)
+  {
+    for (size_t j = i + 1; j < triangles.size(); ++j)
+    {
+      const std::array<ra::Vec3, 3> p = {
+        points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+      };
+      const std::array<ra::Vec3, 3> q = {
+        points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+      };
+      expected += ra::TrianglesIntersect(triangles[i], p, triangles[j], q);
+    }
+  }
+  EXPECT_GE(expected, 24u);
+  for (double cell : { 0.3, 2.0, 100.0 })
+  {
+    EXPECT_EQ(ra::CountSelfIntersections(points, triangles, cell), expected) << "cell " << cell;
+  }
+}
