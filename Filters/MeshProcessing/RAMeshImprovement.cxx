@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 namespace ra
@@ -548,6 +549,48 @@ public:
     return static_cast<int>(bad.size());
   }
 
+  /// Moves the corners of the triangles outside the bounds, and their neighbours, by \a step
+  /// along the surface in directions drawn from \a seed: repairs are deterministic and local,
+  /// and where they stall this gives them another start. A move is kept when the vertex's star
+  /// stays about as good as it was.
+  void Shake(double step, unsigned seed)
+  {
+    std::vector<int> around, nb;
+    for (size_t t = 0; t < M.T.size(); ++t)
+    {
+      if (!M.Dead[t] && Score(static_cast<int>(t)) < 1.0)
+      {
+        for (int v : M.T[t])
+        {
+          around.push_back(v);
+          M.Neighbours(v, nb);
+          around.insert(around.end(), nb.begin(), nb.end());
+        }
+      }
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for (int v : around)
+    {
+      // A direction from a hash of the vertex and the seed (the same on every run).
+      uint64_t h =
+        (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ (seed * 0xBF58476D1CE4E5B9ull);
+      h ^= h >> 31;
+      const double angle = static_cast<double>(h % 3600) / 3600.0 * 6.283185307179586;
+      const Vec3& n = M.Normal[v];
+      const Vec3 u = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+      const Vec3 w = Cross(n, u);
+      const double before = StarScore(v, M.X[v]);
+      const Vec3 old = M.X[v], oldNormal = M.Normal[v];
+      const int oldHint = M.Hint[v];
+      if (M.Move(v, M.X[v] + (u * std::cos(angle) + w * std::sin(angle)) * step, Turn(45.0)) &&
+        StarScore(v, M.X[v]) < std::min(before, 1.0) - 0.05)
+      {
+        M.Restore(v, old, oldNormal, oldHint);
+      }
+    }
+  }
+
   /// The largest turn from the surface a repair may give a triangle, as the edits want it.
   /// Relax widens it for the triangles left on sharp creases, whose neighbours turn that much
   /// already.
@@ -630,6 +673,27 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     {
       improver.Relax += 15;
       stale = 0;
+    }
+  }
+  // Where the repairs stalled with triangles still outside the bounds, a few shakes of their
+  // neighbourhoods from the best mesh, each followed by repairs.
+  for (int shake = 1; shake <= 8 && best.BadTriangles > 0; ++shake)
+  {
+    if (best < measure())
+    {
+      mesh.CopyStateFrom(kept);
+    }
+    improver.Shake(0.15 * options.EdgeLength, static_cast<unsigned>(shake));
+    for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
+    {
+      improver.Repair();
+      improver.ResolveIntersections();
+      const ImprovementResult now = measure();
+      if (now < best)
+      {
+        best = now;
+        kept.CopyStateFrom(mesh);
+      }
     }
   }
   if (best < measure())

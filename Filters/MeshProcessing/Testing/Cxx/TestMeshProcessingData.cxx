@@ -111,3 +111,23 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
               << ", volume " << 100 * (q.Volume / before.Volume - 1) << "%\n";
   }
 }
+
+TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBounds)
+{
+  // The benchmark's case (ra-benchmark-mesh-processing): the ~180k-face liver remeshed to about
+  // 40k faces. Its last triangles outside the bounds sit on slice-cap rims, where the repairs
+  // stall until their neighbourhoods are shaken.
+  const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
+  vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
+  remesh->SetInputData(organ.Surface);
+  remesh->SetTargetNumberOfFaces(40000);
+  remesh->Update();
+  const auto q = ratest::Measure(remesh->GetOutput(), organ.Surface);
+  ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "fine liver remesh");
+  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
+  EXPECT_GE(q.MinAngle, 30.0);
+  EXPECT_LE(q.MaxAngle, 120.0);
+  EXPECT_LE(q.Mean, 0.3);
+  std::cout << "fine liver remeshed: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
+            << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
+}
