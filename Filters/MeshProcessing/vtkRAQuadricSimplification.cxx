@@ -622,25 +622,36 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     s.OnBoundary.assign(nv, 0);
     s.Faces = inputFaces;
     s.CosMaxTurn = std::cos(vtkMath::RadiansFromDegrees(this->MaximumNormalChange));
+    // Each vertex gathers the planes of its star on every core (in face order, as a scatter over
+    // the faces would add them).
+    s.BuildStars();
+    auto plane = [&s](int f)
+    {
+      const auto c = s.Corners(f);
+      const Vec3 n2 = ra::AreaVector(c[0], c[1], c[2]);
+      const double area = 0.5 * ra::Norm(n2);
+      Quadric q = Quadric::Plane(ra::Normalized(n2), c[0], area);
+      q.Weight = area;
+      return q;
+    };
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(nv),
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType v = first; v < last; ++v)
+        {
+          Quadric sum;
+          s.ForEachStarFace(static_cast<int>(v), [&](int f) { sum += plane(f); });
+          s.Q[v] = sum;
+        }
+      });
     // Face normals are kept only for the boundary and feature quadrics below.
     const bool holdEdges = mesh.BoundaryEdges > 0 || this->PreserveFeatures;
     std::vector<Vec3> normals(holdEdges ? nf : 0);
-    for (size_t f = 0; f < nf; ++f)
+    for (size_t f = 0; f < normals.size(); ++f)
     {
       const auto c = s.Corners(static_cast<int>(f));
-      const Vec3 n2 = ra::AreaVector(c[0], c[1], c[2]);
-      const double area = 0.5 * ra::Norm(n2);
-      const Vec3 n = ra::Normalized(n2);
-      if (holdEdges)
-      {
-        normals[f] = n;
-      }
-      Quadric q = Quadric::Plane(n, c[0], area);
-      q.Weight = area;
-      for (int v : s.T[f])
-      {
-        s.Q[v] += q;
-      }
+      normals[f] = ra::Normalized(ra::AreaVector(c[0], c[1], c[2]));
     }
     // Boundary and feature edges hold their place through planes perpendicular to their faces.
     std::unordered_map<uint64_t, int> directed;
@@ -685,7 +696,6 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     // has a stale star (it gained the other end's faces) and stale edge costs, so its edges wait
     // for the next pass; every other star, read through the live faces, and every other cost are
     // current.
-    s.BuildStars();
     std::vector<EdgeCost> edges;
     edges.reserve(3 * nf / 2 + 16);
     for (size_t u = 0; u < nv; ++u)
