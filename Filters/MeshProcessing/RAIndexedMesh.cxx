@@ -145,6 +145,9 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
   }
   // Output vertices are numbered in the order the triangles first use them.
   std::vector<int> remap(inputPoints, -1), vertexOfRepresentative(inputPoints, -1);
+  // Sized once: growing them would copy and fault in their pages again and again.
+  mesh.Points.reserve(inputPoints);
+  mesh.Triangles.reserve(polys->GetNumberOfCells());
   const vtkIdType* ids;
   vtkIdType npts;
   vtkIdType cell = 0;

@@ -698,16 +698,33 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     // current.
     std::vector<EdgeCost> edges;
     edges.reserve(3 * nf / 2 + 16);
-    for (size_t u = 0; u < nv; ++u)
+    if (mesh.BoundaryEdges == 0)
     {
-      s.ForEachNeighbour(static_cast<int>(u),
-        [&](int v)
+      // A closed, consistently oriented mesh has each edge once in each direction.
+      for (const auto& t : s.T)
+      {
+        for (int k = 0; k < 3; ++k)
         {
-          if (static_cast<int>(u) < v)
+          if (t[k] < t[(k + 1) % 3])
           {
-            edges.push_back({ 0.0, static_cast<int>(u), v, 0, false });
+            edges.push_back({ 0.0, t[k], t[(k + 1) % 3], 0, false });
           }
-        });
+        }
+      }
+    }
+    else
+    {
+      for (size_t u = 0; u < nv; ++u)
+      {
+        s.ForEachNeighbour(static_cast<int>(u),
+          [&](int v)
+          {
+            if (static_cast<int>(u) < v)
+            {
+              edges.push_back({ 0.0, static_cast<int>(u), v, 0, false });
+            }
+          });
+      }
     }
     s.Cost(edges, 0, edges.size());
     s.UseGrid = checkIntersections;
