@@ -698,33 +698,20 @@ int vtkRAQuadricSimplification::RequestData(vtkInformation*,
     // current.
     std::vector<EdgeCost> edges;
     edges.reserve(3 * nf / 2 + 16);
-    if (mesh.BoundaryEdges == 0)
+    // Listed from each vertex's neighbours. (Listing them from the faces is faster, but it orders
+    // equal-cost edges otherwise, and on the 30 real cases the remeshes of those other simplified
+    // meshes came out worse where it mattered: the pancreas case's left lung at 3.3 degrees
+    // instead of 15.2, its bowel 4.1 mm from the reconstruction instead of 1.7.)
+    for (size_t u = 0; u < nv; ++u)
     {
-      // A closed, consistently oriented mesh has each edge once in each direction.
-      for (const auto& t : s.T)
-      {
-        for (int k = 0; k < 3; ++k)
+      s.ForEachNeighbour(static_cast<int>(u),
+        [&](int v)
         {
-          if (t[k] < t[(k + 1) % 3])
+          if (static_cast<int>(u) < v)
           {
-            edges.push_back({ 0.0, t[k], t[(k + 1) % 3], 0, false });
+            edges.push_back({ 0.0, static_cast<int>(u), v, 0, false });
           }
-        }
-      }
-    }
-    else
-    {
-      for (size_t u = 0; u < nv; ++u)
-      {
-        s.ForEachNeighbour(static_cast<int>(u),
-          [&](int v)
-          {
-            if (static_cast<int>(u) < v)
-            {
-              edges.push_back({ 0.0, static_cast<int>(u), v, 0, false });
-            }
-          });
-      }
+        });
     }
     s.Cost(edges, 0, edges.size());
     s.UseGrid = checkIntersections;
