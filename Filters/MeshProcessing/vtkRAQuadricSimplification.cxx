@@ -185,7 +185,8 @@ public:
   }
 
   /// The faces around each vertex (compressed rows), from the live faces. Rebuilt between passes:
-  /// a collapse leaves the stars of its locked vertices stale, and no other star changes.
+  /// a collapse leaves only its survivor's star stale (it lacks the other end's faces); the
+  /// stars around it keep the collapsed faces, which ForEachStarFace skips as dead.
   void BuildStars()
   {
     if (LiveFaces.empty())
@@ -324,8 +325,8 @@ public:
       });
   }
 
-  /// Collapses edge ab into \a p when every rule allows it, and then locks the two stars' vertices
-  /// for the rest of the pass.
+  /// Collapses edge ab into \a p when every rule allows it. The two stars' vertices are then marked
+  /// Touched (their rejected edges may be tried again) and a and b Locked until the pass ends.
   Verdict Collapse(int a, int b, const Vec3& p)
   {
     // Faces of the edge, and the rest of the two stars; a's neighbours marked on the way.
