@@ -108,9 +108,13 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
 
   // Control nets are built when a patch is first evaluated: a remesh coarser than its input
   // touches a fraction of them, and all of them at once would be half a kilobyte per triangle.
-  this->PatchOf.assign(nt, -1);
-  this->Built.clear();
-  this->Built.reserve(nt / 4);
+  this->PatchOf.reset(new std::atomic<const Patch*>[nt]);
+  for (size_t f = 0; f < nt; ++f)
+  {
+    this->PatchOf[f].store(nullptr, std::memory_order_relaxed);
+  }
+  this->Blocks.clear();
+  this->BlockUsed = 0;
 
   // Spatial index of the flat triangles, for locating without a hint.
   this->Grid.Reset(this->MeanEdge, nt);
@@ -125,12 +129,22 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
 
 const VirtualGeometry::Patch& VirtualGeometry::PatchAt(int f) const
 {
-  if (PatchOf[f] >= 0)
+  if (const Patch* built = PatchOf[f].load(std::memory_order_acquire))
   {
-    return Built[PatchOf[f]];
+    return *built;
   }
-  PatchOf[f] = static_cast<int>(Built.size());
-  Built.emplace_back();
+  std::lock_guard<std::mutex> lock(this->Building);
+  if (const Patch* built = PatchOf[f].load(std::memory_order_relaxed))
+  {
+    return *built; // another thread built it meanwhile
+  }
+  constexpr size_t blockSize = 4096;
+  if (this->Blocks.empty() || this->BlockUsed == blockSize)
+  {
+    this->Blocks.emplace_back(new Patch[blockSize]);
+    this->BlockUsed = 0;
+  }
+  Patch& patch = this->Blocks.back()[this->BlockUsed++];
   const Vec3 p[3] = { P[T[f][0]], P[T[f][1]], P[T[f][2]] };
   const Vec3 n[3] = { N[T[f][0]], N[T[f][1]], N[T[f][2]] };
   // Cubic PN net c[i][j][k] (i + j + k = 3): edge points in the corners' tangent planes.
@@ -151,7 +165,6 @@ const VirtualGeometry::Patch& VirtualGeometry::PatchAt(int f) const
   const Vec3 v = (p[0] + p[1] + p[2]) / 3.0;
   c[1][1][1] = e + (e - v) * 0.5;
   // Degree elevation to quartic.
-  Patch& patch = Built.back();
   for (int k = 0; k <= 4; ++k)
   {
     for (int j = 0; j + k <= 4; ++j)
@@ -197,7 +210,8 @@ const VirtualGeometry::Patch& VirtualGeometry::PatchAt(int f) const
       patch.Interior[m][s] = qr + d - nt * Dot(d, nt);
     }
   }
-  return Built.back();
+  PatchOf[f].store(&patch, std::memory_order_release);
+  return patch;
 }
 
 Vec3 VirtualGeometry::FrameNormal(const Location& at) const
@@ -237,6 +251,7 @@ VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
   {
     // Grid search in growing boxes until some triangle is found, then one more ring so that the
     // closest one is inside the searched box.
+    std::lock_guard<std::mutex> lock(this->Searching);
     for (double r = this->MeanEdge; hint < 0 && r < 1e6 * this->MeanEdge; r *= 2)
     {
       Box box;

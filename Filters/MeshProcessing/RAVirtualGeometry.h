@@ -15,6 +15,9 @@
 #include "RAMeshGeometry.h"
 
 #include <array>
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace ra
@@ -77,16 +80,20 @@ private:
   std::vector<std::array<int, 3>> T;
   std::vector<std::array<int, 3>> Neighbour; ///< across edge k (corners k, k+1)
   std::vector<int> FanStart, Fan;            ///< triangles around each vertex
-  /// The patch of triangle f, its control net built on first use (the reference lasts until
-  /// the next call).
+  /// The patch of triangle f, its control net built on first use. Safe to call from several
+  /// threads at once (the remesher runs fronts from two seeds together): nets are built under a
+  /// lock into fixed blocks, so a patch never moves once published.
   const Patch& PatchAt(int f) const;
-  mutable std::vector<int> PatchOf; ///< index into Built, or -1
-  mutable std::vector<Patch> Built;
+  mutable std::unique_ptr<std::atomic<const Patch*>[]> PatchOf; ///< null until built
+  mutable std::vector<std::unique_ptr<Patch[]>> Blocks;
+  mutable size_t BlockUsed = 0; ///< patches taken from the last block
+  mutable std::mutex Building;
   mutable TriangleGrid Grid;
   std::vector<Box> Boxes;
   double MeanEdge = 1;
-  mutable std::vector<uint32_t> Stamp;
+  mutable std::vector<uint32_t> Stamp; ///< the grid search's scratch, under Searching
   mutable uint32_t Counter = 0;
+  mutable std::mutex Searching;
 };
 }
 

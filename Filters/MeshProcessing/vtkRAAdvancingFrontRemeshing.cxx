@@ -12,7 +12,9 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
+#include <array>
 #include <memory>
 #include <sstream>
 
@@ -78,12 +80,11 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   std::vector<Front> tangled;
   std::unique_ptr<Front> clean;
   std::string why;
-  for (int attempt = 0; attempt < 4 && !clean; ++attempt)
+  // A front from one seed, checked; false with the reason when it does not qualify.
+  auto grow = [&](int seed, Front& front, std::string& reason)
   {
-    Front front;
-    std::string reason;
     bool ok =
-      ra::AdvancingFrontTriangulation(geometry, h, attempt, front.Points, front.Triangles, reason);
+      ra::AdvancingFrontTriangulation(geometry, h, seed, front.Points, front.Triangles, reason);
     if (ok)
     {
       reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
@@ -101,21 +102,46 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
       reason = "the front closed with part of the surface left uncovered";
       ok = false;
     }
-    out.Attempts = attempt + 1;
-    if (!ok)
+    if (ok)
     {
-      why = reason;
-      continue;
+      front.Crossings = ra::CountSelfIntersections(front.Points, front.Triangles, h);
     }
-    front.Crossings = ra::CountSelfIntersections(front.Points, front.Triangles, h);
-    if (front.Crossings == 0)
+    return ok;
+  };
+  // Seeds are grown two at a time on two cores (the geometry is safe to share); the results are
+  // taken in seed order, so the mesh is the one a seed-by-seed search would keep.
+  constexpr int seeds = 4, together = 2;
+  for (int first = 0; first < seeds && !clean; first += together)
+  {
+    std::array<Front, together> fronts;
+    std::array<std::string, together> reasons;
+    std::array<bool, together> ok{};
+    vtkSMPTools::For(0,
+      together,
+      1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          ok[k] = grow(first + static_cast<int>(k), fronts[k], reasons[k]);
+        }
+      });
+    for (int k = 0; k < together && !clean; ++k)
     {
-      clean = std::make_unique<Front>(std::move(front));
-    }
-    else
-    {
-      why = "self-intersections where the fronts met";
-      tangled.push_back(std::move(front));
+      out.Attempts = first + k + 1;
+      if (!ok[k])
+      {
+        why = reasons[k];
+      }
+      else if (fronts[k].Crossings == 0)
+      {
+        clean = std::make_unique<Front>(std::move(fronts[k]));
+      }
+      else
+      {
+        why = "self-intersections where the fronts met";
+        tangled.push_back(std::move(fronts[k]));
+      }
     }
   }
   std::stable_sort(tangled.begin(),
