@@ -653,22 +653,24 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   };
   ImprovementResult best = measure();
   EditableMesh kept(mesh);
-  int stale = 0;
-  for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
+  // One round of repairs; whether it beat the best mesh (then kept).
+  auto repairRound = [&]()
   {
     improver.Repair();
     improver.ResolveIntersections();
     const ImprovementResult now = measure();
-    if (now < best)
+    if (!(now < best))
     {
-      best = now;
-      kept.CopyStateFrom(mesh);
-      stale = 0;
+      return false;
     }
-    else
-    {
-      ++stale;
-    }
+    best = now;
+    kept.CopyStateFrom(mesh);
+    return true;
+  };
+  int stale = 0;
+  for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
+  {
+    stale = repairRound() ? 0 : stale + 1;
     if (stale == 3 && improver.Relax < 45)
     {
       improver.Relax += 15;
@@ -686,14 +688,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     improver.Shake(0.15 * options.EdgeLength, static_cast<unsigned>(shake));
     for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
     {
-      improver.Repair();
-      improver.ResolveIntersections();
-      const ImprovementResult now = measure();
-      if (now < best)
-      {
-        best = now;
-        kept.CopyStateFrom(mesh);
-      }
+      repairRound();
     }
   }
   if (best < measure())

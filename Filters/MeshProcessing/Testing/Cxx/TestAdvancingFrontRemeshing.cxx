@@ -58,6 +58,23 @@ TEST(AdvancingFrontRemeshing, TorusKeepsItsGenus)
   ExpectVRReady(ratest::Torus(10.0, 3.0, 60), 0.8, 1, "torus");
 }
 
+TEST(AdvancingFrontRemeshing, RunsAgreeWhileSeedsGrowTogether)
+{
+  // Fronts from two seeds grow at once over one shared virtual geometry: a race in its lazily
+  // built patches would show as two runs that disagree. The same input must give the same mesh.
+  auto torus = ratest::Torus(10.0, 3.0, 60);
+  const Remeshed a = Remesh(torus, 0.8), b = Remesh(torus, 0.8);
+  ASSERT_EQ(a.Output->GetNumberOfPoints(), b.Output->GetNumberOfPoints());
+  ASSERT_EQ(a.Output->GetNumberOfPolys(), b.Output->GetNumberOfPolys());
+  for (vtkIdType i = 0; i < a.Output->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a.Output->GetPoint(i, p);
+    b.Output->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+}
+
 TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)
 {
   auto sphere = ratest::Sphere(10.0, 40);
