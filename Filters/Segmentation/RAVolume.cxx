@@ -144,6 +144,110 @@ Scalar Smooth(const Scalar& image, double sigma)
   return FromItk<float>(current.GetPointer(), image.G);
 }
 
+std::array<int, 3> CoarseningFactors(const Grid& g, double spacing)
+{
+  std::array<int, 3> factors;
+  for (int a = 0; a < 3; ++a)
+  {
+    factors[a] = std::max(1, static_cast<int>(std::floor(spacing / g.Spacing[a] + 1e-9)));
+    factors[a] = std::min(factors[a], std::max(1, g.Dims[a]));
+  }
+  return factors;
+}
+
+Scalar BlockMean(const Scalar& image, const std::array<int, 3>& factors)
+{
+  const Grid& fine = image.G;
+  Grid g;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.Dims[a] = (fine.Dims[a] + factors[a] - 1) / factors[a];
+    g.Spacing[a] = fine.Spacing[a] * factors[a];
+  }
+  if (factors == std::array<int, 3>{ 1, 1, 1 })
+  {
+    return image;
+  }
+  // Sums in double, one coarse slice at a time: 31 M fine voxels make 4 M coarse ones at most
+  // per pass, and no float loses the small differences between neighbours.
+  Scalar out(g, 0.0f);
+  std::vector<double> sum(g.SliceSize());
+  std::vector<int> count(g.SliceSize());
+  for (int k = 0; k < g.Dims[2]; ++k)
+  {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(count.begin(), count.end(), 0);
+    const int kEnd = std::min(fine.Dims[2], (k + 1) * factors[2]);
+    for (int fk = k * factors[2]; fk < kEnd; ++fk)
+      for (int fj = 0; fj < fine.Dims[1]; ++fj)
+      {
+        const float* row = &image.V[fine.Offset(0, fj, fk)];
+        const std::size_t coarseRow = static_cast<std::size_t>(fj / factors[1]) * g.Dims[0];
+        for (int fi = 0; fi < fine.Dims[0]; ++fi)
+        {
+          sum[coarseRow + fi / factors[0]] += row[fi];
+          ++count[coarseRow + fi / factors[0]];
+        }
+      }
+    float* slice = &out.V[g.Offset(0, 0, k)];
+    for (std::size_t n = 0; n < sum.size(); ++n)
+    {
+      slice[n] = static_cast<float>(sum[n] / count[n]);
+    }
+  }
+  return out;
+}
+
+Mask Refine(const Mask& coarse, const std::array<int, 3>& factors, const Grid& fine)
+{
+  const Grid& g = coarse.G;
+  Mask out(fine, 0);
+  if (factors == std::array<int, 3>{ 1, 1, 1 })
+  {
+    out.V = coarse.V;
+    return out;
+  }
+  // Per axis, each fine index's two coarse neighbours and the weight of the upper one.
+  struct Tap
+  {
+    int Lo, Hi;
+    float W;
+  };
+  std::array<std::vector<Tap>, 3> taps;
+  for (int a = 0; a < 3; ++a)
+  {
+    taps[a].resize(fine.Dims[a]);
+    for (int f = 0; f < fine.Dims[a]; ++f)
+    {
+      // Coarse voxel c's centre lies at fine index c * factor + (factor - 1) / 2.
+      const double u = (f - 0.5 * (factors[a] - 1)) / factors[a];
+      const int lo = std::clamp(static_cast<int>(std::floor(u)), 0, g.Dims[a] - 1);
+      const int hi = std::min(lo + 1, g.Dims[a] - 1);
+      const float w = static_cast<float>(std::clamp(u - lo, 0.0, 1.0));
+      taps[a][f] = { lo, hi, hi == lo ? 0.0f : w };
+    }
+  }
+  for (int k = 0; k < fine.Dims[2]; ++k)
+  {
+    const Tap tk = taps[2][k];
+    for (int j = 0; j < fine.Dims[1]; ++j)
+    {
+      const Tap tj = taps[1][j];
+      for (int i = 0; i < fine.Dims[0]; ++i)
+      {
+        const Tap ti = taps[0][i];
+        auto at = [&](int ci, int cj, int ck) { return static_cast<float>(coarse(ci, cj, ck)); };
+        auto row = [&](int cj, int ck)
+        { return at(ti.Lo, cj, ck) * (1 - ti.W) + at(ti.Hi, cj, ck) * ti.W; };
+        auto plane = [&](int ck) { return row(tj.Lo, ck) * (1 - tj.W) + row(tj.Hi, ck) * tj.W; };
+        const float v = plane(tk.Lo) * (1 - tk.W) + plane(tk.Hi) * tk.W;
+        out(i, j, k) = v >= 0.5f ? 1 : 0;
+      }
+    }
+  }
+  return out;
+}
+
 Scalar GradientMagnitude(const Scalar& image)
 {
   const Grid& g = image.G;
@@ -334,6 +438,91 @@ Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius)
           stack.push_back({ i, j, k });
         }
       });
+  }
+  return out;
+}
+
+Mask OpenByOneVoxel(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  // Erosion: a voxel stays when its six neighbours are all in (outside the volume counts as out).
+  Mask eroded(g, 0);
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        if (!mask(i, j, k) || i == 0 || j == 0 || k == 0 || i == g.Dims[0] - 1 ||
+          j == g.Dims[1] - 1 || k == g.Dims[2] - 1)
+        {
+          continue;
+        }
+        eroded(i, j, k) = mask(i - 1, j, k) && mask(i + 1, j, k) && mask(i, j - 1, k) &&
+            mask(i, j + 1, k) && mask(i, j, k - 1) && mask(i, j, k + 1)
+          ? 1
+          : 0;
+      }
+  // Dilation by the same cross, kept inside the original mask.
+  Mask out(g, 0);
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        if (!mask(i, j, k))
+        {
+          continue;
+        }
+        bool reached = eroded(i, j, k) != 0;
+        ForNeighbours6(
+          g, i, j, k, [&](int a, int b, int c) { reached = reached || eroded(a, b, c); });
+        out(i, j, k) = reached ? 1 : 0;
+      }
+  return out;
+}
+
+Mask LargestComponent(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  std::vector<std::uint32_t> label(g.Size(), 0);
+  std::vector<std::size_t> sizes{ 0 };
+  std::vector<Index3> stack;
+  for (int k = 0; k < g.Dims[2]; ++k)
+    for (int j = 0; j < g.Dims[1]; ++j)
+      for (int i = 0; i < g.Dims[0]; ++i)
+      {
+        if (!mask(i, j, k) || label[g.Offset(i, j, k)])
+        {
+          continue;
+        }
+        const auto current = static_cast<std::uint32_t>(sizes.size());
+        sizes.push_back(0);
+        label[g.Offset(i, j, k)] = current;
+        stack.push_back({ i, j, k });
+        while (!stack.empty())
+        {
+          const Index3 p = stack.back();
+          stack.pop_back();
+          ++sizes[current];
+          ForNeighbours6(g,
+            p[0],
+            p[1],
+            p[2],
+            [&](int a, int b, int c)
+            {
+              const std::size_t o = g.Offset(a, b, c);
+              if (mask.V[o] && !label[o])
+              {
+                label[o] = current;
+                stack.push_back({ a, b, c });
+              }
+            });
+        }
+      }
+  Mask out(g, 0);
+  const auto largest =
+    static_cast<std::uint32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (std::size_t n = 0; largest > 0 && n < out.V.size(); ++n)
+  {
+    out.V[n] = label[n] == largest ? 1 : 0;
   }
   return out;
 }

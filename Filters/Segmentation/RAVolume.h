@@ -80,6 +80,19 @@ void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output);
 /// Gaussian smoothing, sigma in mm (recursive filter, per axis); sigma <= 0 copies.
 Scalar Smooth(const Scalar& image, double sigma);
 
+/// Integer factors per axis that coarsen \a g toward voxels of \a spacing mm without exceeding
+/// it (1 on axes already that coarse).
+std::array<int, 3> CoarseningFactors(const Grid& g, double spacing);
+
+/// \a image on a grid \a factors times coarser: each coarse voxel is the mean of its block of
+/// fine voxels (the last block of an axis may be shorter), so nothing aliases.
+Scalar BlockMean(const Scalar& image, const std::array<int, 3>& factors);
+
+/// A mask of BlockMean's coarse grid back on the \a fine grid it came from: the mask
+/// interpolated trilinearly between the coarse voxels' centres and kept where at least half in,
+/// so the boundary is smooth rather than a staircase of coarse voxels.
+Mask Refine(const Mask& coarse, const std::array<int, 3>& factors, const Grid& fine);
+
 /// Gradient magnitude (central differences in mm) of \a image.
 Scalar GradientMagnitude(const Scalar& image);
 
@@ -101,6 +114,13 @@ inline Mask Close(const Mask& mask, double radius)
 /// The 6-connected component of \a mask that holds \a seed; when the seed is not in the mask,
 /// the component nearest to it within \a searchRadius mm (empty when none).
 Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius);
+
+/// Opening by the six-neighbourhood (one voxel along each axis): removes what is thinner than
+/// two voxels across, specks and one-voxel fingers, and keeps everything else as it was.
+Mask OpenByOneVoxel(const Mask& mask);
+
+/// The largest 6-connected component of \a mask (empty when the mask is).
+Mask LargestComponent(const Mask& mask);
 
 /// Fills the cavities of \a mask (background not 6-connected to the volume's border), and in
 /// every axial slice the holes not connected to the slice's border.

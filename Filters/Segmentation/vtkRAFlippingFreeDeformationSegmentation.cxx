@@ -346,19 +346,75 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   const Eigen::SparseMatrix<double> smoothness =
     this->Stiffness * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
 
-  auto organLike = [&](const Vec& p)
+  const int* extent = ct->GetExtent();
+  auto valueAt = [&](const Vec& p)
   {
     double ijk[3];
     ct->TransformPhysicalPointToContinuousIndex(p.data(), ijk);
     for (int a = 0; a < 3; ++a)
     {
-      ijk[a] -= box.Lo[a];
+      ijk[a] -= extent[2 * a] + box.Lo[a];
     }
-    const double v = Interpolate(smoothed, ijk);
-    return v >= lowOrgan && v <= highOrgan;
+    return static_cast<double>(Interpolate(smoothed, ijk));
   };
+  auto organLike = [&](double v) { return v >= lowOrgan && v <= highOrgan; };
   const double step = smallest / 2;
   const int samples = std::max(2, static_cast<int>(std::ceil(reach / step)));
+  // Where the smoothed profile leaves the organ's band lies inside a clear edge by up to two
+  // sigmas (the band hugs the organ's level, the blur spreads the step), and how far inside
+  // depends on the contrast. A blurred step's edge is where the profile crosses halfway between
+  // the levels on its two sides, whatever the blur and the contrast: the change is moved to the
+  // halfway crossing nearest it within three sigmas. The level beyond is read two sigmas past
+  // the crossing (where a blurred step is within 2% of its far level), which moves the crossing,
+  // so the two are found in turn until they agree (a few rounds).
+  auto steps = [&](double sigmas)
+  { return std::max(1, static_cast<int>(std::ceil(sigmas * this->SmoothingSigma / step))); };
+  const int halfwayReach = steps(3), farLevel = steps(2), beyondReach = halfwayReach + farLevel;
+  auto halfwayEdge = [&](const Vec& origin, const Vec& n, double change)
+  {
+    // The profile from three sigmas before the change to five past it, in steps.
+    std::vector<double> profile(halfwayReach + beyondReach + 1);
+    for (int k = -halfwayReach; k <= beyondReach; ++k)
+    {
+      const double t = change + k * step;
+      profile[k + halfwayReach] =
+        valueAt(Vec{ origin[0] + t * n[0], origin[1] + t * n[1], origin[2] + t * n[2] });
+    }
+    auto at = [&](int k) { return profile[k + halfwayReach]; };
+    double edge = 0; // steps from the change
+    double beyond = at(farLevel);
+    for (int round = 0; round < 4; ++round)
+    {
+      if (std::abs(beyond - this->OrganMean) <= band)
+      {
+        return change; // no contrast to place an edge by
+      }
+      const double halfway = 0.5 * (this->OrganMean + beyond);
+      const double sign = beyond > this->OrganMean ? 1.0 : -1.0;
+      double nearest = HUGE_VAL;
+      for (int k = -halfwayReach; k < halfwayReach; ++k)
+      {
+        const double a = sign * (at(k) - halfway), b = sign * (at(k + 1) - halfway);
+        if (a <= 0 && b > 0 && std::abs(k + a / (a - b)) < nearest)
+        {
+          edge = k + a / (a - b);
+          nearest = std::abs(edge);
+        }
+      }
+      if (nearest == HUGE_VAL)
+      {
+        return change;
+      }
+      const double next =
+        at(std::clamp(static_cast<int>(std::lround(edge)) + farLevel, -halfwayReach, beyondReach));
+      if (next == beyond)
+      {
+        break;
+      }
+      beyond = next;
+    }
+    return change + edge * step;
+  };
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int iteration = 0; iteration < this->MaximumIterations; ++iteration)
@@ -393,16 +449,18 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
       auto at = [&](double s) {
         return Vec{ x[i][0] + s * n[0], x[i][1] + s * n[1], x[i][2] + s * n[2] };
       };
-      const bool inside = organLike(x[i]);
-      // Walk outward from an organ-like vertex, inward from another, to the first change.
+      const bool inside = organLike(valueAt(x[i]));
+      // Walk outward from an organ-like vertex, inward from another, to the first change. The
+      // inward walk reaches three sigmas further: a vertex on the edge sits up to that far
+      // outside the band.
       double move = 0;
       bool found = false;
       const double direction = inside ? 1.0 : -1.0;
-      for (int s = 1; s <= samples; ++s)
+      for (int s = 1; s <= (inside ? samples : samples + halfwayReach); ++s)
       {
-        if (organLike(at(direction * s * step)) != inside)
+        if (organLike(valueAt(at(direction * s * step))) != inside)
         {
-          move = direction * (s - 0.5) * step;
+          move = halfwayEdge(x[i], n, direction * (s - 0.5) * step);
           found = true;
           break;
         }
@@ -543,7 +601,6 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
 
   // The interior on the CT's grid: the surface in the box's continuous voxel coordinates
   // (direction, origin, spacing and extent undone), filled slice by slice.
-  const int* extent = ct->GetExtent();
   std::vector<Vec> local(nv);
   for (int i = 0; i < nv; ++i)
   {
@@ -564,6 +621,11 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   // organ half fills at its edge are decided on the CT's own values.
   AddPartialVolumeBoundary(
     ct, result, static_cast<float>(this->LowerIntensity), static_cast<float>(this->UpperIntensity));
+  // Where the surface runs thinner than two voxels (a finger along a vessel, a fold), its
+  // interior on the grid breaks into specks and one-voxel strands: they are not organ a voxel
+  // grid can show, and their contours make the §4 reconstruction fold like a knife (remeshing
+  // the TotalSegmentator liver fell to [16.8°, 118.2°] with them, [31.2°, 106.7°] without).
+  result = LargestComponent(OpenByOneVoxel(result));
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, labelsOut);
   this->UpdateProgress(1.0);

@@ -6,10 +6,13 @@
  * The initial segmentation (input 1) becomes a closed surface (planar contours, the §4
  * reconstruction and a quadric simplification to TargetEdgeLength). Every iteration then:
  *  1. finds, for each vertex, where the organ's boundary lies along its normal: the CT (smoothed
- *     by SmoothingSigma) is sampled within SearchDistance on both sides and the nearest change
- *     between organ-like (within IntensityTolerance robust standard deviations of the organ's
- * intensity, measured inside the initial segmentation) and not organ-like intensity is the target;
- * a vertex with no change in reach moves half the reach toward it;
+ *     by SmoothingSigma) is sampled within SearchDistance on both sides (three sigmas further
+ *     inward) for the nearest change between organ-like (within IntensityTolerance robust
+ *     standard deviations of the organ's intensity, measured inside the initial segmentation)
+ *     and not organ-like intensity; the target is the edge of the blurred step there, where the
+ *     profile crosses halfway between the organ's level and the level two sigmas beyond the
+ *     edge (the band's edge alone lies up to two sigmas inside a clear edge); a vertex with no
+ *     change in reach moves half the reach toward it;
  *  2. solves a Laplacian deformation (Eigen sparse Cholesky): minimise
  *     Stiffness·|L x|² + Σ w_i |x_i − target_i|², so the surface follows the targets under a
  *     smoothness constraint (uniform Laplacian L, w_i lower where no boundary was found);

@@ -16,6 +16,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkRAMixtureOfGaussiansSegmentation);
@@ -85,8 +86,25 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   outer.Lo = seed;
   outer.Hi = seed;
   outer = Grown(outer, reachOfOrgan, fullGrid);
-  const Scalar smoothed = Smooth(FromImage(ct, &outer), this->SmoothingSigma);
-  seed = { seed[0] - outer.Lo[0], seed[1] - outer.Lo[1], seed[2] - outer.Lo[2] };
+  // Smoothed by sigma, the image holds no detail finer than sigma, so the start is found on a
+  // grid of voxels up to sigma wide (block means of the CT, then smoothed: the blocks add at most
+  // a twelfth of sigma squared to the blur) and refined to the CT's grid at the end. A 0.75 mm
+  // CT and a 2 mm sigma give a quarter of the voxels.
+  const Grid fineGrid = [&]
+  {
+    Grid f = fullGrid;
+    for (int a = 0; a < 3; ++a)
+    {
+      f.Dims[a] = outer.Hi[a] - outer.Lo[a] + 1;
+    }
+    return f;
+  }();
+  const std::array<int, 3> factors = CoarseningFactors(fineGrid, this->SmoothingSigma);
+  const Scalar smoothed = Smooth(BlockMean(FromImage(ct, &outer), factors), this->SmoothingSigma);
+  for (int a = 0; a < 3; ++a)
+  {
+    seed[a] = std::min((seed[a] - outer.Lo[a]) / factors[a], smoothed.G.Dims[a] - 1);
+  }
   this->UpdateProgress(0.2);
   const double voxel = *std::max_element(smoothed.G.Spacing.begin(), smoothed.G.Spacing.end());
   this->SeedIntensity = MedianAround(smoothed, seed, voxel);
@@ -297,7 +315,6 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   Mask result(g, 0);
   Paste(FillHoles(Close(mask, this->ClosingRadius)), box, result);
   this->UpdateProgress(0.9);
-  this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   const Box reached = BoundingBox(result);
   for (int a = 0; a < 3; ++a)
   {
@@ -311,8 +328,10 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
       break;
     }
   }
+  const Mask refined = Refine(result, factors, fineGrid);
+  this->SegmentedVolume = Count(refined) * fullGrid.VoxelVolume() / 1000.0;
   Mask scan(fullGrid, 0);
-  Paste(result, outer, scan);
+  Paste(refined, outer, scan);
   ToImage(scan, ct, output);
   this->UpdateProgress(1.0);
   return 1;

@@ -4,7 +4,9 @@
  * intensities (paper §3 and §7: the start of the liver's mesh deformation; also the first slice's
  * region of the propagation learning).
  *
- * The CT is smoothed (SmoothingSigma, mm) and a mixture of NumberOfComponents Gaussians is fitted,
+ * The CT is smoothed (SmoothingSigma, mm; on a grid coarsened toward voxels of SmoothingSigma by
+ * block means, as the smoothed image holds nothing finer, and the mask refined back to the CT's
+ * grid at the end) and a mixture of NumberOfComponents Gaussians is fitted,
  * by expectation-maximisation, to the intensities within SamplingRadius of the seed (those within
  * the organ's intensity window widened by its own width, so air and bone do not take components).
  * The organ is the component most probable at the seed's intensity. Voxels where that

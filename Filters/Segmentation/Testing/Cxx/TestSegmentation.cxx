@@ -111,15 +111,17 @@ TEST(Segmentation, PhantomOrgansByEitherMethod)
     int Label;
     const char* Organ;
     const char* Method;
+    double MinimumDice; ///< a margin below today's figure
   };
-  for (const Case c : { Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "deformation" },
-         Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "propagation" },
-         Case{ vtkRAAbdominalPhantomSource::Gallbladder, "gallbladder", "propagation" } })
+  // The liver by deformation was 0.949 before its targets moved to the halfway edge (0.984).
+  for (const Case c : { Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "deformation", 0.97 },
+         Case{ vtkRAAbdominalPhantomSource::Liver, "liver", "propagation", 0.97 },
+         Case{ vtkRAAbdominalPhantomSource::Gallbladder, "gallbladder", "propagation", 0.93 } })
   {
     const ratest::Segmented s = ratest::Segment(p.CT, c.Organ, c.Method, Seed(c.Label));
     const double dice = ratest::Dice(s.Labels, LabelOnly(p.Labels, c.Label));
     std::cout << c.Organ << " by " << c.Method << ": Dice " << dice << "\n";
-    EXPECT_GE(dice, 0.85) << c.Organ << " " << c.Method;
+    EXPECT_GE(dice, c.MinimumDice) << c.Organ << " " << c.Method;
     if (s.Surface)
     {
       vtkNew<vtkRAMeshQuality> quality;
@@ -129,6 +131,58 @@ TEST(Segmentation, PhantomOrgansByEitherMethod)
       EXPECT_EQ(quality->GetSelfIntersections(), 0);
     }
   }
+}
+
+// A noise-free ball of 18 mm: its smoothed edge leaves the organ's narrow band two sigmas
+// inside the ball, so a deformation stopping at the band's edge came out 4.5 mm too small
+// (13.5 mm before the halfway rule). It stops halfway between the ball's level and the fat's
+// instead: on the ball's surface, less the blur's shrinking of a curved edge (sigma^2 / R,
+// 0.2 mm). A soft membrane, so the test sees the edge rule, not the stiff default's hold on the
+// start's flat caps (17.0 mm at the default stiffness).
+TEST(Segmentation, DeformationFindsTheEdgeOfABlurredStep)
+{
+  const int n = 64;
+  const double spacing = 1.5, centre = 0.5 * (n - 1) * spacing, radius = 18;
+  vtkNew<vtkImageData> ct, start;
+  for (vtkImageData* image : { ct.GetPointer(), start.GetPointer() })
+  {
+    image->SetDimensions(n, n, n);
+    image->SetSpacing(spacing, spacing, spacing);
+  }
+  ct->AllocateScalars(VTK_SHORT, 1);
+  start->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkNew<vtkImageData> ball;
+  ball->DeepCopy(start);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double d = std::sqrt(std::pow(i * spacing - centre, 2) +
+          std::pow(j * spacing - centre, 2) + std::pow(k * spacing - centre, 2));
+        ct->SetScalarComponentFromDouble(i, j, k, 0, d <= radius ? 60 : d <= 44 ? -100 : -1000);
+        start->SetScalarComponentFromDouble(i, j, k, 0, d <= radius - 4 ? 1 : 0);
+        ball->SetScalarComponentFromDouble(i, j, k, 0, d <= radius ? 1 : 0);
+      }
+  vtkNew<vtkRAFlippingFreeDeformationSegmentation> deformation;
+  deformation->SetInputData(ct);
+  deformation->SetInitialSegmentationData(start);
+  deformation->SetSmoothingSigma(2.0);
+  deformation->SetStiffness(4.0);
+  deformation->Update();
+  const double dice = ratest::Dice(deformation->GetOutput(), ball);
+  vtkPolyData* surface = deformation->GetSurfaceOutput();
+  double mean = 0;
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    surface->GetPoint(p, x);
+    mean += std::sqrt(std::pow(x[0] - centre, 2) + std::pow(x[1] - centre, 2) +
+              std::pow(x[2] - centre, 2)) /
+      surface->GetNumberOfPoints();
+  }
+  std::cout << "ball: Dice " << dice << ", mean radius " << mean << " mm (true " << radius << ")\n";
+  EXPECT_NEAR(mean, radius, 0.5);
+  EXPECT_GE(dice, 0.97);
 }
 
 TEST(Segmentation, EditedSliceIsKeptAndPropagated)

@@ -66,10 +66,11 @@ void Check(const Case& c)
 // deformation and from 0.84 to 0.878 by propagation, the gallbladder from 0.757 to 0.808; the
 // stiffer deformation took the liver to 0.914-0.917, the liver preset's wall tilt (80 degrees)
 // its propagation to 0.884-0.904, with seeds agreeing at 0.95 (the bound keeps the 0.9
-// and a margin).
+// and a margin). Deformation targets at the halfway edge of the blurred step (not where the
+// profile leaves the organ's band) took the liver to 0.922, the 0.92.
 TEST(SegmentationData, LiverByDeformation)
 {
-  Check({ "liver", "deformation", 0.91, 0.97 });
+  Check({ "liver", "deformation", 0.92, 0.97 });
 }
 
 TEST(SegmentationData, LiverByPropagation)
