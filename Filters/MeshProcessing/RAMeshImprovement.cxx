@@ -11,11 +11,26 @@ namespace
 {
 constexpr double Degrees = 180.0 / M_PI;
 
-/// Smallest and largest angle of a triangle, degrees.
+/// Smallest and largest angle of a triangle, degrees. The smallest lies opposite the shortest
+/// side and the largest opposite the longest (law of sines), and the cross product of any two
+/// sides is twice the area: two arctangents and one cross product instead of three of each. The
+/// improvement scores every candidate move by this, so it is its hottest arithmetic.
 std::pair<double, double> AngleRange(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const auto t = Angles(a, b, c);
-  return { Degrees * std::min({ t[0], t[1], t[2] }), Degrees * std::max({ t[0], t[1], t[2] }) };
+  const Vec3* p[3] = { &a, &b, &c };
+  double side[3]; // side k is opposite corner k
+  for (int k = 0; k < 3; ++k)
+  {
+    side[k] = Norm2(*p[(k + 2) % 3] - *p[(k + 1) % 3]);
+  }
+  const int shortest = static_cast<int>(std::min_element(side, side + 3) - side);
+  const int longest = static_cast<int>(std::max_element(side, side + 3) - side);
+  const double area2 = Norm(Cross(b - a, c - a));
+  auto angleAt = [&](int k)
+  { return std::atan2(area2, Dot(*p[(k + 1) % 3] - *p[k], *p[(k + 2) % 3] - *p[k])); };
+  const double smallest = angleAt(shortest);
+  const double largest = longest == shortest ? smallest : angleAt(longest);
+  return { Degrees * std::min(smallest, largest), Degrees * std::max(smallest, largest) };
 }
 
 class Improver
@@ -606,14 +621,33 @@ public:
 
 int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle)
 {
+  // Cosines against the bounds' cosines, no arctangent: only the corner opposite the shortest
+  // side can be below the bounds and only the one opposite the longest above them.
+  const double cosMinimum = std::cos(minimumAngle / Degrees);
+  const double cosMaximum = std::cos(maximumAngle / Degrees);
   int bad = 0;
   for (size_t t = 0; t < mesh.T.size(); ++t)
   {
-    if (!mesh.Dead[t])
+    if (mesh.Dead[t])
     {
-      const auto r = AngleRange(mesh.X[mesh.T[t][0]], mesh.X[mesh.T[t][1]], mesh.X[mesh.T[t][2]]);
-      bad += r.first < minimumAngle || r.second > maximumAngle;
+      continue;
     }
+    const Vec3* p[3] = { &mesh.X[mesh.T[t][0]], &mesh.X[mesh.T[t][1]], &mesh.X[mesh.T[t][2]] };
+    double side[3]; // side k is opposite corner k
+    for (int k = 0; k < 3; ++k)
+    {
+      side[k] = Norm2(*p[(k + 2) % 3] - *p[(k + 1) % 3]);
+    }
+    auto cosineAt = [&](int k)
+    {
+      const double lengths = std::sqrt(side[(k + 1) % 3] * side[(k + 2) % 3]);
+      return Dot(*p[(k + 1) % 3] - *p[k], *p[(k + 2) % 3] - *p[k]) / lengths;
+    };
+    const int shortest = static_cast<int>(std::min_element(side, side + 3) - side);
+    const int longest = static_cast<int>(std::max_element(side, side + 3) - side);
+    // A side of length zero leaves a corner without an angle: degenerate, so bad.
+    bad += side[shortest] == 0 || Norm2(Cross(*p[1] - *p[0], *p[2] - *p[0])) == 0 ||
+      cosineAt(shortest) > cosMinimum || cosineAt(longest) < cosMaximum;
   }
   return bad;
 }

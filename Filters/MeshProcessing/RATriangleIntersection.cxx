@@ -79,11 +79,15 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
     }
   }
   // Fast rejection: the corners of one triangle (but the shared ones) clearly on one side of the
-  // other's plane, by more than floating-point error could move them.
+  // other's plane, by more than floating-point error could move them. The margin takes 1-norms,
+  // never below the Euclidean ones: a wider margin only sends more pairs to the exact tests, and
+  // no square root is taken (this runs for every neighbour of every trial move).
+  auto norm1 = [](const Vec3& v) { return std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]); };
   auto apart = [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const int* skip)
   {
-    const Vec3 n = Cross(b[1] - b[0], b[2] - b[0]);
-    const double scale = Norm(n);
+    const Vec3 e1 = b[1] - b[0], e2 = b[2] - b[0];
+    const Vec3 n = Cross(e1, e2);
+    const double scale = 1e-10 * norm1(n), sides = norm1(e1) + norm1(e2);
     int above = 0, below = 0, counted = 0;
     for (int k = 0; k < 3; ++k)
     {
@@ -93,7 +97,7 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
       }
       ++counted;
       const Vec3 d = a[k] - b[0];
-      const double margin = 1e-10 * scale * (Norm(d) + Norm(b[1] - b[0]) + Norm(b[2] - b[0]));
+      const double margin = scale * (norm1(d) + sides);
       const double s = Dot(n, d);
       above += s > margin;
       below += s < -margin;

@@ -2,6 +2,8 @@
 
 #include "RAIndexedMesh.h"
 
+#include "vtkSMPTools.h"
+
 namespace ra
 {
 namespace
@@ -33,29 +35,7 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   this->P = points;
   this->T = triangles;
   const size_t nt = T.size();
-  // Angle-weighted vertex normals.
-  this->N.assign(P.size(), Vec3());
-  double edges = 0;
-  for (const auto& t : T)
-  {
-    const Vec3 n = Normalized(AreaVector(P[t[0]], P[t[1]], P[t[2]]));
-    const auto angle = Angles(P[t[0]], P[t[1]], P[t[2]]);
-    for (int k = 0; k < 3; ++k)
-    {
-      N[t[k]] += n * angle[k];
-      edges += Distance(P[t[k]], P[t[(k + 1) % 3]]);
-    }
-  }
-  for (Vec3& n : N)
-  {
-    n = Normalized(n);
-  }
-  this->MeanEdge = nt ? edges / (3.0 * nt) : 1.0;
-
-  // Adjacency across edges.
-  this->Neighbour = EdgeNeighbours(P.size(), T);
-
-  // Triangles around each vertex (compressed rows).
+  // Triangles around each vertex (compressed rows), in triangle order.
   this->FanStart.assign(P.size() + 1, 0);
   for (const auto& t : T)
   {
@@ -80,9 +60,56 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
     }
   }
 
+  // Angle-weighted vertex normals, on both cores: each triangle's unit normal and angles, then
+  // each vertex's sum over its fan. The fan is in triangle order, so the sums are the ones a
+  // pass over the triangles would make, term for term.
+  std::vector<Vec3> faceNormal(nt);
+  std::vector<std::array<double, 3>> faceAngles(nt);
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(nt),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const auto& t = T[f];
+        faceNormal[f] = Normalized(AreaVector(P[t[0]], P[t[1]], P[t[2]]));
+        faceAngles[f] = Angles(P[t[0]], P[t[1]], P[t[2]]);
+      }
+    });
+  this->N.assign(P.size(), Vec3());
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(P.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        Vec3 sum;
+        for (int k = FanStart[v]; k < FanStart[v + 1]; ++k)
+        {
+          const int f = Fan[k];
+          const int corner = T[f][0] == v ? 0 : (T[f][1] == v ? 1 : 2);
+          sum += faceNormal[f] * faceAngles[f][corner];
+        }
+        N[v] = Normalized(sum);
+      }
+    });
+  double edges = 0;
+  for (const auto& t : T)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges += Distance(P[t[k]], P[t[(k + 1) % 3]]);
+    }
+  }
+  this->MeanEdge = nt ? edges / (3.0 * nt) : 1.0;
+
+  // Adjacency across edges.
+  this->Neighbour = EdgeNeighbours(P.size(), T);
+
   // Smoothed normals: the orientation of the organ rather than of the terraces and slivers of a
   // reconstruction. Jacobi iterations of the umbrella average spread a normal over about
-  // sqrt(iterations) rings of edges.
+  // sqrt(iterations) rings of edges; each vertex's update reads only the last iteration, so the
+  // cores share the vertices.
   if (normalRadius > 0)
   {
     const double rings = normalRadius / std::max(this->MeanEdge, 1e-12);
@@ -90,18 +117,23 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
     std::vector<Vec3> next(N.size());
     for (int i = 0; i < iterations; ++i)
     {
-      for (size_t v = 0; v < P.size(); ++v)
-      {
-        Vec3 sum = N[v];
-        for (int k = FanStart[v]; k < FanStart[v + 1]; ++k)
+      vtkSMPTools::For(0,
+        static_cast<vtkIdType>(P.size()),
+        [&](vtkIdType begin, vtkIdType end)
         {
-          for (int u : T[Fan[k]])
+          for (vtkIdType v = begin; v < end; ++v)
           {
-            sum += N[u];
+            Vec3 sum = N[v];
+            for (int k = FanStart[v]; k < FanStart[v + 1]; ++k)
+            {
+              for (int u : T[Fan[k]])
+              {
+                sum += N[u];
+              }
+            }
+            next[v] = Normalized(sum);
           }
-        }
-        next[v] = Normalized(sum);
-      }
+        });
       std::swap(N, next);
     }
   }
