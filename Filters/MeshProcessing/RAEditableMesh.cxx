@@ -53,6 +53,7 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
 void EditableMesh::Unindex(int t)
 {
   Grid.Remove(t, Boxes[t]);
+  Boxes[t] = Box(); // covers no cell: a triangle born in this slot is listed anew
 }
 
 void EditableMesh::Reindex(int t)
@@ -65,6 +66,13 @@ void EditableMesh::Reindex(int t)
   }
   else
   {
+    // Most edits move a triangle within the cells it was listed in: only its box changes.
+    const Box moved = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+    if (Grid.SameCells(Boxes[t], moved))
+    {
+      Boxes[t] = moved;
+      return;
+    }
     Grid.Remove(t, Boxes[t]);
   }
   Boxes[t] = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
@@ -442,6 +450,110 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
     Reindex(t);
   }
   return true;
+}
+
+EditableMesh::MoveTrial EditableMesh::TryMove(int v,
+  const Vec3& x,
+  double cosMaxTurn,
+  TrialScratch& scratch) const
+{
+  MoveTrial trial;
+  trial.Hint = this->Place(x, Hint[v], trial.P, trial.N);
+  // The star at the new place, each triangle facing the surface (Faces, with v's new normal).
+  std::array<std::array<Vec3, 3>, 32> local;
+  std::vector<std::array<Vec3, 3>> many;
+  const size_t n = Star[v].size();
+  std::array<Vec3, 3>* corners = n <= local.size() ? local.data() : (many.resize(n), many.data());
+  for (size_t s = 0; s < n; ++s)
+  {
+    const auto& f = T[Star[v][s]];
+    Vec3 normals[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      corners[s][k] = f[k] == v ? trial.P : X[f[k]];
+      normals[k] = f[k] == v ? trial.N : Normal[f[k]];
+    }
+    const Vec3 area = AreaVector(corners[s][0], corners[s][1], corners[s][2]);
+    const double length = Norm(area);
+    if (!(length >
+          1e-12 * (Norm2(corners[s][1] - corners[s][0]) + Norm2(corners[s][2] - corners[s][0]))) ||
+      Dot(area, Normalized(normals[0] + normals[1] + normals[2])) < cosMaxTurn * length)
+    {
+      return trial;
+    }
+  }
+  // Clear of every other triangle whose box it meets, and of each other (Clashes).
+  if (scratch.Stamp.size() < T.size())
+  {
+    scratch.Stamp.resize(T.size(), 0);
+  }
+  auto inStar = [&](int t)
+  { return std::find(Star[v].begin(), Star[v].end(), t) != Star[v].end(); };
+  for (size_t s = 0; s < n; ++s)
+  {
+    const std::array<int, 3>& ids = T[Star[v][s]];
+    const Box box = TriangleBox(corners[s]);
+    bool clash = false;
+    Grid.Query(box,
+      scratch.Stamp,
+      scratch.Counter,
+      [&](int g)
+      {
+        if (clash || !box.Overlaps(Boxes[g]) || inStar(g))
+        {
+          return;
+        }
+        const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
+        clash = TrianglesIntersect(ids, corners[s], T[g], q);
+      });
+    for (size_t r = s + 1; r < n && !clash; ++r)
+    {
+      clash = TrianglesIntersect(ids, corners[s], T[Star[v][r]], corners[r]);
+    }
+    if (clash)
+    {
+      return trial;
+    }
+  }
+  trial.Ok = true;
+  return trial;
+}
+
+void EditableMesh::ApplyMove(int v, const MoveTrial& trial)
+{
+  X[v] = trial.P;
+  Normal[v] = trial.N;
+  Hint[v] = trial.Hint;
+  for (int t : Star[v])
+  {
+    Reindex(t);
+  }
+}
+
+bool EditableMesh::StarMeetsStamped(int v,
+  const Vec3& p,
+  const std::vector<uint32_t>& stamps,
+  uint32_t stamp)
+{
+  bool met = false;
+  for (int t : Star[v])
+  {
+    std::array<Vec3, 3> c;
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] = T[t][k] == v ? p : X[T[t][k]];
+    }
+    const Box box = TriangleBox(c);
+    Grid.Query(box,
+      QueryStamp,
+      QueryCounter,
+      [&](int g) { met = met || (stamps[g] == stamp && box.Overlaps(Boxes[g])); });
+    if (met)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::vector<int> EditableMesh::Grown(const std::vector<int>& region) const

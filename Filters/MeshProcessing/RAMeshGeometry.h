@@ -265,6 +265,53 @@ public:
       });
   }
 
+  /// Do boxes \a a and \a b cover the same cells (so a triangle moving from one to the other
+  /// stays listed where it was)?
+  bool SameCells(const Box& a, const Box& b) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::floor(a.Min[k] * this->Inverse) != std::floor(b.Min[k] * this->Inverse) ||
+        std::floor(a.Max[k] * this->Inverse) != std::floor(b.Max[k] * this->Inverse))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Query for readers on several threads at once: nothing in the grid changes, and each
+  /// caller brings its own \a stamp and \a counter.
+  template<typename F>
+  void Query(const Box& b, std::vector<uint32_t>& stamp, uint32_t& counter, F&& f) const
+  {
+    ++counter;
+    int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = static_cast<int64_t>(std::floor(b.Min[a] * this->Inverse));
+      hi[a] = static_cast<int64_t>(std::floor(b.Max[a] * this->Inverse));
+    }
+    for (int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (int64_t x = lo[0]; x <= hi[0]; ++x)
+        {
+          auto it = this->Cells.find(CellKey(x, y, z));
+          if (it == this->Cells.end())
+          {
+            continue;
+          }
+          for (int id : it->second)
+          {
+            if (stamp[id] != counter)
+            {
+              stamp[id] = counter;
+              f(id);
+            }
+          }
+        }
+  }
+
 private:
   template<typename F>
   void Visit(const Box& b, bool create, F&& f)

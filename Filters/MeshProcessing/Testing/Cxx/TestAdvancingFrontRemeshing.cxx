@@ -6,6 +6,7 @@
 #include "vtkRAAdvancingFrontRemeshing.h"
 
 #include "vtkPlaneSource.h"
+#include "vtkSMPTools.h"
 
 namespace
 {
@@ -71,6 +72,26 @@ TEST(AdvancingFrontRemeshing, RunsAgreeWhileSeedsGrowTogether)
     double p[3], q[3];
     a.Output->GetPoint(i, p);
     b.Output->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+}
+
+TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
+{
+  // The smoothing decides each colour class's moves on all threads, then makes them in vertex
+  // order: the mesh must not depend on how many threads decided.
+  auto torus = ratest::Torus(10.0, 3.0, 60);
+  Remeshed one;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() { one = Remesh(torus, 0.8); });
+  const Remeshed two = Remesh(torus, 0.8);
+  ASSERT_GT(one.Output->GetNumberOfPolys(), 0);
+  ASSERT_EQ(one.Output->GetNumberOfPoints(), two.Output->GetNumberOfPoints());
+  ASSERT_EQ(one.Output->GetNumberOfPolys(), two.Output->GetNumberOfPolys());
+  for (vtkIdType i = 0; i < one.Output->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    one.Output->GetPoint(i, p);
+    two.Output->GetPoint(i, q);
     ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
   }
 }
