@@ -148,8 +148,10 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   this->Blocks.clear();
   this->BlockUsed = 0;
 
-  // Spatial index of the flat triangles, for locating without a hint.
-  this->Grid.Reset(this->MeanEdge, nt);
+  // Spatial index of the flat triangles, for locating without a hint (every point a front
+  // makes). Cells of two mean edges list a triangle about twice, not eight times, and a search
+  // still finds the nearest triangle (a cell lists every triangle whose box meets it).
+  this->Grid.Reset(2 * this->MeanEdge, nt);
   this->Boxes.resize(nt);
   for (size_t f = 0; f < nt; ++f)
   {
