@@ -286,6 +286,22 @@ public:
   void Query(const Box& b, std::vector<uint32_t>& stamp, uint32_t& counter, F&& f) const
   {
     ++counter;
+    this->ForEachListed(b,
+      [&](int id)
+      {
+        if (stamp[id] != counter)
+        {
+          stamp[id] = counter;
+          f(id);
+        }
+      });
+  }
+
+  /// Calls \a f(id) for every listing of a triangle in a cell that \a b overlaps (a triangle in
+  /// several of them comes several times); for readers on several threads at once.
+  template<typename F>
+  void ForEachListed(const Box& b, F&& f) const
+  {
     int64_t lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -303,11 +319,7 @@ public:
           }
           for (int id : it->second)
           {
-            if (stamp[id] != counter)
-            {
-              stamp[id] = counter;
-              f(id);
-            }
+            f(id);
           }
         }
   }

@@ -158,7 +158,6 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
     this->Boxes[f] = TriangleBox({ P[T[f][0]], P[T[f][1]], P[T[f][2]] });
     this->Grid.Insert(static_cast<int>(f), this->Boxes[f]);
   }
-  this->Stamp.assign(nt, 0);
 }
 
 const VirtualGeometry::Patch& VirtualGeometry::PatchAt(int f) const
@@ -284,14 +283,22 @@ VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
   if (!hintGiven)
   {
     // Grid search in growing boxes until some triangle is found, then one more ring so that the
-    // closest one is inside the searched box.
-    std::lock_guard<std::mutex> lock(this->Searching);
+    // closest one is inside the searched box. The candidates are gathered and made distinct
+    // here, so fronts growing on several threads search at once.
+    std::vector<int> candidates;
     for (double r = this->MeanEdge; hint < 0 && r < 1e6 * this->MeanEdge; r *= 2)
     {
       Box box;
       box.Add(x - Vec3(r, r, r));
       box.Add(x + Vec3(r, r, r));
-      this->Grid.Query(box, this->Stamp, this->Counter, [&](int t) { consider(t); });
+      candidates.clear();
+      this->Grid.ForEachListed(box, [&](int t) { candidates.push_back(t); });
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      for (int t : candidates)
+      {
+        consider(t);
+      }
       if (best.Triangle >= 0 && std::sqrt(bestD2) <= r)
       {
         return best;

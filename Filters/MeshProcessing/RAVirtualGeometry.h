@@ -88,12 +88,9 @@ private:
   mutable std::vector<std::unique_ptr<Patch[]>> Blocks;
   mutable size_t BlockUsed = 0; ///< patches taken from the last block
   mutable std::mutex Building;
-  mutable TriangleGrid Grid;
+  TriangleGrid Grid; ///< read by searches on several threads at once
   std::vector<Box> Boxes;
   double MeanEdge = 1;
-  mutable std::vector<uint32_t> Stamp; ///< the grid search's scratch, under Searching
-  mutable uint32_t Counter = 0;
-  mutable std::mutex Searching;
 };
 }
 
