@@ -8,7 +8,6 @@
 #include "RAVirtualGeometry.h"
 
 #include <array>
-#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -46,29 +45,6 @@ public:
   /// With \a untangle, a move is also taken when the star cuts through fewer triangles after it
   /// than before (to separate triangles that intersect already).
   bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false);
-
-  /// A move of v decided without making it: where it lands on the virtual geometry, and
-  /// whether Move would take it there (the star unfolded and clear of every other triangle).
-  struct MoveTrial
-  {
-    Vec3 P, N;
-    int Hint = -1;
-    bool Ok = false;
-  };
-  /// Per-thread scratch of TryMove: one stamp per triangle.
-  struct TrialScratch
-  {
-    std::vector<uint32_t> Stamp;
-    uint32_t Counter = 0;
-  };
-  /// Move's checks for v to \a x, the mesh left as it is: safe on several threads at once, each
-  /// with its own \a scratch.
-  MoveTrial TryMove(int v, const Vec3& x, double cosMaxTurn, TrialScratch& scratch) const;
-  /// Makes a move TryMove allowed, as Move would have.
-  void ApplyMove(int v, const MoveTrial& trial);
-  /// Does a live triangle whose box meets v's star at \a p carry \a stamp in \a stamps (moved
-  /// since a trial was decided)?
-  bool StarMeetsStamped(int v, const Vec3& p, const std::vector<uint32_t>& stamps, uint32_t stamp);
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)

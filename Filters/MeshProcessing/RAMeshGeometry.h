@@ -280,23 +280,6 @@ public:
     return true;
   }
 
-  /// Query for readers on several threads at once: nothing in the grid changes, and each
-  /// caller brings its own \a stamp and \a counter.
-  template<typename F>
-  void Query(const Box& b, std::vector<uint32_t>& stamp, uint32_t& counter, F&& f) const
-  {
-    ++counter;
-    this->ForEachListed(b,
-      [&](int id)
-      {
-        if (stamp[id] != counter)
-        {
-          stamp[id] = counter;
-          f(id);
-        }
-      });
-  }
-
   /// Calls \a f(id) for every listing of a triangle in a cell that \a b overlaps (a triangle in
   /// several of them comes several times); for readers on several threads at once.
   template<typename F>

@@ -1,8 +1,5 @@
 #include "RAMeshImprovement.h"
 
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -195,21 +192,9 @@ public:
     }
   }
 
-  /// The mean of v's neighbours moved into v's tangent plane. Safe on several threads at once
-  /// (each with its own \a nb).
   Vec3 TangentialCentroid(int v, std::vector<int>& nb) const
   {
-    nb.clear();
-    for (int t : M.Star[v])
-    {
-      for (int u : M.T[t])
-      {
-        if (u != v && std::find(nb.begin(), nb.end(), u) == nb.end())
-        {
-          nb.push_back(u);
-        }
-      }
-    }
+    M.Neighbours(v, nb);
     Vec3 c;
     for (int u : nb)
     {
@@ -221,140 +206,16 @@ public:
     return M.X[v] + d - n * Dot(d, n);
   }
 
-  /// Tangential smoothing, Gauss-Seidel over colour classes. No two vertices of a class are
-  /// within two edges of each other (greedy colouring in vertex order), so their stars share no
-  /// vertex and every vertex a trial reads stays put while the class moves: the class's trial
-  /// moves are decided on both cores against the mesh as the earlier classes left it, then made
-  /// in vertex order. A trial whose star comes to meet a triangle another move of its class
-  /// changed (where the surface folds near itself) is decided again there (Move). The mesh is
-  /// the same whatever the number of threads.
   void Smooth()
   {
-    const double cosMaxTurn = std::cos(45.0 / Degrees);
-    const int nv = static_cast<int>(M.X.size());
-    std::vector<int> colour(nv, -1);
-    std::vector<std::vector<int>> classes;
-    std::vector<char> taken;
-    for (int v = 0; v < nv; ++v)
+    std::vector<int> nb;
+    for (size_t v = 0; v < M.X.size(); ++v)
     {
-      if (M.VertexDead[v] || M.Star[v].empty())
+      if (!M.VertexDead[v] && !M.Star[v].empty())
       {
-        continue;
-      }
-      taken.assign(classes.size() + 1, 0);
-      for (int t : M.Star[v])
-      {
-        for (int u : M.T[t])
-        {
-          for (int r : M.Star[u])
-          {
-            for (int w : M.T[r])
-            {
-              if (w != v && colour[w] >= 0)
-              {
-                taken[colour[w]] = 1;
-              }
-            }
-          }
-        }
-      }
-      const int c = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
-      if (c == static_cast<int>(classes.size()))
-      {
-        classes.emplace_back();
-      }
-      colour[v] = c;
-      classes[c].push_back(v);
-    }
-    struct Scratch
-    {
-      EditableMesh::TrialScratch Trial;
-      std::vector<int> Neighbours;
-    };
-    vtkSMPThreadLocal<Scratch> scratch;
-    std::vector<uint32_t> changed(M.T.size(), 0);
-    uint32_t stamp = 0;
-    std::vector<Vec3> targets;
-    std::vector<EditableMesh::MoveTrial> trials;
-    std::vector<Box> footprints;
-    for (const std::vector<int>& members : classes)
-    {
-      const vtkIdType n = static_cast<vtkIdType>(members.size());
-      targets.resize(n);
-      trials.resize(n);
-      footprints.resize(n);
-      vtkSMPTools::For(0,
-        n,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          Scratch& local = scratch.Local();
-          for (vtkIdType i = begin; i < end; ++i)
-          {
-            const int v = members[i];
-            targets[i] = TangentialCentroid(v, local.Neighbours);
-            trials[i] = M.TryMove(v, targets[i], cosMaxTurn, local.Trial);
-            // Where the move could reach: the star's boxes before and after it.
-            Box reach;
-            for (int t : M.Star[v])
-            {
-              for (int k = 0; k < 3; ++k)
-              {
-                reach.Add(M.X[M.T[t][k]]);
-              }
-            }
-            reach.Add(trials[i].P);
-            footprints[i] = reach;
-          }
-        });
-      // Moves of the class whose reaches overlap an earlier one's (a sweep along x): only they
-      // can meet a triangle another move changed. The rest are made as decided.
-      std::vector<int> order(n);
-      std::iota(order.begin(), order.end(), 0);
-      std::sort(order.begin(),
-        order.end(),
-        [&](int a, int b) { return footprints[a].Min.X < footprints[b].Min.X; });
-      std::vector<char> recheck(n, 0);
-      std::vector<int> active;
-      for (int i : order)
-      {
-        active.erase(std::remove_if(active.begin(),
-                       active.end(),
-                       [&](int a) { return footprints[a].Max.X < footprints[i].Min.X; }),
-          active.end());
-        for (int a : active)
-        {
-          if (footprints[a].Overlaps(footprints[i]))
-          {
-            recheck[std::max(a, i)] = 1;
-          }
-        }
-        active.push_back(i);
-      }
-      ++stamp;
-      if (changed.size() < M.T.size())
-      {
-        changed.resize(M.T.size(), 0);
-      }
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const int v = members[i];
-        bool moved = false;
-        if (recheck[i] && M.StarMeetsStamped(v, trials[i].P, changed, stamp))
-        {
-          moved = M.Move(v, targets[i], cosMaxTurn);
-        }
-        else if (trials[i].Ok)
-        {
-          M.ApplyMove(v, trials[i]);
-          moved = true;
-        }
-        if (moved)
-        {
-          for (int t : M.Star[v])
-          {
-            changed[t] = stamp;
-          }
-        }
+        M.Move(static_cast<int>(v),
+          TangentialCentroid(static_cast<int>(v), nb),
+          std::cos(45.0 / Degrees));
       }
     }
   }

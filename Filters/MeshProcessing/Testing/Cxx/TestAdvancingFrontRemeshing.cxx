@@ -78,8 +78,8 @@ TEST(AdvancingFrontRemeshing, RunsAgreeWhileSeedsGrowTogether)
 
 TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
 {
-  // The smoothing decides each colour class's moves on all threads, then makes them in vertex
-  // order: the mesh must not depend on how many threads decided.
+  // Two seeds' fronts grow on two threads and the virtual geometry's normals are computed on
+  // all of them: the mesh must not depend on how many there are.
   auto torus = ratest::Torus(10.0, 3.0, 60);
   Remeshed one;
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() { one = Remesh(torus, 0.8); });
