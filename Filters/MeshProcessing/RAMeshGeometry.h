@@ -285,31 +285,24 @@ public:
   template<typename F>
   void ForEachListed(const Box& b, F&& f) const
   {
-    int64_t lo[3], hi[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = static_cast<int64_t>(std::floor(b.Min[a] * this->Inverse));
-      hi[a] = static_cast<int64_t>(std::floor(b.Max[a] * this->Inverse));
-    }
-    for (int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (int64_t x = lo[0]; x <= hi[0]; ++x)
+    this->ForEachCell(b,
+      [&](uint64_t key)
+      {
+        auto it = this->Cells.find(key);
+        if (it != this->Cells.end())
         {
-          auto it = this->Cells.find(CellKey(x, y, z));
-          if (it == this->Cells.end())
-          {
-            continue;
-          }
           for (int id : it->second)
           {
             f(id);
           }
         }
+      });
   }
 
 private:
+  /// Calls \a f(key) for every cell \a b overlaps.
   template<typename F>
-  void Visit(const Box& b, bool create, F&& f)
+  void ForEachCell(const Box& b, F&& f) const
   {
     int64_t lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
@@ -318,27 +311,30 @@ private:
       hi[a] = static_cast<int64_t>(std::floor(b.Max[a] * this->Inverse));
     }
     for (int64_t z = lo[2]; z <= hi[2]; ++z)
-    {
       for (int64_t y = lo[1]; y <= hi[1]; ++y)
-      {
         for (int64_t x = lo[0]; x <= hi[0]; ++x)
         {
-          const uint64_t key = CellKey(x, y, z);
-          if (create)
-          {
-            f(this->Cells[key]);
-          }
-          else
-          {
-            auto it = this->Cells.find(key);
-            if (it != this->Cells.end())
-            {
-              f(it->second);
-            }
-          }
+          f(CellKey(x, y, z));
         }
-      }
-    }
+  }
+
+  template<typename F>
+  void Visit(const Box& b, bool create, F&& f)
+  {
+    this->ForEachCell(b,
+      [&](uint64_t key)
+      {
+        if (create)
+        {
+          f(this->Cells[key]);
+          return;
+        }
+        auto it = this->Cells.find(key);
+        if (it != this->Cells.end())
+        {
+          f(it->second);
+        }
+      });
   }
 
   double Inverse = 1;
