@@ -222,7 +222,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     --present "${work}/gallbladder-seg.nii.gz"
     -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ gallbladder --seed=-65,-210.8,364.3 -o "${work}/gallbladder-seg.nii.gz")
   ra_cli_test(BuildLiverFromCT
-    --json "[s['name'] for s in d['stages']] == ['segmentation', 'contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][0]['method'] == 'deformation' and 800 <= d['stages'][0]['volume_ml'] <= 1400 and d['stages'][4]['watertight'] and d['stages'][4]['self_intersections'] == 0"
+    --json "[s['name'] for s in d['stages']] == ['segmentation', 'contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][0]['method'] == 'deformation' and 800 <= d['stages'][0]['volume_ml'] <= 1400 and d['stages'][4]['watertight'] and d['stages'][4]['self_intersections'] == 0 and d['stages'][4]['min_angle'] >= 30 and d['stages'][4]['max_angle'] <= 120"
     --present "${work}/build-liver-ct/labels.nii.gz" --present "${work}/build-liver-ct/model.vtp"
     -- ${ra} build --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-185.3,391.3 --output "${work}/build-liver-ct")
   ra_cli_test(SegmentWrongTissueWarns

@@ -64,19 +64,15 @@ void EditableMesh::Reindex(int t)
     QueryStamp.resize(t + 1, 0);
     Replaced.resize(t + 1, 0);
   }
-  else
+  // Most edits move a triangle within the cells it was listed in: then only its box changes. A
+  // new or unindexed slot's box is empty, so its triangle is listed anew.
+  const Box moved = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+  if (!Grid.SameCells(Boxes[t], moved))
   {
-    // Most edits move a triangle within the cells it was listed in: only its box changes.
-    const Box moved = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
-    if (Grid.SameCells(Boxes[t], moved))
-    {
-      Boxes[t] = moved;
-      return;
-    }
     Grid.Remove(t, Boxes[t]);
+    Grid.Insert(t, moved);
   }
-  Boxes[t] = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
-  Grid.Insert(t, Boxes[t]);
+  Boxes[t] = moved;
 }
 
 int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,

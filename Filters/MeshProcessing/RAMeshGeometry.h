@@ -192,6 +192,8 @@ struct Box
     Min = { std::min(Min.X, p.X), std::min(Min.Y, p.Y), std::min(Min.Z, p.Z) };
     Max = { std::max(Max.X, p.X), std::max(Max.Y, p.Y), std::max(Max.Z, p.Z) };
   }
+  /// No point added: the box covers nothing.
+  bool Empty() const { return !(Min.X <= Max.X); }
   bool Overlaps(const Box& o) const
   {
     return Min.X <= o.Max.X && o.Min.X <= Max.X && Min.Y <= o.Max.Y && o.Min.Y <= Max.Y &&
@@ -269,6 +271,10 @@ public:
   /// stays listed where it was)?
   bool SameCells(const Box& a, const Box& b) const
   {
+    if (a.Empty() || b.Empty())
+    {
+      return a.Empty() && b.Empty();
+    }
     for (int k = 0; k < 3; ++k)
     {
       if (std::floor(a.Min[k] * this->Inverse) != std::floor(b.Min[k] * this->Inverse) ||
@@ -300,10 +306,14 @@ public:
   }
 
 private:
-  /// Calls \a f(key) for every cell \a b overlaps.
+  /// Calls \a f(key) for every cell \a b overlaps (none for an empty box).
   template<typename F>
   void ForEachCell(const Box& b, F&& f) const
   {
+    if (b.Empty())
+    {
+      return;
+    }
     int64_t lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {

@@ -11,25 +11,37 @@ namespace
 {
 constexpr double Degrees = 180.0 / M_PI;
 
-/// Smallest and largest angle of a triangle, degrees. The smallest lies opposite the shortest
-/// side and the largest opposite the longest (law of sines), and the cross product of any two
-/// sides is twice the area: two arctangents and one cross product instead of three of each. The
+/// A triangle's squared sides (side k opposite corner k) and its extreme corners: the smallest
+/// angle lies opposite the shortest side and the largest opposite the longest (law of sines), so
+/// the angle checks need only those two corners.
+struct Sides
+{
+  const Vec3* P[3];
+  double Squared[3];
+  int Shortest, Longest;
+  Sides(const Vec3& a, const Vec3& b, const Vec3& c)
+    : P{ &a, &b, &c }
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Squared[k] = Norm2(*P[(k + 2) % 3] - *P[(k + 1) % 3]);
+    }
+    Shortest = static_cast<int>(std::min_element(Squared, Squared + 3) - Squared);
+    Longest = static_cast<int>(std::max_element(Squared, Squared + 3) - Squared);
+  }
+  /// The dot product of the two sides leaving corner k.
+  double DotAt(int k) const { return Dot(*P[(k + 1) % 3] - *P[k], *P[(k + 2) % 3] - *P[k]); }
+};
+
+/// Smallest and largest angle of a triangle, degrees. The cross product of any two sides is
+/// twice the area: two arctangents and one cross product instead of three of each. The
 /// improvement scores every candidate move by this, so it is its hottest arithmetic.
 std::pair<double, double> AngleRange(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const Vec3* p[3] = { &a, &b, &c };
-  double side[3]; // side k is opposite corner k
-  for (int k = 0; k < 3; ++k)
-  {
-    side[k] = Norm2(*p[(k + 2) % 3] - *p[(k + 1) % 3]);
-  }
-  const int shortest = static_cast<int>(std::min_element(side, side + 3) - side);
-  const int longest = static_cast<int>(std::max_element(side, side + 3) - side);
+  const Sides s(a, b, c);
   const double area2 = Norm(Cross(b - a, c - a));
-  auto angleAt = [&](int k)
-  { return std::atan2(area2, Dot(*p[(k + 1) % 3] - *p[k], *p[(k + 2) % 3] - *p[k])); };
-  const double smallest = angleAt(shortest);
-  const double largest = longest == shortest ? smallest : angleAt(longest);
+  const double smallest = std::atan2(area2, s.DotAt(s.Shortest));
+  const double largest = s.Longest == s.Shortest ? smallest : std::atan2(area2, s.DotAt(s.Longest));
   return { Degrees * std::min(smallest, largest), Degrees * std::max(smallest, largest) };
 }
 
@@ -632,22 +644,13 @@ int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maxi
     {
       continue;
     }
-    const Vec3* p[3] = { &mesh.X[mesh.T[t][0]], &mesh.X[mesh.T[t][1]], &mesh.X[mesh.T[t][2]] };
-    double side[3]; // side k is opposite corner k
-    for (int k = 0; k < 3; ++k)
-    {
-      side[k] = Norm2(*p[(k + 2) % 3] - *p[(k + 1) % 3]);
-    }
+    const Vec3 &a = mesh.X[mesh.T[t][0]], &b = mesh.X[mesh.T[t][1]], &c = mesh.X[mesh.T[t][2]];
+    const Sides s(a, b, c);
     auto cosineAt = [&](int k)
-    {
-      const double lengths = std::sqrt(side[(k + 1) % 3] * side[(k + 2) % 3]);
-      return Dot(*p[(k + 1) % 3] - *p[k], *p[(k + 2) % 3] - *p[k]) / lengths;
-    };
-    const int shortest = static_cast<int>(std::min_element(side, side + 3) - side);
-    const int longest = static_cast<int>(std::max_element(side, side + 3) - side);
+    { return s.DotAt(k) / std::sqrt(s.Squared[(k + 1) % 3] * s.Squared[(k + 2) % 3]); };
     // A side of length zero leaves a corner without an angle: degenerate, so bad.
-    bad += side[shortest] == 0 || Norm2(Cross(*p[1] - *p[0], *p[2] - *p[0])) == 0 ||
-      cosineAt(shortest) > cosMinimum || cosineAt(longest) < cosMaximum;
+    bad += s.Squared[s.Shortest] == 0 || Norm2(Cross(b - a, c - a)) == 0 ||
+      cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
   }
   return bad;
 }

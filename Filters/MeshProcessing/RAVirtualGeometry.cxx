@@ -152,11 +152,9 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   // makes). Cells of two mean edges list a triangle about twice, not eight times, and a search
   // still finds the nearest triangle (a cell lists every triangle whose box meets it).
   this->Grid.Reset(2 * this->MeanEdge, nt);
-  this->Boxes.resize(nt);
   for (size_t f = 0; f < nt; ++f)
   {
-    this->Boxes[f] = TriangleBox({ P[T[f][0]], P[T[f][1]], P[T[f][2]] });
-    this->Grid.Insert(static_cast<int>(f), this->Boxes[f]);
+    this->Grid.Insert(static_cast<int>(f), TriangleBox({ P[T[f][0]], P[T[f][1]], P[T[f][2]] }));
   }
 }
 

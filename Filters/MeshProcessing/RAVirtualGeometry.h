@@ -89,7 +89,6 @@ private:
   mutable size_t BlockUsed = 0; ///< patches taken from the last block
   mutable std::mutex Building;
   TriangleGrid Grid; ///< read by searches on several threads at once
-  std::vector<Box> Boxes;
   double MeanEdge = 1;
 };
 }

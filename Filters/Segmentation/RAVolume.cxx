@@ -371,6 +371,29 @@ void ForNeighbours6(const Grid& g, int i, int j, int k, Visit&& visit)
   if (k + 1 < g.Dims[2])
     visit(i, j, k + 1);
 }
+
+/// Spreads a 6-connected region from the voxels on \a stack: \a take(i, j, k) marks a
+/// neighbour and says whether it joined (then it spreads too).
+template<class Take>
+void Flood6(const Grid& g, std::vector<Index3>& stack, Take&& take)
+{
+  while (!stack.empty())
+  {
+    const Index3 p = stack.back();
+    stack.pop_back();
+    ForNeighbours6(g,
+      p[0],
+      p[1],
+      p[2],
+      [&](int i, int j, int k)
+      {
+        if (take(i, j, k))
+        {
+          stack.push_back({ i, j, k });
+        }
+      });
+  }
+}
 } // namespace
 
 Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius)
@@ -422,23 +445,17 @@ Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius)
   }
   std::vector<Index3> stack{ start };
   out(start[0], start[1], start[2]) = 1;
-  while (!stack.empty())
-  {
-    const Index3 p = stack.back();
-    stack.pop_back();
-    ForNeighbours6(g,
-      p[0],
-      p[1],
-      p[2],
-      [&](int i, int j, int k)
+  Flood6(g,
+    stack,
+    [&](int i, int j, int k)
+    {
+      if (!mask(i, j, k) || out(i, j, k))
       {
-        if (mask(i, j, k) && !out(i, j, k))
-        {
-          out(i, j, k) = 1;
-          stack.push_back({ i, j, k });
-        }
-      });
-  }
+        return false;
+      }
+      out(i, j, k) = 1;
+      return true;
+    });
   return out;
 }
 
@@ -494,28 +511,22 @@ Mask LargestComponent(const Mask& mask)
           continue;
         }
         const auto current = static_cast<std::uint32_t>(sizes.size());
-        sizes.push_back(0);
+        sizes.push_back(1);
         label[g.Offset(i, j, k)] = current;
         stack.push_back({ i, j, k });
-        while (!stack.empty())
-        {
-          const Index3 p = stack.back();
-          stack.pop_back();
-          ++sizes[current];
-          ForNeighbours6(g,
-            p[0],
-            p[1],
-            p[2],
-            [&](int a, int b, int c)
+        Flood6(g,
+          stack,
+          [&](int a, int b, int c)
+          {
+            const std::size_t o = g.Offset(a, b, c);
+            if (!mask.V[o] || label[o])
             {
-              const std::size_t o = g.Offset(a, b, c);
-              if (mask.V[o] && !label[o])
-              {
-                label[o] = current;
-                stack.push_back({ a, b, c });
-              }
-            });
-        }
+              return false;
+            }
+            label[o] = current;
+            ++sizes[current];
+            return true;
+          });
       }
   Mask out(g, 0);
   const auto largest =
@@ -551,12 +562,17 @@ Mask FillHoles(const Mask& mask)
           seedOutside(i, j, k);
         }
       }
-  while (!stack.empty())
-  {
-    const Index3 p = stack.back();
-    stack.pop_back();
-    ForNeighbours6(g, p[0], p[1], p[2], seedOutside);
-  }
+  Flood6(g,
+    stack,
+    [&](int i, int j, int k)
+    {
+      if (mask(i, j, k) || outside(i, j, k))
+      {
+        return false;
+      }
+      outside(i, j, k) = 1;
+      return true;
+    });
   Mask out(g, 0);
   for (std::size_t n = 0; n < out.V.size(); ++n)
   {

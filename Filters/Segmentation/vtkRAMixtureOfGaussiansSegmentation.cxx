@@ -90,15 +90,11 @@ int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
   // grid of voxels up to sigma wide (block means of the CT, then smoothed: the blocks add at most
   // a twelfth of sigma squared to the blur) and refined to the CT's grid at the end. A 0.75 mm
   // CT and a 2 mm sigma give a quarter of the voxels.
-  const Grid fineGrid = [&]
+  Grid fineGrid = fullGrid; // of the outer box
+  for (int a = 0; a < 3; ++a)
   {
-    Grid f = fullGrid;
-    for (int a = 0; a < 3; ++a)
-    {
-      f.Dims[a] = outer.Hi[a] - outer.Lo[a] + 1;
-    }
-    return f;
-  }();
+    fineGrid.Dims[a] = outer.Hi[a] - outer.Lo[a] + 1;
+  }
   const std::array<int, 3> factors = CoarseningFactors(fineGrid, this->SmoothingSigma);
   const Scalar smoothed = Smooth(BlockMean(FromImage(ct, &outer), factors), this->SmoothingSigma);
   for (int a = 0; a < 3; ++a)
