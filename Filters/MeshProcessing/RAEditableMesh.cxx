@@ -1,5 +1,7 @@
 #include "RAEditableMesh.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <iterator>
 
@@ -27,12 +29,17 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
   }
   // The points are on the geometry already (re-projecting would move them: lifting from the
   // closest flat triangle is not idempotent); only find where they are.
-  for (size_t v = 0; v < nv; ++v)
-  {
-    const VirtualGeometry::Location at = Geometry.Locate(X[v], -1);
-    Hint[v] = at.Triangle;
-    Normal[v] = Geometry.FrameNormal(at);
-  }
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(nv),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        const VirtualGeometry::Location at = Geometry.Locate(X[v], -1);
+        Hint[v] = at.Triangle;
+        Normal[v] = Geometry.FrameNormal(at);
+      }
+    });
   Mark.assign(nv, 0);
   double edges = 0;
   for (const auto& t : T)
@@ -40,39 +47,36 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
     edges += Distance(X[t[0]], X[t[1]]) + Distance(X[t[1]], X[t[2]]) + Distance(X[t[2]], X[t[0]]);
   }
   Grid.Reset(T.empty() ? 1.0 : edges / (3.0 * T.size()), 2 * T.size());
-  Boxes.resize(T.size());
-  QueryStamp.assign(T.size(), 0);
-  Replaced.assign(T.size(), 0);
+  Slots.resize(T.size());
   for (size_t t = 0; t < T.size(); ++t)
   {
-    Boxes[t] = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
-    Grid.Insert(static_cast<int>(t), Boxes[t]);
+    Slots[t].Bounds = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
+    Grid.Insert(static_cast<int>(t), Slots[t].Bounds);
   }
 }
 
 void EditableMesh::Unindex(int t)
 {
-  Grid.Remove(t, Boxes[t]);
-  Boxes[t] = Box(); // covers no cell: a triangle born in this slot is listed anew
+  Grid.Remove(t, Slots[t].Bounds);
+  Slots[t].Bounds = Box(); // covers no cell: a triangle born in this slot is listed anew
 }
 
 void EditableMesh::Reindex(int t)
 {
-  if (static_cast<size_t>(t) >= Boxes.size())
+  if (static_cast<size_t>(t) >= Slots.size())
   {
-    Boxes.resize(t + 1);
-    QueryStamp.resize(t + 1, 0);
-    Replaced.resize(t + 1, 0);
+    Slots.resize(t + 1);
   }
   // Most edits move a triangle within the cells it was listed in: then only its box changes. A
   // new or unindexed slot's box is empty, so its triangle is listed anew.
   const Box moved = TriangleBox({ X[T[t][0]], X[T[t][1]], X[T[t][2]] });
-  if (!Grid.SameCells(Boxes[t], moved))
+  Box& bounds = Slots[t].Bounds;
+  if (!Grid.SameCells(bounds, moved))
   {
-    Grid.Remove(t, Boxes[t]);
+    Grid.Remove(t, bounds);
     Grid.Insert(t, moved);
   }
-  Boxes[t] = moved;
+  bounds = moved;
 }
 
 int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
@@ -83,24 +87,44 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   ++ReplacedStamp;
   for (int t : replaced)
   {
-    Replaced[t] = ReplacedStamp;
+    Slots[t].Replaced = ReplacedStamp;
+  }
+  // One search over the box of all the new triangles (a vertex star's box spans few more cells
+  // than one of its triangles'), each triangle met tested against the new ones it may touch.
+  std::vector<Box> boxes(ids.size());
+  Box all;
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    boxes[i] = TriangleBox(corners[i]);
+    all.Add(boxes[i].Min);
+    all.Add(boxes[i].Max);
   }
   int count = 0;
+  ++QueryCounter;
+  Grid.ForEachListed(all,
+    [&](int g)
+    {
+      Slot& slot = Slots[g];
+      if (count >= limit || slot.Queried == QueryCounter)
+      {
+        return;
+      }
+      slot.Queried = QueryCounter;
+      if (slot.Replaced == ReplacedStamp || !all.Overlaps(slot.Bounds))
+      {
+        return;
+      }
+      const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
+      for (size_t i = 0; i < ids.size() && count < limit; ++i)
+      {
+        if (boxes[i].Overlaps(slot.Bounds))
+        {
+          count += TrianglesIntersect(ids[i], corners[i], T[g], q);
+        }
+      }
+    });
   for (size_t i = 0; i < ids.size() && count < limit; ++i)
   {
-    const Box box = TriangleBox(corners[i]);
-    Grid.Query(box,
-      QueryStamp,
-      QueryCounter,
-      [&](int g)
-      {
-        if (count >= limit || Replaced[g] == ReplacedStamp || !box.Overlaps(Boxes[g]))
-        {
-          return;
-        }
-        const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
-        count += TrianglesIntersect(ids[i], corners[i], T[g], q);
-      });
     for (size_t j = i + 1; j < ids.size() && count < limit; ++j)
     {
       count += TrianglesIntersect(ids[i], corners[i], ids[j], corners[j]);
@@ -799,12 +823,18 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest, bool any)
   box.Add(x + Vec3{ radius, radius, radius });
   int best = -1;
   double bestDistance = radius * radius;
-  Grid.Query(box,
-    QueryStamp,
-    QueryCounter,
+  ++QueryCounter;
+  Grid.ForEachListed(box,
     [&](int t)
     {
-      if (any && best >= 0)
+      Slot& slot = Slots[t];
+      if ((any && best >= 0) || slot.Queried == QueryCounter)
+      {
+        return;
+      }
+      slot.Queried = QueryCounter;
+      // A triangle no nearer than its box cannot beat the best.
+      if (BoxDistance2(x, slot.Bounds) >= bestDistance)
       {
         return;
       }
@@ -831,9 +861,7 @@ void EditableMesh::CopyStateFrom(const EditableMesh& other)
   VertexDead = other.VertexDead;
   Star = other.Star;
   Grid = other.Grid;
-  Boxes = other.Boxes;
-  QueryStamp = other.QueryStamp;
-  Replaced = other.Replaced;
+  Slots = other.Slots;
   QueryCounter = other.QueryCounter;
   ReplacedStamp = other.ReplacedStamp;
   Mark = other.Mark;

@@ -140,8 +140,16 @@ private:
 
   const VirtualGeometry& Geometry;
   TriangleGrid Grid; ///< of the live triangles, for the self-intersection checks
-  std::vector<Box> Boxes;
-  std::vector<uint32_t> QueryStamp, Replaced;
+  /// What the clash and nearest-triangle searches read of each triangle they meet, kept
+  /// together: the grid lists triangles in no spatial order, so three arrays cost three cache
+  /// misses per candidate where one record costs one.
+  struct Slot
+  {
+    Box Bounds;
+    uint32_t Queried = 0;  ///< the search that last met it
+    uint32_t Replaced = 0; ///< the edit that last replaced it
+  };
+  std::vector<Slot> Slots;
   uint32_t QueryCounter = 0, ReplacedStamp = 0;
   mutable std::vector<uint32_t> Mark;
   mutable uint32_t Stamp = 0;

@@ -201,6 +201,15 @@ struct Box
   }
 };
 
+/// Squared distance from \a x to box \a b (0 inside it).
+inline double BoxDistance2(const Vec3& x, const Box& b)
+{
+  const double dx = std::max({ b.Min.X - x.X, 0.0, x.X - b.Max.X });
+  const double dy = std::max({ b.Min.Y - x.Y, 0.0, x.Y - b.Max.Y });
+  const double dz = std::max({ b.Min.Z - x.Z, 0.0, x.Z - b.Max.Z });
+  return dx * dx + dy * dy + dz * dz;
+}
+
 inline Box TriangleBox(const std::array<Vec3, 3>& p)
 {
   Box b;
