@@ -117,7 +117,12 @@ void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output)
 
 Scalar Smooth(const Scalar& image, double sigma)
 {
-  if (sigma <= 0)
+  return Smooth(image, { sigma, sigma, sigma });
+}
+
+Scalar Smooth(const Scalar& image, const std::array<double, 3>& sigmas)
+{
+  if (std::all_of(sigmas.begin(), sigmas.end(), [](double s) { return s <= 0; }))
   {
     return image;
   }
@@ -126,7 +131,8 @@ Scalar Smooth(const Scalar& image, double sigma)
   ItkFloat::Pointer current = ToItk<ItkFloat>(image);
   for (unsigned axis = 0; axis < 3; ++axis)
   {
-    if (image.G.Dims[axis] < 4 || image.G.Spacing[axis] > 3.0 * sigma)
+    const double sigma = sigmas[axis];
+    if (sigma <= 0 || image.G.Dims[axis] < 4 || image.G.Spacing[axis] > 3.0 * sigma)
     {
       continue;
     }
@@ -456,6 +462,34 @@ Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius)
       out(i, j, k) = 1;
       return true;
     });
+  return out;
+}
+
+Mask SmoothByOneVoxel(const Mask& mask)
+{
+  const Grid& g = mask.G;
+  const double widest = *std::max_element(g.Spacing.begin(), g.Spacing.end());
+  // The Gaussian reaches about three sigmas: a crop four voxels wider holds all it changes.
+  const Box box = Grown(BoundingBox(mask), 4 * widest, g);
+  if (box.Empty())
+  {
+    return mask;
+  }
+  const Mask part = Crop(mask, box);
+  Scalar values(part.G);
+  std::copy(part.V.begin(), part.V.end(), values.V.begin());
+  values = Smooth(values, { g.Spacing[0], g.Spacing[1], g.Spacing[2] });
+  Mask smoothed(part.G, 0);
+  for (std::size_t n = 0; n < values.V.size(); ++n)
+  {
+    smoothed.V[n] = values.V[n] >= 0.5f ? 1 : 0;
+  }
+  if (Count(smoothed) == 0)
+  {
+    return mask;
+  }
+  Mask out(g, 0);
+  Paste(smoothed, box, out);
   return out;
 }
 

@@ -79,6 +79,8 @@ void ToImage(const Mask& mask, vtkImageData* like, vtkImageData* output);
 
 /// Gaussian smoothing, sigma in mm (recursive filter, per axis); sigma <= 0 copies.
 Scalar Smooth(const Scalar& image, double sigma);
+/// The same with a sigma per axis (mm; an axis whose sigma is <= 0 is left alone).
+Scalar Smooth(const Scalar& image, const std::array<double, 3>& sigma);
 
 /// Integer factors per axis that coarsen \a g toward voxels of \a spacing mm without exceeding
 /// it (1 on axes already that coarse).
@@ -118,6 +120,12 @@ Mask ComponentAt(const Mask& mask, const Index3& seed, double searchRadius);
 /// Opening by the six-neighbourhood (one voxel along each axis): removes what is thinner than
 /// two voxels across, specks and one-voxel fingers, and keeps everything else as it was.
 Mask OpenByOneVoxel(const Mask& mask);
+
+/// \a mask smoothed by a Gaussian one voxel wide along each axis and kept where at least half
+/// in: evens out the steps that a slice-by-slice segmentation leaves from one slice to the next
+/// and the one-voxel jags of a voxel classification. Returns \a mask itself where smoothing
+/// would leave nothing (an organ a voxel or two across).
+Mask SmoothByOneVoxel(const Mask& mask);
 
 /// The largest 6-connected component of \a mask (empty when the mask is).
 Mask LargestComponent(const Mask& mask);

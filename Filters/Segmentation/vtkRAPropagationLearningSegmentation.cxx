@@ -535,6 +535,12 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   // half fills at its edge; edited slices stay as the user drew them.
   AddPartialVolumeBoundary(
     ct, result, static_cast<float>(this->LowerIntensity), static_cast<float>(this->UpperIntensity));
+  // Each slice was decided on its own: across slices its boundary steps by up to a voxel's
+  // jitter, which a Gaussian of one voxel evens out.
+  if (this->SmoothAcrossSlices)
+  {
+    result = SmoothByOneVoxel(result);
+  }
   for (const auto& edit : edited)
   {
     store(edit.first, edit.second);
@@ -565,6 +571,7 @@ void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "MaximumSamplesPerClass: " << this->MaximumSamplesPerClass << "\n";
   os << indent << "SVMC: " << this->SVMC << "\n";
   os << indent << "SVMGamma: " << this->SVMGamma << "\n";
+  os << indent << "SmoothAcrossSlices: " << this->SmoothAcrossSlices << "\n";
   os << indent << "FirstSlice: " << this->FirstSlice << "\n";
   os << indent << "LastSlice: " << this->LastSlice << "\n";
   os << indent << "ClassifiedSlices: " << this->ClassifiedSlices << "\n";

@@ -13,7 +13,8 @@
  * band outside the projection grown by it (the sampling zone), added to the previous slice's own
  * samples, and a new SVM is trained. The voxels of the grown projection are classified; an
  * opening, the parts that overlap the projection, a closing and hole filling give the slice's
- * region.
+ * region. The regions, with the voxels the organ half fills at their edge, are finally smoothed
+ * across slices (SmoothAcrossSlices).
  *
  * Stopping rule: propagation stops in a direction at the first slice whose region is smaller
  * than MinimumSliceArea (mm²) — the organ has ended — and that slice is left empty.
@@ -108,6 +109,16 @@ public:
   vtkGetMacro(SVMGamma, double);
   ///@}
 
+  ///@{
+  /// Smooth the label map by a Gaussian one voxel wide along each axis, kept where at least half
+  /// in (ra::seg::SmoothByOneVoxel), after propagation: each slice is decided on its own, so its
+  /// boundary jitters from slice to slice. Edited slices stay as drawn. Default on (on the
+  /// TotalSegmentator CT: liver Dice +0.005 to +0.007 from three seeds, gallbladder +0.02).
+  vtkSetMacro(SmoothAcrossSlices, bool);
+  vtkGetMacro(SmoothAcrossSlices, bool);
+  vtkBooleanMacro(SmoothAcrossSlices, bool);
+  ///@}
+
   /// Copies the intensity window and smoothing of \a preset.
   void SetPreset(vtkRAOrganPreset* preset);
 
@@ -140,6 +151,7 @@ protected:
   int MaximumSamplesPerClass = 400;
   double SVMC = 2;
   double SVMGamma = 0.5;
+  bool SmoothAcrossSlices = true;
 
   int FirstSlice = -1;
   int LastSlice = -1;

@@ -67,7 +67,9 @@ void Check(const Case& c)
 // stiffer deformation took the liver to 0.914-0.917, the liver preset's wall tilt (80 degrees)
 // its propagation to 0.884-0.904, with seeds agreeing at 0.95 (the bound keeps the 0.9
 // and a margin). Deformation targets at the halfway edge of the blurred step (not where the
-// profile leaves the organ's band) took the liver to 0.922, the 0.92.
+// profile leaves the organ's band) took the liver to 0.922, the 0.92. Smoothing the
+// propagation's label map across slices took its liver to 0.890-0.909 and its gallbladder to
+// 0.828 (bound 0.82).
 TEST(SegmentationData, LiverByDeformation)
 {
   Check({ "liver", "deformation", 0.92, 0.97 });
@@ -80,5 +82,5 @@ TEST(SegmentationData, LiverByPropagation)
 
 TEST(SegmentationData, GallbladderByPropagation)
 {
-  Check({ "gallbladder", "propagation", 0.8, 0.9 });
+  Check({ "gallbladder", "propagation", 0.82, 0.9 });
 }
