@@ -5,6 +5,7 @@ rapidanatomy_add_gtest(TestFiltersSegmentationData NEEDS_DATA
     VTK::CommonSystem)
 rapidanatomy_add_gtest(TestFiltersSegmentation
   SOURCES TestSegmentation.cxx TestPartialVolume.cxx TestCoarseGrid.cxx
+    TestMaskSmoothing.cxx
   LIBRARIES RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersPhantom
     RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::ImagingCore)
 # The partial-volume rule and the coarse grid are tested on the module's private kernel directly.
