@@ -851,6 +851,26 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest, bool any)
   return best;
 }
 
+bool EditableMesh::HasTriangleWithin(const Vec3& x, double radius) const
+{
+  Box box;
+  box.Add(x - Vec3{ radius, radius, radius });
+  box.Add(x + Vec3{ radius, radius, radius });
+  const double radius2 = radius * radius;
+  bool found = false;
+  Grid.ForEachListed(box,
+    [&](int t)
+    {
+      if (found || BoxDistance2(x, Slots[t].Bounds) >= radius2)
+      {
+        return;
+      }
+      double u, v, w;
+      found = ClosestPointOnTriangle(x, X[T[t][0]], X[T[t][1]], X[T[t][2]], u, v, w) < radius2;
+    });
+  return found;
+}
+
 void EditableMesh::CopyStateFrom(const EditableMesh& other)
 {
   X = other.X;

@@ -69,6 +69,9 @@ public:
   /// The live triangle nearest to \a x within \a radius (or -1), and its closest point; with
   /// \a any, the first one found within the radius.
   int Nearest(const Vec3& x, double radius, Vec3& closest, bool any = false);
+  /// Is a live triangle nearer than \a radius to \a x? Safe on several threads at once (it
+  /// writes nothing, so a triangle listed in several cells may be tested more than once).
+  bool HasTriangleWithin(const Vec3& x, double radius) const;
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
   /// kept to go back to).
   void CopyStateFrom(const EditableMesh& other);

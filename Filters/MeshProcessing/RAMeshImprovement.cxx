@@ -1,5 +1,7 @@
 #include "RAMeshImprovement.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -388,12 +390,25 @@ public:
   {
     std::vector<int> far;
     const double tolerance2 = O.Tolerance * O.Tolerance;
-    for (int i : candidates)
+    // Most vertices have the mesh within the tolerance: a search that small says so cheaply, for
+    // all of them at once on every core. A pull moves the mesh toward the input, so a vertex
+    // found near here is still near when its turn comes.
+    std::vector<char> near(candidates.size());
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(candidates.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType n = begin; n < end; ++n)
+        {
+          near[n] = M.HasTriangleWithin((*O.Input)[candidates[n]], O.Tolerance);
+        }
+      });
+    for (size_t n = 0; n < candidates.size(); ++n)
     {
+      const int i = candidates[n];
       const Vec3& r = (*O.Input)[i];
-      // Most vertices have the mesh within the tolerance: a search that small says so cheaply.
       Vec3 closest;
-      if (M.Nearest(r, O.Tolerance, closest, true) >= 0)
+      if (near[n] || M.Nearest(r, O.Tolerance, closest, true) >= 0)
       {
         continue;
       }

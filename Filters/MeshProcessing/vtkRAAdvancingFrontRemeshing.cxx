@@ -15,6 +15,7 @@
 #include "vtkSMPTools.h"
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <sstream>
 
@@ -169,16 +170,25 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
     // A front that met itself across a thin neck leaves what lies beyond uncovered (a frog
     // organ's protrusion, 6 mm long): every input vertex must have the mesh within two edges.
-    ra::Vec3 closest;
-    for (const ra::Vec3& x : mesh.Points)
-    {
-      // Almost every vertex has the mesh within half an edge: a small box answers first.
-      if (candidate->Nearest(x, 0.5 * h, closest, true) < 0 &&
-        candidate->Nearest(x, 2 * h, closest, true) < 0)
+    std::atomic<bool> uncovered{ false };
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(mesh.Points.size()),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        why = "the front closed with part of the surface left uncovered";
-        return;
-      }
+        for (vtkIdType i = begin; i < end && !uncovered; ++i)
+        {
+          // Almost every vertex has the mesh within half an edge: a small box answers first.
+          const ra::Vec3& x = mesh.Points[i];
+          if (!candidate->HasTriangleWithin(x, 0.5 * h) && !candidate->HasTriangleWithin(x, 2 * h))
+          {
+            uncovered = true;
+          }
+        }
+      });
+    if (uncovered)
+    {
+      why = "the front closed with part of the surface left uncovered";
+      return;
     }
     if (!editable || r < result)
     {
