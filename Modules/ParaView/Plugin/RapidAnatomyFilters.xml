@@ -191,6 +191,11 @@
         <DoubleRangeDomain name="range" min="1e-6" max="1e6" />
         <Documentation>The RBF kernel's gamma (features in units of the organ's spread).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothAcrossSlices" command="SetSmoothAcrossSlices"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Smooth the label map by a one-voxel Gaussian after propagation (each slice is decided on its own, so its boundary jitters from slice to slice); edited slices stay as drawn.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FirstSlice" command="GetFirstSlice" information_only="1">
         <SimpleIntInformationHelper />
         <Documentation>After an update: the first slice with organ.</Documentation>
