@@ -246,9 +246,16 @@ if (RAPIDANATOMY_HAVE_DATA)
   endif ()
   # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
   # than the model's edge length, where advancing fronts meet folded before.
-  ra_cli_test(BuildBowel
-    --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
-    -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/build-bowel")
+  # The clinicians' small bowel (up to 7 contours a slice) and stomach (a knife-edge rim where a
+  # contour stands out beyond both neighbours) within the angle bounds.
+  foreach (case IN ITEMS "Bowel;Bowel_sm_planCT;bowel" "Stomach;Stomach_duo_planCT;stomach")
+    list(GET case 0 name)
+    list(GET case 1 roi)
+    list(GET case 2 folder)
+    ra_cli_test(Build${name}
+      --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
+      -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi ${roi} --output "${work}/build-${folder}")
+  endforeach ()
   # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
   # organ, a breast case's lung, genus 4), the model is still closed, free of self-intersections
   # and of the reconstruction's topology, only less well shaped.

@@ -204,7 +204,19 @@ bool EditableMesh::Faces(const Vec3& a,
     return false;
   }
   const Vec3 surface = Normalized(Normal[ia] + Normal[ib] + Normal[ic]);
-  return Dot(n, surface) >= cosMaxTurn * nn;
+  if (Dot(n, surface) >= cosMaxTurn * nn)
+  {
+    return true;
+  }
+  // At a crease the smoothed normals at the corners split the difference between the sides:
+  // the input triangle under the centroid says which way the surface faces there. (Only tried
+  // where the first test fails, which away from creases is rare.)
+  const int hint = static_cast<size_t>(ia) < Hint.size() ? Hint[ia] : -1;
+  const VirtualGeometry::Location at = Geometry.Locate((a + b + c) / 3.0, hint);
+  const auto& f = Geometry.Triangles()[at.Triangle];
+  const auto& P = Geometry.Points();
+  const Vec3 flat = Normalized(AreaVector(P[f[0]], P[f[1]], P[f[2]]));
+  return Dot(n, flat) >= cosMaxTurn * nn;
 }
 
 bool EditableMesh::StarStaysValid(int v,

@@ -47,6 +47,10 @@ public:
   bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false);
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
+  /// The surface's normal is the virtual geometry's at the corners, or, where the triangle turns
+  /// too far from that, the input triangle's under its centroid: at a crease or a knife-edge
+  /// rim the smoothed normals point along the bisector, up to 90 degrees from either side, and
+  /// a triangle lying on one side faces the way the surface does there.
   bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)
     const;
   /// Removes v and fills its star's hole with triangles between its neighbours (ear clipping
