@@ -53,6 +53,7 @@ public:
   Improver(EditableMesh& mesh, const ImprovementOptions& o)
     : M(mesh)
     , O(o)
+    , Untangled(o.StartsClear)
   {
   }
 

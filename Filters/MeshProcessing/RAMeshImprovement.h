@@ -22,6 +22,9 @@ struct ImprovementOptions
   /// bounds. Null: no pulling.
   const std::vector<Vec3>* Input = nullptr;
   double Tolerance = 0; ///< mm
+  /// The mesh has no self-intersections to begin with (CountSelfIntersections found none, as an
+  /// advancing front that closed clean does): every edit keeps it so, and it is never scanned.
+  bool StartsClear = false;
 };
 
 struct ImprovementResult

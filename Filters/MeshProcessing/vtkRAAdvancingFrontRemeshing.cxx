@@ -167,6 +167,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   auto improve = [&](const Front& front)
   {
     auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
+    options.StartsClear = front.Crossings == 0;
     const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
     // A front that met itself across a thin neck leaves what lies beyond uncovered (a frog
     // organ's protrusion, 6 mm long): every input vertex must have the mesh within two edges.
@@ -219,6 +220,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     // Remeshing the input by local operations (each keeps a mesh clear) is kept if it does
     // better.
     options.Iterations = std::max(settings.ImprovementIterations, 8);
+    options.StartsClear = false; // the input may cut through itself
     auto local = std::make_unique<ra::EditableMesh>(geometry, mesh.Points, mesh.Triangles);
     const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
     std::ostringstream message;
