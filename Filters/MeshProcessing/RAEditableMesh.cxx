@@ -828,7 +828,7 @@ bool EditableMesh::RemoveVertex(int v, double cosMaxTurn, bool untangle, const A
   return true;
 }
 
-int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest, bool any)
+int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
 {
   Box box;
   box.Add(x - Vec3{ radius, radius, radius });
@@ -840,7 +840,7 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest, bool any)
     [&](int t)
     {
       Slot& slot = Slots[t];
-      if ((any && best >= 0) || slot.Queried == QueryCounter)
+      if (slot.Queried == QueryCounter)
       {
         return;
       }

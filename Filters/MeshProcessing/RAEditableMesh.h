@@ -70,9 +70,8 @@ public:
   /// the region has). Folds where fronts closed over each other, wider than one vertex's star,
   /// are undone this way; the fill's long edges are left to the refinement.
   bool RetriangulateRegion(const std::vector<int>& region, double cosMaxTurn, bool untangle);
-  /// The live triangle nearest to \a x within \a radius (or -1), and its closest point; with
-  /// \a any, the first one found within the radius.
-  int Nearest(const Vec3& x, double radius, Vec3& closest, bool any = false);
+  /// The live triangle nearest to \a x within \a radius (or -1), and its closest point.
+  int Nearest(const Vec3& x, double radius, Vec3& closest);
   /// Is a live triangle nearer than \a radius to \a x? Safe on several threads at once (it
   /// writes nothing, so a triangle listed in several cells may be tested more than once).
   bool HasTriangleWithin(const Vec3& x, double radius) const;

@@ -408,11 +408,11 @@ public:
     {
       const int i = candidates[n];
       const Vec3& r = (*O.Input)[i];
-      Vec3 closest;
-      if (near[n] || M.Nearest(r, O.Tolerance, closest, true) >= 0)
+      if (near[n] || M.HasTriangleWithin(r, O.Tolerance))
       {
         continue;
       }
+      Vec3 closest;
       const int t = M.Nearest(r, 2.0 * O.EdgeLength, closest);
       if (t < 0 || Norm2(closest - r) <= tolerance2)
       {
