@@ -274,10 +274,13 @@ if (RAPIDANATOMY_HAVE_DATA)
     --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4"
     -- ${ra} build --labels "${data}/frog-tissue/frogtissue.mhd" --label 1 --output "${work}/build-frog1")
   if (TETGEN)
-    add_test(NAME CLI.TetgenAcceptsBowel
-      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-bowel/model.vtp"
-        "${work}/tetgen-bowel")
-    set_tests_properties(CLI.TetgenAcceptsBowel PROPERTIES DEPENDS CLI.BuildBowel LABELS cli)
+    foreach (name IN ITEMS Bowel Stomach)
+      string(TOLOWER "${name}" folder)
+      add_test(NAME CLI.TetgenAccepts${name}
+        COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-${folder}/model.vtp"
+          "${work}/tetgen-${folder}")
+      set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
+    endforeach ()
   endif ()
   ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
     -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
