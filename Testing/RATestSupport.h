@@ -148,6 +148,31 @@ inline double Dice(size_t both, size_t a, size_t b)
 {
   return a + b == 0 ? 1.0 : 2.0 * both / static_cast<double>(a + b);
 }
+
+/// Asserts that two triangle meshes are the same to the bit: points in order, triangles in order.
+inline void ExpectSameMesh(vtkPolyData* a, vtkPolyData* b)
+{
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  ASSERT_EQ(a->GetNumberOfPolys(), b->GetNumberOfPolys());
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+  vtkNew<vtkIdList> p, q;
+  for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
+  {
+    a->GetCellPoints(c, p);
+    b->GetCellPoints(c, q);
+    ASSERT_EQ(p->GetNumberOfIds(), q->GetNumberOfIds()) << "cell " << c;
+    for (vtkIdType k = 0; k < p->GetNumberOfIds(); ++k)
+    {
+      ASSERT_EQ(p->GetId(k), q->GetId(k)) << "cell " << c;
+    }
+  }
+}
 }
 
 #endif

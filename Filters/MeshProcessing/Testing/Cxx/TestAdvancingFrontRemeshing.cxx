@@ -65,15 +65,7 @@ TEST(AdvancingFrontRemeshing, RunsAgreeWhileSeedsGrowTogether)
   // built patches would show as two runs that disagree. The same input must give the same mesh.
   auto torus = ratest::Torus(10.0, 3.0, 60);
   const Remeshed a = Remesh(torus, 0.8), b = Remesh(torus, 0.8);
-  ASSERT_EQ(a.Output->GetNumberOfPoints(), b.Output->GetNumberOfPoints());
-  ASSERT_EQ(a.Output->GetNumberOfPolys(), b.Output->GetNumberOfPolys());
-  for (vtkIdType i = 0; i < a.Output->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a.Output->GetPoint(i, p);
-    b.Output->GetPoint(i, q);
-    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
-  }
+  ratest::ExpectSameMesh(a.Output, b.Output);
 }
 
 TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
@@ -85,15 +77,7 @@ TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() { one = Remesh(torus, 0.8); });
   const Remeshed two = Remesh(torus, 0.8);
   ASSERT_GT(one.Output->GetNumberOfPolys(), 0);
-  ASSERT_EQ(one.Output->GetNumberOfPoints(), two.Output->GetNumberOfPoints());
-  ASSERT_EQ(one.Output->GetNumberOfPolys(), two.Output->GetNumberOfPolys());
-  for (vtkIdType i = 0; i < one.Output->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    one.Output->GetPoint(i, p);
-    two.Output->GetPoint(i, q);
-    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
-  }
+  ratest::ExpectSameMesh(one.Output, two.Output);
 }
 
 TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)

@@ -94,23 +94,5 @@ TEST(PlanarContoursToSurfaceData, SameInputSameMeshVertexForVertex)
   auto first = ratest::Reconstruct(contours);
   std::vector<char> noise(1 << 20, 1); // shift later allocations
   auto second = ratest::Reconstruct(contours);
-  ASSERT_EQ(first.Surface->GetNumberOfPoints(), second.Surface->GetNumberOfPoints());
-  ASSERT_EQ(first.Surface->GetNumberOfPolys(), second.Surface->GetNumberOfPolys());
-  for (vtkIdType i = 0; i < first.Surface->GetNumberOfPoints(); ++i)
-  {
-    double a[3], b[3];
-    first.Surface->GetPoint(i, a);
-    second.Surface->GetPoint(i, b);
-    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << i;
-  }
-  vtkNew<vtkIdList> p, q;
-  for (vtkIdType c = 0; c < first.Surface->GetNumberOfCells(); ++c)
-  {
-    first.Surface->GetCellPoints(c, p);
-    second.Surface->GetCellPoints(c, q);
-    for (int k = 0; k < 3; ++k)
-    {
-      ASSERT_EQ(p->GetId(k), q->GetId(k)) << "triangle " << c;
-    }
-  }
+  ratest::ExpectSameMesh(first.Surface, second.Surface);
 }
