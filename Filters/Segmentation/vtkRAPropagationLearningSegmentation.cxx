@@ -389,24 +389,9 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     cv::Mat inside = (intensity >= this->LowerIntensity) & (intensity <= this->UpperIntensity);
     return inside / 255;
   };
-  auto classify = [&](const cv::Mat& features, const SampleSet& training, const cv::Mat& zone)
+  auto predict = [](const cv::ml::SVM& svm, const cv::Mat& features, const cv::Mat& zone)
   {
     cv::Mat out = cv::Mat::zeros(zone.size(), CV_8U);
-    const int positives =
-      static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
-    if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
-    {
-      return out;
-    }
-    auto svm = cv::ml::SVM::create();
-    svm->setType(cv::ml::SVM::C_SVC);
-    svm->setKernel(cv::ml::SVM::RBF);
-    svm->setC(this->SVMC);
-    svm->setGamma(this->SVMGamma);
-    svm->setTermCriteria(
-      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
-    svm->train(cv::ml::TrainData::create(
-      training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
     std::vector<cv::Point> where;
     cv::findNonZero(zone, where);
     if (where.empty())
@@ -421,10 +406,70 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
         rows.ptr<float>(static_cast<int>(n)));
     }
     cv::Mat predicted;
-    svm->predict(rows, predicted);
+    svm.predict(rows, predicted);
     for (std::size_t n = 0; n < where.size(); ++n)
     {
       out.at<std::uint8_t>(where[n]) = predicted.at<float>(static_cast<int>(n)) > 0.5f ? 1 : 0;
+    }
+    return out;
+  };
+  // The seed slice's classifier: the organ as the start showed it, before any drift.
+  cv::Ptr<cv::ml::SVM> seedModel;
+  auto classify = [&](const cv::Mat& features, const SampleSet& training, const cv::Mat& zone)
+  {
+    const int positives =
+      static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
+    if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
+    {
+      return cv::Mat(cv::Mat::zeros(zone.size(), CV_8U));
+    }
+    auto svm = cv::ml::SVM::create();
+    svm->setType(cv::ml::SVM::C_SVC);
+    svm->setKernel(cv::ml::SVM::RBF);
+    svm->setC(this->SVMC);
+    svm->setGamma(this->SVMGamma);
+    svm->setTermCriteria(
+      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
+    svm->train(cv::ml::TrainData::create(
+      training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
+    if (!seedModel)
+    {
+      seedModel = svm;
+    }
+    return predict(*svm, features, zone);
+  };
+  // Drops the parts of a slice's region that the seed slice's classifier mostly calls
+  // background: propagation has drifted there into a neighbour that looks like the organ's edge
+  // (a wall muscle, a vessel leaving it), which each slice's own classifier, trained on the
+  // slice before, has learnt to accept.
+  auto agreeingWithSeed = [&](const cv::Mat& region, const cv::Mat& features)
+  {
+    if (!seedModel || this->MinimumSeedAgreement <= 0 || cv::countNonZero(region) == 0)
+    {
+      return region;
+    }
+    const cv::Mat accepted = predict(*seedModel, features, region);
+    cv::Mat labels;
+    const int parts = cv::connectedComponents(region, labels, 8, CV_32S);
+    std::vector<int> size(parts, 0), agreeing(parts, 0);
+    for (int j = 0; j < region.rows; ++j)
+    {
+      for (int i = 0; i < region.cols; ++i)
+      {
+        const int l = labels.at<int>(j, i);
+        ++size[l];
+        agreeing[l] += accepted.at<std::uint8_t>(j, i);
+      }
+    }
+    cv::Mat out = cv::Mat::zeros(region.size(), CV_8U);
+    for (int j = 0; j < region.rows; ++j)
+    {
+      for (int i = 0; i < region.cols; ++i)
+      {
+        const int l = labels.at<int>(j, i);
+        out.at<std::uint8_t>(j, i) =
+          l > 0 && agreeing[l] >= this->MinimumSeedAgreement * size[l] ? 1 : 0;
+      }
     }
     return out;
   };
@@ -446,14 +491,18 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     return region;
   };
 
-  // The seed slice: trained on the start's region and a band around it.
+  // The seed slice: trained on the start's region and a band around it. The start may miss the
+  // organ's rim where it is darker (on the TotalSegmentator CT the liver's posterior part, 15 to
+  // 25 HU below the rest): negatives are taken beyond a gap as wide as the boundary may shift
+  // between slices (at most a pixel and a band), and the gap is classified, not assumed outside.
   cv::Mat features0 = SliceFeatures(smoothed, k0, mean, spread);
   cv::Mat seedRegion = region0;
   if (!edited.count(k0))
   {
+    const double gap = std::max(pixel, std::min(shift, pixel + band));
     const cv::Mat inner = Shrink(region0, pixel, g);
-    const cv::Mat grown = Grow(region0, pixel, g);
-    const cv::Mat ring = Grow(region0, pixel + band, g) & ~grown;
+    const cv::Mat grown = Grow(region0, gap, g);
+    const cv::Mat ring = Grow(region0, gap + band, g) & ~grown;
     SampleSet training =
       SamplesOf(features0, cv::countNonZero(inner) >= 10 ? inner : region0, ring, limit);
     cv::Mat classified = classify(features0, training, grown) & windowed(k0);
@@ -494,9 +543,10 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
         const cv::Mat inner = Shrink(previous, shift, g);
         const cv::Mat ring = Grow(previous, shift + band, g) & ~grown;
         // This slice's samples (the projection's likely inside and outside) and the previous
-        // slice's, whose labels are its result.
+        // slice's, whose labels are its result. The previous slice's negatives lie as far out as
+        // this slice's: right at its boundary they would teach its errors to every slice after.
         SampleSet training = SamplesOf(features, inner, ring, limit / 2);
-        const cv::Mat previousRing = Grow(previous, pixel + band, g) & ~Grow(previous, pixel, g);
+        const cv::Mat previousRing = Grow(previous, shift + band, g) & ~Grow(previous, shift, g);
         SampleSet earlier = SamplesOf(previousFeatures, previous, previousRing, limit / 2);
         if (!earlier.Samples.empty())
         {
@@ -504,7 +554,8 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
           training.Labels.insert(
             training.Labels.end(), earlier.Labels.begin(), earlier.Labels.end());
         }
-        region = cleanUp(classify(features, training, grown) & windowed(k), previous);
+        region = agreeingWithSeed(
+          cleanUp(classify(features, training, grown) & windowed(k), previous), features);
         ++this->ClassifiedSlices;
       }
       if (cv::countNonZero(region) * pixelArea < this->MinimumSliceArea)
@@ -572,6 +623,7 @@ void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "SVMC: " << this->SVMC << "\n";
   os << indent << "SVMGamma: " << this->SVMGamma << "\n";
   os << indent << "SmoothAcrossSlices: " << this->SmoothAcrossSlices << "\n";
+  os << indent << "MinimumSeedAgreement: " << this->MinimumSeedAgreement << "\n";
   os << indent << "FirstSlice: " << this->FirstSlice << "\n";
   os << indent << "LastSlice: " << this->LastSlice << "\n";
   os << indent << "ClassifiedSlices: " << this->ClassifiedSlices << "\n";

@@ -191,6 +191,11 @@
         <DoubleRangeDomain name="range" min="1e-6" max="1e6" />
         <Documentation>The RBF kernel's gamma (features in units of the organ's spread).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSeedAgreement" command="SetMinimumSeedAgreement"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>A part of a slice's region is kept only if the seed slice's SVM takes at least this fraction of it for organ (stops drift into a neighbour that looks like the organ's edge); 0 keeps every part.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SmoothAcrossSlices" command="SetSmoothAcrossSlices"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />

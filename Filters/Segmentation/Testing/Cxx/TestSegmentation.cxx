@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace
 {
 struct Phantom
@@ -183,6 +185,69 @@ TEST(Segmentation, DeformationFindsTheEdgeOfABlurredStep)
   std::cout << "ball: Dice " << dice << ", mean radius " << mean << " mm (true " << radius << ")\n";
   EXPECT_NEAR(mean, radius, 0.5);
   EXPECT_GE(dice, 0.97);
+}
+
+// A ball of organ-like tissue (50 HU) in fat, touched along its side by a tube of muscle-like
+// tissue (30 HU) that runs through the whole volume, in noise of 12 HU. Each slice's classifier
+// learns from the slice before, so once the ball ends, the tube, joined to the ball's last
+// slices, passes for organ: without the seed slice's model propagation ran down the tube to both
+// ends of the volume. The seed slice's model, trained where the tube is muscle beside organ,
+// stops it at the ball's poles.
+TEST(Segmentation, PropagationDoesNotDriftIntoATouchingTube)
+{
+  const int n[3] = { 80, 80, 60 };
+  const double spacing = 3, radius = 15, tubeRadius = 4;
+  vtkNew<vtkImageData> ct, ball;
+  for (vtkImageData* image : { ct.GetPointer(), ball.GetPointer() })
+  {
+    image->SetDimensions(n[0], n[1], n[2]);
+    image->SetSpacing(spacing, spacing, spacing);
+  }
+  ct->AllocateScalars(VTK_SHORT, 1);
+  ball->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  std::mt19937 random(1);
+  std::normal_distribution<double> noise(0, 12);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+      {
+        const bool inBall =
+          std::pow(i - 40, 2) + std::pow(j - 40, 2) + std::pow(k - 30, 2) <= radius * radius;
+        const bool inTube = std::pow(i - 57, 2) + std::pow(j - 40, 2) <= tubeRadius * tubeRadius;
+        const double value = j < 5 ? -1000 : inBall ? 50 : inTube ? 30 : -100;
+        ct->SetScalarComponentFromDouble(i, j, k, 0, value + noise(random));
+        ball->SetScalarComponentFromDouble(i, j, k, 0, inBall ? 1 : 0);
+      }
+  const double seed[3] = { 40 * spacing, 40 * spacing, 30 * spacing };
+  vtkNew<vtkRAOrganPreset> preset;
+  preset->Load("liver");
+  vtkNew<vtkRAMixtureOfGaussiansSegmentation> start;
+  start->SetInputData(ct);
+  start->SetPreset(preset);
+  start->SetSeedPoint(seed);
+  for (double agreement : { 0.5, 0.0 })
+  {
+    vtkNew<vtkRAPropagationLearningSegmentation> propagation;
+    propagation->SetInputData(ct);
+    propagation->SetInitialSegmentationConnection(start->GetOutputPort());
+    propagation->SetPreset(preset);
+    propagation->SetSeedPoint(seed);
+    propagation->SetMinimumSeedAgreement(agreement);
+    propagation->Update();
+    const double dice = ratest::Dice(propagation->GetOutput(), ball);
+    std::cout << "seed agreement " << agreement << ": slices " << propagation->GetFirstSlice()
+              << "-" << propagation->GetLastSlice() << " (ball 15-45), Dice " << dice << "\n";
+    if (agreement > 0)
+    {
+      EXPECT_GE(propagation->GetFirstSlice(), 12);
+      EXPECT_LE(propagation->GetLastSlice(), 48);
+      EXPECT_GE(dice, 0.93);
+    }
+    else // the drift the check stops, so the case tests it
+    {
+      EXPECT_TRUE(propagation->GetFirstSlice() < 12 || propagation->GetLastSlice() > 48);
+    }
+  }
 }
 
 TEST(Segmentation, EditedSliceIsKeptAndPropagated)
