@@ -73,25 +73,20 @@ bool Cross2D(const double* p, const double* q, const double* r, const double* s)
 class Front
 {
 public:
-  Front(const VirtualGeometry& geometry, double h, int seedChoice)
+  Front(const VirtualGeometry& geometry, const SizingField& sizing, int seedChoice)
     : SeedChoice(seedChoice)
     , Geometry(geometry)
-    , H(h)
-    , Grid(h)
+    , Sizing(sizing)
+    , H(sizing.Maximum())
+    , Grid(sizing.Maximum())
   {
-    MeshGrid.Reset(h, 1024);
+    MeshGrid.Reset(sizing.Maximum(), 1024);
   }
 
   bool Run(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles, std::string& why)
   {
     // Expected size, for a guard against endless loops.
-    double area = 0;
-    for (const auto& t : Geometry.Triangles())
-    {
-      area += 0.5 *
-        Norm(AreaVector(Geometry.Points()[t[0]], Geometry.Points()[t[1]], Geometry.Points()[t[2]]));
-    }
-    const double expected = area / (std::sqrt(3.0) / 4.0 * H * H);
+    const double expected = Sizing.ExpectedTriangles(Geometry);
     // A front that completes takes under twice as many steps as the expected triangle count
     // (1.4-1.9 on the eight cases measured: liver, bowel, stomach, the pancreas case's left lung,
     // the breast case's body and left lung, frog organs 1 and 10); one not done after four times
@@ -215,6 +210,7 @@ private:
     X.push_back(p);
     N.push_back(n);
     Hint.push_back(hint);
+    Size.push_back(Sizing.At(hint));
     Out.emplace_back();
     In.emplace_back();
     OnFront.push_back(0);
@@ -277,7 +273,7 @@ private:
       const double a = 2 * M_PI * k / 3.0;
       Vec3 p, n;
       const auto at = Geometry.Project(
-        p0 + (t1 * std::cos(a) + t2 * std::sin(a)) * (H / std::sqrt(3.0)), h0, p, n);
+        p0 + (t1 * std::cos(a) + t2 * std::sin(a)) * (Sizing.At(at0) / std::sqrt(3.0)), h0, p, n);
       ids[k] = NewVertex(p, Geometry.FrameNormal(at), at.Triangle);
     }
     this->AddTriangle(ids[0], ids[1], ids[2]);
@@ -583,7 +579,7 @@ private:
     f.U = Normalized(Cross(f.Nrm, f.V));
     Attempts = Edges[e].Attempts;
     const double shrink = std::pow(0.8, Attempts % Relaxed);
-    const double rho = std::clamp(H * shrink, 0.55 * L, 2.0 * L);
+    const double rho = std::clamp(0.5 * (Size[a] + Size[b]) * shrink, 0.55 * L, 2.0 * L);
     const double reach = std::max(rho, L);
 
     // Candidates: the neighbouring front vertices when the front turns sharply, then front
@@ -655,10 +651,12 @@ private:
 
   int SeedChoice;
   const VirtualGeometry& Geometry;
-  double H;
+  const SizingField& Sizing;
+  double H; ///< the largest edge length asked
   PointGrid Grid;
   std::vector<Vec3> X, N;
   std::vector<int> Hint;
+  std::vector<double> Size; ///< the edge length asked at each vertex
   std::vector<std::array<int, 3>> T;
   std::vector<FrontEdge> Edges;
   std::unordered_map<uint64_t, int> EdgeOf;
@@ -676,13 +674,13 @@ private:
 }
 
 bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
-  double edgeLength,
+  const SizingField& sizing,
   int seedChoice,
   std::vector<Vec3>& points,
   std::vector<std::array<int, 3>>& triangles,
   std::string& why)
 {
-  Front front(geometry, edgeLength, seedChoice);
+  Front front(geometry, sizing, seedChoice);
   // The front's decisions (which side is free, what is the same sheet) use normals at the scale
   // of the new triangles.
   return front.Run(points, triangles, why);

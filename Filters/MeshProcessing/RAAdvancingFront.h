@@ -2,6 +2,7 @@
 #ifndef RAAdvancingFront_h
 #define RAAdvancingFront_h
 
+#include "RASizingField.h"
 #include "RAVirtualGeometry.h"
 
 #include <array>
@@ -10,12 +11,12 @@
 
 namespace ra
 {
-/// Covers the surface of \a geometry with triangles of edge length about \a edgeLength, grown from
+/// Covers the surface of \a geometry with triangles of the edge lengths \a sizing asks, grown from
 /// a seed triangle in each connected part (\a seedChoice picks where: 0, 1, 2... spread over the
 /// part). Returns false (with the reason in \a why) when the front gets stuck; the partial mesh is
 /// then left in \a points / \a triangles.
 bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
-  double edgeLength,
+  const SizingField& sizing,
   int seedChoice,
   std::vector<Vec3>& points,
   std::vector<std::array<int, 3>>& triangles,

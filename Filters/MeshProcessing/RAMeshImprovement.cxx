@@ -118,21 +118,28 @@ public:
     }
   }
 
+  /// The edge length asked for edge ab.
+  double Size(int a, int b) const
+  {
+    return O.Sizing ? 0.5 * (O.Sizing->At(M.Hint[a]) + O.Sizing->At(M.Hint[b])) : O.EdgeLength;
+  }
+
   void SplitLong()
   {
-    const double hi2 = std::pow(4.0 / 3.0 * O.EdgeLength, 2);
+    auto tooLong = [&](int a, int b)
+    { return Norm2(M.X[a] - M.X[b]) > std::pow(4.0 / 3.0 * Size(a, b), 2); };
     std::vector<std::pair<int, int>> edges;
     ForEachEdge(
       [&](int a, int b)
       {
-        if (Norm2(M.X[a] - M.X[b]) > hi2)
+        if (tooLong(a, b))
         {
           edges.push_back({ a, b });
         }
       });
     for (const auto& e : edges)
     {
-      if (Norm2(M.X[e.first] - M.X[e.second]) > hi2)
+      if (tooLong(e.first, e.second))
       {
         M.Split(e.first, e.second);
       }
@@ -141,12 +148,13 @@ public:
 
   void CollapseShort()
   {
-    const double lo2 = std::pow(0.8 * O.EdgeLength, 2), hi2 = std::pow(4.0 / 3.0 * O.EdgeLength, 2);
+    auto tooShort = [&](int a, int b)
+    { return Norm2(M.X[a] - M.X[b]) < std::pow(0.8 * Size(a, b), 2); };
     std::vector<std::pair<int, int>> edges;
     ForEachEdge(
       [&](int a, int b)
       {
-        if (Norm2(M.X[a] - M.X[b]) < lo2)
+        if (tooShort(a, b))
         {
           edges.push_back({ a, b });
         }
@@ -155,7 +163,7 @@ public:
     for (const auto& e : edges)
     {
       const int a = e.first, b = e.second;
-      if (M.VertexDead[a] || M.VertexDead[b] || Norm2(M.X[a] - M.X[b]) >= lo2)
+      if (M.VertexDead[a] || M.VertexDead[b] || !tooShort(a, b))
       {
         continue;
       }
@@ -166,7 +174,7 @@ public:
         M.Neighbours(v, nb);
         for (int u : nb)
         {
-          tooLong = tooLong || Norm2(M.X[u] - mid) > hi2;
+          tooLong = tooLong || Norm2(M.X[u] - mid) > std::pow(4.0 / 3.0 * Size(u, v), 2);
         }
       }
       if (!tooLong)

@@ -5,6 +5,7 @@
 #define RAMeshImprovement_h
 
 #include "RAEditableMesh.h"
+#include "RASizingField.h"
 
 #include <tuple>
 
@@ -13,6 +14,8 @@ namespace ra
 struct ImprovementOptions
 {
   double EdgeLength = 1;
+  /// Graded edge lengths (EdgeLength their largest); null: EdgeLength everywhere.
+  const SizingField* Sizing = nullptr;
   double MinimumAngle = 30; ///< degrees
   double MaximumAngle = 120;
   int Iterations = 6; ///< rounds of split / collapse / flip / smooth

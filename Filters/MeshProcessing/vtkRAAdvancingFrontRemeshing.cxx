@@ -4,12 +4,14 @@
 #include "RAEditableMesh.h"
 #include "RAIndexedMesh.h"
 #include "RAMeshImprovement.h"
+#include "RASizingField.h"
 #include "RAVirtualGeometry.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -29,7 +31,14 @@ struct PartSettings
   double EdgeLength;
   double MinimumAngle, MaximumAngle;
   int ImprovementIterations;
+  bool Graded;
+  double MaximumEdgeTurn; ///< radians
+  double MinimumEdgeLength;
 };
+
+/// A graded edge length may grow by this much per mm along the surface: slow enough that the
+/// triangles between a small edge and a large one can all be well shaped.
+constexpr double SizeGradation = 0.3;
 
 /// What remeshing one closed part gave.
 struct PartRemesh
@@ -40,7 +49,8 @@ struct PartRemesh
   bool FrontCompleted = false;
   int Attempts = 0;
   vtkIdType FrontTriangles = 0, FrontCrossings = 0;
-  std::string Fallback; ///< why local operations replaced the front, if they did
+  std::string Fallback;       ///< why local operations replaced the front, if they did
+  bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -52,6 +62,30 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
     area += 0.5 * ra::Norm(ra::AreaVector(points[t[0]], points[t[1]], points[t[2]]));
   }
   return area;
+}
+
+/// RemeshPart with graded edges where they do as well as uniform ones would: a part whose graded
+/// fronts fail, or whose graded mesh keeps triangles outside the bounds, is remeshed with
+/// uniform edges too and the better mesh kept (on the clinicians' stomach the graded fronts
+/// closed over a knife-edge rim into non-manifold vertices, where uniform ones close clean).
+PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
+PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh, const PartSettings& settings, bool local)
+{
+  if (!settings.Graded)
+  {
+    return RemeshPart(mesh, settings, local);
+  }
+  PartRemesh graded = RemeshPart(mesh, settings, false);
+  const bool gradedMeshed = graded.Fallback.empty();
+  if (gradedMeshed && graded.Result.BadTriangles == 0 && graded.Result.Intersections == 0)
+  {
+    return graded;
+  }
+  PartSettings uniform = settings;
+  uniform.Graded = false;
+  PartRemesh other = RemeshPart(mesh, uniform, local);
+  other.GaveUpGrading = true;
+  return gradedMeshed && !(other.Result < graded.Result) ? graded : other;
 }
 
 /// Fronts from up to four seeds, their improvement, and (with \a local) the fall-back to local
@@ -68,6 +102,12 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   ra::RefineLongEdges(mesh, h);
   ra::VirtualGeometry geometry;
   geometry.Build(mesh.Points, mesh.Triangles, h);
+  ra::SizingField sizing(h);
+  if (settings.Graded)
+  {
+    sizing.GradeByCurvature(
+      geometry, settings.MaximumEdgeTurn, settings.MinimumEdgeLength, SizeGradation);
+  }
 
   // Where the fronts meet depends on where they start: a front that had to force its last holes
   // shut is tried again from other seeds, and the first clean one wins. Fronts that closed but
@@ -84,8 +124,8 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   // A front from one seed, checked; false with the reason when it does not qualify.
   auto grow = [&](int seed, Front& front, std::string& reason)
   {
-    bool ok =
-      ra::AdvancingFrontTriangulation(geometry, h, seed, front.Points, front.Triangles, reason);
+    bool ok = ra::AdvancingFrontTriangulation(
+      geometry, sizing, seed, front.Points, front.Triangles, reason);
     if (ok)
     {
       reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
@@ -151,6 +191,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
 
   ra::ImprovementOptions options;
   options.EdgeLength = h;
+  options.Sizing = settings.Graded ? &sizing : nullptr;
   options.MinimumAngle = settings.MinimumAngle;
   options.MaximumAngle = settings.MaximumAngle;
   // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
@@ -264,6 +305,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->RemainingBadTriangles = 0;
   this->RemainingSelfIntersections = 0;
   this->EffectiveEdgeLength = 0;
+  this->UniformParts = 0;
   ra::IndexedMesh mesh;
   const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
   if (!problem.empty())
@@ -304,9 +346,15 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   // Fronts over the whole surface first. Where they fail (a tunnel a front would close, a fold it
   // cannot mend) and the surface has several parts, the parts are remeshed one by one: a part
   // the fronts fail on falls back to local operations alone, the others keep their front mesh.
-  PartSettings settings{ h, this->MinimumAngle, this->MaximumAngle, this->ImprovementIterations };
+  PartSettings settings{ h,
+    this->MinimumAngle,
+    this->MaximumAngle,
+    this->ImprovementIterations,
+    this->GradeByCurvature,
+    vtkMath::RadiansFromDegrees(this->MaximumEdgeTurn),
+    this->MinimumEdgeLengthRatio * h };
   std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
-  std::vector<PartRemesh> remeshed = { RemeshPart(mesh, settings, parts.size() == 1) };
+  std::vector<PartRemesh> remeshed = { RemeshPartAsAsked(mesh, settings, parts.size() == 1) };
   this->UpdateProgress(0.4);
   std::vector<ra::Vec3> points = remeshed[0].Points;
   std::vector<std::array<int, 3>> triangles = remeshed[0].Triangles;
@@ -317,7 +365,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     triangles.clear();
     for (size_t i = 0; i < parts.size(); ++i)
     {
-      remeshed.push_back(RemeshPart(parts[i], settings, true));
+      remeshed.push_back(RemeshPartAsAsked(parts[i], settings, true));
       const int offset = static_cast<int>(points.size());
       points.insert(points.end(), remeshed.back().Points.begin(), remeshed.back().Points.end());
       for (const auto& t : remeshed.back().Triangles)
@@ -329,7 +377,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     // Parts closer than an edge length to each other could have been remeshed into each other.
     if (ra::CountSelfIntersections(points, triangles, h) > 0)
     {
-      remeshed = { RemeshPart(mesh, settings, true) };
+      remeshed = { RemeshPartAsAsked(mesh, settings, true) };
       points = remeshed[0].Points;
       triangles = remeshed[0].Triangles;
     }
@@ -346,6 +394,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->AdvancingFrontAttempts = std::max(this->AdvancingFrontAttempts, r.Attempts);
     this->RemainingBadTriangles += r.Result.BadTriangles;
     this->RemainingSelfIntersections += r.Result.Intersections;
+    this->UniformParts += r.GaveUpGrading ? 1 : 0;
     if (!r.Fallback.empty())
     {
       firstFallback = firstFallback ? firstFallback : &r;
@@ -391,6 +440,9 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
   os << indent << "ImprovementIterations: " << this->ImprovementIterations << "\n";
+  os << indent << "GradeByCurvature: " << this->GradeByCurvature << "\n";
+  os << indent << "MaximumEdgeTurn: " << this->MaximumEdgeTurn << "\n";
+  os << indent << "MinimumEdgeLengthRatio: " << this->MinimumEdgeLengthRatio << "\n";
   os << indent << "AdvancingFrontCompleted: " << this->AdvancingFrontCompleted << "\n";
   os << indent << "EffectiveEdgeLength: " << this->EffectiveEdgeLength << "\n";
   os << indent << "FrontTriangles: " << this->FrontTriangles << "\n";
@@ -398,4 +450,5 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrontSelfIntersections: " << this->FrontSelfIntersections << "\n";
   os << indent << "RemainingBadTriangles: " << this->RemainingBadTriangles << "\n";
   os << indent << "RemainingSelfIntersections: " << this->RemainingSelfIntersections << "\n";
+  os << indent << "UniformParts: " << this->UniformParts << "\n";
 }

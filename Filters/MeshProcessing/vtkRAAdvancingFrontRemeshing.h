@@ -61,6 +61,27 @@ public:
   ///@}
 
   ///@{
+  /// Grade the edge length by curvature (paper §5.2's option; ra::SizingField). At each vertex
+  /// of the input the length is MaximumEdgeTurn (radians) over the fastest turn, per mm, of the
+  /// virtual geometry's normals toward the vertices half an edge to an edge away, between
+  /// MinimumEdgeLengthRatio times the target edge length and the target itself, and it grows by
+  /// at most 0.3 mm per mm along the surface. Tubes, fins and rims thinner than the target are
+  /// then gone round rather than cut across (a needle 3 mm across at 2.5 mm edges: Hausdorff
+  /// 1.81 -> 1.00 mm, volume -43% -> -15%; the benchmark's fine liver at 40k faces: 3.63 ->
+  /// 0.99 mm). A part whose graded mesh keeps triangles outside the angle bounds, or whose
+  /// graded fronts fail, is remeshed with uniform edges too and the better mesh kept
+  /// (GetUniformParts). Default off. Graded, the mesh has more faces than TargetNumberOfFaces
+  /// asks (which sets the largest edge).
+  vtkSetMacro(GradeByCurvature, bool);
+  vtkGetMacro(GradeByCurvature, bool);
+  vtkBooleanMacro(GradeByCurvature, bool);
+  vtkSetClampMacro(MaximumEdgeTurn, double, 1.0, 90.0);
+  vtkGetMacro(MaximumEdgeTurn, double);
+  vtkSetClampMacro(MinimumEdgeLengthRatio, double, 0.05, 1.0);
+  vtkGetMacro(MinimumEdgeLengthRatio, double);
+  ///@}
+
+  ///@{
   /// Angle bounds the improvement works toward, degrees. Defaults 30 and 120.
   vtkSetClampMacro(MinimumAngle, double, 0.0, 60.0);
   vtkGetMacro(MinimumAngle, double);
@@ -86,6 +107,10 @@ public:
   vtkGetMacro(RemainingBadTriangles, vtkIdType);
   /// Pairs of triangles that cut through each other in the output: 0 unless the input had some.
   vtkGetMacro(RemainingSelfIntersections, vtkIdType);
+  /// With GradeByCurvature: the parts (connected pieces) remeshed with uniform edges after all,
+  /// because the graded ones fell short (fronts that failed, or triangles left outside the
+  /// bounds) and the uniform ones did better.
+  vtkGetMacro(UniformParts, int);
   ///@}
 
 protected:
@@ -99,6 +124,9 @@ protected:
   double MinimumAngle = 30.0;
   double MaximumAngle = 120.0;
   int ImprovementIterations = 6;
+  bool GradeByCurvature = false;
+  double MaximumEdgeTurn = 45.0;
+  double MinimumEdgeLengthRatio = 0.5;
 
   bool AdvancingFrontCompleted = false;
   double EffectiveEdgeLength = 0.0;
@@ -107,6 +135,7 @@ protected:
   vtkIdType FrontSelfIntersections = 0;
   vtkIdType RemainingBadTriangles = 0;
   vtkIdType RemainingSelfIntersections = 0;
+  int UniformParts = 0;
 
 private:
   vtkRAAdvancingFrontRemeshing(const vtkRAAdvancingFrontRemeshing&) = delete;

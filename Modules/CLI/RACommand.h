@@ -110,6 +110,7 @@ struct RemeshingOptions
 {
   double EdgeLength = 0;
   vtkIdType TargetFaces = 0;
+  bool GradeByCurvature = false;
 };
 
 /// vtkRAAdvancingFrontRemeshing.
@@ -159,6 +160,7 @@ struct BuildInput
   /// reconstruction has), or an edge length (mm) that overrides it.
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
+  bool GradeByCurvature = false;
   /// When the label map came from segmentation: its stage, reported first.
   nlohmann::json Segmentation;
 };

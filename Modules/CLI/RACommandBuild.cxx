@@ -99,6 +99,7 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   RemeshingOptions remeshing;
   remeshing.EdgeLength = in.EdgeLength;
   remeshing.TargetFaces = budget;
+  remeshing.GradeByCurvature = in.GradeByCurvature;
   vtkSmartPointer<vtkPolyData> model = RemeshSurface(simplified, remeshing, source);
   stage = { { "name", "remeshing" }, { "seconds", Since(t0) } };
   if (vtkDataArray* h = model->GetFieldData()->GetArray("TargetEdgeLength"))
@@ -132,6 +133,7 @@ void AddBuildCommand(CLI::App& app)
     std::string Output;
     vtkIdType TargetFaces = 30000;
     double EdgeLength = 0;
+    bool GradeByCurvature = false;
     SegmentationOptions Segmentation;
   };
   auto o = std::make_shared<Options>();
@@ -150,6 +152,9 @@ void AddBuildCommand(CLI::App& app)
       o->EdgeLength,
       "Edge length of the final model in mm (overrides --target-faces)")
     ->check(CLI::PositiveNumber);
+  cmd->add_flag("--grade-by-curvature",
+    o->GradeByCurvature,
+    "Remesh with shorter edges where the surface curves (see remesh --help)");
   cmd->callback(
     [o]()
     {
@@ -159,6 +164,7 @@ void AddBuildCommand(CLI::App& app)
       in.Reconstruction = o->Reconstruction;
       in.TargetFaces = o->TargetFaces;
       in.EdgeLength = o->EdgeLength;
+      in.GradeByCurvature = o->GradeByCurvature;
       if (!segmentation.CT.empty())
       {
         if (!source.Labels.empty() || !source.RTStruct.empty())

@@ -36,6 +36,7 @@ vtkSmartPointer<vtkPolyData> RemeshSurface(vtkPolyData* mesh,
   remesh->SetInputData(mesh);
   remesh->SetTargetEdgeLength(options.EdgeLength);
   remesh->SetTargetNumberOfFaces(options.TargetFaces);
+  remesh->SetGradeByCurvature(options.GradeByCurvature);
   Execute(remesh, "remeshing", source);
   return remesh->GetOutput();
 }
@@ -113,6 +114,10 @@ void AddRemeshCommand(CLI::App& app)
     ->check(CLI::PositiveNumber);
   cmd->add_option("--target-faces", o->Remeshing.TargetFaces, "Face count to aim at")
     ->check(CLI::PositiveNumber);
+  cmd->add_flag("--grade-by-curvature",
+    o->Remeshing.GradeByCurvature,
+    "Shorter edges where the surface curves (down to a quarter of the target length), so thin "
+    "tubes, fins and rims are gone round, not cut across");
   cmd->callback(
     [o]()
     {

@@ -589,6 +589,21 @@
         <DoubleRangeDomain name="range" min="60" max="180" />
         <Documentation>Largest triangle angle the improvement works toward, degrees.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="GradeByCurvature" command="SetGradeByCurvature"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Shorter edges where the surface curves (down to MinimumEdgeLengthRatio of the target), so tubes, fins and rims thinner than an edge are gone round rather than cut across; a part whose graded mesh falls short of the angle bounds is remeshed with uniform edges instead.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeTurn" command="SetMaximumEdgeTurn"
+                            number_of_elements="1" default_values="45" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="90" />
+        <Documentation>With GradeByCurvature: how far the surface's normal may turn along one edge, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumEdgeLengthRatio" command="SetMinimumEdgeLengthRatio"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="1" />
+        <Documentation>With GradeByCurvature: the shortest edge asked, as a fraction of the target edge length.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ImprovementIterations" command="SetImprovementIterations"
                          number_of_elements="1" default_values="6" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />

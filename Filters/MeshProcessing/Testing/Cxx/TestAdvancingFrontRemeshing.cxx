@@ -7,6 +7,8 @@
 
 #include "vtkPlaneSource.h"
 #include "vtkSMPTools.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 namespace
 {
@@ -78,6 +80,48 @@ TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
   const Remeshed two = Remesh(torus, 0.8);
   ASSERT_GT(one.Output->GetNumberOfPolys(), 0);
   ratest::ExpectSameMesh(one.Output, two.Output);
+}
+
+// A needle 24 mm long and 3 mm across, remeshed at 2.5 mm edges: uniform edges cut across it
+// (a cross-section of two or three edges), edges graded by curvature go round it. Both stay
+// within the angle bounds; the graded mesh is the closer one, by its Hausdorff distance and its
+// volume.
+TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
+{
+  vtkNew<vtkTransform> scale;
+  scale->Scale(12, 1.5, 1.5);
+  vtkNew<vtkTransformPolyDataFilter> needle;
+  needle->SetInputData(ratest::Sphere(1.0, 96));
+  needle->SetTransform(scale);
+  needle->Update();
+  vtkPolyData* input = needle->GetOutput();
+  const auto before = ratest::Measure(input);
+  ratest::QualitySummary q[2];
+  for (int graded : { 0, 1 })
+  {
+    vtkNew<vtkRAAdvancingFrontRemeshing> r;
+    vtkNew<ratest::MessageLog> log;
+    log->Watch(r);
+    r->SetInputData(input);
+    r->SetTargetEdgeLength(2.5);
+    r->SetGradeByCurvature(graded != 0);
+    r->Update();
+    ASSERT_TRUE(log->Errors.empty()) << log->Errors[0];
+    EXPECT_TRUE(r->GetAdvancingFrontCompleted());
+    EXPECT_EQ(r->GetUniformParts(), 0); // the graded mesh was kept
+    q[graded] = ratest::Measure(r->GetOutput(), input);
+    const std::string what = graded ? "graded" : "uniform";
+    ratest::ExpectClosedManifold(q[graded], 0, what);
+    EXPECT_GE(q[graded].MinAngle, 30.0) << what;
+    EXPECT_LE(q[graded].MaxAngle, 120.0) << what;
+    std::cout << "needle, " << what << ": " << q[graded].Faces << " faces, angles ["
+              << q[graded].MinAngle << ", " << q[graded].MaxAngle << "], Hausdorff "
+              << q[graded].Hausdorff << " mm, volume " << q[graded].Volume << " of "
+              << before.Volume << " mm3\n";
+  }
+  EXPECT_LT(q[1].Hausdorff, 0.7 * q[0].Hausdorff);
+  EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.5 * std::abs(q[0].Volume - before.Volume));
+  EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.2 * before.Volume);
 }
 
 TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)

@@ -81,13 +81,17 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
   {
     const char* File;
     double MinDice;
-    bool HausdorffBound; ///< within 1.5 mm (not yet for the liver: see the issue 4 notes)
+    bool HausdorffBound; ///< within 1.5 mm (uniform edges: not yet for the liver, see README)
+    bool Graded = false; ///< edges graded by curvature
   };
   for (const Case& c : { Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, false },
-         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true } })
+         Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, true, true },
+         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true },
+         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true, true } })
   {
     const Organ organ = Reconstructed(c.File);
     vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
+    remesh->SetGradeByCurvature(c.Graded);
     remesh->SetInputData(organ.Surface);
     remesh->SetTargetNumberOfFaces(organ.Surface->GetNumberOfPolys());
     remesh->Update();
@@ -106,9 +110,10 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
     {
       EXPECT_LE(q.Hausdorff, 1.5) << c.File;
     }
-    std::cout << c.File << ": " << q.Faces << " faces, angles [" << q.MinAngle << ", " << q.MaxAngle
-              << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm, Dice " << f.Dice
-              << ", volume " << 100 * (q.Volume / before.Volume - 1) << "%\n";
+    std::cout << c.File << (c.Graded ? ", graded" : "") << ": " << q.Faces << " faces, angles ["
+              << q.MinAngle << ", " << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff "
+              << q.Hausdorff << " mm, Dice " << f.Dice << ", volume "
+              << 100 * (q.Volume / before.Volume - 1) << "%\n";
   }
 }
 
@@ -130,4 +135,28 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
   EXPECT_LE(q.Mean, 0.3);
   std::cout << "fine liver remeshed: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
             << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
+}
+
+TEST(MeshProcessingData, FineLiverWithGradedEdgesStaysWithinHalfASlice)
+{
+  // The same with edges graded by curvature: the fin the reconstruction leaves where a lobe
+  // meets the body (3.6 mm off with uniform edges) is gone round, at about the same face count.
+  const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
+  vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
+  remesh->SetInputData(organ.Surface);
+  remesh->SetTargetNumberOfFaces(40000);
+  remesh->GradeByCurvatureOn();
+  remesh->Update();
+  const auto q = ratest::Measure(remesh->GetOutput(), organ.Surface);
+  ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "graded fine liver");
+  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
+  EXPECT_EQ(remesh->GetUniformParts(), 0);
+  EXPECT_GE(q.MinAngle, 30.0);
+  EXPECT_LE(q.MaxAngle, 120.0);
+  EXPECT_LE(q.Mean, 0.3);
+  EXPECT_LE(q.Hausdorff, 1.5);
+  EXPECT_LT(q.Faces, 50000);
+  std::cout << "fine liver remeshed, graded: " << q.Faces << " faces, angles [" << q.MinAngle
+            << ", " << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff
+            << " mm\n";
 }

@@ -1,0 +1,133 @@
+#include "RASizingField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <queue>
+
+namespace ra
+{
+void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
+  double maxTurn,
+  double minimum,
+  double gradation)
+{
+  const std::vector<Vec3>& p = geometry.Points();
+  const std::vector<Vec3>& n = geometry.Normals();
+  this->Corners = geometry.Triangles();
+  minimum = std::min(minimum, this->Largest);
+  this->Vertex.assign(p.size(), this->Largest);
+  std::vector<std::vector<std::pair<int, double>>> edges(p.size());
+  for (const auto& t : this->Corners)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b)
+      {
+        const double length = Distance(p[a], p[b]);
+        edges[a].push_back({ b, length });
+        edges[b].push_back({ a, length });
+      }
+    }
+  }
+  // The normals' turn is measured between each vertex and those half to one target edge away
+  // (found by a walk over the mesh's edges, so the far side of a thin fin counts only round its
+  // rim): over shorter distances the smoothed normals' noise on a fine reconstruction would pass
+  // for curvature.
+  const double reach = this->Largest, inner = 0.5 * this->Largest;
+  std::vector<int> seen(p.size(), -1), stack;
+  for (size_t v = 0; v < p.size(); ++v)
+  {
+    double rate = 0; // radians per mm
+    stack.assign(1, static_cast<int>(v));
+    seen[v] = static_cast<int>(v);
+    while (!stack.empty())
+    {
+      const int u = stack.back();
+      stack.pop_back();
+      const double d = Distance(p[u], p[v]);
+      if (d >= inner)
+      {
+        // The angle between the normals, from the chord of the unit circle (stable for small
+        // turns, where acos of the dot product is not).
+        rate = std::max(rate, 2 * std::asin(std::min(1.0, 0.5 * Distance(n[u], n[v]))) / d);
+      }
+      for (const auto& e : edges[u])
+      {
+        if (seen[e.first] != static_cast<int>(v) && Distance(p[e.first], p[v]) <= reach)
+        {
+          seen[e.first] = static_cast<int>(v);
+          stack.push_back(e.first);
+        }
+      }
+    }
+    if (rate > 0)
+    {
+      this->Vertex[v] = std::clamp(maxTurn / rate, minimum, this->Largest);
+    }
+  }
+  // Gradation: size(v) <= size(u) + gradation * path(u, v), smallest first (Dijkstra).
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (size_t v = 0; v < p.size(); ++v)
+  {
+    queue.push({ this->Vertex[v], static_cast<int>(v) });
+  }
+  while (!queue.empty())
+  {
+    const auto [size, v] = queue.top();
+    queue.pop();
+    if (size > this->Vertex[v])
+    {
+      continue; // a stale entry
+    }
+    for (const auto& [u, length] : edges[v])
+    {
+      const double limit = size + gradation * length;
+      if (limit < this->Vertex[u])
+      {
+        this->Vertex[u] = limit;
+        queue.push({ limit, u });
+      }
+    }
+  }
+  this->Smallest = this->Vertex.empty()
+    ? this->Largest
+    : *std::min_element(this->Vertex.begin(), this->Vertex.end());
+}
+
+double SizingField::At(int triangle) const
+{
+  if (this->IsUniform() || triangle < 0)
+  {
+    return this->Largest;
+  }
+  const auto& t = this->Corners[triangle];
+  return (this->Vertex[t[0]] + this->Vertex[t[1]] + this->Vertex[t[2]]) / 3.0;
+}
+
+double SizingField::At(const VirtualGeometry::Location& at) const
+{
+  if (this->IsUniform() || at.Triangle < 0)
+  {
+    return this->Largest;
+  }
+  const auto& t = this->Corners[at.Triangle];
+  return at.U * this->Vertex[t[0]] + at.V * this->Vertex[t[1]] + at.W * this->Vertex[t[2]];
+}
+
+double SizingField::ExpectedTriangles(const VirtualGeometry& geometry) const
+{
+  const auto& p = geometry.Points();
+  double count = 0;
+  for (size_t f = 0; f < geometry.Triangles().size(); ++f)
+  {
+    const auto& t = geometry.Triangles()[f];
+    const double s = this->At(static_cast<int>(f));
+    count += 0.5 * Norm(AreaVector(p[t[0]], p[t[1]], p[t[2]])) / (std::sqrt(3.0) / 4.0 * s * s);
+  }
+  return count;
+}
+}

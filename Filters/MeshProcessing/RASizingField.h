@@ -1,0 +1,55 @@
+// The edge length the remesher aims at over a virtual geometry (paper §5.2: "uniform, or graded
+// by curvature"; private to the module).
+#ifndef RASizingField_h
+#define RASizingField_h
+
+#include "RAVirtualGeometry.h"
+
+#include <vector>
+
+namespace ra
+{
+/// A target edge length per vertex of a virtual geometry's flat mesh, interpolated in between.
+/// Uniform unless graded: then each vertex takes the length over which the surface's normal
+/// turns by a set angle (so a tube, a fin or a rim thinner than the target length gets edges
+/// that go round it instead of cutting across it), between a minimum and the target, and the
+/// lengths are limited to grow by at most a set rate along the surface (neighbouring triangles
+/// of very different sizes cannot both be well shaped).
+class SizingField
+{
+public:
+  explicit SizingField(double edgeLength = 1)
+    : Largest(edgeLength)
+    , Smallest(edgeLength)
+  {
+  }
+
+  /// Grades the field over \a geometry: at a vertex, \a maxTurn (radians) times the shortest
+  /// length over which the geometry's normals turn by one radian along its edges, clamped to
+  /// [\a minimum, the target]; then no vertex is more than \a gradation per mm of surface path
+  /// above another (a shortest-path sweep).
+  void GradeByCurvature(const VirtualGeometry& geometry,
+    double maxTurn,
+    double minimum,
+    double gradation);
+
+  bool IsUniform() const { return this->Vertex.empty(); }
+  /// The size at each vertex of the geometry it was graded over (empty when uniform).
+  const std::vector<double>& VertexSizes() const { return this->Vertex; }
+  /// The target edge length (the field's largest value) and the smallest value it takes.
+  double Maximum() const { return this->Largest; }
+  double Minimum() const { return this->Smallest; }
+  /// At a flat triangle (the mean of its corners), or at a location on it.
+  double At(int triangle) const;
+  double At(const VirtualGeometry::Location& at) const;
+  /// How many equilateral triangles of the field's sizes cover \a geometry.
+  double ExpectedTriangles(const VirtualGeometry& geometry) const;
+
+private:
+  double Largest, Smallest;
+  std::vector<double> Vertex;
+  std::vector<std::array<int, 3>> Corners; ///< the geometry's triangles
+};
+}
+
+#endif
