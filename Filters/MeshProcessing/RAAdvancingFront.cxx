@@ -92,6 +92,11 @@ public:
     // the breast case's body and left lung, frog organs 1 and 10); one not done after four times
     // is stuck in places.
     const size_t limit = static_cast<size_t>(4 * expected) + 1000;
+    // A front that completes makes fewer triangles than expected (0.89-0.98 of the count, 22
+    // fronts over 11 cases, uniform or graded); one past 1.3 times is laying triangles over its
+    // own, and each step costs more as they pile up (graded edges on the bowel: 123k triangles
+    // where 35k were expected, 2 minutes lost).
+    TriangleLimit = static_cast<size_t>(1.3 * expected) + 1000;
     size_t steps = 0;
     // One front per connected part of the surface (two lungs, a kidney and its cyst...).
     const auto& neighbours = Geometry.Neighbours();
@@ -142,6 +147,11 @@ public:
     size_t trianglesAtPark = 0;
     while (steps++ < limit)
     {
+      if (T.size() > TriangleLimit)
+      {
+        steps = limit;
+        break;
+      }
       if (Queue.empty())
       {
         // Edges that failed every attempt wait until the rest of the front has moved on; they
@@ -650,6 +660,7 @@ private:
   }
 
   int SeedChoice;
+  size_t TriangleLimit = 0;
   const VirtualGeometry& Geometry;
   const SizingField& Sizing;
   double H; ///< the largest edge length asked

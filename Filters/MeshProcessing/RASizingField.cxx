@@ -1,5 +1,8 @@
 #include "RASizingField.h"
 
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,37 +40,49 @@ void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
   // rim): over shorter distances the smoothed normals' noise on a fine reconstruction would pass
   // for curvature.
   const double reach = this->Largest, inner = 0.5 * this->Largest;
-  std::vector<int> seen(p.size(), -1), stack;
-  for (size_t v = 0; v < p.size(); ++v)
-  {
-    double rate = 0; // radians per mm
-    stack.assign(1, static_cast<int>(v));
-    seen[v] = static_cast<int>(v);
-    while (!stack.empty())
+  // Each vertex's walk is its own: on all cores, with a visited mark per thread.
+  vtkSMPThreadLocal<std::vector<int>> seenLocal, stackLocal;
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(p.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int u = stack.back();
-      stack.pop_back();
-      const double d = Distance(p[u], p[v]);
-      if (d >= inner)
+      std::vector<int>& seen = seenLocal.Local();
+      std::vector<int>& stack = stackLocal.Local();
+      if (seen.size() != p.size())
       {
-        // The angle between the normals, from the chord of the unit circle (stable for small
-        // turns, where acos of the dot product is not).
-        rate = std::max(rate, 2 * std::asin(std::min(1.0, 0.5 * Distance(n[u], n[v]))) / d);
+        seen.assign(p.size(), -1);
       }
-      for (const auto& e : edges[u])
+      for (vtkIdType v = begin; v < end; ++v)
       {
-        if (seen[e.first] != static_cast<int>(v) && Distance(p[e.first], p[v]) <= reach)
+        double rate = 0; // radians per mm
+        stack.assign(1, static_cast<int>(v));
+        seen[v] = static_cast<int>(v);
+        while (!stack.empty())
         {
-          seen[e.first] = static_cast<int>(v);
-          stack.push_back(e.first);
+          const int u = stack.back();
+          stack.pop_back();
+          const double d = Distance(p[u], p[v]);
+          if (d >= inner)
+          {
+            // The angle between the normals, from the chord of the unit circle (stable for
+            // small turns, where acos of the dot product is not).
+            rate = std::max(rate, 2 * std::asin(std::min(1.0, 0.5 * Distance(n[u], n[v]))) / d);
+          }
+          for (const auto& e : edges[u])
+          {
+            if (seen[e.first] != static_cast<int>(v) && Distance(p[e.first], p[v]) <= reach)
+            {
+              seen[e.first] = static_cast<int>(v);
+              stack.push_back(e.first);
+            }
+          }
+        }
+        if (rate > 0)
+        {
+          this->Vertex[v] = std::clamp(maxTurn / rate, minimum, this->Largest);
         }
       }
-    }
-    if (rate > 0)
-    {
-      this->Vertex[v] = std::clamp(maxTurn / rate, minimum, this->Largest);
-    }
-  }
+    });
   // Gradation: size(v) <= size(u) + gradation * path(u, v), smallest first (Dijkstra).
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;

@@ -3,7 +3,8 @@
 //  - Simplification to 10% of the faces: vtkRAQuadricSimplification, vtkQuadricDecimation,
 //    CGAL edge_collapse with Garland-Heckbert plane policies, and meshoptimizer's
 //    meshopt_simplify (the speed limit to aim at; it does not keep the mesh closed).
-//  - Remeshing to about 40k faces: vtkRAAdvancingFrontRemeshing and CGAL
+//  - Remeshing to about 40k faces: vtkRAAdvancingFrontRemeshing (uniform, and graded by
+//    curvature) and CGAL
 //    PMP::isotropic_remeshing (3 iterations) at the same target edge length.
 // Every output is measured with vtkRAMeshQuality against the input (Hausdorff and mean distance,
 // angles, watertight, CGAL self-intersections).
@@ -229,6 +230,14 @@ int main(int argc, char** argv)
   Report("RapidAnatomy (advancing front)",
     Seconds([&] { remesh->Update(); }),
     remesh->GetOutput(),
+    input);
+  vtkNew<vtkRAAdvancingFrontRemeshing> graded;
+  graded->SetInputData(input);
+  graded->SetTargetEdgeLength(h);
+  graded->GradeByCurvatureOn();
+  Report("RapidAnatomy, graded by curvature",
+    Seconds([&] { graded->Update(); }),
+    graded->GetOutput(),
     input);
   {
     Mesh mesh = ToCGAL(input);
