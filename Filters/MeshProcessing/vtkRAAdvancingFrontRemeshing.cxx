@@ -51,6 +51,7 @@ struct PartRemesh
   vtkIdType FrontTriangles = 0, FrontCrossings = 0;
   std::string Fallback;       ///< why local operations replaced the front, if they did
   bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
+  bool Retried = false;       ///< kept from a try at another edge length
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -64,28 +65,70 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
   return area;
 }
 
-/// RemeshPart with graded edges where they do as well as uniform ones would: a part whose graded
-/// fronts fail, or whose graded mesh keeps triangles outside the bounds, is remeshed with
-/// uniform edges too and the better mesh kept (on the clinicians' stomach the graded fronts
-/// closed over a knife-edge rim into non-manifold vertices, where uniform ones close clean).
+/// RemeshPart, tried again where it falls short. Graded edges (when asked) are kept where they do
+/// as well as uniform ones: a part whose graded fronts fail, or whose graded mesh keeps triangles
+/// outside the bounds, is remeshed with uniform edges too (on the clinicians' stomach the graded
+/// fronts closed over a knife-edge rim into non-manifold vertices, where uniform ones close
+/// clean). Where the fronts meet, and so what the repairs are left with, changes from one edge
+/// length to the next, and a mesh left with bad triangles at one length is usually clean at
+/// another (frog organ 2 at 0.90, 0.95, 0.97, 1.03, 1.05 and 1.10 of its edge: five of six
+/// clean, against [17.4, 130.6] degrees at 1.00): a part still not clean is remeshed at 3%
+/// shorter, 3% longer and 6% shorter edges, and the first clean mesh is kept, or else the best.
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
-PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh, const PartSettings& settings, bool local)
+bool IsClean(const PartRemesh& r)
 {
-  if (!settings.Graded)
+  return r.Fallback.empty() && r.Result.BadTriangles == 0 && r.Result.Intersections == 0;
+}
+
+/// Without \a retry, no tries at other edge lengths (a surface of several parts is then tried
+/// again part by part, so that one part's bad triangles do not send every part round again).
+PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
+  const PartSettings& settings,
+  bool local,
+  bool retry)
+{
+  auto clean = IsClean;
+  // A mesh beats no mesh (fronts that failed without the local fall-back), then the fewer
+  // intersecting, degenerate and bad triangles; ties go to the earlier try.
+  auto better = [](const PartRemesh& a, const PartRemesh& b)
   {
-    return RemeshPart(mesh, settings, local);
-  }
-  PartRemesh graded = RemeshPart(mesh, settings, false);
-  const bool gradedMeshed = graded.Fallback.empty();
-  if (gradedMeshed && graded.Result.BadTriangles == 0 && graded.Result.Intersections == 0)
+    if (a.Triangles.empty() != b.Triangles.empty())
+    {
+      return !a.Triangles.empty();
+    }
+    return a.Result < b.Result;
+  };
+  PartRemesh best;
+  if (settings.Graded)
   {
-    return graded;
+    best = RemeshPart(mesh, settings, false);
+    if (clean(best))
+    {
+      return best;
+    }
   }
   PartSettings uniform = settings;
   uniform.Graded = false;
-  PartRemesh other = RemeshPart(mesh, uniform, local);
-  other.GaveUpGrading = true;
-  return gradedMeshed && !(other.Result < graded.Result) ? graded : other;
+  int retries = 0;
+  for (double factor : { 1.0, 0.97, 1.03, 0.94 })
+  {
+    uniform.EdgeLength = factor * settings.EdgeLength;
+    PartRemesh other = RemeshPart(mesh, uniform, local);
+    other.GaveUpGrading = settings.Graded;
+    other.Retried = retries++ > 0;
+    const bool first = factor == 1.0 && !settings.Graded;
+    if (first || better(other, best))
+    {
+      best = std::move(other);
+    }
+    // Without the local fall-back, fronts that fail at the asked length hand the surface to the
+    // part-by-part remeshing, which tries again part by part.
+    if (clean(best) || (!local && best.Triangles.empty()) || !retry)
+    {
+      break;
+    }
+  }
+  return best;
 }
 
 /// Fronts from up to four seeds, their improvement, and (with \a local) the fall-back to local
@@ -306,6 +349,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->RemainingSelfIntersections = 0;
   this->EffectiveEdgeLength = 0;
   this->UniformParts = 0;
+  this->RetriedParts = 0;
   ra::IndexedMesh mesh;
   const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
   if (!problem.empty())
@@ -354,30 +398,45 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     vtkMath::RadiansFromDegrees(this->MaximumEdgeTurn),
     this->MinimumEdgeLengthRatio * h };
   std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
-  std::vector<PartRemesh> remeshed = { RemeshPartAsAsked(mesh, settings, parts.size() == 1) };
+  const bool several = parts.size() > 1;
+  std::vector<PartRemesh> remeshed = { RemeshPartAsAsked(mesh, settings, !several, !several) };
   this->UpdateProgress(0.4);
   std::vector<ra::Vec3> points = remeshed[0].Points;
   std::vector<std::array<int, 3>> triangles = remeshed[0].Triangles;
-  if (!remeshed[0].Fallback.empty() && parts.size() > 1)
+  if (several && !IsClean(remeshed[0]))
   {
-    remeshed.clear();
-    points.clear();
-    triangles.clear();
+    std::vector<PartRemesh> byPart;
+    std::vector<ra::Vec3> partPoints;
+    std::vector<std::array<int, 3>> partTriangles;
+    ra::ImprovementResult sum;
     for (size_t i = 0; i < parts.size(); ++i)
     {
-      remeshed.push_back(RemeshPartAsAsked(parts[i], settings, true));
-      const int offset = static_cast<int>(points.size());
-      points.insert(points.end(), remeshed.back().Points.begin(), remeshed.back().Points.end());
-      for (const auto& t : remeshed.back().Triangles)
+      byPart.push_back(RemeshPartAsAsked(parts[i], settings, true, true));
+      const PartRemesh& r = byPart.back();
+      const int offset = static_cast<int>(partPoints.size());
+      partPoints.insert(partPoints.end(), r.Points.begin(), r.Points.end());
+      for (const auto& t : r.Triangles)
       {
-        triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+        partTriangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
       }
+      sum.BadTriangles += r.Result.BadTriangles;
+      sum.Intersections += r.Result.Intersections;
+      sum.Degenerate += r.Result.Degenerate;
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
     // Parts closer than an edge length to each other could have been remeshed into each other.
-    if (ra::CountSelfIntersections(points, triangles, h) > 0)
+    if (ra::CountSelfIntersections(partPoints, partTriangles, h) == 0)
     {
-      remeshed = { RemeshPartAsAsked(mesh, settings, true) };
+      if (remeshed[0].Triangles.empty() || sum < remeshed[0].Result)
+      {
+        remeshed = std::move(byPart);
+        points = std::move(partPoints);
+        triangles = std::move(partTriangles);
+      }
+    }
+    else if (remeshed[0].Triangles.empty())
+    {
+      remeshed = { RemeshPartAsAsked(mesh, settings, true, true) };
       points = remeshed[0].Points;
       triangles = remeshed[0].Triangles;
     }
@@ -395,6 +454,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->RemainingBadTriangles += r.Result.BadTriangles;
     this->RemainingSelfIntersections += r.Result.Intersections;
     this->UniformParts += r.GaveUpGrading ? 1 : 0;
+    this->RetriedParts += r.Retried ? 1 : 0;
     if (!r.Fallback.empty())
     {
       firstFallback = firstFallback ? firstFallback : &r;
@@ -451,4 +511,5 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemainingBadTriangles: " << this->RemainingBadTriangles << "\n";
   os << indent << "RemainingSelfIntersections: " << this->RemainingSelfIntersections << "\n";
   os << indent << "UniformParts: " << this->UniformParts << "\n";
+  os << indent << "RetriedParts: " << this->RetriedParts << "\n";
 }
