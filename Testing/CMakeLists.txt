@@ -259,13 +259,22 @@ if (RAPIDANATOMY_HAVE_DATA)
   # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
   # organ, a breast case's lung, genus 4), the model is still closed, free of self-intersections
   # and of the reconstruction's topology, only less well shaped.
-  foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
-      "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
-      "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
+  foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
       "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
+      -- ${ra} build ${case} --output "${work}/build-${name}")
+  endforeach ()
+  # Where the mesh kept bad triangles at the asked edge length and is clean at another (the
+  # pancreas case's left lung, genus 2; frog organs 2 and 11, whose fronts meet in folds at one
+  # length and not at the next), within the angle bounds, topology kept.
+  foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+      "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
+      "LeftLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_L")
+    list(POP_FRONT case name)
+    ra_cli_test(Build${name}
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # 160 parts, some of which no front covers: each part is remeshed on its own, none left
@@ -281,6 +290,10 @@ if (RAPIDANATOMY_HAVE_DATA)
           "${work}/tetgen-${folder}")
       set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
     endforeach ()
+    add_test(NAME CLI.TetgenAcceptsLeftLung
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-LeftLung/model.vtp"
+        "${work}/tetgen-left-lung")
+    set_tests_properties(CLI.TetgenAcceptsLeftLung PROPERTIES DEPENDS CLI.BuildLeftLung LABELS cli)
   endif ()
   ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
     -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
