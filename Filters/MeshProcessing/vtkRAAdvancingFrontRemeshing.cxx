@@ -73,7 +73,8 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
 /// length to the next, and a mesh left with bad triangles at one length is usually clean at
 /// another (frog organ 2 at 0.90, 0.95, 0.97, 1.03, 1.05 and 1.10 of its edge: five of six
 /// clean, against [17.4, 130.6] degrees at 1.00): a part still not clean is remeshed at 3%
-/// shorter, 3% longer and 6% shorter edges, and the first clean mesh is kept, or else the best.
+/// shorter and then 3% longer edges, and the first clean mesh is kept, or else the best. (A third
+/// try, 6% shorter, took frog organ 13, 189 parts, from 54 s to 127 s for no better mesh.)
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
 bool IsClean(const PartRemesh& r)
 {
@@ -110,7 +111,7 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   PartSettings uniform = settings;
   uniform.Graded = false;
   int retries = 0;
-  for (double factor : { 1.0, 0.97, 1.03, 0.94 })
+  for (double factor : { 1.0, 0.97, 1.03 })
   {
     uniform.EdgeLength = factor * settings.EdgeLength;
     PartRemesh other = RemeshPart(mesh, uniform, local);

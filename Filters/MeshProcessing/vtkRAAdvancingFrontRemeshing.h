@@ -111,7 +111,7 @@ public:
   /// because the graded ones fell short (fronts that failed, or triangles left outside the
   /// bounds) and the uniform ones did better.
   vtkGetMacro(UniformParts, int);
-  /// Parts whose mesh comes from a try at an edge length 3-6% off the target: at the target
+  /// Parts whose mesh comes from a try at an edge length 3% off the target: at the target
   /// they kept triangles outside the bounds (where fronts meet changes with the length).
   vtkGetMacro(RetriedParts, int);
   ///@}
