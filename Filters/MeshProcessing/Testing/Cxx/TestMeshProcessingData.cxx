@@ -81,13 +81,12 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
   {
     const char* File;
     double MinDice;
-    bool HausdorffBound; ///< within 1.5 mm (uniform edges: not yet for the liver, see README)
-    bool Graded = false; ///< edges graded by curvature
+    bool Graded; ///< edges graded by curvature
   };
   for (const Case& c : { Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, false },
-         Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, true, true },
-         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true },
-         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true, true } })
+         Case{ "totalseg-abdomen-3mm/liver.nii.gz", 0.97, true },
+         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, false },
+         Case{ "totalseg-abdomen-3mm/gallbladder.nii.gz", 0.93, true } })
   {
     const Organ organ = Reconstructed(c.File);
     vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
@@ -106,10 +105,8 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
     EXPECT_GE(q.MinAngle, 30.0) << c.File;
     EXPECT_LE(q.MaxAngle, 120.0) << c.File;
     EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0) << c.File;
-    if (c.HausdorffBound)
-    {
-      EXPECT_LE(q.Hausdorff, 1.5) << c.File;
-    }
+    // Half a 3 mm slice (issue 4's bound for livers).
+    EXPECT_LE(q.Hausdorff, 1.5) << c.File;
     std::cout << c.File << (c.Graded ? ", graded" : "") << ": " << q.Faces << " faces, angles ["
               << q.MinAngle << ", " << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff "
               << q.Hausdorff << " mm, Dice " << f.Dice << ", volume "
