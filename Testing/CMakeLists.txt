@@ -256,6 +256,11 @@ if (RAPIDANATOMY_HAVE_DATA)
       --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
       -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi ${roi} --output "${work}/build-${folder}")
   endforeach ()
+  # Graded edges on the stomach: its graded fronts close over the knife-edge rim into
+  # non-manifold vertices, so the uniform mesh is kept, within the bounds all the same.
+  ra_cli_test(BuildStomachGraded
+    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['watertight'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus']"
+    -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Stomach_duo_planCT --grade-by-curvature --output "${work}/build-stomach-graded")
   # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
   # organ, a breast case's lung, genus 4), the model is still closed, free of self-intersections
   # and of the reconstruction's topology, only less well shaped.

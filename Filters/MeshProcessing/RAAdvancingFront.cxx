@@ -77,7 +77,6 @@ public:
     : SeedChoice(seedChoice)
     , Geometry(geometry)
     , Sizing(sizing)
-    , H(sizing.Maximum())
     , Grid(sizing.Maximum())
   {
     MeshGrid.Reset(sizing.Maximum(), 1024);
@@ -663,7 +662,6 @@ private:
   size_t TriangleLimit = 0;
   const VirtualGeometry& Geometry;
   const SizingField& Sizing;
-  double H; ///< the largest edge length asked
   PointGrid Grid;
   std::vector<Vec3> X, N;
   std::vector<int> Hint;

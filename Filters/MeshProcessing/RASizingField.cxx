@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <queue>
 
 namespace ra
@@ -108,9 +106,6 @@ void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
       }
     }
   }
-  this->Smallest = this->Vertex.empty()
-    ? this->Largest
-    : *std::min_element(this->Vertex.begin(), this->Vertex.end());
 }
 
 double SizingField::At(int triangle) const

@@ -20,25 +20,21 @@ class SizingField
 public:
   explicit SizingField(double edgeLength = 1)
     : Largest(edgeLength)
-    , Smallest(edgeLength)
   {
   }
 
-  /// Grades the field over \a geometry: at a vertex, \a maxTurn (radians) times the shortest
-  /// length over which the geometry's normals turn by one radian along its edges, clamped to
-  /// [\a minimum, the target]; then no vertex is more than \a gradation per mm of surface path
-  /// above another (a shortest-path sweep).
+  /// Grades the field over \a geometry: at a vertex, \a maxTurn (radians) over the fastest turn
+  /// (radians per mm) of the geometry's normals toward the vertices half a target edge to one
+  /// target edge away, clamped to [\a minimum, the target]; then no vertex is more than
+  /// \a gradation per mm of surface path above another (a shortest-path sweep).
   void GradeByCurvature(const VirtualGeometry& geometry,
     double maxTurn,
     double minimum,
     double gradation);
 
   bool IsUniform() const { return this->Vertex.empty(); }
-  /// The size at each vertex of the geometry it was graded over (empty when uniform).
-  const std::vector<double>& VertexSizes() const { return this->Vertex; }
-  /// The target edge length (the field's largest value) and the smallest value it takes.
+  /// The target edge length (the field's largest value).
   double Maximum() const { return this->Largest; }
-  double Minimum() const { return this->Smallest; }
   /// At a flat triangle (the mean of its corners), or at a location on it.
   double At(int triangle) const;
   double At(const VirtualGeometry::Location& at) const;
@@ -46,7 +42,7 @@ public:
   double ExpectedTriangles(const VirtualGeometry& geometry) const;
 
 private:
-  double Largest, Smallest;
+  double Largest;
   std::vector<double> Vertex;
   std::vector<std::array<int, 3>> Corners; ///< the geometry's triangles
 };

@@ -30,8 +30,7 @@ Vec3 EdgeNormal(const Vec3& pc, const Vec3& nc, const Vec3& pa, const Vec3& na, 
 
 void VirtualGeometry::Build(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
-  double normalRadius,
-  const std::vector<double>* vertexRadius)
+  double normalRadius)
 {
   this->P = points;
   this->T = triangles;
@@ -113,22 +112,8 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   // cores share the vertices.
   if (normalRadius > 0)
   {
-    auto iterationsFor = [&](double radius)
-    {
-      const double rings = radius / std::max(this->MeanEdge, 1e-12);
-      return std::clamp(static_cast<int>(std::ceil(rings * rings)), 1, 200);
-    };
-    const int iterations = iterationsFor(normalRadius);
-    // A vertex with a radius of its own takes part in as many of the iterations as it needs.
-    std::vector<int> own;
-    if (vertexRadius)
-    {
-      own.resize(P.size());
-      for (size_t v = 0; v < P.size(); ++v)
-      {
-        own[v] = std::min(iterations, iterationsFor((*vertexRadius)[v]));
-      }
-    }
+    const double rings = normalRadius / std::max(this->MeanEdge, 1e-12);
+    const int iterations = std::clamp(static_cast<int>(std::ceil(rings * rings)), 1, 200);
     std::vector<Vec3> next(N.size());
     for (int i = 0; i < iterations; ++i)
     {
@@ -138,11 +123,6 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
         {
           for (vtkIdType v = begin; v < end; ++v)
           {
-            if (!own.empty() && i >= own[v])
-            {
-              next[v] = N[v];
-              continue;
-            }
             Vec3 sum = N[v];
             for (int k = FanStart[v]; k < FanStart[v + 1]; ++k)
             {

@@ -35,12 +35,9 @@ public:
   /// (angle-weighted) are averaged over about \a normalRadius mm of surface first, when it is
   /// positive, so that the patches follow the organ rather than the terraces and slivers of a
   /// reconstruction below it.
-  /// With \a vertexRadius, each vertex's normal is averaged over its own radius instead (the
-  /// graded edge lengths: decisions at the scale of the triangles made there).
   void Build(const std::vector<Vec3>& points,
     const std::vector<std::array<int, 3>>& triangles,
-    double normalRadius = 0.0,
-    const std::vector<double>* vertexRadius = nullptr);
+    double normalRadius = 0.0);
 
   /// Closest location on the flat mesh to \a x, searching from \a hint (a triangle; -1: none).
   Location Locate(const Vec3& x, int hint = -1) const;

@@ -65,6 +65,14 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
   return area;
 }
 
+PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
+
+/// Fronts that completed, with every triangle within the bounds and none cutting another.
+bool IsClean(const PartRemesh& r)
+{
+  return r.Fallback.empty() && r.Result.BadTriangles == 0 && r.Result.Intersections == 0;
+}
+
 /// RemeshPart, tried again where it falls short. Graded edges (when asked) are kept where they do
 /// as well as uniform ones: a part whose graded fronts fail, or whose graded mesh keeps triangles
 /// outside the bounds, is remeshed with uniform edges too (on the clinicians' stomach the graded
@@ -74,13 +82,7 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
 /// another (frog organ 2 at 0.90, 0.95, 0.97, 1.03, 1.05 and 1.10 of its edge: five of six
 /// clean, against [17.4, 130.6] degrees at 1.00): a part still not clean is remeshed at 3%
 /// shorter and then 3% longer edges, and the first clean mesh is kept, or else the best. (A third
-/// try, 6% shorter, took frog organ 13, 189 parts, from 54 s to 127 s for no better mesh.)
-PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
-bool IsClean(const PartRemesh& r)
-{
-  return r.Fallback.empty() && r.Result.BadTriangles == 0 && r.Result.Intersections == 0;
-}
-
+/// try, 6% shorter, took frog organ 13, 189 parts, from 55 s to 127 s for no better mesh.)
 /// Without \a retry, no tries at other edge lengths (a surface of several parts is then tried
 /// again part by part, so that one part's bad triangles do not send every part round again).
 PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
@@ -88,7 +90,6 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   bool local,
   bool retry)
 {
-  auto clean = IsClean;
   // A mesh beats no mesh (fronts that failed without the local fall-back), then the fewer
   // intersecting, degenerate and bad triangles; ties go to the earlier try.
   auto better = [](const PartRemesh& a, const PartRemesh& b)
@@ -103,7 +104,7 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   if (settings.Graded)
   {
     best = RemeshPart(mesh, settings, false);
-    if (clean(best))
+    if (IsClean(best))
     {
       return best;
     }
@@ -124,7 +125,7 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
     }
     // Without the local fall-back, fronts that fail at the asked length hand the surface to the
     // part-by-part remeshing, which tries again part by part.
-    if (clean(best) || (!local && best.Triangles.empty()) || !retry)
+    if (IsClean(best) || (!local && best.Triangles.empty()) || !retry)
     {
       break;
     }

@@ -104,32 +104,43 @@ void FillSliceHoles(cv::Mat& region)
   region = (inner != 2) / 255;
 }
 
-/// Keeps the 8-connected parts of \a region that overlap \a reference.
-cv::Mat PartsOverlapping(const cv::Mat& region, const cv::Mat& reference)
+/// Keeps the 8-connected parts of \a region for which \a keep(pixels, pixels also in \a mask)
+/// holds.
+template<typename Keep>
+cv::Mat PartsWhere(const cv::Mat& region, const cv::Mat& mask, Keep keep)
 {
   cv::Mat labels;
   const int n = cv::connectedComponents(region, labels, 8, CV_32S);
-  std::vector<char> keep(n, 0);
+  std::vector<int> size(n, 0), hits(n, 0);
   for (int j = 0; j < region.rows; ++j)
   {
     for (int i = 0; i < region.cols; ++i)
     {
       const int l = labels.at<int>(j, i);
-      if (l > 0 && reference.at<std::uint8_t>(j, i))
-      {
-        keep[l] = 1;
-      }
+      ++size[l];
+      hits[l] += mask.at<std::uint8_t>(j, i) ? 1 : 0;
     }
+  }
+  std::vector<char> kept(n, 0);
+  for (int l = 1; l < n; ++l)
+  {
+    kept[l] = keep(size[l], hits[l]) ? 1 : 0;
   }
   cv::Mat out = cv::Mat::zeros(region.size(), CV_8U);
   for (int j = 0; j < region.rows; ++j)
   {
     for (int i = 0; i < region.cols; ++i)
     {
-      out.at<std::uint8_t>(j, i) = keep[labels.at<int>(j, i)] ? 1 : 0;
+      out.at<std::uint8_t>(j, i) = kept[labels.at<int>(j, i)];
     }
   }
   return out;
+}
+
+/// Keeps the 8-connected parts of \a region that overlap \a reference.
+cv::Mat PartsOverlapping(const cv::Mat& region, const cv::Mat& reference)
+{
+  return PartsWhere(region, reference, [](int, int hits) { return hits > 0; });
 }
 
 /// Up to \a limit pixels of \a where (evenly spaced in scan order) as feature rows.
@@ -413,15 +424,14 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     }
     return out;
   };
-  // The seed slice's classifier: the organ as the start showed it, before any drift.
-  cv::Ptr<cv::ml::SVM> seedModel;
-  auto classify = [&](const cv::Mat& features, const SampleSet& training, const cv::Mat& zone)
+  // An SVM on \a training, or null when it has too few positives or no negatives.
+  auto train = [&](const SampleSet& training) -> cv::Ptr<cv::ml::SVM>
   {
     const int positives =
       static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
     if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
     {
-      return cv::Mat(cv::Mat::zeros(zone.size(), CV_8U));
+      return nullptr;
     }
     auto svm = cv::ml::SVM::create();
     svm->setType(cv::ml::SVM::C_SVC);
@@ -432,12 +442,13 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
       cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
     svm->train(cv::ml::TrainData::create(
       training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
-    if (!seedModel)
-    {
-      seedModel = svm;
-    }
-    return predict(*svm, features, zone);
+    return svm;
   };
+  auto classify = [&](const cv::Ptr<cv::ml::SVM>& svm, const cv::Mat& features, const cv::Mat& zone)
+  { return svm ? predict(*svm, features, zone) : cv::Mat(cv::Mat::zeros(zone.size(), CV_8U)); };
+  // The seed slice's classifier: the organ as the start showed it, before any drift. (When the
+  // user drew the seed slice, the first classifier trained from the drawing.)
+  cv::Ptr<cv::ml::SVM> seedModel;
   // Drops the parts of a slice's region that the seed slice's classifier mostly calls
   // background: propagation has drifted there into a neighbour that looks like the organ's edge
   // (a wall muscle, a vessel leaving it), which each slice's own classifier, trained on the
@@ -448,30 +459,9 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     {
       return region;
     }
-    const cv::Mat accepted = predict(*seedModel, features, region);
-    cv::Mat labels;
-    const int parts = cv::connectedComponents(region, labels, 8, CV_32S);
-    std::vector<int> size(parts, 0), agreeing(parts, 0);
-    for (int j = 0; j < region.rows; ++j)
-    {
-      for (int i = 0; i < region.cols; ++i)
-      {
-        const int l = labels.at<int>(j, i);
-        ++size[l];
-        agreeing[l] += accepted.at<std::uint8_t>(j, i);
-      }
-    }
-    cv::Mat out = cv::Mat::zeros(region.size(), CV_8U);
-    for (int j = 0; j < region.rows; ++j)
-    {
-      for (int i = 0; i < region.cols; ++i)
-      {
-        const int l = labels.at<int>(j, i);
-        out.at<std::uint8_t>(j, i) =
-          l > 0 && agreeing[l] >= this->MinimumSeedAgreement * size[l] ? 1 : 0;
-      }
-    }
-    return out;
+    return PartsWhere(region,
+      predict(*seedModel, features, region),
+      [&](int size, int agreeing) { return agreeing >= this->MinimumSeedAgreement * size; });
   };
   auto cleanUp = [&](cv::Mat region, const cv::Mat& reference)
   {
@@ -505,7 +495,8 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     const cv::Mat ring = Grow(region0, gap + band, g) & ~grown;
     SampleSet training =
       SamplesOf(features0, cv::countNonZero(inner) >= 10 ? inner : region0, ring, limit);
-    cv::Mat classified = classify(features0, training, grown) & windowed(k0);
+    seedModel = train(training);
+    cv::Mat classified = classify(seedModel, features0, grown) & windowed(k0);
     cv::Mat cleaned = cleanUp(classified, Shrink(region0, pixel, g) | (region0 & classified));
     if (cv::countNonZero(cleaned) * pixelArea >= this->MinimumSliceArea)
     {
@@ -554,8 +545,13 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
           training.Labels.insert(
             training.Labels.end(), earlier.Labels.begin(), earlier.Labels.end());
         }
+        const cv::Ptr<cv::ml::SVM> svm = train(training);
+        if (!seedModel)
+        {
+          seedModel = svm;
+        }
         region = agreeingWithSeed(
-          cleanUp(classify(features, training, grown) & windowed(k), previous), features);
+          cleanUp(classify(svm, features, grown) & windowed(k), previous), features);
         ++this->ClassifiedSlices;
       }
       if (cv::countNonZero(region) * pixelArea < this->MinimumSliceArea)
