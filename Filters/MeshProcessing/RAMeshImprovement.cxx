@@ -376,26 +376,31 @@ public:
   /// Pulls the mesh onto the input's vertices that lie farther than Tolerance from it, in up to
   /// \a passes passes (a pulled vertex can leave a neighbour the nearest to another far vertex).
   /// Passes after the first look again only at the vertices that were far: the pulls move the
-  /// mesh toward the input, so a vertex within the tolerance stays there.
-  void PullTowardInput(int passes)
+  /// mesh toward the input, so a vertex within the tolerance stays there. With \a split, a far
+  /// vertex that no corner can reach gets a new one (see PullOnce). Returns how many vertices
+  /// the last pass found far.
+  size_t PullTowardInput(int passes, bool split = false)
   {
     if (!O.Input || O.Tolerance <= 0)
     {
-      return;
+      return 0;
     }
     std::vector<int> far(O.Input->size());
     std::iota(far.begin(), far.end(), 0);
     for (int pass = 0; pass < passes && !far.empty(); ++pass)
     {
-      far = PullOnce(far);
+      far = PullOnce(far, split);
     }
+    return far.size();
   }
 
   /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
   /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
-  /// half-way, when its star stays as well shaped as it was (or within the bounds). Returns the
-  /// vertices that were too far.
-  std::vector<int> PullOnce(const std::vector<int>& candidates)
+  /// half or a quarter of the way, when its star stays as well shaped as it was (or within the
+  /// bounds). Where none can and \a split is set, the triangle's longest edge is split and the
+  /// new vertex moved so, when its star stays within the bounds (else it stays where the split
+  /// put it, for the repairs). Returns the vertices that were too far.
+  std::vector<int> PullOnce(const std::vector<int>& candidates, bool split)
   {
     std::vector<int> far;
     const double tolerance2 = O.Tolerance * O.Tolerance;
@@ -438,16 +443,37 @@ public:
       const double bound = std::min(StarScore(v, M.X[v]), 1.0);
       const Vec3 old = M.X[v], oldNormal = M.Normal[v];
       const int oldHint = M.Hint[v];
-      for (double step : { 1.0, 0.5 })
+      bool moved = false;
+      for (double step : { 1.0, 0.5, 0.25 })
       {
         const Vec3 x = old + (r - old) * step;
         if (StarScore(v, x) >= bound && M.Move(v, x, Turn(45.0)))
         {
           if (StarScore(v, M.X[v]) >= bound)
           {
+            moved = true;
             break;
           }
           M.Restore(v, old, oldNormal, oldHint); // the projection made it worse
+        }
+      }
+      if (!moved && split && !M.Dead[t])
+      {
+        const auto f = M.T[t];
+        const int k = Edge(f, true);
+        const int w = M.Split(f[k], f[(k + 1) % 3]);
+        if (w >= 0)
+        {
+          const Vec3 start = M.X[w], startNormal = M.Normal[w];
+          const int startHint = M.Hint[w];
+          for (double step : { 1.0, 0.5, 0.25 })
+          {
+            if (M.Move(w, start + (r - start) * step, Turn(45.0)) && StarScore(w, M.X[w]) >= 1.0)
+            {
+              break;
+            }
+            M.Restore(w, start, startNormal, startHint);
+          }
         }
       }
     }
@@ -728,37 +754,58 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     kept.CopyStateFrom(mesh);
     return true;
   };
-  int stale = 0;
-  for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
+  // Repairs until they stall, then a few shakes of the neighbourhoods of the triangles still
+  // outside the bounds, from the best mesh, each followed by repairs; ends on the best mesh.
+  auto repairAll = [&]()
   {
-    stale = repairRound() ? 0 : stale + 1;
-    if (stale == 3 && improver.Relax < 45)
+    int stale = 0;
+    for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
     {
-      improver.Relax += 15;
-      stale = 0;
+      stale = repairRound() ? 0 : stale + 1;
+      if (stale == 3 && improver.Relax < 45)
+      {
+        improver.Relax += 15;
+        stale = 0;
+      }
     }
-  }
-  // Where the repairs stalled with triangles still outside the bounds, a few shakes of their
-  // neighbourhoods from the best mesh, each followed by repairs.
-  for (int shake = 1; shake <= 8 && best.BadTriangles > 0; ++shake)
-  {
+    for (int shake = 1; shake <= 8 && best.BadTriangles > 0; ++shake)
+    {
+      if (best < measure())
+      {
+        mesh.CopyStateFrom(kept);
+      }
+      improver.Shake(0.15 * options.EdgeLength, static_cast<unsigned>(shake));
+      for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
+      {
+        repairRound();
+      }
+    }
     if (best < measure())
     {
       mesh.CopyStateFrom(kept);
     }
-    improver.Shake(0.15 * options.EdgeLength, static_cast<unsigned>(shake));
-    for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
-    {
-      repairRound();
-    }
-  }
-  if (best < measure())
-  {
-    mesh.CopyStateFrom(kept);
-  }
+  };
+  repairAll();
   // Once more with the repairs' widest turn limits: creases held some vertices back before.
   improver.Relax = 45;
-  improver.PullTowardInput(3);
+  // A fin thinner than an edge whose tip no corner reaches without spoiling its star (where a
+  // lobe of the fine liver meets the body, 2.8 mm off): the longest edge of the triangle nearest
+  // the tip is split and the new vertex pulled, then repaired as before; kept when that leaves
+  // no more bad triangles.
+  if (improver.PullTowardInput(3) > 0)
+  {
+    const ImprovementResult pulled = measure();
+    EditableMesh saved(mesh);
+    improver.PullTowardInput(3, true);
+    best = measure();
+    kept.CopyStateFrom(mesh);
+    repairAll();
+    improver.PullTowardInput(3);
+    if (pulled < measure())
+    {
+      mesh.CopyStateFrom(saved);
+    }
+  }
   return measure();
 }
 }

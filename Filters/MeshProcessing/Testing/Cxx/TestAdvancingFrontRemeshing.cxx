@@ -84,8 +84,9 @@ TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
 
 // A needle 24 mm long and 3 mm across, remeshed at 2.5 mm edges: uniform edges cut across it
 // (a cross-section of two or three edges), edges graded by curvature go round it. Both stay
-// within the angle bounds; the graded mesh is the closer one, by its Hausdorff distance and its
-// volume.
+// within the angle bounds and reach the tips (within half an edge: the uniform mesh by splits
+// where no corner reaches them, 1.81 mm off without); the graded mesh keeps the volume far
+// better.
 TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
 {
   vtkNew<vtkTransform> scale;
@@ -119,7 +120,8 @@ TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
               << q[graded].Hausdorff << " mm, volume " << q[graded].Volume << " of "
               << before.Volume << " mm3\n";
   }
-  EXPECT_LT(q[1].Hausdorff, 0.7 * q[0].Hausdorff);
+  EXPECT_LE(q[0].Hausdorff, 1.25);
+  EXPECT_LE(q[1].Hausdorff, 1.25);
   EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.5 * std::abs(q[0].Volume - before.Volume));
   EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.2 * before.Volume);
 }

@@ -118,7 +118,8 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
 {
   // The benchmark's case (ra-benchmark-mesh-processing): the ~180k-face liver remeshed to about
   // 40k faces. Its last triangles outside the bounds sit on slice-cap rims, where the repairs
-  // stall until their neighbourhoods are shaken.
+  // stall until their neighbourhoods are shaken; the fin where a lobe meets the body is
+  // reached by a split edge's new vertex (3.63 mm off without).
   const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
   vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
   remesh->SetInputData(organ.Surface);
@@ -130,6 +131,7 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
   EXPECT_GE(q.MinAngle, 30.0);
   EXPECT_LE(q.MaxAngle, 120.0);
   EXPECT_LE(q.Mean, 0.3);
+  EXPECT_LE(q.Hausdorff, 1.5);
   std::cout << "fine liver remeshed: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
             << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
 }
@@ -137,7 +139,7 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
 TEST(MeshProcessingData, FineLiverWithGradedEdgesStaysWithinHalfASlice)
 {
   // The same with edges graded by curvature: the fin the reconstruction leaves where a lobe
-  // meets the body (3.6 mm off with uniform edges) is gone round, at about the same face count.
+  // meets the body is gone round, at about the same face count.
   const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
   vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
   remesh->SetInputData(organ.Surface);
