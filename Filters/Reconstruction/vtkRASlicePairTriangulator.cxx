@@ -501,7 +501,7 @@ private:
   /// Paper §4.4: Steiner points on the chordal axis of the remaining regions.
   void AddChordalAxisPoints()
   {
-    std::vector<P2> points;
+    std::vector<std::pair<P2, int>> points; // and the slice a chord joins two vertices of, or -1
     const double longChord = 3.0 * this->Spacing;
     for (auto f = this->Cdt.finite_faces_begin(); f != this->Cdt.finite_faces_end(); ++f)
     {
@@ -532,17 +532,18 @@ private:
         const P2 a = XY(p), b = XY(q);
         if (!acrossSlices || std::hypot(a[0] - b[0], a[1] - b[1]) > longChord)
         {
-          points.push_back({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) });
+          const int strip = kp == kq && kp < 2 ? kp : -1;
+          points.push_back({ { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) }, strip });
         }
       }
       if (chords == 3)
       {
         // A junction triangle: the chordal axis branches at its centre.
         const P2 a = XY(f->vertex(0)), b = XY(f->vertex(1)), c = XY(f->vertex(2));
-        points.push_back({ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0 });
+        points.push_back({ { (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0 }, -1 });
       }
     }
-    for (const P2& p : points)
+    for (const auto& [p, strip] : points)
     {
       VH v = this->Cdt.insert(K::Point_2(p[0], p[1]));
       if (v->info().Index >= 0)
@@ -552,6 +553,8 @@ private:
       v->info().Index = this->NextIndex++;
       v->info().Steiner = static_cast<int>(this->Out.Steiner.size());
       this->Out.Steiner.push_back({ p[0], p[1], 0.0 });
+      this->SteinerStrip.resize(this->Out.Steiner.size(), -1);
+      this->SteinerStrip.back() = strip;
     }
   }
 
@@ -601,14 +604,42 @@ private:
     return std::sqrt(d2);
   }
 
-  double Height(const P2& p, int region, bool updateMax)
+  /// How far a dome of the slice gap rises at distance \a d from its rim: half the gap, round
+  /// with a radius of half the gap.
+  double RimRise(double d) const
+  {
+    const double gap = this->ZB - this->ZA, radius = 0.5 * std::abs(gap);
+    const double t = radius > 0 ? std::min(1.0, d / radius) : 1.0;
+    return 0.5 * gap * std::sqrt(t * (2.0 - t));
+  }
+
+  /// The height of a point of \a region. \a strip: the slice (0 lower, 1 upper) whose two
+  /// boundary vertices the chord the point halves joins, or -1.
+  double Height(const P2& p, int region, bool updateMax, int strip = -1)
   {
     Region& r = this->Regions[region];
     const double gap = this->ZB - this->ZA;
     if (!r.Lower.empty() && !r.Upper.empty())
     {
       const double dA = NearestDistance(p, r.Lower), dB = NearestDistance(p, r.Upper);
-      return this->ZA + gap * (dA + dB > 0 ? dA / (dA + dB) : 0.5);
+      double z = this->ZA + gap * (dA + dB > 0 ? dA / (dA + dB) : 0.5);
+      // A narrow strip of one slice's region far from the other slice's boundary (a frog
+      // organ's arm 2-3 mm wide, 15 mm from it) would be interpolated to within 0.1 mm of its
+      // slice, and with the next slice pair's strip make a wafer 0.2 mm thick that no remesh can
+      // follow. It rises at least as a cap's rim does, but no higher than it is wide (its
+      // half-width, the distance from its edge to the chord's midpoint): a narrower strip would
+      // stand as a blade.
+      const double rim = strip == 0 ? dA : dB;
+      const double rise = std::copysign(std::min(std::abs(this->RimRise(rim)), rim), gap);
+      if (strip == 0 && std::abs(rise) > std::abs(z - this->ZA))
+      {
+        z = this->ZA + rise;
+      }
+      else if (strip == 1 && std::abs(rise) > std::abs(this->ZB - z))
+      {
+        z = this->ZB - rise;
+      }
+      return z;
     }
     // One slice only: a dome half the gap high, elliptic in the normalised distance.
     const bool lower = !r.Lower.empty();
@@ -656,9 +687,12 @@ private:
     }
     for (auto& s : steiner)
     {
-      auto& out = this->Out.Steiner[s.first->info().Steiner];
-      out[2] =
-        s.second >= 0 ? this->Height(XY(s.first), s.second, false) : 0.5 * (this->ZA + this->ZB);
+      const int index = s.first->info().Steiner;
+      auto& out = this->Out.Steiner[index];
+      const int strip =
+        index < static_cast<int>(this->SteinerStrip.size()) ? this->SteinerStrip[index] : -1;
+      out[2] = s.second >= 0 ? this->Height(XY(s.first), s.second, false, strip)
+                             : 0.5 * (this->ZA + this->ZB);
     }
   }
 
@@ -876,6 +910,7 @@ private:
   std::map<CDT::Constraint_id, bool> ConstraintIsLower;
   std::unordered_map<uint64_t, EdgeFlags> Flags;
   std::vector<Region> Regions;
+  std::vector<int> SteinerStrip; ///< per Steiner point: the slice its chord joins, or -1
   std::unordered_map<int, VH> IndexToVertex;
 };
 } // namespace

@@ -1,7 +1,7 @@
 rapidanatomy_add_gtest(TestFiltersReconstruction
   SOURCES TestLabelMapToContours.cxx TestPlanarContoursToSurface.cxx
   LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersMeshProcessing
-    VTK::CommonDataModel VTK::CommonMath)
+    VTK::CommonDataModel VTK::CommonMath VTK::FiltersGeneral)
 rapidanatomy_add_gtest(TestFiltersReconstructionData NEEDS_DATA
   SOURCES TestLabelMapToContoursData.cxx TestPlanarContoursToSurfaceData.cxx
   LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersIO

@@ -9,6 +9,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkMath.h"
+#include "vtkOBBTree.h"
+#include "vtkPoints.h"
 
 namespace
 {
@@ -71,6 +73,24 @@ vtkSmartPointer<vtkPolyData> Stack(const std::vector<std::vector<Shape>>& slices
   return pd;
 }
 
+/// A closed polyline through \a corners (counter-clockwise), a vertex every \a step or less.
+Shape Polygon(const Shape& corners, double step = 1.0)
+{
+  Shape s;
+  for (size_t i = 0; i < corners.size(); ++i)
+  {
+    const auto &a = corners[i], &b = corners[(i + 1) % corners.size()];
+    const int n =
+      std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / step)));
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = static_cast<double>(k) / n;
+      s.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+    }
+  }
+  return s;
+}
+
 std::vector<double> Heights(int n, double gap = 3.0)
 {
   std::vector<double> h;
@@ -103,6 +123,45 @@ TEST(PlanarContoursToSurface, CylinderIsClosedAndKeepsItsCrossSections)
   r.Surface->GetBounds(bounds);
   EXPECT_NEAR(bounds[4], -1.5, 0.05);
   EXPECT_NEAR(bounds[5], 15.0 + 1.5, 0.05);
+}
+
+TEST(PlanarContoursToSurface, ArmOfOneSliceRisesAsACapRim)
+{
+  // The middle slice's contour has an arm 2.5 mm wide and 12 mm long that neither neighbour has:
+  // in both slice pairs it is a strip of one slice's region whose other boundary (the square's,
+  // at the arm's root) lies up to 12 mm away. Interpolated between the two boundaries alone, the
+  // strip stayed within 0.25 mm of its slice on either side: a wafer about 0.45 mm thick at the
+  // arm's middle, which no remesh can follow. It rises as a cap's rim does instead (half the gap
+  // at half the gap from its edge): a plate close to the gap's thickness.
+  const Shape square = Polygon({ { -20, -20 }, { 20, -20 }, { 20, 20 }, { -20, 20 } });
+  const Shape withArm = Polygon({ { -20, -20 },
+                                  { 20, -20 },
+                                  { 20, -1.25 },
+                                  { 32, -1.25 },
+                                  { 32, 1.25 },
+                                  { 20, 1.25 },
+                                  { 20, 20 },
+                                  { -20, 20 } },
+    0.5);
+  const double gap = 1.5;
+  auto r =
+    ratest::Reconstruct(Stack({ { square }, { withArm }, { square } }, Heights(3, gap)), 0.5);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  ratest::ExpectValidClosedSurface(r.Surface, "square with an arm", 0);
+  vtkNew<vtkOBBTree> tree;
+  tree->SetDataSet(r.Surface);
+  tree->BuildLocator();
+  vtkNew<vtkPoints> hits;
+  for (double x : { 24.0, 27.0, 30.0 })
+  {
+    const double from[3] = { x, 0.0, -5.0 }, to[3] = { x, 0.0, 8.0 };
+    tree->IntersectWithLine(from, to, hits, nullptr);
+    ASSERT_EQ(hits->GetNumberOfPoints(), 2) << "x " << x;
+    const double thickness = std::abs(hits->GetPoint(1)[2] - hits->GetPoint(0)[2]);
+    EXPECT_GE(thickness, 0.7 * gap) << "x " << x;
+    EXPECT_LE(thickness, gap + 1e-9) << "x " << x;
+    std::cout << "arm thickness at x = " << x << ": " << thickness << " mm\n";
+  }
 }
 
 TEST(PlanarContoursToSurface, TubeWithHoleHasGenusOne)
