@@ -9,18 +9,14 @@
 
 namespace ra
 {
-void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
-  double maxTurn,
-  double minimum,
-  double gradation)
+namespace
 {
-  const std::vector<Vec3>& p = geometry.Points();
-  const std::vector<Vec3>& n = geometry.Normals();
-  this->Corners = geometry.Triangles();
-  minimum = std::min(minimum, this->Largest);
-  this->Vertex.assign(p.size(), this->Largest);
+/// Each vertex's neighbours across an edge, with the edge's length.
+std::vector<std::vector<std::pair<int, double>>> EdgesByVertex(const std::vector<Vec3>& p,
+  const std::vector<std::array<int, 3>>& triangles)
+{
   std::vector<std::vector<std::pair<int, double>>> edges(p.size());
-  for (const auto& t : this->Corners)
+  for (const auto& t : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -33,6 +29,21 @@ void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
       }
     }
   }
+  return edges;
+}
+}
+
+void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
+  double maxTurn,
+  double minimum,
+  double gradation)
+{
+  const std::vector<Vec3>& p = geometry.Points();
+  const std::vector<Vec3>& n = geometry.Normals();
+  this->Corners = geometry.Triangles();
+  minimum = std::min(minimum, this->Largest);
+  this->Vertex.assign(p.size(), this->Largest);
+  const auto edges = EdgesByVertex(p, this->Corners);
   // The normals' turn is measured between each vertex and those half to one target edge away
   // (found by a walk over the mesh's edges, so the far side of a thin fin counts only round its
   // rim): over shorter distances the smoothed normals' noise on a fine reconstruction would pass
@@ -81,6 +92,56 @@ void SizingField::GradeByCurvature(const VirtualGeometry& geometry,
         }
       }
     });
+  this->LimitGrowth(geometry, gradation);
+}
+
+void SizingField::RefineAround(const VirtualGeometry& geometry,
+  const std::vector<Vec3>& spots,
+  double radius,
+  double size,
+  double gradation)
+{
+  const std::vector<Vec3>& p = geometry.Points();
+  if (this->IsUniform())
+  {
+    this->Corners = geometry.Triangles();
+    this->Vertex.assign(p.size(), this->Largest);
+  }
+  // The spots are few (the triangles a remesh left outside the bounds): a box around them all
+  // rejects most vertices, each spot is then checked.
+  Box around;
+  for (const Vec3& x : spots)
+  {
+    around.Add(x);
+  }
+  const double radius2 = radius * radius;
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(p.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        if (BoxDistance2(p[v], around) > radius2)
+        {
+          continue;
+        }
+        for (const Vec3& x : spots)
+        {
+          if (Norm2(p[v] - x) <= radius2)
+          {
+            this->Vertex[v] = std::min(this->Vertex[v], size);
+            break;
+          }
+        }
+      }
+    });
+  this->LimitGrowth(geometry, gradation);
+}
+
+void SizingField::LimitGrowth(const VirtualGeometry& geometry, double gradation)
+{
+  const std::vector<Vec3>& p = geometry.Points();
+  const auto edges = EdgesByVertex(p, this->Corners);
   // Gradation: size(v) <= size(u) + gradation * path(u, v), smallest first (Dijkstra).
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;

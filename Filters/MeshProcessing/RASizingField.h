@@ -32,6 +32,16 @@ public:
     double minimum,
     double gradation);
 
+  /// Shrinks the field to \a size within \a radius of any of \a spots (then limited to grow by
+  /// \a gradation per mm again): where a remesh left triangles outside the bounds (the thin
+  /// wafers and sub-edge tunnels of a noisy reconstruction), smaller triangles have room to be
+  /// well shaped while the rest of the surface keeps its size.
+  void RefineAround(const VirtualGeometry& geometry,
+    const std::vector<Vec3>& spots,
+    double radius,
+    double size,
+    double gradation);
+
   bool IsUniform() const { return this->Vertex.empty(); }
   /// The target edge length (the field's largest value).
   double Maximum() const { return this->Largest; }
@@ -42,6 +52,10 @@ public:
   double ExpectedTriangles(const VirtualGeometry& geometry) const;
 
 private:
+  /// Lowers the vertices' sizes until none is more than \a gradation per mm of edge path above
+  /// another.
+  void LimitGrowth(const VirtualGeometry& geometry, double gradation);
+
   double Largest;
   std::vector<double> Vertex;
   std::vector<std::array<int, 3>> Corners; ///< the geometry's triangles

@@ -34,7 +34,16 @@ struct PartSettings
   bool Graded;
   double MaximumEdgeTurn; ///< radians
   double MinimumEdgeLength;
+  /// Where an earlier graded try left input vertices off the mesh or triangles outside the
+  /// bounds: edges shortened around them.
+  std::vector<ra::Vec3> RefineSpots;
 };
+
+/// Around a spot an earlier try left unfollowed, edges of this fraction of the target length,
+/// within this many target lengths of it.
+constexpr double RefinedEdgeRatio = 0.35, RefinedRadius = 2.0;
+/// An input vertex farther than this fraction of the target length from the mesh is off it.
+constexpr double FarFromMesh = 0.4;
 
 /// A graded edge length may grow by this much per mm along the surface: slow enough that the
 /// triangles between a small edge and a large one can all be well shaped.
@@ -52,6 +61,8 @@ struct PartRemesh
   std::string Fallback;       ///< why local operations replaced the front, if they did
   bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
   bool Retried = false;       ///< kept from a try at another edge length
+  bool Refined = false;       ///< kept from a graded try refined around what the first missed
+  std::vector<ra::Vec3> Far;  ///< input vertices off the mesh (graded tries only)
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -66,6 +77,25 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
 }
 
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
+
+/// The centroids of the triangles of \a r outside [minimum, maximum] degrees.
+std::vector<ra::Vec3> BadSpots(const PartRemesh& r, double minimum, double maximum)
+{
+  std::vector<ra::Vec3> spots;
+  for (const auto& t : r.Triangles)
+  {
+    const ra::Vec3 &a = r.Points[t[0]], &b = r.Points[t[1]], &c = r.Points[t[2]];
+    const auto angles = ra::Angles(a, b, c);
+    const double low = vtkMath::DegreesFromRadians(*std::min_element(angles.begin(), angles.end()));
+    const double high =
+      vtkMath::DegreesFromRadians(*std::max_element(angles.begin(), angles.end()));
+    if (!(low >= minimum && high <= maximum))
+    {
+      spots.push_back((a + b + c) / 3.0);
+    }
+  }
+  return spots;
+}
 
 /// Fronts that completed, with every triangle within the bounds and none cutting another.
 bool IsClean(const PartRemesh& r)
@@ -104,6 +134,21 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   if (settings.Graded)
   {
     best = RemeshPart(mesh, settings, false);
+    // What the curvature did not grade finely enough (a fin the reconstruction leaves where a
+    // liver's lobe meets its body, thinner than the shortest graded edge; triangles left
+    // outside the bounds): graded again, with shorter edges around it.
+    if (!best.Triangles.empty() && (!IsClean(best) || !best.Far.empty()))
+    {
+      PartSettings refined = settings;
+      refined.RefineSpots = BadSpots(best, settings.MinimumAngle, settings.MaximumAngle);
+      refined.RefineSpots.insert(refined.RefineSpots.end(), best.Far.begin(), best.Far.end());
+      PartRemesh other = RemeshPart(mesh, refined, false);
+      other.Refined = true;
+      if (IsClean(other) && (!IsClean(best) || other.Far.size() < best.Far.size()))
+      {
+        best = std::move(other);
+      }
+    }
     if (IsClean(best))
     {
       return best;
@@ -152,6 +197,11 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   {
     sizing.GradeByCurvature(
       geometry, settings.MaximumEdgeTurn, settings.MinimumEdgeLength, SizeGradation);
+  }
+  if (!settings.RefineSpots.empty())
+  {
+    sizing.RefineAround(
+      geometry, settings.RefineSpots, RefinedRadius * h, RefinedEdgeRatio * h, SizeGradation);
   }
 
   // Where the fronts meet depends on where they start: a front that had to force its last holes
@@ -236,7 +286,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
 
   ra::ImprovementOptions options;
   options.EdgeLength = h;
-  options.Sizing = settings.Graded ? &sizing : nullptr;
+  options.Sizing = sizing.IsUniform() ? nullptr : &sizing;
   options.MinimumAngle = settings.MinimumAngle;
   options.MaximumAngle = settings.MaximumAngle;
   // Features thinner than the edge length (slice-cap rims, narrow lobes) would be cut across:
@@ -333,6 +383,26 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   out.Result = result;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
+  if (settings.Graded)
+  {
+    std::vector<char> far(mesh.Points.size(), 0);
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(mesh.Points.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          far[i] = !editable->HasTriangleWithin(mesh.Points[i], FarFromMesh * h);
+        }
+      });
+    for (size_t i = 0; i < far.size(); ++i)
+    {
+      if (far[i])
+      {
+        out.Far.push_back(mesh.Points[i]);
+      }
+    }
+  }
   return out;
 }
 }
