@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <unordered_map>
 
 namespace ra
 {
@@ -107,31 +108,44 @@ void SizingField::RefineAround(const VirtualGeometry& geometry,
     this->Corners = geometry.Triangles();
     this->Vertex.assign(p.size(), this->Largest);
   }
-  // The spots are few (the triangles a remesh left outside the bounds): a box around them all
-  // rejects most vertices, each spot is then checked.
-  Box around;
-  for (const Vec3& x : spots)
+  // The spots in a hashed grid of cells one radius wide: a vertex looks at its cell's
+  // neighbours only (a graded try can leave thousands of input vertices off a noisy surface).
+  const double radius2 = radius * radius, inverse = 1.0 / radius;
+  auto cell = [inverse](double c) { return static_cast<int64_t>(std::floor(c * inverse)); };
+  auto key = [](int64_t i, int64_t j, int64_t k)
   {
-    around.Add(x);
+    return (static_cast<uint64_t>(i) * 73856093u) ^ (static_cast<uint64_t>(j) * 19349663u) ^
+      (static_cast<uint64_t>(k) * 83492791u);
+  };
+  std::unordered_map<uint64_t, std::vector<int>> grid;
+  for (size_t s = 0; s < spots.size(); ++s)
+  {
+    grid[key(cell(spots[s].X), cell(spots[s].Y), cell(spots[s].Z))].push_back(static_cast<int>(s));
   }
-  const double radius2 = radius * radius;
   vtkSMPTools::For(0,
     static_cast<vtkIdType>(p.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType v = begin; v < end; ++v)
       {
-        if (BoxDistance2(p[v], around) > radius2)
+        const int64_t i = cell(p[v].X), j = cell(p[v].Y), k = cell(p[v].Z);
+        bool near = false;
+        for (int64_t di = -1; di <= 1 && !near; ++di)
+          for (int64_t dj = -1; dj <= 1 && !near; ++dj)
+            for (int64_t dk = -1; dk <= 1 && !near; ++dk)
+            {
+              const auto it = grid.find(key(i + di, j + dj, k + dk));
+              if (it != grid.end())
+              {
+                for (int s : it->second)
+                {
+                  near = near || Norm2(p[v] - spots[s]) <= radius2;
+                }
+              }
+            }
+        if (near)
         {
-          continue;
-        }
-        for (const Vec3& x : spots)
-        {
-          if (Norm2(p[v] - x) <= radius2)
-          {
-            this->Vertex[v] = std::min(this->Vertex[v], size);
-            break;
-          }
+          this->Vertex[v] = std::min(this->Vertex[v], size);
         }
       }
     });

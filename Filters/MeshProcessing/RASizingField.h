@@ -33,9 +33,9 @@ public:
     double gradation);
 
   /// Shrinks the field to \a size within \a radius of any of \a spots (then limited to grow by
-  /// \a gradation per mm again): where a remesh left triangles outside the bounds (the thin
-  /// wafers and sub-edge tunnels of a noisy reconstruction), smaller triangles have room to be
-  /// well shaped while the rest of the surface keeps its size.
+  /// \a gradation per mm again): where a graded remesh left input vertices off the mesh (a fin
+  /// thinner than its shortest edge) or triangles outside the bounds, smaller triangles follow
+  /// the surface while the rest keeps its size.
   void RefineAround(const VirtualGeometry& geometry,
     const std::vector<Vec3>& spots,
     double radius,

@@ -61,7 +61,6 @@ struct PartRemesh
   std::string Fallback;       ///< why local operations replaced the front, if they did
   bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
   bool Retried = false;       ///< kept from a try at another edge length
-  bool Refined = false;       ///< kept from a graded try refined around what the first missed
   std::vector<ra::Vec3> Far;  ///< input vertices off the mesh (graded tries only)
 };
 
@@ -143,7 +142,6 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
       refined.RefineSpots = BadSpots(best, settings.MinimumAngle, settings.MaximumAngle);
       refined.RefineSpots.insert(refined.RefineSpots.end(), best.Far.begin(), best.Far.end());
       PartRemesh other = RemeshPart(mesh, refined, false);
-      other.Refined = true;
       if (IsClean(other) && (!IsClean(best) || other.Far.size() < best.Far.size()))
       {
         best = std::move(other);
