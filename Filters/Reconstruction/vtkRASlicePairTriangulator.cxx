@@ -604,13 +604,12 @@ private:
     return std::sqrt(d2);
   }
 
-  /// How far a dome of the slice gap rises at distance \a d from its rim: half the gap, round
-  /// with a radius of half the gap.
-  double RimRise(double d) const
+  /// How far a dome half the slice gap high rises at distance \a d from its rim, elliptic up to
+  /// \a reach from it and level beyond (signed: toward the upper slice).
+  double DomeRise(double d, double reach) const
   {
-    const double gap = this->ZB - this->ZA, radius = 0.5 * std::abs(gap);
-    const double t = radius > 0 ? std::min(1.0, d / radius) : 1.0;
-    return 0.5 * gap * std::sqrt(t * (2.0 - t));
+    const double t = reach > 0 ? std::min(1.0, d / reach) : 1.0;
+    return 0.5 * (this->ZB - this->ZA) * std::sqrt(t * (2.0 - t));
   }
 
   /// The height of a point of \a region. \a strip: the slice (0 lower, 1 upper) whose two
@@ -630,7 +629,8 @@ private:
       // half-width, the distance from its edge to the chord's midpoint): a narrower strip would
       // stand as a blade.
       const double rim = strip == 0 ? dA : dB;
-      const double rise = std::copysign(std::min(std::abs(this->RimRise(rim)), rim), gap);
+      const double rimRise = this->DomeRise(rim, 0.5 * std::abs(gap)); // round at its rim
+      const double rise = std::copysign(std::min(std::abs(rimRise), rim), gap);
       if (strip == 0 && std::abs(rise) > std::abs(z - this->ZA))
       {
         z = this->ZA + rise;
@@ -650,8 +650,7 @@ private:
       dmax = std::max(dmax, d);
       return 0.0;
     }
-    const double t = dmax > 0 ? std::min(1.0, d / dmax) : 1.0;
-    const double rise = 0.5 * gap * std::sqrt(t * (2.0 - t));
+    const double rise = this->DomeRise(d, dmax);
     return lower ? this->ZA + rise : this->ZB - rise;
   }
 
