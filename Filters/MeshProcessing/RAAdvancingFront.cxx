@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <queue>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace ra
 {
@@ -21,10 +19,9 @@ public:
   void Insert(int id, const Vec3& x) { Cells[CellOf(x)].push_back(id); }
   void Remove(int id, const Vec3& x)
   {
-    auto it = Cells.find(CellOf(x));
-    if (it != Cells.end())
+    if (std::vector<int>* listed = Cells.Find(CellOf(x)))
     {
-      auto& c = it->second;
+      auto& c = *listed;
       auto f = std::find(c.begin(), c.end(), id);
       if (f != c.end())
       {
@@ -42,10 +39,9 @@ public:
       for (int64_t y = lo[1]; y <= hi[1]; ++y)
         for (int64_t i = lo[0]; i <= hi[0]; ++i)
         {
-          auto it = Cells.find(CellKey(i, y, z));
-          if (it != Cells.end())
+          if (const std::vector<int>* listed = Cells.Find(CellKey(i, y, z)))
           {
-            for (int id : it->second)
+            for (int id : *listed)
             {
               f(id);
             }
@@ -57,7 +53,7 @@ private:
   int64_t Floor(double v) const { return static_cast<int64_t>(std::floor(v * Inverse)); }
   uint64_t CellOf(const Vec3& x) const { return CellKey(Floor(x.X), Floor(x.Y), Floor(x.Z)); }
   double Inverse;
-  std::unordered_map<uint64_t, std::vector<int>> Cells;
+  CellTable Cells;
 };
 
 /// 2-D segment crossing (proper, endpoints excluded).
@@ -214,6 +210,25 @@ private:
 
   double Length(int e) const { return Distance(X[Edges[e].A], X[Edges[e].B]); }
 
+  /// The live front edge from a to b, or -1.
+  int FrontEdgeId(int a, int b) const
+  {
+    for (int e : Out[a])
+    {
+      if (Edges[e].B == b)
+      {
+        return e;
+      }
+    }
+    return -1;
+  }
+
+  /// Is the directed edge a-b one of a triangle's made so far?
+  bool HasMeshEdge(int a, int b) const
+  {
+    return std::find(MeshOut[a].begin(), MeshOut[a].end(), b) != MeshOut[a].end();
+  }
+
   int NewVertex(const Vec3& p, const Vec3& n, int hint)
   {
     X.push_back(p);
@@ -222,6 +237,7 @@ private:
     Size.push_back(Sizing.At(hint));
     Out.emplace_back();
     In.emplace_back();
+    MeshOut.emplace_back();
     OnFront.push_back(0);
     return static_cast<int>(X.size() - 1);
   }
@@ -230,7 +246,6 @@ private:
   {
     const int e = static_cast<int>(Edges.size());
     Edges.push_back({ a, b });
-    EdgeOf[EdgeKey(a, b)] = e;
     Out[a].push_back(e);
     In[b].push_back(e);
     ++AliveEdges;
@@ -249,7 +264,6 @@ private:
   {
     FrontEdge& f = Edges[e];
     f.Alive = false;
-    EdgeOf.erase(EdgeKey(f.A, f.B));
     auto drop = [e](std::vector<int>& list) { list.erase(std::find(list.begin(), list.end(), e)); };
     drop(Out[f.A]);
     drop(In[f.B]);
@@ -296,9 +310,9 @@ private:
     MeshGrid.Insert(static_cast<int>(T.size()), TriangleBox({ X[a], X[b], X[c] }));
     MeshStamp.push_back(0);
     T.push_back({ a, b, c });
-    MeshEdges.insert(EdgeKey(a, b));
-    MeshEdges.insert(EdgeKey(b, c));
-    MeshEdges.insert(EdgeKey(c, a));
+    MeshOut[a].push_back(b);
+    MeshOut[b].push_back(c);
+    MeshOut[c].push_back(a);
   }
 
   /// Tangent-plane frame at the edge being advanced.
@@ -318,7 +332,7 @@ private:
   {
     const Vec3 n = AreaVector(X[b], X[a], pc);
     const double nn = Norm(n);
-    if (c >= 0 && EdgeOf.count(EdgeKey(c, a)) && EdgeOf.count(EdgeKey(b, c)))
+    if (c >= 0 && (FrontEdgeId(c, a) >= 0) && (FrontEdgeId(b, c) >= 0))
     {
       // The last triangle of a front loop: the connectivity leaves no choice, whatever its
       // shape; the quality improvement reshapes it.
@@ -326,7 +340,7 @@ private:
     }
     if (Desperate)
     {
-      if (MeshEdges.count(EdgeKey(a, c)) || MeshEdges.count(EdgeKey(c, b)))
+      if (HasMeshEdge(a, c) || HasMeshEdge(c, b))
       {
         return false;
       }
@@ -353,9 +367,7 @@ private:
     }
 
     // The directed edges the triangle adds must be new to the mesh.
-    if (c >= 0 &&
-      (MeshEdges.count(EdgeKey(a, c)) || MeshEdges.count(EdgeKey(c, b)) ||
-        MeshEdges.count(EdgeKey(b, a))))
+    if (c >= 0 && (HasMeshEdge(a, c) || HasMeshEdge(c, b) || HasMeshEdge(b, a)))
     {
       return false;
     }
@@ -366,8 +378,8 @@ private:
     // New edges must run along the surface: an edge whose middle is off the surface jumps a gap
     // between two parts of the organ (the front would join them at a vertex).
     {
-      const bool closesAC0 = c >= 0 && EdgeOf.count(EdgeKey(c, a));
-      const bool closesCB0 = c >= 0 && EdgeOf.count(EdgeKey(b, c));
+      const bool closesAC0 = c >= 0 && (FrontEdgeId(c, a) >= 0);
+      const bool closesCB0 = c >= 0 && (FrontEdgeId(b, c) >= 0);
       auto offSurface = [&](const Vec3& p, const Vec3& q)
       {
         const Vec3 mid = (p + q) * 0.5;
@@ -426,8 +438,8 @@ private:
     {
       return true;
     }
-    const bool closesAC = c >= 0 && EdgeOf.count(EdgeKey(c, a));
-    const bool closesCB = c >= 0 && EdgeOf.count(EdgeKey(b, c));
+    const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
+    const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
     // Nearby front vertices of the same sheet, and their edges.
     bool ok = true;
     const double sheet = reach;
@@ -556,19 +568,17 @@ private:
   {
     RemoveFrontEdge(e);
     AddTriangle(b, a, c);
-    auto it = EdgeOf.find(EdgeKey(c, a));
-    if (it != EdgeOf.end())
+    if (const int ca = FrontEdgeId(c, a); ca >= 0)
     {
-      RemoveFrontEdge(it->second);
+      RemoveFrontEdge(ca);
     }
     else
     {
       AddFrontEdge(a, c);
     }
-    it = EdgeOf.find(EdgeKey(b, c));
-    if (it != EdgeOf.end())
+    if (const int bc = FrontEdgeId(b, c); bc >= 0)
     {
-      RemoveFrontEdge(it->second);
+      RemoveFrontEdge(bc);
     }
     else
     {
@@ -668,9 +678,9 @@ private:
   std::vector<double> Size; ///< the edge length asked at each vertex
   std::vector<std::array<int, 3>> T;
   std::vector<FrontEdge> Edges;
-  std::unordered_map<uint64_t, int> EdgeOf;
-  std::unordered_set<uint64_t> MeshEdges;
-  std::vector<std::vector<int>> Out, In;
+  std::vector<std::vector<int>> Out, In; ///< a vertex's live front edges, leaving and entering
+  /// The ends of the mesh edges leaving a vertex: a handful, faster scanned than hashed.
+  std::vector<std::vector<int>> MeshOut;
   std::vector<char> OnFront;
   std::priority_queue<std::pair<double, int>> Queue; // (-length, edge): shortest first
   TriangleGrid MeshGrid;                             ///< the triangles made so far

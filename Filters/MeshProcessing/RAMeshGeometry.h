@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace ra
@@ -94,6 +93,106 @@ inline uint64_t CellKey(int64_t x, int64_t y, int64_t z)
   return (static_cast<uint64_t>(x) & 0x1FFFFF) | (static_cast<uint64_t>(y) & 0x1FFFFF) << 21 |
     (static_cast<uint64_t>(z) & 0x1FFFFF) << 42;
 }
+
+/// Grid cell (CellKey) -> the ids listed in it, by open addressing: linear probing in a
+/// power-of-two table of keys mixed by a multiplicative hash. A lookup is a probe or two, where
+/// std::unordered_map walks a bucket chain with a division per node (a front on the benchmark's
+/// fine liver: 0.31 -> 0.29 s; it asks for tens of cells per candidate triangle).
+class CellTable
+{
+public:
+  /// Empties the table, sized for about \a expected cells.
+  void Clear(size_t expected)
+  {
+    size_t capacity = 64;
+    while (capacity < 2 * expected)
+    {
+      capacity *= 2;
+    }
+    this->Keys.clear();
+    this->Lists.clear();
+    this->Rebuild(capacity);
+  }
+
+  /// The list of cell \a key, or null when the cell holds none.
+  const std::vector<int>* Find(uint64_t key) const
+  {
+    for (size_t i = this->Home(key);; i = (i + 1) & this->Mask)
+    {
+      if (this->Keys[i] == key)
+      {
+        return &this->Lists[this->Index[i]];
+      }
+      if (this->Keys[i] == Empty)
+      {
+        return nullptr;
+      }
+    }
+  }
+  std::vector<int>* Find(uint64_t key)
+  {
+    return const_cast<std::vector<int>*>(static_cast<const CellTable*>(this)->Find(key));
+  }
+
+  /// The list of cell \a key, made empty when new.
+  std::vector<int>& operator[](uint64_t key)
+  {
+    if (2 * (this->Lists.size() + 1) > this->Keys.size())
+    {
+      this->Rebuild(2 * this->Keys.size());
+    }
+    size_t i = this->Home(key);
+    for (; this->Keys[i] != Empty; i = (i + 1) & this->Mask)
+    {
+      if (this->Keys[i] == key)
+      {
+        return this->Lists[this->Index[i]];
+      }
+    }
+    this->Keys[i] = key;
+    this->Index[i] = static_cast<int>(this->Lists.size());
+    this->Lists.emplace_back();
+    return this->Lists.back();
+  }
+
+private:
+  static constexpr uint64_t Empty = ~uint64_t{ 0 }; // CellKey uses 63 bits
+  size_t Home(uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull) >> this->Shift; }
+
+  /// A table of \a capacity slots (a power of two) holding the cells listed so far.
+  void Rebuild(size_t capacity)
+  {
+    std::vector<uint64_t> keys = std::move(this->Keys);
+    std::vector<int> index = std::move(this->Index);
+    this->Keys.assign(capacity, Empty);
+    this->Index.assign(capacity, -1);
+    this->Mask = capacity - 1;
+    this->Shift = 64;
+    for (size_t c = capacity; c > 1; c /= 2)
+    {
+      --this->Shift;
+    }
+    for (size_t j = 0; j < keys.size(); ++j)
+    {
+      if (keys[j] != Empty)
+      {
+        size_t i = this->Home(keys[j]);
+        while (this->Keys[i] != Empty)
+        {
+          i = (i + 1) & this->Mask;
+        }
+        this->Keys[i] = keys[j];
+        this->Index[i] = index[j];
+      }
+    }
+  }
+
+  std::vector<uint64_t> Keys = std::vector<uint64_t>(64, Empty);
+  std::vector<int> Index = std::vector<int>(64, -1);
+  std::vector<std::vector<int>> Lists;
+  size_t Mask = 63;
+  int Shift = 58;
+};
 
 /// Twice the area vector of triangle abc (right-handed).
 inline Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
@@ -231,8 +330,7 @@ public:
   void Reset(double cell, size_t expected)
   {
     this->Inverse = 1.0 / std::max(cell, 1e-12);
-    this->Cells.clear();
-    this->Cells.reserve(2 * expected);
+    this->Cells.Clear(expected);
   }
 
   void Insert(int id, const Box& b)
@@ -303,10 +401,9 @@ public:
     this->ForEachCell(b,
       [&](uint64_t key)
       {
-        auto it = this->Cells.find(key);
-        if (it != this->Cells.end())
+        if (const std::vector<int>* listed = this->Cells.Find(key))
         {
-          for (int id : it->second)
+          for (int id : *listed)
           {
             f(id);
           }
@@ -348,16 +445,15 @@ private:
           f(this->Cells[key]);
           return;
         }
-        auto it = this->Cells.find(key);
-        if (it != this->Cells.end())
+        if (std::vector<int>* listed = this->Cells.Find(key))
         {
-          f(it->second);
+          f(*listed);
         }
       });
   }
 
   double Inverse = 1;
-  std::unordered_map<uint64_t, std::vector<int>> Cells;
+  CellTable Cells;
 };
 
 /// Calls \a f(i, j) for every pair of triangles that intersect other than in shared corners or
