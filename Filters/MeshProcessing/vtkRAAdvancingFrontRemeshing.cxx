@@ -210,6 +210,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     std::vector<ra::Vec3> Points;
     std::vector<std::array<int, 3>> Triangles;
     size_t Crossings = 0;
+    bool Improved = false;
   };
   std::vector<Front> tangled;
   std::unique_ptr<Front> clean;
@@ -242,46 +243,6 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     }
     return ok;
   };
-  // Seeds are grown two at a time on two cores (the geometry is safe to share); the results are
-  // taken in seed order, so the mesh is the one a seed-by-seed search would keep.
-  constexpr int seeds = 4, together = 2;
-  for (int first = 0; first < seeds && !clean; first += together)
-  {
-    std::array<Front, together> fronts;
-    std::array<std::string, together> reasons;
-    std::array<bool, together> ok{};
-    vtkSMPTools::For(0,
-      together,
-      1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType k = begin; k < end; ++k)
-        {
-          ok[k] = grow(first + static_cast<int>(k), fronts[k], reasons[k]);
-        }
-      });
-    for (int k = 0; k < together && !clean; ++k)
-    {
-      out.Attempts = first + k + 1;
-      if (!ok[k])
-      {
-        why = reasons[k];
-      }
-      else if (fronts[k].Crossings == 0)
-      {
-        clean = std::make_unique<Front>(std::move(fronts[k]));
-      }
-      else
-      {
-        why = "self-intersections where the fronts met";
-        tangled.push_back(std::move(fronts[k]));
-      }
-    }
-  }
-  std::stable_sort(tangled.begin(),
-    tangled.end(),
-    [](const Front& x, const Front& y) { return x.Crossings < y.Crossings; });
-
   ra::ImprovementOptions options;
   options.EdgeLength = h;
   options.Sizing = sizing.IsUniform() ? nullptr : &sizing;
@@ -298,8 +259,9 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   std::unique_ptr<ra::EditableMesh> editable;
   ra::ImprovementResult result;
   options.Iterations = std::min(settings.ImprovementIterations, 3);
-  auto improve = [&](const Front& front)
+  auto improve = [&](Front& front)
   {
+    front.Improved = true;
     auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
     options.StartsClear = front.Crossings == 0;
     const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
@@ -333,13 +295,73 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
       out.FrontCrossings = static_cast<vtkIdType>(front.Crossings);
     }
   };
+  // Seeds are grown two at a time on two cores (the geometry is safe to share); the results are
+  // taken in seed order, so the mesh is the one a seed-by-seed search would keep.
+  constexpr int seeds = 4, together = 2;
+  auto mended = [&]() { return editable && result.Intersections == 0; };
+  auto done = [&]() { return mended() && result.BadTriangles == 0; };
+  for (int first = 0; first < seeds && !clean && !done(); first += together)
+  {
+    std::array<Front, together> fronts;
+    std::array<std::string, together> reasons;
+    std::array<bool, together> ok{};
+    vtkSMPTools::For(0,
+      together,
+      1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          ok[k] = grow(first + static_cast<int>(k), fronts[k], reasons[k]);
+        }
+      });
+    for (int k = 0; k < together && !clean; ++k)
+    {
+      out.Attempts = first + k + 1;
+      if (!ok[k])
+      {
+        why = reasons[k];
+      }
+      else if (fronts[k].Crossings == 0)
+      {
+        clean = std::make_unique<Front>(std::move(fronts[k]));
+      }
+      else
+      {
+        why = "self-intersections where the fronts met";
+        tangled.push_back(std::move(fronts[k]));
+      }
+    }
+    std::stable_sort(tangled.begin(),
+      tangled.end(),
+      [](const Front& x, const Front& y) { return x.Crossings < y.Crossings; });
+    // With uniform edges, the least tangled front is improved before more seeds are grown, and
+    // kept if that mends it within the angle bounds: another pair of fronts costs about as much
+    // as the mending (0.4-0.6 s on the benchmark's fine liver). A mended front still outside
+    // the bounds is weighed against what the next seeds give (the breast case's body kept 2 bad
+    // triangles from one). Graded edges go on to a clean front: on the fine liver the mended
+    // graded front left a fin 2.8 mm off, the clean one came within 1.3 mm.
+    if (!clean && !settings.Graded)
+    {
+      const auto next =
+        std::find_if(tangled.begin(), tangled.end(), [](const Front& f) { return !f.Improved; });
+      if (next != tangled.end())
+      {
+        improve(*next);
+      }
+    }
+  }
+
   if (clean)
   {
     improve(*clean);
   }
-  for (size_t i = 0; i < tangled.size() && (!editable || result.Intersections > 0); ++i)
+  for (size_t i = 0; i < tangled.size() && !mended(); ++i)
   {
-    improve(tangled[i]);
+    if (!tangled[i].Improved)
+    {
+      improve(tangled[i]);
+    }
   }
   out.FrontCompleted = editable != nullptr;
   if ((!editable || result.Intersections > 0) && !local)
