@@ -203,8 +203,9 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   }
 
   // Where the fronts meet depends on where they start: a front that had to force its last holes
-  // shut is tried again from other seeds, and the first clean one wins. Fronts that closed but
-  // cut through themselves are kept, fewest crossings first, for the improvement to mend.
+  // shut is tried again from other seeds, and the first clean one wins (or, with uniform edges,
+  // the first tangled one the improvement mends within the bounds). Fronts that closed but cut
+  // through themselves are kept, fewest crossings first, for the improvement to mend.
   struct Front
   {
     std::vector<ra::Vec3> Points;
@@ -364,13 +365,13 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     }
   }
   out.FrontCompleted = editable != nullptr;
-  if ((!editable || result.Intersections > 0) && !local)
+  if (!mended() && !local)
   {
     out.Fallback = "the advancing front fell short";
     out.FrontCompleted = false;
     return out;
   }
-  if (!editable || result.Intersections > 0)
+  if (!mended())
   {
     // No front completed, or every front's mesh still cuts through itself where the fronts met.
     // Remeshing the input by local operations (each keeps a mesh clear) is kept if it does
