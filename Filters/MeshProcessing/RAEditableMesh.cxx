@@ -55,14 +55,30 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
   }
 }
 
+void EditableMesh::LogEdit(int t)
+{
+  if (EditedAll)
+  {
+    return;
+  }
+  Edited.push_back(t);
+  if (Edited.size() > T.size())
+  {
+    EditedAll = true;
+    Edited.clear();
+  }
+}
+
 void EditableMesh::Unindex(int t)
 {
+  LogEdit(t);
   Grid.Remove(t, Slots[t].Bounds);
   Slots[t].Bounds = Box(); // covers no cell: a triangle born in this slot is listed anew
 }
 
 void EditableMesh::Reindex(int t)
 {
+  LogEdit(t);
   if (static_cast<size_t>(t) >= Slots.size())
   {
     Slots.resize(t + 1);
@@ -898,6 +914,8 @@ void EditableMesh::CopyStateFrom(const EditableMesh& other)
   ReplacedStamp = other.ReplacedStamp;
   Mark = other.Mark;
   Stamp = other.Stamp;
+  EditedAll = true;
+  Edited.clear();
 }
 
 void EditableMesh::Restore(int v, const Vec3& x, const Vec3& normal, int hint)

@@ -95,7 +95,17 @@ public:
   std::vector<char> Dead, VertexDead;
   std::vector<std::vector<int>> Star; ///< triangles around each vertex
 
+  /// Triangles edited (changed, born or killed) since a caller last cleared the log, for figures
+  /// kept per triangle; in no order, with repeats. Only kept while EditedAll is false: a new mesh,
+  /// CopyStateFrom, or a log grown longer than the triangles set it, meaning every triangle may
+  /// have changed.
+  std::vector<int> Edited;
+  bool EditedAll = true;
+
 private:
+  /// Logs an edit of triangle t (see Edited).
+  void LogEdit(int t);
+
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
   int Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const;
 

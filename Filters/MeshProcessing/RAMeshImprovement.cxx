@@ -3,8 +3,10 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <numeric>
 
 namespace ra
@@ -45,6 +47,23 @@ std::pair<double, double> AngleRange(const Vec3& a, const Vec3& b, const Vec3& c
   const double smallest = std::atan2(area2, s.DotAt(s.Shortest));
   const double largest = s.Longest == s.Shortest ? smallest : std::atan2(area2, s.DotAt(s.Longest));
   return { Degrees * std::min(smallest, largest), Degrees * std::max(smallest, largest) };
+}
+
+/// Is triangle abc outside the angle bounds whose cosines are \a cosMinimum and \a cosMaximum?
+/// Cosines, no arctangent: only the corner opposite the shortest side can be below the bounds
+/// and only the one opposite the longest above them. A side of length zero leaves a corner
+/// without an angle: degenerate, so outside.
+bool OutsideAngles(const Vec3& a,
+  const Vec3& b,
+  const Vec3& c,
+  double cosMinimum,
+  double cosMaximum)
+{
+  const Sides s(a, b, c);
+  auto cosineAt = [&](int k)
+  { return s.DotAt(k) / std::sqrt(s.Squared[(k + 1) % 3] * s.Squared[(k + 2) % 3]); };
+  return s.Squared[s.Shortest] == 0 || Norm2(Cross(b - a, c - a)) == 0 ||
+    cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
 }
 
 class Improver
@@ -480,17 +499,38 @@ public:
     return far;
   }
 
+  /// Live triangles whose score is below 1 (those the repairs work on), ascending.
+  std::vector<int> PoorTriangles()
+  {
+    Track();
+    std::sort(Listed.begin(), Listed.end());
+    Listed.erase(std::unique(Listed.begin(), Listed.end()), Listed.end());
+    Listed.erase(
+      std::remove_if(Listed.begin(), Listed.end(), [&](int t) { return !Flags[t]; }), Listed.end());
+    std::vector<int> poor;
+    std::copy_if(Listed.begin(),
+      Listed.end(),
+      std::back_inserter(poor),
+      [&](int t) { return Flags[t] & Poor; });
+    return poor;
+  }
+  /// Live triangles with an angle below 1 or above 179 degrees.
+  int CountDegenerate()
+  {
+    Track();
+    return Count[1];
+  }
+  /// Live triangles outside the angle bounds (as CountBadTriangles counts them).
+  int CountOutside()
+  {
+    Track();
+    return Count[2];
+  }
+
   /// One round of repairs on the triangles outside the bounds; returns how many were bad.
   int Repair()
   {
-    std::vector<int> bad;
-    for (size_t t = 0; t < M.T.size(); ++t)
-    {
-      if (!M.Dead[t] && Score(static_cast<int>(t)) < 1.0)
-      {
-        bad.push_back(static_cast<int>(t));
-      }
-    }
+    const std::vector<int> bad = PoorTriangles();
     std::vector<int> nb;
     for (int t : bad)
     {
@@ -633,16 +673,13 @@ public:
   void Shake(double step, unsigned seed)
   {
     std::vector<int> around, nb;
-    for (size_t t = 0; t < M.T.size(); ++t)
+    for (int t : PoorTriangles())
     {
-      if (!M.Dead[t] && Score(static_cast<int>(t)) < 1.0)
+      for (int v : M.T[t])
       {
-        for (int v : M.T[t])
-        {
-          around.push_back(v);
-          M.Neighbours(v, nb);
-          around.insert(around.end(), nb.begin(), nb.end());
-        }
+        around.push_back(v);
+        M.Neighbours(v, nb);
+        around.insert(around.end(), nb.begin(), nb.end());
       }
     }
     std::sort(around.begin(), around.end());
@@ -673,8 +710,92 @@ public:
   /// already.
   double Turn(double degrees) const { return std::cos(std::min(degrees + Relax, 75.0) / Degrees); }
 
+private:
+  /// What the repairs and the measures of a round ask of a triangle, as bits.
+  enum : unsigned char
+  {
+    Poor = 1,       ///< score below 1
+    Degenerate = 2, ///< an angle below 1 or above 179 degrees
+    Outside = 4     ///< outside the angle bounds
+  };
+  unsigned char Classify(int t) const
+  {
+    if (M.Dead[t])
+    {
+      return 0;
+    }
+    const auto& f = M.T[t];
+    const Vec3 &a = M.X[f[0]], &b = M.X[f[1]], &c = M.X[f[2]];
+    return (Score(t) < 1.0 ? Poor : 0) |
+      (OutsideAngles(a, b, c, CosDegenerate[0], CosDegenerate[1]) ? Degenerate : 0) |
+      (OutsideAngles(a, b, c, CosBounds[0], CosBounds[1]) ? Outside : 0);
+  }
+
+  /// Brings Flags, Count and Listed up to date with the mesh's log of edited triangles. A round
+  /// of repairs edits a few dozen triangles of tens of thousands: scanning them all for each
+  /// round's work list and measures was nearly all the repairs' time on the benchmark's fine
+  /// liver. A whole scan is left for where the mesh was copied back (EditedAll).
+  void Track()
+  {
+    if (M.EditedAll)
+    {
+      Flags.assign(M.T.size(), 0);
+      vtkSMPTools::For(0,
+        static_cast<vtkIdType>(M.T.size()),
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType t = begin; t < end; ++t)
+          {
+            Flags[t] = Classify(static_cast<int>(t));
+          }
+        });
+      Count = {};
+      Listed.clear();
+      for (size_t t = 0; t < Flags.size(); ++t)
+      {
+        if (Flags[t])
+        {
+          Listed.push_back(static_cast<int>(t));
+          for (int k = 0; k < 3; ++k)
+          {
+            Count[k] += (Flags[t] >> k) & 1;
+          }
+        }
+      }
+      M.EditedAll = false;
+      M.Edited.clear();
+      return;
+    }
+    Flags.resize(M.T.size(), 0);
+    for (int t : M.Edited)
+    {
+      const unsigned char now = Classify(t), was = Flags[t];
+      if (now == was)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        Count[k] += ((now >> k) & 1) - ((was >> k) & 1);
+      }
+      if (!was)
+      {
+        Listed.push_back(t); // one that went clear stays listed until PoorTriangles drops it
+      }
+      Flags[t] = now;
+    }
+    M.Edited.clear();
+  }
+
+public:
   EditableMesh& M;
   const ImprovementOptions& O;
+  const double CosDegenerate[2] = { std::cos(1.0 / Degrees), std::cos(179.0 / Degrees) };
+  const double CosBounds[2] = { std::cos(O.MinimumAngle / Degrees),
+    std::cos(O.MaximumAngle / Degrees) };
+  std::vector<unsigned char> Flags; ///< Classify's bits for each triangle, as Track last saw it
+  std::array<int, 3> Count{};       ///< live triangles with each bit
+  std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
   bool Untangled = false;
   bool Refilled = false; ///< regions were filled anew, with long edges
   double Relax = 0;      ///< degrees
@@ -683,24 +804,14 @@ public:
 
 int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle)
 {
-  // Cosines against the bounds' cosines, no arctangent: only the corner opposite the shortest
-  // side can be below the bounds and only the one opposite the longest above them.
   const double cosMinimum = std::cos(minimumAngle / Degrees);
   const double cosMaximum = std::cos(maximumAngle / Degrees);
   int bad = 0;
   for (size_t t = 0; t < mesh.T.size(); ++t)
   {
-    if (mesh.Dead[t])
-    {
-      continue;
-    }
-    const Vec3 &a = mesh.X[mesh.T[t][0]], &b = mesh.X[mesh.T[t][1]], &c = mesh.X[mesh.T[t][2]];
-    const Sides s(a, b, c);
-    auto cosineAt = [&](int k)
-    { return s.DotAt(k) / std::sqrt(s.Squared[(k + 1) % 3] * s.Squared[(k + 2) % 3]); };
-    // A side of length zero leaves a corner without an angle: degenerate, so bad.
-    bad += s.Squared[s.Shortest] == 0 || Norm2(Cross(b - a, c - a)) == 0 ||
-      cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
+    const auto& f = mesh.T[t];
+    bad += !mesh.Dead[t] &&
+      OutsideAngles(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]], cosMinimum, cosMaximum);
   }
   return bad;
 }
@@ -734,8 +845,8 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   {
     ImprovementResult r;
     r.Intersections = improver.CountIntersections();
-    r.Degenerate = CountBadTriangles(mesh, 1.0, 179.0);
-    r.BadTriangles = CountBadTriangles(mesh, options.MinimumAngle, options.MaximumAngle);
+    r.Degenerate = improver.CountDegenerate();
+    r.BadTriangles = improver.CountOutside();
     return r;
   };
   ImprovementResult best = measure();
