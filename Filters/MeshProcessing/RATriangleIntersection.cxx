@@ -42,6 +42,64 @@ bool SegmentMeetsTriangle(const K::Point_3& p,
   return p == q ? t.has_on(p) : CGAL::do_intersect(K::Segment_3(p, q), t);
 }
 
+double Norm1(const Vec3& v)
+{
+  return std::abs(v.X) + std::abs(v.Y) + std::abs(v.Z);
+}
+
+/// Triangles p and q sharing only corner p[a] == q[b]: is there a plane through that vertex with
+/// the rest of p clearly on one side and the rest of q clearly on the other, so that they meet
+/// there alone? The plane tried stands along the triangles' mean normal, between the directions
+/// from the vertex to their far sides. Fan neighbours on a curved surface straddle each other's
+/// planes, so the plane test lets most of them through to the exact tests; this plane separates
+/// them wherever they lie apart around the vertex. False when it does not (the exact tests
+/// decide then).
+bool SeparatedAroundVertex(const std::array<Vec3, 3>& p, int a, const std::array<Vec3, 3>& q, int b)
+{
+  const Vec3& s = p[a];
+  const Vec3 p1 = p[(a + 1) % 3] - s, p2 = p[(a + 2) % 3] - s;
+  const Vec3 q1 = q[(b + 1) % 3] - s, q2 = q[(b + 2) % 3] - s;
+  const Vec3 np = Cross(p1, p2), nq = Cross(q1, q2);
+  const double lp = Norm(np), lq = Norm(nq);
+  if (!(lp > 0) || !(lq > 0))
+  {
+    return false;
+  }
+  const Vec3 n = np / lp + nq / lq;
+  const double nn = Norm2(n);
+  if (!(nn > 1e-6))
+  {
+    return false; // facing opposite ways: no plane along a mean normal
+  }
+  auto along = [&](const Vec3& e)
+  {
+    const Vec3 t = e - n * (Dot(e, n) / nn);
+    const double l = Norm(t);
+    return l > 0 ? t / l : Vec3();
+  };
+  const Vec3 m = along(p1 + p2) - along(q1 + q2);
+  // A margin far above the rounding of the differences and of the dot product: the plane is
+  // whatever m is, so only the sides need to be certain.
+  const double scale = 1e-10 * Norm1(m);
+  auto above = [&](const Vec3& d) { return Dot(m, d) > scale * Norm1(d); };
+  auto below = [&](const Vec3& d) { return Dot(m, d) < -scale * Norm1(d); };
+  return above(p1) && above(p2) && below(q1) && below(q2);
+}
+
+/// Are points a, b, c, d certainly not coplanar? Their orientation in floating point, when its
+/// magnitude exceeds an error bound (Shewchuk's orient3d bound, 7.8e-16 of the permanent, with a
+/// wide margin), has the exact sign.
+bool CertainlyNotCoplanar(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const Vec3 ad = a - d, bd = b - d, cd = c - d;
+  const double det = ad.X * (bd.Y * cd.Z - bd.Z * cd.Y) + bd.X * (cd.Y * ad.Z - cd.Z * ad.Y) +
+    cd.X * (ad.Y * bd.Z - ad.Z * bd.Y);
+  const double permanent = std::abs(ad.X) * (std::abs(bd.Y * cd.Z) + std::abs(bd.Z * cd.Y)) +
+    std::abs(bd.X) * (std::abs(cd.Y * ad.Z) + std::abs(cd.Z * ad.Y)) +
+    std::abs(cd.X) * (std::abs(ad.Y * bd.Z) + std::abs(ad.Z * bd.Y));
+  return std::abs(det) > 1e-14 * permanent;
+}
+
 bool ClosedTrianglesMeet(const std::array<K::Point_3, 3>& p, const std::array<K::Point_3, 3>& q)
 {
   if (!CGAL::collinear(p[0], p[1], p[2]) && !CGAL::collinear(q[0], q[1], q[2]))
@@ -82,12 +140,11 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
   // other's plane, by more than floating-point error could move them. The margin takes 1-norms,
   // never below the Euclidean ones: a wider margin only sends more pairs to the exact tests, and
   // no square root is taken (this runs for every neighbour of every trial move).
-  auto norm1 = [](const Vec3& v) { return std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]); };
   auto apart = [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const int* skip)
   {
     const Vec3 e1 = b[1] - b[0], e2 = b[2] - b[0];
     const Vec3 n = Cross(e1, e2);
-    const double scale = 1e-10 * norm1(n), sides = norm1(e1) + norm1(e2);
+    const double scale = 1e-10 * Norm1(n), sides = Norm1(e1) + Norm1(e2);
     int above = 0, below = 0, counted = 0;
     for (int k = 0; k < 3; ++k)
     {
@@ -97,7 +154,7 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
       }
       ++counted;
       const Vec3 d = a[k] - b[0];
-      const double margin = scale * (norm1(d) + sides);
+      const double margin = scale * (Norm1(d) + sides);
       const double s = Dot(n, d);
       above += s > margin;
       below += s < -margin;
@@ -120,11 +177,19 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
     // Triangles meeting at a vertex meet elsewhere only where the side opposite the vertex of one
     // of them reaches the other.
     const int a = si[0], b = sj[0];
+    if (SeparatedAroundVertex(p, a, q, b))
+    {
+      return false;
+    }
     return SegmentMeetsTriangle(P[(a + 1) % 3], P[(a + 2) % 3], Q[0], Q[1], Q[2]) ||
       SegmentMeetsTriangle(Q[(b + 1) % 3], Q[(b + 2) % 3], P[0], P[1], P[2]);
   }
   // Sharing an edge uv: they overlap only folded flat onto each other, the far corners in one
   // plane with uv and on the same side of it.
+  if (CertainlyNotCoplanar(p[si[0]], p[si[1]], p[3 - si[0] - si[1]], q[3 - sj[0] - sj[1]]))
+  {
+    return false;
+  }
   const K::Point_3& u = P[si[0]];
   const K::Point_3& v = P[si[1]];
   const K::Point_3& c = P[3 - si[0] - si[1]];
