@@ -46,7 +46,10 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
   {
     edges += Distance(X[t[0]], X[t[1]]) + Distance(X[t[1]], X[t[2]]) + Distance(X[t[2]], X[t[0]]);
   }
-  Grid.Reset(T.empty() ? 1.0 : edges / (3.0 * T.size()), 2 * T.size());
+  // Cells of two mean edges: a vertex star's box then spans 2-3 cells a side rather than 3-4,
+  // fewer cells to look up for each clash check (a smoothing pass on the benchmark's fine liver:
+  // 0.118 -> 0.110 s). No answer depends on the cell size or on the order of the listings.
+  Grid.Reset(T.empty() ? 1.0 : 2.0 * edges / (3.0 * T.size()), 2 * T.size());
   Slots.resize(T.size());
   for (size_t t = 0; t < T.size(); ++t)
   {
@@ -861,15 +864,17 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
         return;
       }
       slot.Queried = QueryCounter;
-      // A triangle no nearer than its box cannot beat the best.
-      if (BoxDistance2(x, slot.Bounds) >= bestDistance)
+      // A triangle whose box is farther than the best cannot beat it. Ties go to the lowest id, so
+      // the answer does not hang on the order the grid lists triangles in (where x is nearest to a
+      // vertex or an edge, the triangles around it tie).
+      if (BoxDistance2(x, slot.Bounds) > bestDistance)
       {
         return;
       }
       const Vec3 &a = X[T[t][0]], &b = X[T[t][1]], &c = X[T[t][2]];
       double u, v, w;
       const double d = ClosestPointOnTriangle(x, a, b, c, u, v, w);
-      if (d < bestDistance)
+      if (d < bestDistance || (d == bestDistance && best >= 0 && t < best))
       {
         bestDistance = d;
         best = t;

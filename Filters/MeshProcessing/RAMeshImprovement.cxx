@@ -902,8 +902,11 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   // A fin thinner than an edge whose tip no corner reaches without spoiling its star (where a
   // lobe of the fine liver meets the body, 2.8 mm off): the longest edge of the triangle nearest
   // the tip is split and the new vertex pulled, then repaired as before; kept when that leaves
-  // no more bad triangles.
-  if (improver.PullTowardInput(3) > 0)
+  // no more bad triangles. Rounds go on while they leave fewer vertices far: a round's new
+  // corners give the next one nearer corners to pull (the liver at 3 mm edges: 9 far, then 2,
+  // then none; after one round it stayed 1.8 mm off).
+  size_t far = improver.PullTowardInput(3);
+  for (int round = 0; round < 4 && far > 0; ++round)
   {
     const ImprovementResult pulled = measure();
     EditableMesh saved(mesh);
@@ -911,11 +914,17 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     best = measure();
     kept.CopyStateFrom(mesh);
     repairAll();
-    improver.PullTowardInput(3);
+    const size_t left = improver.PullTowardInput(3);
     if (pulled < measure())
     {
       mesh.CopyStateFrom(saved);
+      break;
     }
+    if (left >= far)
+    {
+      break;
+    }
+    far = left;
   }
   return measure();
 }
