@@ -178,6 +178,16 @@ std::string ImportTriangleMesh(vtkPolyData* input, bool requireClosed, IndexedMe
         << " points; the mesh must be triangles (vtkTriangleFilter converts polygons)";
       return s.str();
     }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= inputPoints)
+      {
+        std::ostringstream s;
+        s << "cell " << cell << " refers to point " << ids[k] << ", but the mesh has "
+          << inputPoints << " points";
+        return s.str();
+      }
+    }
     const std::array<int, 3> t = { vertexOf(ids[0]), vertexOf(ids[1]), vertexOf(ids[2]) };
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
     {

@@ -159,6 +159,15 @@ TEST(QuadricSimplification, BadInputsAreErrors)
   auto nan = ratest::Sphere(1, 10);
   nan->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
   expectError(nan, "NaN");
+  // A cell that refers to a point the mesh does not have (a damaged file): an error, not a read
+  // past the points.
+  auto dangling = ratest::Sphere(1, 10);
+  vtkNew<vtkCellArray> cells;
+  cells->DeepCopy(dangling->GetPolys());
+  const vtkIdType beyond[3] = { 0, 1, dangling->GetNumberOfPoints() + 5 };
+  cells->InsertNextCell(3, beyond);
+  dangling->SetPolys(cells);
+  expectError(dangling, "refers to point");
   // Three triangles on one edge.
   vtkNew<vtkPoints> points;
   points->InsertNextPoint(0, 0, 0);
