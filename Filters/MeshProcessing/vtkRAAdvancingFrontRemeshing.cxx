@@ -16,6 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <memory>
@@ -44,6 +45,10 @@ struct PartSettings
 constexpr double RefinedEdgeRatio = 0.35, RefinedRadius = 2.0;
 /// An input vertex farther than this fraction of the target length from the mesh is off it.
 constexpr double FarFromMesh = 0.4;
+
+/// Remeshed part by part, a part with less area than this many triangles of the asked length
+/// would come out as a handful of slivers: it gets the edge length that gives it this many.
+constexpr double MinimumPartTriangles = 40;
 
 /// A graded edge length may grow by this much per mm along the surface: slow enough that the
 /// triangles between a small edge and a large one can all be well shaped.
@@ -492,11 +497,24 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->MinimumEdgeLengthRatio * h };
   std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
   const bool several = parts.size() > 1;
-  std::vector<PartRemesh> remeshed = { RemeshPartAsAsked(mesh, settings, !several, !several) };
+  // A part smaller than MinimumPartTriangles of the asked length gets a length of its own (see
+  // the loop below), so a surface with one goes part by part from the start.
+  const double smallArea = MinimumPartTriangles * std::sqrt(3.0) / 4.0 * h * h;
+  const bool smallParts = several &&
+    std::any_of(parts.begin(),
+      parts.end(),
+      [&](const ra::IndexedMesh& p) { return SurfaceArea(p.Points, p.Triangles) < smallArea; });
+  std::vector<PartRemesh> remeshed;
+  std::vector<ra::Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  if (!smallParts)
+  {
+    remeshed = { RemeshPartAsAsked(mesh, settings, !several, !several) };
+    points = remeshed[0].Points;
+    triangles = remeshed[0].Triangles;
+  }
   this->UpdateProgress(0.4);
-  std::vector<ra::Vec3> points = remeshed[0].Points;
-  std::vector<std::array<int, 3>> triangles = remeshed[0].Triangles;
-  if (several && !IsClean(remeshed[0]))
+  if (several && (smallParts || !IsClean(remeshed[0])))
   {
     std::vector<PartRemesh> byPart;
     std::vector<ra::Vec3> partPoints;
@@ -504,7 +522,18 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     ra::ImprovementResult sum;
     for (size_t i = 0; i < parts.size(); ++i)
     {
-      byPart.push_back(RemeshPartAsAsked(parts[i], settings, true, true));
+      // The frog's one-slice wafers (1.6 mm^2, six triangles within the bounds) came out at
+      // 1.3 mm edges with angles of 25.7 degrees; at 0.3 mm they are within the bounds again,
+      // in their shape.
+      PartSettings part = settings;
+      const double area = SurfaceArea(parts[i].Points, parts[i].Triangles);
+      const double fit = std::sqrt(4.0 * area / (std::sqrt(3.0) * MinimumPartTriangles));
+      if (fit < h)
+      {
+        part.EdgeLength = fit;
+        part.MinimumEdgeLength = settings.MinimumEdgeLength * fit / h;
+      }
+      byPart.push_back(RemeshPartAsAsked(parts[i], part, true, true));
       const PartRemesh& r = byPart.back();
       const int offset = static_cast<int>(partPoints.size());
       partPoints.insert(partPoints.end(), r.Points.begin(), r.Points.end());
@@ -518,16 +547,17 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
     // Parts closer than an edge length to each other could have been remeshed into each other.
+    const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
     if (ra::CountSelfIntersections(partPoints, partTriangles, h) == 0)
     {
-      if (remeshed[0].Triangles.empty() || sum < remeshed[0].Result)
+      if (none || sum < remeshed[0].Result)
       {
         remeshed = std::move(byPart);
         points = std::move(partPoints);
         triangles = std::move(partTriangles);
       }
     }
-    else if (remeshed[0].Triangles.empty())
+    else if (none)
     {
       remeshed = { RemeshPartAsAsked(mesh, settings, true, true) };
       points = remeshed[0].Points;

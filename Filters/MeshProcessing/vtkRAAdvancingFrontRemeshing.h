@@ -28,6 +28,11 @@
  * is then false and a warning says so): every edit keeps a mesh clear, so a clear input gives a
  * clear output.
  *
+ * A surface of several parts that does not come out clean and within the bounds as a whole is
+ * remeshed part by part, which is kept when it does better. There, a part with less area than
+ * 40 triangles of TargetEdgeLength is remeshed at the edge length that gives it 40: at the asked
+ * length it would be a few slivers, far from its shape and from the bounds.
+ *
  * Input: a closed, 2-manifold, consistently oriented triangle mesh (the output of the
  * reconstruction or of vtkRAQuadricSimplification); anything else is an error. Point and cell
  * data are not carried over.

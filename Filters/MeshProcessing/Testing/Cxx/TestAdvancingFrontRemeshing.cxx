@@ -5,6 +5,7 @@
 
 #include "vtkRAAdvancingFrontRemeshing.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkPlaneSource.h"
 #include "vtkSMPTools.h"
 #include "vtkTransform.h"
@@ -124,6 +125,32 @@ TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
   EXPECT_LE(q[1].Hausdorff, 1.25);
   EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.5 * std::abs(q[0].Volume - before.Volume));
   EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.2 * before.Volume);
+}
+
+TEST(AdvancingFrontRemeshing, PartSmallerThanAnEdgeKeepsItsShape)
+{
+  // A sphere and, beside it, a flattened droplet of 1.5 mm^2 (a one-slice wafer of a label map),
+  // less than one triangle of the asked 2 mm edges.
+  auto droplet = ratest::Sphere(0.4, 10);
+  vtkNew<vtkTransform> squash;
+  squash->Translate(14, 0, 0);
+  squash->Scale(1.0, 1.0, 0.5);
+  vtkNew<vtkTransformPolyDataFilter> moved;
+  moved->SetInputData(droplet);
+  moved->SetTransform(squash);
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputData(ratest::Sphere(10.0, 40));
+  both->AddInputConnection(moved->GetOutputPort());
+  both->Update();
+  Remeshed r = Remesh(both->GetOutput(), 2.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  const auto q = ratest::Measure(r.Output, both->GetOutput());
+  ratest::ExpectClosedManifold(q, 0, "sphere and droplet");
+  EXPECT_GE(q.MinAngle, 30.0);
+  EXPECT_LE(q.MaxAngle, 120.0);
+  EXPECT_LT(q.Hausdorff, 0.2) << "the droplet is there, in its shape";
+  std::cout << "sphere and droplet: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
+            << q.MaxAngle << "], Hausdorff " << q.Hausdorff << " mm\n";
 }
 
 TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)
