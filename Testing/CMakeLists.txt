@@ -276,8 +276,12 @@ if (RAPIDANATOMY_HAVE_DATA)
   # pancreas case's left lung, genus 2; frog organs 2 and 11, whose fronts meet in folds at one
   # length and not at the next), where fronts close across tunnels on some parts (the breast
   # case's body, genus 2 in 4 parts), or where a strip of one slice used to be a wafer 0.2 mm
-  # thick (frog organs 4 and 8): within the angle bounds, topology kept.
+  # thick (frog organs 4 and 8), or where a triangle or two on the largest part needed the larger
+  # shakes and one-slice wafers their own edge length (frog organs 3 and 10): within the angle
+  # bounds, topology kept.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+      "FrogOrgan3;--labels;${data}/frog-tissue/frogtissue.mhd;--label;3"
+      "FrogOrgan10;--labels;${data}/frog-tissue/frogtissue.mhd;--label;10"
       "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
       "FrogOrgan4;--labels;${data}/frog-tissue/frogtissue.mhd;--label;4"
       "FrogOrgan8;--labels;${data}/frog-tissue/frogtissue.mhd;--label;8"

@@ -867,6 +867,10 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   };
   // Repairs until they stall, then a few shakes of the neighbourhoods of the triangles still
   // outside the bounds, from the best mesh, each followed by repairs; ends on the best mesh.
+  // Shakes of 0.15 edge first, then of 0.3: where the small ones stall, the larger ones move the
+  // vertices out of reach of the spot the repairs keep coming back to (the largest parts of frog
+  // organs 3 and 10 kept one triangle at 29.3 and 28.1 degrees after eight small shakes, none
+  // after four more large ones).
   auto repairAll = [&]()
   {
     int stale = 0;
@@ -879,13 +883,13 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         stale = 0;
       }
     }
-    for (int shake = 1; shake <= 8 && best.BadTriangles > 0; ++shake)
+    for (int shake = 1; shake <= 16 && best.BadTriangles > 0; ++shake)
     {
       if (best < measure())
       {
         mesh.CopyStateFrom(kept);
       }
-      improver.Shake(0.15 * options.EdgeLength, static_cast<unsigned>(shake));
+      improver.Shake((shake <= 8 ? 0.15 : 0.3) * options.EdgeLength, static_cast<unsigned>(shake));
       for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
       {
         repairRound();
