@@ -262,11 +262,9 @@ if (RAPIDANATOMY_HAVE_DATA)
     --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['watertight'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus']"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Stomach_duo_planCT --grade-by-curvature --output "${work}/build-stomach-graded")
   # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
-  # organ of genus 181 in 189 parts, the breast case's lung, genus 4 in 23 parts), the model is
-  # still closed, free of self-intersections and of the reconstruction's topology, only less
-  # well shaped.
-  foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
-      "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
+  # organ of genus 181 in 189 parts), the model is still closed, free of self-intersections and of
+  # the reconstruction's topology, only less well shaped.
+  foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
@@ -277,8 +275,8 @@ if (RAPIDANATOMY_HAVE_DATA)
   # length and not at the next), where fronts close across tunnels on some parts (the breast
   # case's body, genus 2 in 4 parts), or where a strip of one slice used to be a wafer 0.2 mm
   # thick (frog organs 4 and 8), or where a triangle or two on the largest part needed the larger
-  # shakes and one-slice wafers their own edge length (frog organs 3 and 10): within the angle
-  # bounds, topology kept.
+  # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
+  # lung, genus 4 in 23 parts): within the angle bounds, topology kept.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan3;--labels;${data}/frog-tissue/frogtissue.mhd;--label;3"
       "FrogOrgan10;--labels;${data}/frog-tissue/frogtissue.mhd;--label;10"
@@ -286,7 +284,8 @@ if (RAPIDANATOMY_HAVE_DATA)
       "FrogOrgan4;--labels;${data}/frog-tissue/frogtissue.mhd;--label;4"
       "FrogOrgan8;--labels;${data}/frog-tissue/frogtissue.mhd;--label;8"
       "LeftLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_L"
-      "BreastBody;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;BODY")
+      "BreastBody;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;BODY"
+      "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"

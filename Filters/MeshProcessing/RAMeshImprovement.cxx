@@ -867,10 +867,12 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   };
   // Repairs until they stall, then a few shakes of the neighbourhoods of the triangles still
   // outside the bounds, from the best mesh, each followed by repairs; ends on the best mesh.
-  // Shakes of 0.15 edge first, then of 0.3: where the small ones stall, the larger ones move the
-  // vertices out of reach of the spot the repairs keep coming back to (the largest parts of frog
-  // organs 3 and 10 kept one triangle at 29.3 and 28.1 degrees after eight small shakes, none
-  // after four more large ones).
+  // Eight shakes of 0.15 edge, then up to sixteen of 0.3: where the small ones stall, the larger
+  // ones move the vertices out of reach of the spot the repairs keep coming back to (the largest
+  // parts of frog organs 3 and 10 kept one triangle at 29.3 and 28.1 degrees after the small
+  // shakes, none after four large ones; the breast case's lung needed more). Which mesh comes out
+  // is sensitive to the search, so a larger budget is not better on every case: with 24 large
+  // shakes frog organ 10 kept a triangle at 29.9 degrees.
   auto repairAll = [&]()
   {
     int stale = 0;
@@ -883,7 +885,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         stale = 0;
       }
     }
-    for (int shake = 1; shake <= 16 && best.BadTriangles > 0; ++shake)
+    for (int shake = 1; shake <= 24 && best.BadTriangles > 0; ++shake)
     {
       if (best < measure())
       {
