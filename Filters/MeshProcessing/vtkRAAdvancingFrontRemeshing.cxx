@@ -47,8 +47,10 @@ constexpr double RefinedEdgeRatio = 0.35, RefinedRadius = 2.0;
 constexpr double FarFromMesh = 0.4;
 
 /// Remeshed part by part, a part with less area than this many triangles of the asked length
-/// would come out as a handful of slivers: it gets the edge length that gives it this many.
-constexpr double MinimumPartTriangles = 40;
+/// would come out as a handful of slivers: it gets the edge length that gives it this many, but
+/// no less than this fraction of the asked one (a part of no area would have its edges bisected
+/// without end).
+constexpr double MinimumPartTriangles = 40, SmallestPartEdgeRatio = 0.1;
 
 /// A graded edge length may grow by this much per mm along the surface: slow enough that the
 /// triangles between a small edge and a large one can all be well shaped.
@@ -496,6 +498,37 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     vtkMath::RadiansFromDegrees(this->MaximumEdgeTurn),
     this->MinimumEdgeLengthRatio * h };
   std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
+  // A part with less area than one triangle of the smallest part edge length is below what any
+  // remesh can resolve, and one of no area (flattened onto a line) has no normals to place
+  // points by: such parts are left out, and said so.
+  const double speckArea = std::sqrt(3.0) / 4.0 * std::pow(SmallestPartEdgeRatio * h, 2);
+  const auto firstSpeck = std::stable_partition(parts.begin(),
+    parts.end(),
+    [&](const ra::IndexedMesh& p) { return SurfaceArea(p.Points, p.Triangles) >= speckArea; });
+  if (firstSpeck != parts.end())
+  {
+    vtkWarningMacro("Left out " << (parts.end() - firstSpeck) << " of " << parts.size()
+                                << " parts of the surface with less area than " << speckArea
+                                << " mm^2 (one triangle of " << SmallestPartEdgeRatio * h
+                                << " mm edges).");
+    parts.erase(firstSpeck, parts.end());
+    if (parts.empty())
+    {
+      vtkErrorMacro("Cannot remesh: every part of the surface has less area than one triangle of "
+        << SmallestPartEdgeRatio * h << " mm edges.");
+      return 0;
+    }
+    mesh = ra::IndexedMesh();
+    for (const ra::IndexedMesh& p : parts)
+    {
+      const int offset = static_cast<int>(mesh.Points.size());
+      mesh.Points.insert(mesh.Points.end(), p.Points.begin(), p.Points.end());
+      for (const auto& t : p.Triangles)
+      {
+        mesh.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+      }
+    }
+  }
   const bool several = parts.size() > 1;
   // A part smaller than MinimumPartTriangles of the asked length gets a length of its own (see
   // the loop below), so a surface with one goes part by part from the start.
@@ -527,7 +560,8 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       // in their shape.
       PartSettings part = settings;
       const double area = SurfaceArea(parts[i].Points, parts[i].Triangles);
-      const double fit = std::sqrt(4.0 * area / (std::sqrt(3.0) * MinimumPartTriangles));
+      const double fit = std::max(
+        SmallestPartEdgeRatio * h, std::sqrt(4.0 * area / (std::sqrt(3.0) * MinimumPartTriangles)));
       if (fit < h)
       {
         part.EdgeLength = fit;

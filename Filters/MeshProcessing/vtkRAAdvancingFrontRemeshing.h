@@ -30,8 +30,10 @@
  *
  * A surface of several parts that does not come out clean and within the bounds as a whole is
  * remeshed part by part, which is kept when it does better. There, a part with less area than
- * 40 triangles of TargetEdgeLength is remeshed at the edge length that gives it 40: at the asked
- * length it would be a few slivers, far from its shape and from the bounds.
+ * 40 triangles of TargetEdgeLength is remeshed at the edge length that gives it 40 (at least a
+ * tenth of TargetEdgeLength): at the asked length it would be a few slivers, far from its shape
+ * and from the bounds. A part with less area than one triangle of a tenth of TargetEdgeLength
+ * (one flattened onto a line included) is left out, with a warning.
  *
  * Input: a closed, 2-manifold, consistently oriented triangle mesh (the output of the
  * reconstruction or of vtkRAQuadricSimplification); anything else is an error. Point and cell

@@ -153,6 +153,37 @@ TEST(AdvancingFrontRemeshing, PartSmallerThanAnEdgeKeepsItsShape)
             << q.MaxAngle << "], Hausdorff " << q.Hausdorff << " mm\n";
 }
 
+TEST(AdvancingFrontRemeshing, PartWithoutAreaEnds)
+{
+  // A sphere and a closed part flattened onto a line (four collinear corners), which once hung
+  // the remeshing (points placed by its normals came out NaN): the part is left out, and said.
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputData(ratest::Sphere(10.0, 40));
+  vtkNew<vtkPoints> points;
+  for (double x : { 14.0, 15.0, 16.0, 17.0 })
+  {
+    points->InsertNextPoint(x, 0, 0);
+  }
+  vtkNew<vtkCellArray> faces;
+  for (const auto& f :
+    std::vector<std::array<vtkIdType, 3>>{ { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } })
+  {
+    faces->InsertNextCell(3, f.data());
+  }
+  vtkNew<vtkPolyData> flat;
+  flat->SetPoints(points);
+  flat->SetPolys(faces);
+  both->AddInputData(flat);
+  both->Update();
+  Remeshed r = Remesh(both->GetOutput(), 2.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  ASSERT_FALSE(r.Warnings.empty());
+  EXPECT_NE(r.Warnings[0].find("Left out 1 of 2 parts"), std::string::npos) << r.Warnings[0];
+  const auto q = ratest::Measure(r.Output);
+  ratest::ExpectClosedManifold(q, 0, "the sphere without the flat part");
+  EXPECT_GE(q.MinAngle, 30.0);
+}
+
 TEST(AdvancingFrontRemeshing, TargetFaceCountSetsTheEdgeLength)
 {
   auto sphere = ratest::Sphere(10.0, 40);
