@@ -82,6 +82,20 @@ double SurfaceArea(const std::vector<ra::Vec3>& points,
   return area;
 }
 
+/// Appends a mesh's points and triangles to \a points and \a triangles (its ids shifted).
+void AppendMesh(const std::vector<ra::Vec3>& addPoints,
+  const std::vector<std::array<int, 3>>& addTriangles,
+  std::vector<ra::Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles)
+{
+  const int offset = static_cast<int>(points.size());
+  points.insert(points.end(), addPoints.begin(), addPoints.end());
+  for (const auto& t : addTriangles)
+  {
+    triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+}
+
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
 
 /// The centroids of the triangles of \a r outside [minimum, maximum] degrees.
@@ -497,21 +511,31 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->GradeByCurvature,
     vtkMath::RadiansFromDegrees(this->MaximumEdgeTurn),
     this->MinimumEdgeLengthRatio * h };
-  std::vector<ra::IndexedMesh> parts = ra::ConnectedParts(mesh);
   // A part with less area than one triangle of the smallest part edge length is below what any
-  // remesh can resolve, and one of no area (flattened onto a line) has no normals to place
-  // points by: such parts are left out, and said so.
-  const double speckArea = std::sqrt(3.0) / 4.0 * std::pow(SmallestPartEdgeRatio * h, 2);
-  const auto firstSpeck = std::stable_partition(parts.begin(),
-    parts.end(),
-    [&](const ra::IndexedMesh& p) { return SurfaceArea(p.Points, p.Triangles) >= speckArea; });
-  if (firstSpeck != parts.end())
+  // remesh can resolve, and one of no area (flattened onto a line) hung the improvement's
+  // searches: such parts are left out, and said so.
+  const double triangleArea = std::sqrt(3.0) / 4.0 * h * h;
+  const double speckArea = SmallestPartEdgeRatio * SmallestPartEdgeRatio * triangleArea;
+  std::vector<ra::IndexedMesh> parts;
+  std::vector<double> partArea;
+  size_t specks = 0;
+  for (ra::IndexedMesh& p : ra::ConnectedParts(mesh))
   {
-    vtkWarningMacro("Left out " << (parts.end() - firstSpeck) << " of " << parts.size()
+    const double a = SurfaceArea(p.Points, p.Triangles);
+    if (a < speckArea)
+    {
+      ++specks;
+      continue;
+    }
+    parts.push_back(std::move(p));
+    partArea.push_back(a);
+  }
+  if (specks > 0)
+  {
+    vtkWarningMacro("Left out " << specks << " of " << specks + parts.size()
                                 << " parts of the surface with less area than " << speckArea
                                 << " mm^2 (one triangle of " << SmallestPartEdgeRatio * h
                                 << " mm edges).");
-    parts.erase(firstSpeck, parts.end());
     if (parts.empty())
     {
       vtkErrorMacro("Cannot remesh: every part of the surface has less area than one triangle of "
@@ -521,22 +545,16 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     mesh = ra::IndexedMesh();
     for (const ra::IndexedMesh& p : parts)
     {
-      const int offset = static_cast<int>(mesh.Points.size());
-      mesh.Points.insert(mesh.Points.end(), p.Points.begin(), p.Points.end());
-      for (const auto& t : p.Triangles)
-      {
-        mesh.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
-      }
+      AppendMesh(p.Points, p.Triangles, mesh.Points, mesh.Triangles);
     }
   }
   const bool several = parts.size() > 1;
   // A part smaller than MinimumPartTriangles of the asked length gets a length of its own (see
   // the loop below), so a surface with one goes part by part from the start.
-  const double smallArea = MinimumPartTriangles * std::sqrt(3.0) / 4.0 * h * h;
   const bool smallParts = several &&
-    std::any_of(parts.begin(),
-      parts.end(),
-      [&](const ra::IndexedMesh& p) { return SurfaceArea(p.Points, p.Triangles) < smallArea; });
+    std::any_of(partArea.begin(),
+      partArea.end(),
+      [&](double a) { return a < MinimumPartTriangles * triangleArea; });
   std::vector<PartRemesh> remeshed;
   std::vector<ra::Vec3> points;
   std::vector<std::array<int, 3>> triangles;
@@ -559,9 +577,8 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       // 1.3 mm edges with angles of 25.7 degrees; at 0.3 mm they are within the bounds again,
       // in their shape.
       PartSettings part = settings;
-      const double area = SurfaceArea(parts[i].Points, parts[i].Triangles);
-      const double fit = std::max(
-        SmallestPartEdgeRatio * h, std::sqrt(4.0 * area / (std::sqrt(3.0) * MinimumPartTriangles)));
+      const double fit = std::max(SmallestPartEdgeRatio * h,
+        std::sqrt(4.0 * partArea[i] / (std::sqrt(3.0) * MinimumPartTriangles)));
       if (fit < h)
       {
         part.EdgeLength = fit;
@@ -569,12 +586,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       }
       byPart.push_back(RemeshPartAsAsked(parts[i], part, true, true));
       const PartRemesh& r = byPart.back();
-      const int offset = static_cast<int>(partPoints.size());
-      partPoints.insert(partPoints.end(), r.Points.begin(), r.Points.end());
-      for (const auto& t : r.Triangles)
-      {
-        partTriangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
-      }
+      AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
       sum.BadTriangles += r.Result.BadTriangles;
       sum.Intersections += r.Result.Intersections;
       sum.Degenerate += r.Result.Degenerate;

@@ -29,7 +29,8 @@
  * clear output.
  *
  * A surface of several parts that does not come out clean and within the bounds as a whole is
- * remeshed part by part, which is kept when it does better. There, a part with less area than
+ * remeshed part by part, which is kept when it does better; one with a part smaller than 40
+ * triangles of TargetEdgeLength goes part by part from the start. There, a part with less area than
  * 40 triangles of TargetEdgeLength is remeshed at the edge length that gives it 40 (at least a
  * tenth of TargetEdgeLength): at the asked length it would be a few slivers, far from its shape
  * and from the bounds. A part with less area than one triangle of a tenth of TargetEdgeLength

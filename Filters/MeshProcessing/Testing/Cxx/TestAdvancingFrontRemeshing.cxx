@@ -156,7 +156,8 @@ TEST(AdvancingFrontRemeshing, PartSmallerThanAnEdgeKeepsItsShape)
 TEST(AdvancingFrontRemeshing, PartWithoutAreaEnds)
 {
   // A sphere and a closed part flattened onto a line (four collinear corners), which once hung
-  // the remeshing (points placed by its normals came out NaN): the part is left out, and said.
+  // the remeshing in the improvement's searches for triangles near the input vertices: the part
+  // is left out, and said.
   vtkNew<vtkAppendPolyData> both;
   both->AddInputData(ratest::Sphere(10.0, 40));
   vtkNew<vtkPoints> points;

@@ -114,6 +114,33 @@ TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
     { ra::Vec3(0.2, 0.2, -1), ra::Vec3(0.3, 0.2, 1), ra::Vec3(0.2, 0.3, 1) }));
 }
 
+TEST(TriangleIntersection, FloatingPointFiltersKeepTheExactAnswers)
+{
+  const ra::Vec3 o(0, 0, 0), a(1, 0, 0), b(0, 1, 0);
+  // Sharing vertex o, each straddling the other's plane (the plane test cannot tell): apart
+  // around o, so they meet there alone ...
+  EXPECT_FALSE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, ra::Vec3(1, 0, 0.1), ra::Vec3(0.5, 0.87, -0.1) },
+    { 0, 3, 4 },
+    { o, ra::Vec3(-1, 0, 0.1), ra::Vec3(-0.5, -0.87, -0.1) }));
+  // ... folded through each other, the far side of one crossing the other ...
+  EXPECT_TRUE(ra::TrianglesIntersect({ 0, 1, 2 },
+    { o, a, b },
+    { 0, 3, 4 },
+    { o, ra::Vec3(0.5, 0.2, -0.5), ra::Vec3(0.2, 0.5, 0.5) }));
+  // ... or apart around o but with a corner each at one position (distinct ids): they touch.
+  EXPECT_TRUE(
+    ra::TrianglesIntersect({ 0, 1, 2 }, { o, b, a }, { 0, 3, 4 }, { o, a, ra::Vec3(0.5, -1, 0) }));
+  // Sharing edge o-a: folded exactly flat onto each other they overlap; a far corner a
+  // millionth of a millimetre off the plane, and they do not.
+  EXPECT_TRUE(
+    ra::TrianglesIntersect({ 0, 1, 2 }, { o, a, b }, { 1, 0, 6 }, { a, o, ra::Vec3(0.5, 0.5, 0) }));
+  EXPECT_FALSE(ra::TrianglesIntersect(
+    { 0, 1, 2 }, { o, a, b }, { 1, 0, 6 }, { a, o, ra::Vec3(0.5, 0.5, 1e-6) }));
+  EXPECT_FALSE(ra::TrianglesIntersect(
+    { 0, 1, 2 }, { o, a, b }, { 1, 0, 6 }, { a, o, ra::Vec3(0.5, 0.5, 1e-300) }));
+}
+
 TEST(TriangleIntersection, ClosedTrianglesAsCGALSeesThem)
 {
   const ra::Vec3 o(0, 0, 0), a(2, 0, 0), b(0, 2, 0);
