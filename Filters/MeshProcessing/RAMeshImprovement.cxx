@@ -416,9 +416,10 @@ public:
   /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
   /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
   /// half or a quarter of the way, when its star stays as well shaped as it was (or within the
-  /// bounds). Where none can and \a split is set, the triangle's longest edge is split and the
-  /// new vertex moved so, when its star stays within the bounds (else it stays where the split
-  /// put it, for the repairs). Returns the vertices that were too far.
+  /// bounds). Where none can and \a split is set, the triangle's longest edge (with SplitAnyEdge,
+  /// the longest whose split is allowed) is split and the new vertex moved so, when its star
+  /// stays within the bounds (else it stays where the split put it, for the repairs). Returns
+  /// the vertices that were too far.
   std::vector<int> PullOnce(const std::vector<int>& candidates, bool split)
   {
     std::vector<int> far;
@@ -480,7 +481,11 @@ public:
       {
         const auto f = M.T[t];
         const int k = Edge(f, true);
-        const int w = M.Split(f[k], f[(k + 1) % 3]);
+        int w = -1;
+        for (int e = 0; e < (SplitAnyEdge ? 3 : 1) && w < 0; ++e)
+        {
+          w = M.Split(f[(k + e) % 3], f[(k + e + 1) % 3]);
+        }
         if (w >= 0)
         {
           const Vec3 start = M.X[w], startNormal = M.Normal[w];
@@ -798,7 +803,9 @@ public:
   std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
   bool Untangled = false;
   bool Refilled = false; ///< regions were filled anew, with long edges
-  double Relax = 0;      ///< degrees
+  /// PullOnce may split the other edges of a triangle whose longest edge it may not split.
+  bool SplitAnyEdge = false;
+  double Relax = 0; ///< degrees
 };
 }
 
@@ -910,24 +917,44 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   // the tip is split and the new vertex pulled, then repaired as before; kept when that leaves
   // no more bad triangles. Rounds go on while they leave fewer vertices far: a round's new
   // corners give the next one nearer corners to pull (the liver at 3 mm edges: 9 far, then 2,
-  // then none; after one round it stayed 1.8 mm off).
+  // then none; after one round it stayed 1.8 mm off). A round that gets no further is tried
+  // again from where it started with the other edges of the nearest triangle allowed too (at a
+  // spike thinner than an edge the longest edge's split makes a needle and is refused: the
+  // benchmark's fine liver kept a spike 1.63 mm off), and kept only if that gets further.
   size_t far = improver.PullTowardInput(3);
   for (int round = 0; round < 4 && far > 0; ++round)
   {
     const ImprovementResult pulled = measure();
     EditableMesh saved(mesh);
-    improver.PullTowardInput(3, true);
-    best = measure();
-    kept.CopyStateFrom(mesh);
-    repairAll();
-    const size_t left = improver.PullTowardInput(3);
+    // One try of the round; whether it got further (fewer far, no worse a mesh).
+    size_t left = far;
+    auto tryRound = [&](bool anyEdge)
+    {
+      improver.SplitAnyEdge = anyEdge;
+      improver.PullTowardInput(3, true);
+      improver.SplitAnyEdge = false;
+      best = measure();
+      kept.CopyStateFrom(mesh);
+      repairAll();
+      left = improver.PullTowardInput(3);
+      return !(pulled < measure()) && left < far;
+    };
+    if (tryRound(false))
+    {
+      far = left;
+      continue;
+    }
+    // As the round without the other edges ends it: back to where it started if the mesh got
+    // worse, else as it is.
     if (pulled < measure())
     {
       mesh.CopyStateFrom(saved);
-      break;
     }
-    if (left >= far)
+    EditableMesh stalled(mesh);
+    mesh.CopyStateFrom(saved);
+    if (!tryRound(true))
     {
+      mesh.CopyStateFrom(stalled);
       break;
     }
     far = left;
