@@ -118,9 +118,10 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
 {
   // The benchmark's case (ra-benchmark-mesh-processing): the ~180k-face liver remeshed to about
   // 40k faces. Its last triangles outside the bounds sit on slice-cap rims, where the repairs
-  // stall until their neighbourhoods are shaken. (Its Hausdorff distance is not held here: the
-  // fin the reconstruction leaves where a lobe meets the body is reached or not by the uniform
-  // mesh's pulls as the fronts happen to meet, 1.17 or 3.32 mm; see the graded test below.)
+  // stall until their neighbourhoods are shaken. Half a 3 mm slice, as for the other livers: the
+  // spike the reconstruction leaves where a lobe meets the body, thinner than an edge, is reached
+  // by the split-pull stage's retries with the other edges of the nearest triangle (1.63 mm off
+  // before them, 1.37 mm with them).
   const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
   vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
   remesh->SetInputData(organ.Surface);
@@ -132,6 +133,7 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
   EXPECT_GE(q.MinAngle, 30.0);
   EXPECT_LE(q.MaxAngle, 120.0);
   EXPECT_LE(q.Mean, 0.3);
+  EXPECT_LE(q.Hausdorff, 1.5);
   std::cout << "fine liver remeshed: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
             << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
 }
