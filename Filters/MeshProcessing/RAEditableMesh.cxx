@@ -110,7 +110,8 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   }
   // One search over the box of all the new triangles (a vertex star's box spans few more cells
   // than one of its triangles'), each triangle met tested against the new ones it may touch.
-  std::vector<Box> boxes(ids.size());
+  std::vector<Box>& boxes = ClashBoxes;
+  boxes.resize(ids.size());
   Box all;
   for (size_t i = 0; i < ids.size(); ++i)
   {
@@ -474,8 +475,10 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
     return false;
   }
   {
-    std::vector<std::array<int, 3>> ids;
-    std::vector<std::array<Vec3, 3>> corners;
+    std::vector<std::array<int, 3>>& ids = MoveIds;
+    std::vector<std::array<Vec3, 3>>& corners = MoveCorners;
+    ids.clear();
+    corners.clear();
     for (int t : Star[v])
     {
       std::array<Vec3, 3> c3;
@@ -884,22 +887,34 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
   return best;
 }
 
-bool EditableMesh::HasTriangleWithin(const Vec3& x, double radius) const
+int EditableMesh::TriangleWithin(const Vec3& x, double radius, int first) const
 {
+  const double radius2 = radius * radius;
+  if (first >= 0 && first < static_cast<int>(T.size()) && !Dead[first])
+  {
+    double u, v, w;
+    const auto& f = T[first];
+    if (ClosestPointOnTriangle(x, X[f[0]], X[f[1]], X[f[2]], u, v, w) < radius2)
+    {
+      return first;
+    }
+  }
   Box box;
   box.Add(x - Vec3{ radius, radius, radius });
   box.Add(x + Vec3{ radius, radius, radius });
-  const double radius2 = radius * radius;
-  bool found = false;
+  int found = -1;
   Grid.ForEachListed(box,
     [&](int t)
     {
-      if (found || BoxDistance2(x, Slots[t].Bounds) >= radius2)
+      if (found >= 0 || BoxDistance2(x, Slots[t].Bounds) >= radius2)
       {
         return;
       }
       double u, v, w;
-      found = ClosestPointOnTriangle(x, X[T[t][0]], X[T[t][1]], X[T[t][2]], u, v, w) < radius2;
+      if (ClosestPointOnTriangle(x, X[T[t][0]], X[T[t][1]], X[T[t][2]], u, v, w) < radius2)
+      {
+        found = t;
+      }
     });
   return found;
 }

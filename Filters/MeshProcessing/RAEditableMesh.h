@@ -74,7 +74,14 @@ public:
   int Nearest(const Vec3& x, double radius, Vec3& closest);
   /// Is a live triangle nearer than \a radius to \a x? Safe on several threads at once (it
   /// writes nothing, so a triangle listed in several cells may be tested more than once).
-  bool HasTriangleWithin(const Vec3& x, double radius) const;
+  bool HasTriangleWithin(const Vec3& x, double radius) const
+  {
+    return this->TriangleWithin(x, radius) >= 0;
+  }
+  /// A live triangle nearer than \a radius to \a x, or -1; \a first (an earlier answer) is
+  /// tested before the search, which it usually makes unnecessary. Safe on several threads at
+  /// once, as HasTriangleWithin.
+  int TriangleWithin(const Vec3& x, double radius, int first = -1) const;
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
   /// kept to go back to).
   void CopyStateFrom(const EditableMesh& other);
@@ -169,6 +176,11 @@ private:
   uint32_t QueryCounter = 0, ReplacedStamp = 0;
   mutable std::vector<uint32_t> Mark;
   mutable uint32_t Stamp = 0;
+  /// Reused by every Move and clash search (the smoothing moves every vertex each pass: fresh
+  /// vectors there were nine allocations a move).
+  std::vector<std::array<int, 3>> MoveIds;
+  std::vector<std::array<Vec3, 3>> MoveCorners;
+  std::vector<Box> ClashBoxes;
 };
 }
 

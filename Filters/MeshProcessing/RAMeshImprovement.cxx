@@ -74,6 +74,10 @@ public:
     , O(o)
     , Untangled(o.StartsClear)
   {
+    if (o.Input)
+    {
+      Witness.assign(o.Input->size(), -1);
+    }
   }
 
   /// >= 1 when the triangle is within the bounds; lower is worse.
@@ -434,7 +438,9 @@ public:
       {
         for (vtkIdType n = begin; n < end; ++n)
         {
-          near[n] = M.HasTriangleWithin((*O.Input)[candidates[n]], O.Tolerance);
+          const int i = candidates[n];
+          Witness[i] = M.TriangleWithin((*O.Input)[i], O.Tolerance, Witness[i]);
+          near[n] = Witness[i] >= 0;
         }
       });
     for (size_t n = 0; n < candidates.size(); ++n)
@@ -805,6 +811,10 @@ public:
   bool Refilled = false; ///< regions were filled anew, with long edges
   /// PullOnce may split the other edges of a triangle whose longest edge it may not split.
   bool SplitAnyEdge = false;
+  /// For each input vertex, the triangle the last pull pass found within the tolerance of it
+  /// (or -1): tested first the next time, it spares most vertices the search (the searches were
+  /// a quarter of the fine liver's remeshing instructions).
+  std::vector<int> Witness;
   double Relax = 0; ///< degrees
 };
 }
