@@ -98,6 +98,42 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
 
+TEST(EditableMesh, TriangleWithinTriesTheRememberedOneFirstAndIsRightWithout)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  // A point just off the sphere (radius 10) beside triangle 40, and one 3 mm outside.
+  const auto f = mesh.T[40];
+  const ra::Vec3 c = (mesh.X[f[0]] + mesh.X[f[1]] + mesh.X[f[2]]) / 3.0;
+  const ra::Vec3 near = c * 1.01, far = c * (13.0 / ra::Norm(c));
+  const int found = mesh.TriangleWithin(near, 0.5);
+  ASSERT_GE(found, 0);
+  EXPECT_EQ(mesh.TriangleWithin(near, 0.5, 40), 40);
+  // A remembered triangle on the far side, one past the end, or one taken out by an edit: the
+  // search finds what it finds without one.
+  int opposite = -1;
+  for (size_t t = 0; t < mesh.T.size() && opposite < 0; ++t)
+  {
+    if (ra::Dot(mesh.X[mesh.T[t][0]], c) < 0)
+    {
+      opposite = static_cast<int>(t);
+    }
+  }
+  ASSERT_GE(opposite, 0);
+  EXPECT_EQ(mesh.TriangleWithin(near, 0.5, opposite), found);
+  EXPECT_EQ(mesh.TriangleWithin(near, 0.5, static_cast<int>(mesh.T.size())), found);
+  EXPECT_EQ(mesh.TriangleWithin(far, 0.5, 40), -1);
+  EXPECT_EQ(mesh.TriangleWithin(far, 0.5), -1);
+  const int a = f[0], b = f[1];
+  ASSERT_TRUE(mesh.Collapse(
+    a, b, (mesh.X[a] + mesh.X[b]) * 0.5, std::cos(vtkMath::RadiansFromDegrees(60.0))));
+  ASSERT_TRUE(mesh.Dead[40]);
+  const int after = mesh.TriangleWithin(near, 0.5, 40);
+  ASSERT_GE(after, 0);
+  EXPECT_FALSE(mesh.Dead[after]);
+  EXPECT_TRUE(mesh.HasTriangleWithin(near, 0.5));
+}
+
 TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
 {
   const ra::Vec3 o(0, 0, 0), a(1, 0, 0), b(0, 1, 0), c(-1, 0, 0.5), d(0, -1, 0.5);
