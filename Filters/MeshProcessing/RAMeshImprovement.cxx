@@ -400,9 +400,9 @@ public:
   /// \a passes passes (a pulled vertex can leave a neighbour the nearest to another far vertex).
   /// Passes after the first look again only at the vertices that were far: the pulls move the
   /// mesh toward the input, so a vertex within the tolerance stays there. With \a split, a far
-  /// vertex that no corner can reach gets a new one (see PullOnce). Returns how many vertices
-  /// the last pass found far.
-  size_t PullTowardInput(int passes, bool split = false)
+  /// vertex that no corner can reach gets a new one (see PullOnce, and \a anyEdge there).
+  /// Returns how many vertices the last pass found far.
+  size_t PullTowardInput(int passes, bool split = false, bool anyEdge = false)
   {
     if (!O.Input || O.Tolerance <= 0)
     {
@@ -412,7 +412,7 @@ public:
     std::iota(far.begin(), far.end(), 0);
     for (int pass = 0; pass < passes && !far.empty(); ++pass)
     {
-      far = PullOnce(far, split);
+      far = PullOnce(far, split, anyEdge);
     }
     return far.size();
   }
@@ -420,11 +420,11 @@ public:
   /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
   /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
   /// half or a quarter of the way, when its star stays as well shaped as it was (or within the
-  /// bounds). Where none can and \a split is set, the triangle's longest edge (with SplitAnyEdge,
+  /// bounds). Where none can and \a split is set, the triangle's longest edge (with \a anyEdge,
   /// the longest whose split is allowed) is split and the new vertex moved so, when its star
   /// stays within the bounds (else it stays where the split put it, for the repairs). Returns
   /// the vertices that were too far.
-  std::vector<int> PullOnce(const std::vector<int>& candidates, bool split)
+  std::vector<int> PullOnce(const std::vector<int>& candidates, bool split, bool anyEdge)
   {
     std::vector<int> far;
     const double tolerance2 = O.Tolerance * O.Tolerance;
@@ -488,7 +488,7 @@ public:
         const auto f = M.T[t];
         const int k = Edge(f, true);
         int w = -1;
-        for (int e = 0; e < (SplitAnyEdge ? 3 : 1) && w < 0; ++e)
+        for (int e = 0; e < (anyEdge ? 3 : 1) && w < 0; ++e)
         {
           w = M.Split(f[(k + e) % 3], f[(k + e + 1) % 3]);
         }
@@ -809,8 +809,6 @@ public:
   std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
   bool Untangled = false;
   bool Refilled = false; ///< regions were filled anew, with long edges
-  /// PullOnce may split the other edges of a triangle whose longest edge it may not split.
-  bool SplitAnyEdge = false;
   /// For each input vertex, the triangle the last pull pass found within the tolerance of it
   /// (or -1): tested first the next time, it spares most vertices the search (the searches were
   /// a quarter of the fine liver's remeshing instructions).
@@ -940,9 +938,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     size_t left = far;
     auto tryRound = [&](bool anyEdge)
     {
-      improver.SplitAnyEdge = anyEdge;
-      improver.PullTowardInput(3, true);
-      improver.SplitAnyEdge = false;
+      improver.PullTowardInput(3, true, anyEdge);
       best = measure();
       kept.CopyStateFrom(mesh);
       repairAll();
