@@ -491,6 +491,7 @@ public:
         for (int e = 0; e < (anyEdge ? 3 : 1) && w < 0; ++e)
         {
           w = M.Split(f[(k + e) % 3], f[(k + e + 1) % 3]);
+          RefusedLongestSplits += e == 0 && w < 0;
         }
         if (w >= 0)
         {
@@ -813,6 +814,9 @@ public:
   /// (or -1): tested first the next time, it spares most vertices the search (the searches were
   /// a quarter of the fine liver's remeshing instructions).
   std::vector<int> Witness;
+  /// Splits of a triangle's longest edge that PullOnce was refused (the only place where
+  /// \a anyEdge changes what it does).
+  size_t RefusedLongestSplits = 0;
   double Relax = 0; ///< degrees
 };
 }
@@ -938,6 +942,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     size_t left = far;
     auto tryRound = [&](bool anyEdge)
     {
+      improver.RefusedLongestSplits = 0;
       improver.PullTowardInput(3, true, anyEdge);
       best = measure();
       kept.CopyStateFrom(mesh);
@@ -955,6 +960,12 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     if (pulled < measure())
     {
       mesh.CopyStateFrom(saved);
+    }
+    // The other edges make a difference only where a longest edge's split was refused: without
+    // one, the retry would repeat the round step for step.
+    if (improver.RefusedLongestSplits == 0)
+    {
+      break;
     }
     EditableMesh stalled(mesh);
     mesh.CopyStateFrom(saved);
