@@ -239,11 +239,30 @@ bool EditableMesh::Faces(const Vec3& a,
   return Dot(n, flat) >= cosMaxTurn * nn;
 }
 
+double EditableMesh::Facing(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic)
+  const
+{
+  const Vec3 n = AreaVector(a, b, c);
+  const double nn = Norm(n);
+  if (!(nn > 1e-12 * (Norm2(b - a) + Norm2(c - a))))
+  {
+    return -2.0;
+  }
+  const Vec3 surface = Normalized(Normal[ia] + Normal[ib] + Normal[ic]);
+  const int hint = static_cast<size_t>(ia) < Hint.size() ? Hint[ia] : -1;
+  const VirtualGeometry::Location at = Geometry.Locate((a + b + c) / 3.0, hint);
+  const auto& f = Geometry.Triangles()[at.Triangle];
+  const auto& P = Geometry.Points();
+  const Vec3 flat = Normalized(AreaVector(P[f[0]], P[f[1]], P[f[2]]));
+  return std::max(Dot(n, surface), Dot(n, flat)) / nn;
+}
+
 bool EditableMesh::StarStaysValid(int v,
   const Vec3& x,
   int skip1,
   int skip2,
-  double cosMaxTurn) const
+  double cosMaxTurn,
+  bool orNoWorse) const
 {
   for (int t : Star[v])
   {
@@ -259,7 +278,11 @@ bool EditableMesh::StarStaysValid(int v,
         c[k] = x;
       }
     }
-    if (!Faces(c[0], c[1], c[2], T[t][0], T[t][1], T[t][2], cosMaxTurn))
+    const auto& f = T[t];
+    if (!Faces(c[0], c[1], c[2], f[0], f[1], f[2], cosMaxTurn) &&
+      !(orNoWorse &&
+        Facing(c[0], c[1], c[2], f[0], f[1], f[2]) >=
+          std::max(Facing(X[f[0]], X[f[1]], X[f[2]], f[0], f[1], f[2]), -1.0)))
     {
       return false;
     }
@@ -267,7 +290,7 @@ bool EditableMesh::StarStaysValid(int v,
   return true;
 }
 
-bool EditableMesh::Flip(int a, int b, double cosMaxTurn)
+bool EditableMesh::Flip(int a, int b, double cosMaxTurn, bool orNoWorse)
 {
   int t1, c, t2, d;
   if (!EdgeTriangles(a, b, t1, c, t2, d) || c == d || Star[a].size() <= 3 || Star[b].size() <= 3)
@@ -285,7 +308,15 @@ bool EditableMesh::Flip(int a, int b, double cosMaxTurn)
   if (!Faces(X[a], X[d], X[c], a, d, c, cosMaxTurn) ||
     !Faces(X[b], X[c], X[d], b, c, d, cosMaxTurn))
   {
-    return false;
+    // Let through (orNoWorse) when neither new triangle turns farther than the farther turned
+    // of the two it replaces.
+    const double was = std::max(
+      std::min(Facing(X[a], X[b], X[c], a, b, c), Facing(X[b], X[a], X[d], b, a, d)), -1.0);
+    if (!orNoWorse || Facing(X[a], X[d], X[c], a, d, c) < was ||
+      Facing(X[b], X[c], X[d], b, c, d) < was)
+    {
+      return false;
+    }
   }
   if (!StaysClear(
         { { a, d, c }, { b, c, d } }, { { X[a], X[d], X[c] }, { X[b], X[c], X[d] } }, { t1, t2 }))
@@ -463,13 +494,13 @@ bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
   return true;
 }
 
-bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle)
+bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle, bool orNoWorse)
 {
   Vec3 p, n;
   const int hint = this->Place(x, Hint[v], p, n);
   const Vec3 old = Normal[v];
   Normal[v] = n;
-  if (!StarStaysValid(v, p, -1, -1, cosMaxTurn))
+  if (!StarStaysValid(v, p, -1, -1, cosMaxTurn, orNoWorse))
   {
     Normal[v] = old;
     return false;

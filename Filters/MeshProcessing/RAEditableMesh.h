@@ -31,7 +31,9 @@ public:
   /// Replaces edge ab by cd. Refused when cd exists already, a or b would keep fewer than three
   /// neighbours, or a new triangle would face more than acos(\a cosMaxTurn) away from the
   /// surface (the virtual geometry's normals at its corners); the same rule guards every edit.
-  bool Flip(int a, int b, double cosMaxTurn);
+  /// With \a orNoWorse, a flip whose new triangles turn no farther than the farther turned of
+  /// the two old ones is let through too (see Move).
+  bool Flip(int a, int b, double cosMaxTurn, bool orNoWorse = false);
   /// Inserts a vertex on edge ab, on the virtual geometry near its midpoint. Returns it, or -1.
   /// With \a untangle, a split is also taken when its four triangles cut through fewer others
   /// than the two they replace (smaller triangles follow the surface closer where two sheets of
@@ -43,8 +45,10 @@ public:
   /// Moves v to the virtual geometry's point nearest \a x; refused when a triangle of its star
   /// would turn more than \a maxTurn.
   /// With \a untangle, a move is also taken when the star cuts through fewer triangles after it
-  /// than before (to separate triangles that intersect already).
-  bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false);
+  /// than before (to separate triangles that intersect already). With \a orNoWorse, a triangle
+  /// that turns too far is let through when it turned as far or farther before (Facing): on a
+  /// crease a star with one such triangle would otherwise refuse every move.
+  bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false, bool orNoWorse = false);
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   /// The surface's normal is the virtual geometry's at the corners, or, where the triangle turns
@@ -53,6 +57,9 @@ public:
   /// a triangle lying on one side faces the way the surface does there.
   bool Faces(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic, double cosMaxTurn)
     const;
+  /// The cosine of the turn of triangle abc (corners ia, ib, ic) from the surface, as Faces
+  /// sees it (the nearer of its two normals); -2 for a triangle of no area.
+  double Facing(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic) const;
   /// Removes v and fills its star's hole with triangles between its neighbours (ear clipping
   /// in v's tangent plane, best smallest angle first). Refused when the hole's outline is not
   /// one simple loop there, a new edge exists already, a new triangle would turn more than
@@ -135,7 +142,13 @@ private:
     std::vector<std::array<Vec3, 3>>& corners) const;
 
   /// Would moving v to x keep every triangle of its star (but \a skip1, \a skip2) unfolded?
-  bool StarStaysValid(int v, const Vec3& x, int skip1, int skip2, double cosMaxTurn) const;
+  /// (With \a orNoWorse, or turning no farther than before: see Move.)
+  bool StarStaysValid(int v,
+    const Vec3& x,
+    int skip1,
+    int skip2,
+    double cosMaxTurn,
+    bool orNoWorse = false) const;
 
   /// Would the triangles \a ids at \a corners, replacing \a replaced, stay clear of every other
   /// triangle and of each other?

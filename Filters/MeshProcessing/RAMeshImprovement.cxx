@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <iterator>
 #include <numeric>
+#include <random>
 
 namespace ra
 {
@@ -717,6 +718,223 @@ public:
     }
   }
 
+  /// What a triangle costs the search: nothing within the bounds, else a hundred and how far it
+  /// falls short, so that an edit (which touches far fewer than a hundred triangles) is never
+  /// kept for making more bad triangles. The angles alone: every edit the search makes keeps
+  /// triangles from turning away from the surface, and some on a crease start so.
+  static double Penalty(double score) { return score >= 1.0 ? 0.0 : 101.0 - score; }
+  double Penalty(int t) const
+  {
+    const auto& f = M.T[t];
+    return Penalty(Score(M.X[f[0]], M.X[f[1]], M.X[f[2]]));
+  }
+  double StarPenalty(int v) const
+  {
+    double sum = 0;
+    for (int t : M.Star[v])
+    {
+      sum += Penalty(t);
+    }
+    return sum;
+  }
+
+  /// A randomised local search around the triangles still outside the bounds, where the
+  /// repairs and shakes stalled: \a tries random edits (a move of a vertex along the surface, a
+  /// flip, a split of a bad triangle's longest edge, a collapse of its shortest), each kept when
+  /// the triangles it touches cost no more than before (Penalty), or, for moves and flips, a
+  /// little more, by a margin drawn as in simulated annealing that shrinks to nothing over the
+  /// tries. The repairs ask every edit for a strict gain of the worst triangle; here the good
+  /// vertices around a bad spot drift, and the spot itself may get briefly worse, which opens
+  /// ways out of the corners the repairs stall in. Ends on the mesh with the fewest bad
+  /// triangles met. Deterministic: the generator is seeded.
+  void Search(int tries, unsigned seed)
+  {
+    std::mt19937 random(seed);
+    auto uniform = [&]() { return static_cast<double>(random() >> 5) / 134217728.0; };
+    EditableMesh best(M);
+    int fewest = CountOutside();
+    std::vector<int> region, nb;
+    for (int done = 0; done < tries && fewest > 0;)
+    {
+      // The corners of the bad triangles and two rings around them, anew every few hundred
+      // edits: splits and collapses change which vertices those are.
+      region.clear();
+      for (int t : PoorTriangles())
+      {
+        if (Penalty(t) > 0)
+        {
+          region.insert(region.end(), M.T[t].begin(), M.T[t].end());
+        }
+      }
+      for (int ring = 0; ring < 2 && !region.empty(); ++ring)
+      {
+        const size_t n = region.size();
+        for (size_t i = 0; i < n; ++i)
+        {
+          M.Neighbours(region[i], nb);
+          region.insert(region.end(), nb.begin(), nb.end());
+        }
+        std::sort(region.begin(), region.end());
+        region.erase(std::unique(region.begin(), region.end()), region.end());
+      }
+      if (region.empty())
+      {
+        break;
+      }
+      for (int i = 0; i < 400 && done < tries; ++i, ++done)
+      {
+        const int v = region[random() % region.size()];
+        if (M.VertexDead[v] || M.Star[v].empty())
+        {
+          continue;
+        }
+        const double temperature = SearchTemperature * (1.0 - static_cast<double>(done) / tries);
+        // A Metropolis draw: a rise of d is let through with probability exp(-d / temperature).
+        const double allowance = -temperature * std::log(std::max(uniform(), 1e-300));
+        const double kind = uniform();
+        if (kind < 0.6)
+        {
+          SearchMove(v, uniform(), uniform(), allowance, nb);
+        }
+        else if (kind < 0.85)
+        {
+          M.Neighbours(v, nb);
+          SearchFlip(v, nb[random() % nb.size()], allowance);
+        }
+        else
+        {
+          SearchSplitOrCollapse(v, kind < 0.93);
+        }
+        const int now = CountOutside();
+        if (now < fewest)
+        {
+          fewest = now;
+          best.CopyStateFrom(M);
+        }
+      }
+    }
+    if (CountOutside() > fewest)
+    {
+      M.CopyStateFrom(best);
+    }
+  }
+
+  /// Moves v by up to 0.4 of its mean edge along the surface, in a direction drawn from \a u,
+  /// by a share drawn from \a w; undone when its star costs more than \a allowance over before.
+  void SearchMove(int v, double u, double w, double allowance, std::vector<int>& nb)
+  {
+    M.Neighbours(v, nb);
+    double length = 0;
+    for (int n : nb)
+    {
+      length += Distance(M.X[n], M.X[v]);
+    }
+    length /= static_cast<double>(std::max<size_t>(nb.size(), 1));
+    const Vec3& n = M.Normal[v];
+    const Vec3 e1 = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 e2 = Cross(n, e1);
+    const double angle = u * 6.283185307179586;
+    const Vec3 x = M.X[v] + (e1 * std::cos(angle) + e2 * std::sin(angle)) * (0.4 * w * length);
+    const double before = StarPenalty(v);
+    const Vec3 old = M.X[v], oldNormal = M.Normal[v];
+    const int oldHint = M.Hint[v];
+    if (M.Move(v, x, Turn(45.0), false, true) && StarPenalty(v) > before + allowance)
+    {
+      M.Restore(v, old, oldNormal, oldHint);
+    }
+  }
+
+  /// Flips edge ab when the two triangles it makes cost no more than \a allowance over the two
+  /// it has.
+  void SearchFlip(int a, int b, double allowance)
+  {
+    int t1, c, t2, d;
+    if (!M.EdgeTriangles(a, b, t1, c, t2, d))
+    {
+      return;
+    }
+    const double before = Penalty(t1) + Penalty(t2);
+    const double after =
+      Penalty(Score(M.X[a], M.X[d], M.X[c])) + Penalty(Score(M.X[b], M.X[c], M.X[d]));
+    if (after <= before + allowance)
+    {
+      M.Flip(a, b, Turn(25.0), true);
+    }
+  }
+
+  /// In the worst bad triangle at v: splits its longest edge (\a split) or collapses its
+  /// shortest, when the triangles the edit makes, at the edge's midpoint, cost less than those
+  /// it replaces.
+  void SearchSplitOrCollapse(int v, bool split)
+  {
+    int worst = -1;
+    double highest = 0.0;
+    for (int t : M.Star[v])
+    {
+      const double p = Penalty(t);
+      if (p > highest)
+      {
+        highest = p;
+        worst = t;
+      }
+    }
+    if (worst < 0)
+    {
+      return;
+    }
+    const auto f = M.T[worst];
+    const int k = Edge(f, split);
+    const int a = f[k], b = f[(k + 1) % 3];
+    int t1, c, t2, d;
+    if (!M.EdgeTriangles(a, b, t1, c, t2, d))
+    {
+      return;
+    }
+    const Vec3 mid = (M.X[a] + M.X[b]) * 0.5;
+    if (split)
+    {
+      // Where the new vertex lands on the surface decides its triangles: tried, and undone by
+      // the collapse back (any turn allowed: the triangles it restores were there before).
+      const double before = Penalty(t1) + Penalty(t2);
+      const Vec3 oldA = M.X[a], oldNormal = M.Normal[a];
+      const int oldHint = M.Hint[a];
+      const int w = M.Split(a, b);
+      if (w >= 0 && StarPenalty(w) >= before && M.Collapse(a, w, oldA, -1.0))
+      {
+        M.Restore(a, oldA, oldNormal, oldHint);
+      }
+      return;
+    }
+    // The collapse: the stars of a and b but the two triangles on the edge, at the midpoint.
+    double before = 0, after = 0;
+    for (int end : { a, b })
+    {
+      for (int t : M.Star[end])
+      {
+        const auto& g = M.T[t];
+        const bool shared = t == t1 || t == t2;
+        if (end == b && shared)
+        {
+          continue;
+        }
+        before += Penalty(t);
+        if (!shared)
+        {
+          Vec3 p[3];
+          for (int i = 0; i < 3; ++i)
+          {
+            p[i] = g[i] == a || g[i] == b ? mid : M.X[g[i]];
+          }
+          after += Penalty(Score(p[0], p[1], p[2]));
+        }
+      }
+    }
+    if (after < before)
+    {
+      M.Collapse(a, b, mid, Turn(35.0));
+    }
+  }
+
   /// The largest turn from the surface a repair may give a triangle, as the edits want it.
   /// Relax widens it for the triangles left on sharp creases, whose neighbours turn that much
   /// already.
@@ -818,6 +1036,9 @@ public:
   /// \a anyEdge changes what it does).
   size_t RefusedLongestSplits = 0;
   double Relax = 0; ///< degrees
+  /// Search's starting temperature, in the units of Penalty's shortfall (a score of 1 minus
+  /// the triangle's).
+  double SearchTemperature = 0.05;
 };
 }
 
@@ -975,6 +1196,25 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       break;
     }
     far = left;
+  }
+  // Where bad triangles are left, the randomised search (see Search): about two thousand edits
+  // for each (frog organ 15's largest part took ten thousand for its last nine, frog organ 1's
+  // part 56 under two thousand for its last five), kept when it does better. Which edits win is
+  // chaotic, so a search that stalls is followed by up to two more from its best mesh, drawn
+  // from other seeds.
+  for (unsigned seed = 1; seed <= 3; ++seed)
+  {
+    const ImprovementResult start = measure();
+    if (start.BadTriangles == 0)
+    {
+      break;
+    }
+    EditableMesh saved(mesh);
+    improver.Search(std::min(std::max(2000 * start.BadTriangles, 4000), 40000), seed);
+    if (start < measure())
+    {
+      mesh.CopyStateFrom(saved);
+    }
   }
   return measure();
 }
