@@ -276,8 +276,11 @@ if (RAPIDANATOMY_HAVE_DATA)
   # case's body, genus 2 in 4 parts), or where a strip of one slice used to be a wafer 0.2 mm
   # thick (frog organs 4 and 8), or where a triangle or two on the largest part needed the larger
   # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
-  # lung, genus 4 in 23 parts): within the angle bounds, topology kept.
+  # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
+  # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts): within
+  # the angle bounds, topology kept.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+      "FrogOrgan12;--labels;${data}/frog-tissue/frogtissue.mhd;--label;12"
       "FrogOrgan3;--labels;${data}/frog-tissue/frogtissue.mhd;--label;3"
       "FrogOrgan10;--labels;${data}/frog-tissue/frogtissue.mhd;--label;10"
       "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"
@@ -292,9 +295,10 @@ if (RAPIDANATOMY_HAVE_DATA)
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # 160 parts, some of which no front covers: each part is remeshed on its own, none left
-  # uncovered (a front that met itself across a neck once cut a 35 mm piece off).
+  # uncovered (a front that met itself across a neck once cut a 35 mm piece off), and within the
+  # angle bounds since the randomised search (19.5 degrees before it).
   ra_cli_test(BuildFrogOrgan1CoversEveryPart
-    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4"
+    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4 and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
     -- ${ra} build --labels "${data}/frog-tissue/frogtissue.mhd" --label 1 --output "${work}/build-frog1")
   if (TETGEN)
     foreach (name IN ITEMS Bowel Stomach)
