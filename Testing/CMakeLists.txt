@@ -277,10 +277,11 @@ if (RAPIDANATOMY_HAVE_DATA)
   # thick (frog organs 4 and 8), or where a triangle or two on the largest part needed the larger
   # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
   # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
-  # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts): within
-  # the angle bounds, topology kept.
+  # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts; frog
+  # organ 15, genus 86 in 38 parts): within the angle bounds, topology kept.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan12;--labels;${data}/frog-tissue/frogtissue.mhd;--label;12"
+      "FrogOrgan15;--labels;${data}/frog-tissue/frogtissue.mhd;--label;15"
       "FrogOrgan3;--labels;${data}/frog-tissue/frogtissue.mhd;--label;3"
       "FrogOrgan10;--labels;${data}/frog-tissue/frogtissue.mhd;--label;10"
       "FrogOrgan11;--labels;${data}/frog-tissue/frogtissue.mhd;--label;11"

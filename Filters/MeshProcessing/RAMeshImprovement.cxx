@@ -1197,11 +1197,11 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     }
     far = left;
   }
-  // Where bad triangles are left, the randomised search (see Search): about two thousand edits
-  // for each (frog organ 15's largest part took ten thousand for its last nine, frog organ 1's
-  // part 56 under two thousand for its last five), kept when it does better. Which edits win is
-  // chaotic, so a search that stalls is followed by up to two more from its best mesh, drawn
-  // from other seeds.
+  // Where bad triangles are left, the randomised search (see Search): two thousand edits for
+  // each, and no fewer than ten thousand (frog organ 15's largest part took ten thousand for its
+  // last nine, frog organ 1's part 56 under two thousand for its last five; with four thousand at
+  // least, frog organ 15 kept one), kept when it does better. Which edits win is chaotic, so a
+  // search that stalls is followed by up to two more from its best mesh, drawn from other seeds.
   for (unsigned seed = 1; seed <= 3; ++seed)
   {
     const ImprovementResult start = measure();
@@ -1210,7 +1210,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       break;
     }
     EditableMesh saved(mesh);
-    improver.Search(std::min(std::max(2000 * start.BadTriangles, 4000), 40000), seed);
+    improver.Search(std::min(std::max(2000 * start.BadTriangles, 10000), 40000), seed);
     if (start < measure())
     {
       mesh.CopyStateFrom(saved);
