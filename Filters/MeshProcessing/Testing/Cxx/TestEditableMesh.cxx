@@ -134,6 +134,32 @@ TEST(EditableMesh, TriangleWithinTriesTheRememberedOneFirstAndIsRightWithout)
   EXPECT_TRUE(mesh.HasTriangleWithin(near, 0.5));
 }
 
+TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  // Triangle 40's corner u lifted off the sphere (no checks): the triangles of v's star that
+  // hold u turn far from the surface, as on a crease the remeshing left.
+  const int v = mesh.T[40][0], u = mesh.T[40][1];
+  const ra::Vec3 lifted = mesh.X[u] * 1.5;
+  mesh.Restore(u, lifted, mesh.Normal[u], mesh.Hint[u]);
+  const double cos45 = std::cos(vtkMath::RadiansFromDegrees(45.0));
+  const auto& f = mesh.T[40];
+  ASSERT_FALSE(mesh.Faces(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]], f[0], f[1], f[2], cos45));
+  // Along the surface away from u the turned triangles flatten; toward u they steepen.
+  const ra::Vec3 n = mesh.Normal[v];
+  ra::Vec3 away = mesh.X[v] - mesh.X[u];
+  away = ra::Normalized(away - n * ra::Dot(away, n));
+  const ra::Vec3 start = mesh.X[v];
+  const double step = 0.2 * ra::Distance(start, s.Mesh.Points[u]);
+  EXPECT_FALSE(mesh.Move(v, start + away * step, cos45));
+  EXPECT_FALSE(mesh.Move(v, start - away * step, cos45, false, true));
+  EXPECT_EQ(ra::Distance(mesh.X[v], start), 0.0);
+  EXPECT_TRUE(mesh.Move(v, start + away * step, cos45, false, true));
+  EXPECT_GT(ra::Distance(mesh.X[v], start), 0.5 * step);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+}
+
 TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
 {
   const ra::Vec3 o(0, 0, 0), a(1, 0, 0), b(0, 1, 0), c(-1, 0, 0.5), d(0, -1, 0.5);
