@@ -263,11 +263,12 @@ if (RAPIDANATOMY_HAVE_DATA)
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Stomach_duo_planCT --grade-by-curvature --output "${work}/build-stomach-graded")
   # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
   # organ of genus 181 in 189 parts), the model is still closed, free of self-intersections and of
-  # the reconstruction's topology, only less well shaped.
+  # the reconstruction's topology and volume (within 1%: 5.9% short before MatchVolume), only less
+  # well shaped.
   foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # Where the mesh kept bad triangles at the asked edge length and is clean at another (the
@@ -278,7 +279,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
   # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
   # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts; frog
-  # organ 15, genus 86 in 38 parts): within the angle bounds, topology kept.
+  # organ 15, genus 86 in 38 parts): within the angle bounds, topology and volume (1%) kept.
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan12;--labels;${data}/frog-tissue/frogtissue.mhd;--label;12"
       "FrogOrgan15;--labels;${data}/frog-tissue/frogtissue.mhd;--label;15"
@@ -292,14 +293,14 @@ if (RAPIDANATOMY_HAVE_DATA)
       "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # 160 parts, some of which no front covers: each part is remeshed on its own, none left
   # uncovered (a front that met itself across a neck once cut a 35 mm piece off), and within the
   # angle bounds since the randomised search (19.5 degrees before it).
   ra_cli_test(BuildFrogOrgan1CoversEveryPart
-    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4 and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
+    --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4 and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
     -- ${ra} build --labels "${data}/frog-tissue/frogtissue.mhd" --label 1 --output "${work}/build-frog1")
   if (TETGEN)
     foreach (name IN ITEMS Bowel Stomach)

@@ -498,6 +498,22 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle, 
 {
   Vec3 p, n;
   const int hint = this->Place(x, Hint[v], p, n);
+  return this->MoveTo(v, p, n, hint, cosMaxTurn, untangle, orNoWorse);
+}
+
+bool EditableMesh::Displace(int v, const Vec3& x, double cosMaxTurn)
+{
+  return this->MoveTo(v, x, Normal[v], Hint[v], cosMaxTurn, false, true);
+}
+
+bool EditableMesh::MoveTo(int v,
+  const Vec3& p,
+  const Vec3& n,
+  int hint,
+  double cosMaxTurn,
+  bool untangle,
+  bool orNoWorse)
+{
   const Vec3 old = Normal[v];
   Normal[v] = n;
   if (!StarStaysValid(v, p, -1, -1, cosMaxTurn, orNoWorse))

@@ -49,6 +49,10 @@ public:
   /// that turns too far is let through when it turned as far or farther before (Facing): on a
   /// crease a star with one such triangle would otherwise refuse every move.
   bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false, bool orNoWorse = false);
+  /// Moves v to \a x itself, off the virtual geometry (its normal and location kept), refused
+  /// as Move with \a orNoWorse is. For the volume correction that ends the remeshing: no edit
+  /// that projects may follow.
+  bool Displace(int v, const Vec3& x, double cosMaxTurn);
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   /// The surface's normal is the virtual geometry's at the corners, or, where the triangle turns
@@ -141,6 +145,15 @@ private:
     std::vector<std::array<int, 3>>& ids,
     std::vector<std::array<Vec3, 3>>& corners) const;
 
+  /// Move and Displace: v to \a p with frame normal \a n on flat triangle \a hint, when its
+  /// star stays unfolded and clear.
+  bool MoveTo(int v,
+    const Vec3& p,
+    const Vec3& n,
+    int hint,
+    double cosMaxTurn,
+    bool untangle,
+    bool orNoWorse);
   /// Would moving v to x keep every triangle of its star (but \a skip1, \a skip2) unfolded?
   /// (With \a orNoWorse, or turning no farther than before: see Move.)
   bool StarStaysValid(int v,

@@ -1042,6 +1042,96 @@ public:
 };
 }
 
+double EnclosedVolume(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  double sum = 0;
+  for (const auto& f : triangles)
+  {
+    sum += Dot(points[f[0]], Cross(points[f[1]], points[f[2]]));
+  }
+  return sum / 6.0;
+}
+
+double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double volume)
+{
+  Improver improver(mesh, options);
+  auto enclosed = [&]()
+  {
+    double sum = 0;
+    for (size_t t = 0; t < mesh.T.size(); ++t)
+    {
+      if (!mesh.Dead[t])
+      {
+        const auto& f = mesh.T[t];
+        sum += Dot(mesh.X[f[0]], Cross(mesh.X[f[1]], mesh.X[f[2]]));
+      }
+    }
+    return sum / 6.0;
+  };
+  const size_t n = mesh.X.size();
+  std::vector<char> held(n, 0);
+  std::vector<Vec3> gradient(n);
+  double now = enclosed();
+  for (int pass = 0; pass < 8 && std::abs(volume - now) > 1e-4 * std::abs(volume); ++pass)
+  {
+    // The volume's gradient at a vertex is a sixth of its star's area vectors (the terms of the
+    // vertex itself cancel round the fan): moving v by d along it changes the volume by
+    // d * |gradient|.
+    double rate = 0;
+    for (size_t v = 0; v < n; ++v)
+    {
+      gradient[v] = Vec3();
+      if (mesh.VertexDead[v] || mesh.Star[v].empty() || held[v])
+      {
+        continue;
+      }
+      for (int t : mesh.Star[v])
+      {
+        const auto& f = mesh.T[t];
+        gradient[v] += AreaVector(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]) / 6.0;
+      }
+      rate += Norm(gradient[v]);
+    }
+    if (rate <= 0)
+    {
+      break;
+    }
+    // A twentieth of an edge at most in a pass: the first-order step stays a good guess.
+    const double limit = 0.05 * options.EdgeLength;
+    const double offset = std::max(-limit, std::min(limit, (volume - now) / rate));
+    for (size_t v = 0; v < n; ++v)
+    {
+      const double g = Norm(gradient[v]);
+      if (g <= 0)
+      {
+        continue;
+      }
+      const int iv = static_cast<int>(v);
+      const Vec3 x = mesh.X[v] + gradient[v] * (offset / g);
+      bool keeps = true;
+      for (int t : mesh.Star[v])
+      {
+        const auto& f = mesh.T[t];
+        Vec3 c[3] = { mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]] };
+        for (int k = 0; k < 3; ++k)
+        {
+          c[k] = f[k] == iv ? x : c[k];
+        }
+        keeps = keeps &&
+          improver.Score(c[0], c[1], c[2]) >=
+            std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
+      }
+      if (!keeps || !mesh.Displace(iv, x, improver.Turn(45.0)))
+      {
+        held[v] = 1;
+      }
+    }
+    now = enclosed();
+  }
+  return now;
+}
+
 int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle)
 {
   const double cosMinimum = std::cos(minimumAngle / Degrees);

@@ -49,6 +49,20 @@ struct ImprovementResult
 /// are worked away, and the count left is returned.
 ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options);
 
+/// The volume a closed, consistently oriented triangle mesh encloses (mm^3; negative when its
+/// triangles face inward).
+double EnclosedVolume(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles);
+
+/// Moves the vertices of \a mesh along the volume's gradient (its own area-weighted normals),
+/// off the virtual geometry, until it encloses \a volume: a remesh's flat triangles are chords
+/// under the curved surface, and on thin parts at a coarse length that loses several percent of
+/// the volume. One offset for all vertices, a pass at a time; a vertex whose move would take a
+/// triangle of its star outside the angle bounds (or a bad one further out), turn it, or make it
+/// cut through another stays where it is. No edit that projects may follow. Returns the volume
+/// reached.
+double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double volume);
+
 /// Triangles of \a mesh outside the angle bounds.
 int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maximumAngle);
 }

@@ -69,6 +69,9 @@ struct PartRemesh
   bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
   bool Retried = false;       ///< kept from a try at another edge length
   std::vector<ra::Vec3> Far;  ///< input vertices off the mesh (graded tries only)
+  /// Points before MatchVolume's offset (the same triangles): parts offset into each other
+  /// go back to these.
+  std::vector<ra::Vec3> OnSurface;
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -422,6 +425,10 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
       out.FrontCompleted = false;
     }
   }
+  // The chords of the flat triangles under the curved surface: the volume is given back by
+  // an offset (frog organ 1's thin parts at 1.86 mm edges lost 4.7% of theirs).
+  out.OnSurface = editable->X;
+  ra::MatchVolume(*editable, options, ra::EnclosedVolume(mesh.Points, mesh.Triangles));
   out.Result = result;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
@@ -592,8 +599,47 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       sum.Degenerate += r.Result.Degenerate;
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
-    // Parts closer than an edge length to each other could have been remeshed into each other.
+    // Parts closer than an edge length to each other could have been remeshed into each other,
+    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles): such
+    // parts take back their points from before the offset.
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
+    if (ra::CountSelfIntersections(partPoints, partTriangles, h) > 0)
+    {
+      std::vector<size_t> firstTriangle;
+      size_t count = 0;
+      for (const PartRemesh& r : byPart)
+      {
+        firstTriangle.push_back(count);
+        count += r.Triangles.size();
+      }
+      std::vector<char> meets(byPart.size(), 0);
+      auto partOf = [&](int t)
+      {
+        return static_cast<size_t>(
+          std::upper_bound(firstTriangle.begin(), firstTriangle.end(), static_cast<size_t>(t)) -
+          firstTriangle.begin() - 1);
+      };
+      ra::ForEachIntersectingPair(partPoints,
+        partTriangles,
+        h,
+        nullptr,
+        [&](int i, int j)
+        {
+          const size_t a = partOf(i), b = partOf(j);
+          meets[a] = meets[a] || a != b;
+          meets[b] = meets[b] || a != b;
+        });
+      partPoints.clear();
+      partTriangles.clear();
+      for (size_t i = 0; i < byPart.size(); ++i)
+      {
+        if (meets[i])
+        {
+          byPart[i].Points = byPart[i].OnSurface;
+        }
+        AppendMesh(byPart[i].Points, byPart[i].Triangles, partPoints, partTriangles);
+      }
+    }
     if (ra::CountSelfIntersections(partPoints, partTriangles, h) == 0)
     {
       if (none || sum < remeshed[0].Result)

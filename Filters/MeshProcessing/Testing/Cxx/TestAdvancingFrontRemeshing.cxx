@@ -86,8 +86,8 @@ TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
 // A needle 24 mm long and 3 mm across, remeshed at 2.5 mm edges: uniform edges cut across it
 // (a cross-section of two or three edges), edges graded by curvature go round it. Both stay
 // within the angle bounds and reach the tips (within half an edge: the uniform mesh by splits
-// where no corner reaches them, 1.81 mm off without); the graded mesh keeps the volume far
-// better.
+// where no corner reaches them, 1.81 mm off without). The flat triangles' chords lose much of the
+// needle's volume, the uniform mesh's most; the final offset gives both their volume back.
 TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
 {
   vtkNew<vtkTransform> scale;
@@ -123,8 +123,11 @@ TEST(AdvancingFrontRemeshing, GradedEdgesGoRoundANeedle)
   }
   EXPECT_LE(q[0].Hausdorff, 1.25);
   EXPECT_LE(q[1].Hausdorff, 1.25);
-  EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.5 * std::abs(q[0].Volume - before.Volume));
-  EXPECT_LT(std::abs(q[1].Volume - before.Volume), 0.2 * before.Volume);
+  EXPECT_GT(q[1].Faces, 2 * q[0].Faces); // the graded edges go round the needle
+  for (const auto& m : q)
+  {
+    EXPECT_LT(std::abs(m.Volume - before.Volume), 0.01 * before.Volume);
+  }
 }
 
 TEST(AdvancingFrontRemeshing, PartSmallerThanAnEdgeKeepsItsShape)

@@ -4,6 +4,7 @@
 
 #include "RAEditableMesh.h"
 #include "RAIndexedMesh.h"
+#include "RAMeshImprovement.h"
 #include "RASelfIntersections.h"
 #include "RAVirtualGeometry.h"
 
@@ -158,6 +159,35 @@ TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
   EXPECT_TRUE(mesh.Move(v, start + away * step, cos45, false, true));
   EXPECT_GT(ra::Distance(mesh.X[v], start), 0.5 * step);
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+}
+
+TEST(EditableMesh, MatchVolumeGivesBackWhatTheChordsCutOff)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  const double inscribed = ra::EnclosedVolume(mesh.X, mesh.LiveTriangles());
+  const double sphere = 4.0 / 3.0 * vtkMath::Pi() * 1000.0;
+  ASSERT_LT(inscribed, 0.97 * sphere); // the flat triangles are chords under the sphere
+  ra::ImprovementOptions options;
+  options.EdgeLength = 4.0;
+  options.MinimumAngle = 0; // none outside the bounds: every vertex may move
+  options.MaximumAngle = 180;
+  const double reached = ra::MatchVolume(mesh, options, sphere);
+  EXPECT_NEAR(reached, sphere, 1e-3 * sphere);
+  EXPECT_NEAR(ra::EnclosedVolume(mesh.X, mesh.LiveTriangles()), reached, 1e-9 * sphere);
+  // Outward, and by about the same for every vertex.
+  for (size_t v = 0; v < mesh.X.size(); ++v)
+  {
+    EXPECT_GT(ra::Norm(mesh.X[v]), ra::Norm(s.Mesh.Points[v]));
+  }
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, mesh.LiveTriangles(), 4.0), 0u);
+  // With the remesher's bounds, no triangle goes outside them on the way.
+  ra::EditableMesh bounded(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  options.MinimumAngle = 30;
+  options.MaximumAngle = 120;
+  const int bad = ra::CountBadTriangles(bounded, 30, 120);
+  EXPECT_GT(ra::MatchVolume(bounded, options, sphere), inscribed);
+  EXPECT_LE(ra::CountBadTriangles(bounded, 30, 120), bad);
 }
 
 TEST(TriangleIntersection, ContactAtOnePositionCountsUnlessTheVertexIsShared)
