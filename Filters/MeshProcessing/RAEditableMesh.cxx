@@ -231,12 +231,16 @@ bool EditableMesh::Faces(const Vec3& a,
   // At a crease the smoothed normals at the corners split the difference between the sides:
   // the input triangle under the centroid says which way the surface faces there. (Only tried
   // where the first test fails, which away from creases is rare.)
-  const int hint = static_cast<size_t>(ia) < Hint.size() ? Hint[ia] : -1;
-  const VirtualGeometry::Location at = Geometry.Locate((a + b + c) / 3.0, hint);
+  return Dot(n, InputNormalUnder((a + b + c) / 3.0, ia)) >= cosMaxTurn * nn;
+}
+
+Vec3 EditableMesh::InputNormalUnder(const Vec3& x, int near) const
+{
+  const int hint = static_cast<size_t>(near) < Hint.size() ? Hint[near] : -1;
+  const VirtualGeometry::Location at = Geometry.Locate(x, hint);
   const auto& f = Geometry.Triangles()[at.Triangle];
   const auto& P = Geometry.Points();
-  const Vec3 flat = Normalized(AreaVector(P[f[0]], P[f[1]], P[f[2]]));
-  return Dot(n, flat) >= cosMaxTurn * nn;
+  return Normalized(AreaVector(P[f[0]], P[f[1]], P[f[2]]));
 }
 
 double EditableMesh::Facing(const Vec3& a, const Vec3& b, const Vec3& c, int ia, int ib, int ic)
@@ -249,12 +253,7 @@ double EditableMesh::Facing(const Vec3& a, const Vec3& b, const Vec3& c, int ia,
     return -2.0;
   }
   const Vec3 surface = Normalized(Normal[ia] + Normal[ib] + Normal[ic]);
-  const int hint = static_cast<size_t>(ia) < Hint.size() ? Hint[ia] : -1;
-  const VirtualGeometry::Location at = Geometry.Locate((a + b + c) / 3.0, hint);
-  const auto& f = Geometry.Triangles()[at.Triangle];
-  const auto& P = Geometry.Points();
-  const Vec3 flat = Normalized(AreaVector(P[f[0]], P[f[1]], P[f[2]]));
-  return std::max(Dot(n, surface), Dot(n, flat)) / nn;
+  return std::max(Dot(n, surface), Dot(n, InputNormalUnder((a + b + c) / 3.0, ia))) / nn;
 }
 
 bool EditableMesh::StarStaysValid(int v,

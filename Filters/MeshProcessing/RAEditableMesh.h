@@ -145,6 +145,8 @@ private:
     std::vector<std::array<int, 3>>& ids,
     std::vector<std::array<Vec3, 3>>& corners) const;
 
+  /// The normal of the input triangle under \a x (located from vertex \a near's hint).
+  Vec3 InputNormalUnder(const Vec3& x, int near) const;
   /// Move and Displace: v to \a p with frame normal \a n on flat triangle \a hint, when its
   /// star stays unfolded and clear.
   bool MoveTo(int v,
