@@ -1056,19 +1056,7 @@ double EnclosedVolume(const std::vector<Vec3>& points,
 double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double volume)
 {
   Improver improver(mesh, options);
-  auto enclosed = [&]()
-  {
-    double sum = 0;
-    for (size_t t = 0; t < mesh.T.size(); ++t)
-    {
-      if (!mesh.Dead[t])
-      {
-        const auto& f = mesh.T[t];
-        sum += Dot(mesh.X[f[0]], Cross(mesh.X[f[1]], mesh.X[f[2]]));
-      }
-    }
-    return sum / 6.0;
-  };
+  auto enclosed = [&]() { return EnclosedVolume(mesh.X, mesh.LiveTriangles()); };
   const size_t n = mesh.X.size();
   std::vector<char> held(n, 0);
   std::vector<Vec3> gradient(n);
@@ -1109,6 +1097,8 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
       }
       const int iv = static_cast<int>(v);
       const Vec3 x = mesh.X[v] + gradient[v] * (offset / g);
+      // Triangle by triangle (StarScore's worst of the star would let one leave the bounds
+      // while a worse one gets better).
       bool keeps = true;
       for (int t : mesh.Star[v])
       {
