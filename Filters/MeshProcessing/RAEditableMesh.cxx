@@ -965,6 +965,26 @@ int EditableMesh::TriangleWithin(const Vec3& x, double radius, int first) const
   return found;
 }
 
+double EditableMesh::Clearance(int v, const Vec3& x, double radius) const
+{
+  Box box;
+  box.Add(x - Vec3{ radius, radius, radius });
+  box.Add(x + Vec3{ radius, radius, radius });
+  double nearest2 = radius * radius;
+  Grid.ForEachListed(box,
+    [&](int t)
+    {
+      const auto& f = T[t];
+      if (f[0] == v || f[1] == v || f[2] == v || BoxDistance2(x, Slots[t].Bounds) >= nearest2)
+      {
+        return;
+      }
+      double a, b, c;
+      nearest2 = std::min(nearest2, ClosestPointOnTriangle(x, X[f[0]], X[f[1]], X[f[2]], a, b, c));
+    });
+  return std::sqrt(nearest2);
+}
+
 void EditableMesh::CopyStateFrom(const EditableMesh& other)
 {
   X = other.X;

@@ -93,6 +93,9 @@ public:
   /// tested before the search, which it usually makes unnecessary. Safe on several threads at
   /// once, as HasTriangleWithin.
   int TriangleWithin(const Vec3& x, double radius, int first = -1) const;
+  /// The distance from \a x to the nearest live triangle that v is no corner of, or \a radius
+  /// when none is nearer.
+  double Clearance(int v, const Vec3& x, double radius) const;
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
   /// kept to go back to).
   void CopyStateFrom(const EditableMesh& other);

@@ -1059,6 +1059,31 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
   auto enclosed = [&]() { return EnclosedVolume(mesh.X, mesh.LiveTriangles()); };
   const size_t n = mesh.X.size();
   std::vector<char> held(n, 0);
+  // Knife edges and folds stay as they are: across an edge whose triangles turn by more than
+  // 120 degrees, offsets along the bisector brought facets so near each other that tetgen gave
+  // up on frog organ 13's model ("two facets nearly overlap").
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    if (mesh.Dead[t])
+    {
+      continue;
+    }
+    const auto& f = mesh.T[t];
+    const Vec3 nt = Normalized(AreaVector(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]));
+    for (int k = 0; k < 3; ++k)
+    {
+      int t1, c, t2, d;
+      if (mesh.EdgeTriangles(f[k], f[(k + 1) % 3], t1, c, t2, d))
+      {
+        const int other = t1 == static_cast<int>(t) ? t2 : t1;
+        const auto& g = mesh.T[other];
+        if (Dot(nt, Normalized(AreaVector(mesh.X[g[0]], mesh.X[g[1]], mesh.X[g[2]]))) < -0.5)
+        {
+          held[f[0]] = held[f[1]] = held[f[2]] = held[c] = held[d] = 1;
+        }
+      }
+    }
+  }
   std::vector<Vec3> gradient(n);
   double now = enclosed();
   for (int pass = 0; pass < 8 && std::abs(volume - now) > 1e-4 * std::abs(volume); ++pass)
@@ -1112,6 +1137,13 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
           improver.Score(c[0], c[1], c[2]) >=
             std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
       }
+      // Nor may it bring the mesh near itself elsewhere (tetgen aborted on frog organ 13's model
+      // where the offset had closed gaps): closer than a twentieth of an edge to a triangle it
+      // is no corner of, unless it was closer still before.
+      const double clearance = 0.05 * options.EdgeLength;
+      keeps = keeps &&
+        (mesh.Clearance(iv, x, clearance) >= clearance ||
+          mesh.Clearance(iv, x, clearance) >= mesh.Clearance(iv, mesh.X[v], clearance));
       if (!keeps || !mesh.Displace(iv, x, improver.Turn(45.0)))
       {
         held[v] = 1;

@@ -72,6 +72,7 @@ struct PartRemesh
   /// Points before MatchVolume's offset (the same triangles): parts offset into each other
   /// go back to these.
   std::vector<ra::Vec3> OnSurface;
+  bool Offset = false; ///< MatchVolume moved a vertex
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -428,7 +429,9 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   // The chords of the flat triangles under the curved surface: the volume is given back by
   // an offset (frog organ 1's thin parts at 1.86 mm edges lost 4.7% of theirs).
   out.OnSurface = editable->X;
-  ra::MatchVolume(*editable, options, ra::EnclosedVolume(mesh.Points, mesh.Triangles));
+  const double before = ra::EnclosedVolume(editable->X, editable->LiveTriangles());
+  out.Offset =
+    ra::MatchVolume(*editable, options, ra::EnclosedVolume(mesh.Points, mesh.Triangles)) != before;
   out.Result = result;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
@@ -600,35 +603,74 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
     // Parts closer than an edge length to each other could have been remeshed into each other,
-    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles): such
+    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles), or so
+    // close that tetgen aborts on the model (frog organ 13, within a twentieth of an edge): such
     // parts take back their points from before the offset.
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
-    if (ra::CountSelfIntersections(partPoints, partTriangles, h) > 0)
+    std::vector<size_t> firstTriangle, firstPoint;
+    size_t triangleCount = 0, pointCount = 0;
+    for (const PartRemesh& r : byPart)
     {
-      std::vector<size_t> firstTriangle;
-      size_t count = 0;
-      for (const PartRemesh& r : byPart)
+      firstTriangle.push_back(triangleCount);
+      firstPoint.push_back(pointCount);
+      triangleCount += r.Triangles.size();
+      pointCount += r.Points.size();
+    }
+    auto partOf = [](const std::vector<size_t>& first, size_t id)
+    {
+      return static_cast<size_t>(
+        std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1);
+    };
+    std::vector<char> meets(byPart.size(), 0);
+    ra::ForEachIntersectingPair(partPoints,
+      partTriangles,
+      h,
+      nullptr,
+      [&](int i, int j)
       {
-        firstTriangle.push_back(count);
-        count += r.Triangles.size();
+        const size_t a = partOf(firstTriangle, i), b = partOf(firstTriangle, j);
+        meets[a] = meets[a] || a != b;
+        meets[b] = meets[b] || a != b;
+      });
+    {
+      const double clearance = 0.05 * h;
+      ra::TriangleGrid grid;
+      grid.Reset(h, partTriangles.size());
+      for (size_t t = 0; t < partTriangles.size(); ++t)
+      {
+        const auto& f = partTriangles[t];
+        grid.Insert(static_cast<int>(t),
+          ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
       }
-      std::vector<char> meets(byPart.size(), 0);
-      auto partOf = [&](int t)
+      for (size_t v = 0; v < partPoints.size(); ++v)
       {
-        return static_cast<size_t>(
-          std::upper_bound(firstTriangle.begin(), firstTriangle.end(), static_cast<size_t>(t)) -
-          firstTriangle.begin() - 1);
-      };
-      ra::ForEachIntersectingPair(partPoints,
-        partTriangles,
-        h,
-        nullptr,
-        [&](int i, int j)
+        const size_t a = partOf(firstPoint, v);
+        if (!byPart[a].Offset)
         {
-          const size_t a = partOf(i), b = partOf(j);
-          meets[a] = meets[a] || a != b;
-          meets[b] = meets[b] || a != b;
-        });
+          continue; // not offset: as near as the remeshing left it
+        }
+        const ra::Vec3& x = partPoints[v];
+        ra::Box box;
+        box.Add(x - ra::Vec3{ clearance, clearance, clearance });
+        box.Add(x + ra::Vec3{ clearance, clearance, clearance });
+        grid.ForEachListed(box,
+          [&](int t)
+          {
+            const size_t b = partOf(firstTriangle, static_cast<size_t>(t));
+            const auto& f = partTriangles[t];
+            double u, w, z;
+            if (b != a &&
+              ra::ClosestPointOnTriangle(
+                x, partPoints[f[0]], partPoints[f[1]], partPoints[f[2]], u, w, z) <
+                clearance * clearance)
+            {
+              meets[a] = 1;
+            }
+          });
+      }
+    }
+    if (std::find(meets.begin(), meets.end(), 1) != meets.end())
+    {
       partPoints.clear();
       partTriangles.clear();
       for (size_t i = 0; i < byPart.size(); ++i)
@@ -636,6 +678,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
         if (meets[i])
         {
           byPart[i].Points = byPart[i].OnSurface;
+          byPart[i].Offset = false;
         }
         AppendMesh(byPart[i].Points, byPart[i].Triangles, partPoints, partTriangles);
       }
