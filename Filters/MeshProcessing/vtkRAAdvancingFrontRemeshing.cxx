@@ -642,10 +642,16 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
         grid.Insert(static_cast<int>(t),
           ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
       }
+      // The points of collapsed vertices are still listed, where they were: only corners count.
+      std::vector<char> corner(partPoints.size(), 0);
+      for (const auto& f : partTriangles)
+      {
+        corner[f[0]] = corner[f[1]] = corner[f[2]] = 1;
+      }
       for (size_t v = 0; v < partPoints.size(); ++v)
       {
         const size_t a = partOf(firstPoint, v);
-        if (!byPart[a].Offset)
+        if (!corner[v] || !byPart[a].Offset)
         {
           continue; // not offset: as near as the remeshing left it
         }
