@@ -58,9 +58,10 @@ double EnclosedVolume(const std::vector<Vec3>& points,
 /// off the virtual geometry, until it encloses \a volume: a remesh's flat triangles are chords
 /// under the curved surface, and on thin parts at a coarse length that loses several percent of
 /// the volume. One offset for all vertices, a pass at a time; a vertex whose move would take a
-/// triangle of its star outside the angle bounds (or a bad one further out), turn it, or make it
-/// cut through another stays where it is. No edit that projects may follow. Returns the volume
-/// reached.
+/// triangle of its star outside the angle bounds (or a bad one further out), turn it, make it
+/// cut through another or bring the vertex within a twentieth of an edge of a triangle it is no
+/// corner of (unless it was nearer before) stays where it is, and so do the corners of knife
+/// edges and folds. No edit that projects may follow. Returns the volume reached.
 double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double volume);
 
 /// Triangles of \a mesh outside the angle bounds.
