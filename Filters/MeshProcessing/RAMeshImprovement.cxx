@@ -1141,9 +1141,11 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
       // where the offset had closed gaps): closer than a twentieth of an edge to a triangle it
       // is no corner of, unless it was closer still before.
       const double clearance = 0.05 * options.EdgeLength;
-      keeps = keeps &&
-        (mesh.Clearance(iv, x, clearance) >= clearance ||
-          mesh.Clearance(iv, x, clearance) >= mesh.Clearance(iv, mesh.X[v], clearance));
+      if (keeps)
+      {
+        const double after = mesh.Clearance(iv, x, clearance);
+        keeps = after >= clearance || after >= mesh.Clearance(iv, mesh.X[v], clearance);
+      }
       if (!keeps || !mesh.Displace(iv, x, improver.Turn(45.0)))
       {
         held[v] = 1;

@@ -102,6 +102,108 @@ void AppendMesh(const std::vector<ra::Vec3>& addPoints,
 
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
 
+/// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): a part
+/// offset into another part, or within a twentieth of an edge of one (frog organ 13's model made
+/// tetgen abort so), takes back its points from before the offset, in \a parts and in the
+/// combination. \a crossings is the combination's count of intersecting pairs, kept current.
+void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
+  std::vector<ra::Vec3>& partPoints,
+  std::vector<std::array<int, 3>>& partTriangles,
+  double h,
+  size_t& crossings)
+{
+  if (std::none_of(parts.begin(), parts.end(), [](const PartRemesh& r) { return r.Offset; }))
+  {
+    return;
+  }
+  std::vector<size_t> firstTriangle, firstPoint;
+  size_t triangleCount = 0, pointCount = 0;
+  for (const PartRemesh& r : parts)
+  {
+    firstTriangle.push_back(triangleCount);
+    firstPoint.push_back(pointCount);
+    triangleCount += r.Triangles.size();
+    pointCount += r.Points.size();
+  }
+  auto partOf = [](const std::vector<size_t>& first, size_t id)
+  {
+    return static_cast<size_t>(
+      std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1);
+  };
+  std::vector<char> meets(parts.size(), 0);
+  if (crossings > 0)
+  {
+    ra::ForEachIntersectingPair(partPoints,
+      partTriangles,
+      h,
+      nullptr,
+      [&](int i, int j)
+      {
+        const size_t a = partOf(firstTriangle, i), b = partOf(firstTriangle, j);
+        meets[a] = meets[a] || a != b;
+        meets[b] = meets[b] || a != b;
+      });
+  }
+  {
+    const double clearance = 0.05 * h;
+    ra::TriangleGrid grid;
+    grid.Reset(h, partTriangles.size());
+    for (size_t t = 0; t < partTriangles.size(); ++t)
+    {
+      const auto& f = partTriangles[t];
+      grid.Insert(static_cast<int>(t),
+        ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
+    }
+    // The points of collapsed vertices are still listed, where they were: only corners count.
+    std::vector<char> corner(partPoints.size(), 0);
+    for (const auto& f : partTriangles)
+    {
+      corner[f[0]] = corner[f[1]] = corner[f[2]] = 1;
+    }
+    for (size_t v = 0; v < partPoints.size(); ++v)
+    {
+      const size_t a = partOf(firstPoint, v);
+      if (!corner[v] || !parts[a].Offset)
+      {
+        continue; // not offset: as near as the remeshing left it
+      }
+      const ra::Vec3& x = partPoints[v];
+      ra::Box box;
+      box.Add(x - ra::Vec3{ clearance, clearance, clearance });
+      box.Add(x + ra::Vec3{ clearance, clearance, clearance });
+      grid.ForEachListed(box,
+        [&](int t)
+        {
+          const size_t b = partOf(firstTriangle, static_cast<size_t>(t));
+          const auto& f = partTriangles[t];
+          double u, w, z;
+          if (b != a &&
+            ra::ClosestPointOnTriangle(
+              x, partPoints[f[0]], partPoints[f[1]], partPoints[f[2]], u, w, z) <
+              clearance * clearance)
+          {
+            meets[a] = 1;
+          }
+        });
+    }
+  }
+  if (std::find(meets.begin(), meets.end(), 1) != meets.end())
+  {
+    partPoints.clear();
+    partTriangles.clear();
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      if (meets[i])
+      {
+        parts[i].Points = parts[i].OnSurface;
+        parts[i].Offset = false;
+      }
+      AppendMesh(parts[i].Points, parts[i].Triangles, partPoints, partTriangles);
+    }
+    crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
+  }
+}
+
 /// The centroids of the triangles of \a r outside [minimum, maximum] degrees.
 std::vector<ra::Vec3> BadSpots(const PartRemesh& r, double minimum, double maximum)
 {
@@ -603,93 +705,11 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
     // Parts closer than an edge length to each other could have been remeshed into each other,
-    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles), or so
-    // close that tetgen aborts on the model (frog organ 13, within a twentieth of an edge): such
-    // parts take back their points from before the offset.
+    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles).
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
-    std::vector<size_t> firstTriangle, firstPoint;
-    size_t triangleCount = 0, pointCount = 0;
-    for (const PartRemesh& r : byPart)
-    {
-      firstTriangle.push_back(triangleCount);
-      firstPoint.push_back(pointCount);
-      triangleCount += r.Triangles.size();
-      pointCount += r.Points.size();
-    }
-    auto partOf = [](const std::vector<size_t>& first, size_t id)
-    {
-      return static_cast<size_t>(
-        std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1);
-    };
-    std::vector<char> meets(byPart.size(), 0);
-    ra::ForEachIntersectingPair(partPoints,
-      partTriangles,
-      h,
-      nullptr,
-      [&](int i, int j)
-      {
-        const size_t a = partOf(firstTriangle, i), b = partOf(firstTriangle, j);
-        meets[a] = meets[a] || a != b;
-        meets[b] = meets[b] || a != b;
-      });
-    {
-      const double clearance = 0.05 * h;
-      ra::TriangleGrid grid;
-      grid.Reset(h, partTriangles.size());
-      for (size_t t = 0; t < partTriangles.size(); ++t)
-      {
-        const auto& f = partTriangles[t];
-        grid.Insert(static_cast<int>(t),
-          ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
-      }
-      // The points of collapsed vertices are still listed, where they were: only corners count.
-      std::vector<char> corner(partPoints.size(), 0);
-      for (const auto& f : partTriangles)
-      {
-        corner[f[0]] = corner[f[1]] = corner[f[2]] = 1;
-      }
-      for (size_t v = 0; v < partPoints.size(); ++v)
-      {
-        const size_t a = partOf(firstPoint, v);
-        if (!corner[v] || !byPart[a].Offset)
-        {
-          continue; // not offset: as near as the remeshing left it
-        }
-        const ra::Vec3& x = partPoints[v];
-        ra::Box box;
-        box.Add(x - ra::Vec3{ clearance, clearance, clearance });
-        box.Add(x + ra::Vec3{ clearance, clearance, clearance });
-        grid.ForEachListed(box,
-          [&](int t)
-          {
-            const size_t b = partOf(firstTriangle, static_cast<size_t>(t));
-            const auto& f = partTriangles[t];
-            double u, w, z;
-            if (b != a &&
-              ra::ClosestPointOnTriangle(
-                x, partPoints[f[0]], partPoints[f[1]], partPoints[f[2]], u, w, z) <
-                clearance * clearance)
-            {
-              meets[a] = 1;
-            }
-          });
-      }
-    }
-    if (std::find(meets.begin(), meets.end(), 1) != meets.end())
-    {
-      partPoints.clear();
-      partTriangles.clear();
-      for (size_t i = 0; i < byPart.size(); ++i)
-      {
-        if (meets[i])
-        {
-          byPart[i].Points = byPart[i].OnSurface;
-          byPart[i].Offset = false;
-        }
-        AppendMesh(byPart[i].Points, byPart[i].Triangles, partPoints, partTriangles);
-      }
-    }
-    if (ra::CountSelfIntersections(partPoints, partTriangles, h) == 0)
+    size_t crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
+    UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
+    if (crossings == 0)
     {
       if (none || sum < remeshed[0].Result)
       {
