@@ -7,7 +7,10 @@
 //    curvature) and CGAL
 //    PMP::isotropic_remeshing (3 iterations) at the same target edge length.
 // Every output is measured with vtkRAMeshQuality against the input (Hausdorff and mean distance,
-// angles, watertight, CGAL self-intersections).
+// angles, watertight, CGAL self-intersections). Each method runs three times in turn with the
+// others (ours, then the peers, then ours again...), and the median is printed with the fastest
+// and slowest: on a shared 2-core machine one run of the same binary varies by a fifth, and
+// running the methods in turn lets a slow spell of the machine fall on all of them alike.
 //
 //   ra-benchmark-mesh-processing [LABELS.nii.gz]
 #include "vtkRAAdvancingFrontRemeshing.h"
@@ -22,7 +25,9 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkQuadricDecimation.h"
+#include "vtkSmartPointer.h"
 
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Simple_cartesian.h>
@@ -33,6 +38,7 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,23 +96,30 @@ vtkSmartPointer<vtkPolyData> FromCGAL(const Mesh& mesh)
   return out;
 }
 
-double Seconds(const std::function<void()>& f)
+/// One method of the comparison: \a prepare (untimed) sets up a run from the input, \a run is
+/// timed, \a result gives the output of the last run.
+struct Method
 {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+  std::string Name;
+  std::function<void()> Prepare, Run;
+  std::function<vtkSmartPointer<vtkPolyData>()> Result;
+  std::vector<double> Seconds;
+};
 
-void Report(const char* name, double seconds, vtkPolyData* mesh, vtkPolyData* reference)
+void Report(const Method& m, vtkPolyData* reference)
 {
+  std::vector<double> s = m.Seconds;
+  std::sort(s.begin(), s.end());
   vtkNew<vtkRAMeshQuality> q;
-  q->SetInputData(mesh);
+  q->SetInputData(m.Result());
   q->SetInputData(1, reference);
   q->Update();
-  std::printf("  %-34s %8.3f s %8lld faces  angles [%5.1f, %5.1f]  Hausdorff %6.3f mm  mean "
-              "%6.4f mm  watertight %d  self-intersections %lld\n",
-    name,
-    seconds,
+  std::printf("  %-34s %7.3f s (%.3f-%.3f) %7lld faces  angles [%5.1f, %5.1f]  Hausdorff %6.3f "
+              "mm  mean %6.4f mm  watertight %d  self-intersections %lld\n",
+    m.Name.c_str(),
+    s[s.size() / 2],
+    s.front(),
+    s.back(),
     static_cast<long long>(q->GetNumberOfTriangles()),
     q->GetMinimumAngle(),
     q->GetMaximumAngle(),
@@ -114,6 +127,39 @@ void Report(const char* name, double seconds, vtkPolyData* mesh, vtkPolyData* re
     q->GetMeanDistance(),
     q->GetWatertight(),
     static_cast<long long>(q->GetSelfIntersections()));
+}
+
+/// Runs every method \a repetitions times, in turn, then reports each.
+void Compare(std::vector<Method>& methods, vtkPolyData* reference, int repetitions = 3)
+{
+  for (int r = 0; r < repetitions; ++r)
+  {
+    for (Method& m : methods)
+    {
+      if (m.Prepare)
+      {
+        m.Prepare();
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      m.Run();
+      m.Seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  for (const Method& m : methods)
+  {
+    Report(m, reference);
+  }
+}
+
+/// A VTK filter as a method: each run updates it afresh.
+Method Filter(const std::string& name, vtkPolyDataAlgorithm* filter)
+{
+  return { name,
+    [filter] { filter->Modified(); },
+    [filter] { filter->Update(); },
+    [filter] { return vtkSmartPointer<vtkPolyData>(filter->GetOutput()); },
+    {} };
 }
 }
 
@@ -141,44 +187,27 @@ int main(int argc, char** argv)
     labels.c_str(),
     static_cast<long long>(faces));
 
-  std::printf("Simplification to 10%% of the faces:\n");
+  std::printf("Simplification to 10%% of the faces (median of 3 runs, fastest-slowest):\n");
   vtkNew<vtkRAQuadricSimplification> ours;
   ours->SetInputData(input);
   ours->SetTargetReduction(0.9);
-  Report(
-    "RapidAnatomy (quadric, manifold)", Seconds([&] { ours->Update(); }), ours->GetOutput(), input);
   vtkNew<vtkQuadricDecimation> vtk;
   vtk->SetInputData(input);
   vtk->SetTargetReduction(0.9);
-  Report("vtkQuadricDecimation", Seconds([&] { vtk->Update(); }), vtk->GetOutput(), input);
+  Mesh collapsed;
+  // meshoptimizer's input: float coordinates and a flat index list.
+  std::vector<float> xyz(3 * input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
-    Mesh mesh = ToCGAL(input);
-    namespace SMS = CGAL::Surface_mesh_simplification;
-    const double s = Seconds(
-      [&]
-      {
-        // CGAL 5.5 counts edges: a closed mesh has 3/2 as many edges as faces.
-        SMS::Count_stop_predicate<Mesh> stop(static_cast<std::size_t>(3 * faces / 20));
-        SMS::GarlandHeckbert_plane_policies<Mesh, Kernel> policies(mesh);
-        SMS::edge_collapse(mesh,
-          stop,
-          CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
-      });
-    mesh.collect_garbage();
-    Report("CGAL edge_collapse (GH plane)", s, FromCGAL(mesh), input);
-  }
-  {
-    std::vector<float> xyz(3 * input->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    double x[3];
+    input->GetPoint(i, x);
+    for (int k = 0; k < 3; ++k)
     {
-      double x[3];
-      input->GetPoint(i, x);
-      for (int k = 0; k < 3; ++k)
-      {
-        xyz[3 * i + k] = static_cast<float>(x[k]);
-      }
+      xyz[3 * i + k] = static_cast<float>(x[k]);
     }
-    std::vector<unsigned int> indices;
+  }
+  std::vector<unsigned int> indices;
+  {
     vtkNew<vtkIdList> ids;
     for (vtkIdType c = 0; c < faces; ++c)
     {
@@ -188,34 +217,69 @@ int main(int argc, char** argv)
         indices.push_back(static_cast<unsigned int>(ids->GetId(k)));
       }
     }
-    std::vector<unsigned int> out(indices.size());
-    size_t count = 0;
-    const double s = Seconds(
-      [&]
-      {
-        float error = 0;
-        count = meshopt_simplify(out.data(),
-          indices.data(),
-          indices.size(),
-          xyz.data(),
-          input->GetNumberOfPoints(),
-          3 * sizeof(float),
-          indices.size() / 10,
-          1.0f,
-          0,
-          &error);
-      });
-    vtkNew<vtkCellArray> polys;
-    for (size_t i = 0; i + 2 < count; i += 3)
-    {
-      const vtkIdType t[3] = { out[i], out[i + 1], out[i + 2] };
-      polys->InsertNextCell(3, t);
-    }
-    vtkNew<vtkPolyData> simplified;
-    simplified->SetPoints(input->GetPoints());
-    simplified->SetPolys(polys);
-    Report("meshopt_simplify", s, simplified, input);
   }
+  std::vector<unsigned int> simplifiedIndices(indices.size());
+  size_t simplifiedCount = 0;
+  std::vector<Method> simplification;
+  simplification.push_back(Filter("RapidAnatomy (quadric, manifold)", ours));
+  simplification.push_back(Filter("vtkQuadricDecimation", vtk));
+  simplification.push_back({ "CGAL edge_collapse (GH plane)",
+    [&] { collapsed = ToCGAL(input); },
+    [&]
+    {
+      // CGAL 5.5 counts edges: a closed mesh has 3/2 as many edges as faces.
+      namespace SMS = CGAL::Surface_mesh_simplification;
+      SMS::Count_stop_predicate<Mesh> stop(static_cast<std::size_t>(3 * faces / 20));
+      SMS::GarlandHeckbert_plane_policies<Mesh, Kernel> policies(collapsed);
+      SMS::edge_collapse(collapsed,
+        stop,
+        CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
+    },
+    [&]
+    {
+      collapsed.collect_garbage();
+      return FromCGAL(collapsed);
+    },
+    {} });
+  simplification.push_back({ "meshopt_simplify",
+    nullptr,
+    [&]
+    {
+      float error = 0;
+      simplifiedCount = meshopt_simplify(simplifiedIndices.data(),
+        indices.data(),
+        indices.size(),
+        xyz.data(),
+        input->GetNumberOfPoints(),
+        3 * sizeof(float),
+        indices.size() / 10,
+        1.0f,
+        0,
+        &error);
+    },
+    [&]
+    {
+      vtkNew<vtkCellArray> polys;
+      for (size_t i = 0; i + 2 < simplifiedCount; i += 3)
+      {
+        const vtkIdType t[3] = {
+          simplifiedIndices[i], simplifiedIndices[i + 1], simplifiedIndices[i + 2]
+        };
+        polys->InsertNextCell(3, t);
+      }
+      auto simplified = vtkSmartPointer<vtkPolyData>::New();
+      simplified->SetPoints(input->GetPoints());
+      simplified->SetPolys(polys);
+      return simplified;
+    },
+    {} });
+  Compare(simplification, input);
+  std::printf("  RapidAnatomy's speed-up over vtkQuadricDecimation, run by run:");
+  for (size_t r = 0; r < simplification[0].Seconds.size(); ++r)
+  {
+    std::printf(" %.1fx", simplification[1].Seconds[r] / simplification[0].Seconds[r]);
+  }
+  std::printf("\n");
 
   // Remeshing to about 40k faces: the edge length of 40k equilateral triangles of this area.
   vtkNew<vtkRAMeshQuality> area;
@@ -223,32 +287,33 @@ int main(int argc, char** argv)
   area->ComputeSelfIntersectionsOff();
   area->Update();
   const double h = std::sqrt(4.0 * area->GetArea() / (std::sqrt(3.0) * 40000.0));
-  std::printf("\nRemeshing to about 40k faces (edge length %.3f mm):\n", h);
+  std::printf(
+    "\nRemeshing to about 40k faces (edge length %.3f mm; median of 3 runs, fastest-slowest):\n",
+    h);
   vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
   remesh->SetInputData(input);
   remesh->SetTargetEdgeLength(h);
-  Report("RapidAnatomy (advancing front)",
-    Seconds([&] { remesh->Update(); }),
-    remesh->GetOutput(),
-    input);
   vtkNew<vtkRAAdvancingFrontRemeshing> graded;
   graded->SetInputData(input);
   graded->SetTargetEdgeLength(h);
   graded->GradeByCurvatureOn();
-  Report("RapidAnatomy, graded by curvature",
-    Seconds([&] { graded->Update(); }),
-    graded->GetOutput(),
-    input);
-  {
-    Mesh mesh = ToCGAL(input);
-    const double s = Seconds(
-      [&]
-      {
-        CGAL::Polygon_mesh_processing::isotropic_remeshing(
-          CGAL::faces(mesh), h, mesh, CGAL::parameters::number_of_iterations(3));
-      });
-    mesh.collect_garbage();
-    Report("CGAL isotropic_remeshing (3 it.)", s, FromCGAL(mesh), input);
-  }
+  Mesh remeshed;
+  std::vector<Method> remeshing;
+  remeshing.push_back(Filter("RapidAnatomy (advancing front)", remesh));
+  remeshing.push_back(Filter("RapidAnatomy, graded by curvature", graded));
+  remeshing.push_back({ "CGAL isotropic_remeshing (3 it.)",
+    [&] { remeshed = ToCGAL(input); },
+    [&]
+    {
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(
+        CGAL::faces(remeshed), h, remeshed, CGAL::parameters::number_of_iterations(3));
+    },
+    [&]
+    {
+      remeshed.collect_garbage();
+      return FromCGAL(remeshed);
+    },
+    {} });
+  Compare(remeshing, input);
   return 0;
 }
