@@ -152,6 +152,16 @@ void Compare(std::vector<Method>& methods, vtkPolyData* reference, int repetitio
   }
 }
 
+/// A CGAL method's output: its mesh, compacted, as vtkPolyData.
+std::function<vtkSmartPointer<vtkPolyData>()> CGALResult(Mesh& mesh)
+{
+  return [&mesh]
+  {
+    mesh.collect_garbage();
+    return FromCGAL(mesh);
+  };
+}
+
 /// A VTK filter as a method: each run updates it afresh.
 Method Filter(const std::string& name, vtkPolyDataAlgorithm* filter)
 {
@@ -235,11 +245,7 @@ int main(int argc, char** argv)
         stop,
         CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
     },
-    [&]
-    {
-      collapsed.collect_garbage();
-      return FromCGAL(collapsed);
-    },
+    CGALResult(collapsed),
     {} });
   simplification.push_back({ "meshopt_simplify",
     nullptr,
@@ -308,11 +314,7 @@ int main(int argc, char** argv)
       CGAL::Polygon_mesh_processing::isotropic_remeshing(
         CGAL::faces(remeshed), h, remeshed, CGAL::parameters::number_of_iterations(3));
     },
-    [&]
-    {
-      remeshed.collect_garbage();
-      return FromCGAL(remeshed);
-    },
+    CGALResult(remeshed),
     {} });
   Compare(remeshing, input);
   return 0;
