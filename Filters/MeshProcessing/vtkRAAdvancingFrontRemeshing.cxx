@@ -52,6 +52,10 @@ constexpr double FarFromMesh = 0.4;
 /// without end).
 constexpr double MinimumPartTriangles = 40, SmallestPartEdgeRatio = 0.1;
 
+/// A part whose fronts fail and whose local remesh keeps bad triangles is tried again at this
+/// fraction of its edge length.
+constexpr double FinerEdgeRatio = 0.5;
+
 /// A graded edge length may grow by this much per mm along the surface: slow enough that the
 /// triangles between a small edge and a large one can all be well shaped.
 constexpr double SizeGradation = 0.3;
@@ -68,6 +72,7 @@ struct PartRemesh
   std::string Fallback;       ///< why local operations replaced the front, if they did
   bool GaveUpGrading = false; ///< graded edges were asked, uniform ones did better
   bool Retried = false;       ///< kept from a try at another edge length
+  bool Finer = false;         ///< kept from the try at FinerEdgeRatio of the edge length
   std::vector<ra::Vec3> Far;  ///< input vertices off the mesh (graded tries only)
   /// Points before MatchVolume's offset (the same triangles): parts offset into each other
   /// go back to these.
@@ -298,6 +303,22 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
     if (IsClean(best) || (!local && best.Triangles.empty()) || !retry)
     {
       break;
+    }
+  }
+  // Fronts close handles narrower than an edge, the genus check turns them down, and the local
+  // operations that take over keep bad triangles at those handles, where the edges are far
+  // shorter than the rest (frog organ 13's three largest parts, genus 129, 25 and 13: 662, 56
+  // and 53 bad triangles at 4.75 mm edges; 177, 4 and 1 at half that). Such a part is remeshed at
+  // shorter edges, with more faces than asked where its shape needs them, and kept if better.
+  if (retry && !IsClean(best) && !best.Triangles.empty() && !best.FrontCompleted)
+  {
+    uniform.EdgeLength = FinerEdgeRatio * settings.EdgeLength;
+    PartRemesh finer = RemeshPart(mesh, uniform, local);
+    finer.GaveUpGrading = settings.Graded;
+    finer.Finer = true;
+    if (better(finer, best))
+    {
+      best = std::move(finer);
     }
   }
   return best;
@@ -576,6 +597,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->EffectiveEdgeLength = 0;
   this->UniformParts = 0;
   this->RetriedParts = 0;
+  this->FinerParts = 0;
   ra::IndexedMesh mesh;
   const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
   if (!problem.empty())
@@ -739,6 +761,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->RemainingSelfIntersections += r.Result.Intersections;
     this->UniformParts += r.GaveUpGrading ? 1 : 0;
     this->RetriedParts += r.Retried ? 1 : 0;
+    this->FinerParts += r.Finer ? 1 : 0;
     if (!r.Fallback.empty())
     {
       firstFallback = firstFallback ? firstFallback : &r;
@@ -796,4 +819,5 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemainingSelfIntersections: " << this->RemainingSelfIntersections << "\n";
   os << indent << "UniformParts: " << this->UniformParts << "\n";
   os << indent << "RetriedParts: " << this->RetriedParts << "\n";
+  os << indent << "FinerParts: " << this->FinerParts << "\n";
 }

@@ -28,6 +28,11 @@
  * is then false and a warning says so): every edit keeps a mesh clear, so a clear input gives a
  * clear output.
  *
+ * A part whose fronts all fail (they close handles narrower than an edge, and the genus check
+ * turns them down) and whose remesh by local operations keeps triangles outside the bounds is
+ * remeshed again at half the edge length, and kept if that does better (GetFinerParts): such a
+ * part then has more faces than asked.
+ *
  * A surface of several parts that does not come out clean and within the bounds as a whole is
  * remeshed part by part, which is kept when it does better; one with a part smaller than 40
  * triangles of TargetEdgeLength goes part by part from the start. There, a part with less area than
@@ -122,6 +127,10 @@ public:
   /// Parts whose mesh comes from a try at an edge length 3% off the target: at the target
   /// they kept triangles outside the bounds (where fronts meet changes with the length).
   vtkGetMacro(RetriedParts, int);
+  /// Parts whose fronts failed (handles narrower than an edge, which fronts close) and whose
+  /// local remesh kept triangles outside the bounds: their mesh comes from a try at half the
+  /// edge length, which did better, and has more faces than asked.
+  vtkGetMacro(FinerParts, int);
   ///@}
 
 protected:
@@ -148,6 +157,7 @@ protected:
   vtkIdType RemainingSelfIntersections = 0;
   int UniformParts = 0;
   int RetriedParts = 0;
+  int FinerParts = 0;
 
 private:
   vtkRAAdvancingFrontRemeshing(const vtkRAAdvancingFrontRemeshing&) = delete;

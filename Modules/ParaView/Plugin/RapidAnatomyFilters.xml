@@ -624,6 +624,10 @@
         <SimpleIdTypeInformationHelper />
         <Documentation>After an update: pairs of output triangles that cut through each other (0 unless the input had some).</Documentation>
       </IdTypeVectorProperty>
+      <IntVectorProperty name="FinerParts" command="GetFinerParts" information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>After an update: parts whose fronts failed and whose mesh comes from a try at half the edge length (more faces than asked).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="RapidAnatomy" />
       </Hints>
