@@ -310,7 +310,8 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   // shorter than the rest (frog organ 13's three largest parts, genus 129, 25 and 13: 662, 56
   // and 53 bad triangles at 4.75 mm edges; 177, 4 and 1 at half that). Such a part is remeshed at
   // shorter edges, with more faces than asked where its shape needs them, and kept if better.
-  if (retry && !IsClean(best) && !best.Triangles.empty() && !best.FrontCompleted)
+  // (A fall-back already within the bounds cannot be beaten: it is not tried again.)
+  if (retry && best.Result.BadTriangles > 0 && !best.FrontCompleted)
   {
     uniform.EdgeLength = FinerEdgeRatio * settings.EdgeLength;
     PartRemesh finer = RemeshPart(mesh, uniform, local);

@@ -153,6 +153,7 @@ TEST(MeshProcessingData, FineLiverWithGradedEdgesStaysWithinHalfASlice)
   ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "graded fine liver");
   EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
   EXPECT_EQ(remesh->GetUniformParts(), 0);
+  EXPECT_EQ(remesh->GetFinerParts(), 0); // the fronts keep the liver's genus at this length
   EXPECT_GE(q.MinAngle, 30.0);
   EXPECT_LE(q.MaxAngle, 120.0);
   EXPECT_LE(q.Mean, 0.3);
