@@ -3,15 +3,26 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <iterator>
 
 namespace ra
 {
+namespace
+{
+uint64_t NewMeshId()
+{
+  static std::atomic<uint64_t> next{ 1 };
+  return next++;
+}
+}
+
 EditableMesh::EditableMesh(const VirtualGeometry& geometry,
   std::vector<Vec3> points,
   std::vector<std::array<int, 3>> triangles)
   : X(std::move(points))
   , T(std::move(triangles))
+  , Id(NewMeshId())
   , Geometry(geometry)
 {
   const size_t nv = X.size();
@@ -60,6 +71,15 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
 
 void EditableMesh::LogEdit(int t)
 {
+  SourceId = 0; // an edited copy is no longer a copy
+  // A journal far longer than the mesh has no copy left that it could bring up to date more
+  // cheaply than a whole copy: it starts anew, under a new identity (unlinking those copies).
+  if (Journal.size() > 8 * T.size() + 4096)
+  {
+    Journal.clear();
+    Id = NewMeshId();
+  }
+  Journal.push_back(t);
   if (EditedAll)
   {
     return;
@@ -985,7 +1005,13 @@ double EditableMesh::Clearance(int v, const Vec3& x, double radius) const
   return std::sqrt(nearest2);
 }
 
-void EditableMesh::CopyStateFrom(const EditableMesh& other)
+EditableMesh::EditableMesh(const EditableMesh& other)
+  : Geometry(other.Geometry)
+{
+  this->CopyAll(other);
+}
+
+void EditableMesh::CopyAll(const EditableMesh& other)
 {
   X = other.X;
   Normal = other.Normal;
@@ -1002,6 +1028,133 @@ void EditableMesh::CopyStateFrom(const EditableMesh& other)
   Stamp = other.Stamp;
   EditedAll = true;
   Edited.clear();
+  // A new identity: copies of this mesh made before are copies of another state.
+  Id = NewMeshId();
+  Journal.clear();
+  SourceId = other.Id;
+  SourceAt = other.Journal.size();
+}
+
+void EditableMesh::CopyTouched(const EditableMesh& other, const int* touched, size_t count)
+{
+  const size_t nt = other.T.size(), nv = other.X.size();
+  const size_t oldTriangles = T.size(), oldVertices = X.size();
+  TouchMark.resize(std::max({ TouchMark.size(), oldTriangles, nt }), 0);
+  ++TouchStamp;
+  std::vector<int> triangles, vertices;
+  auto touch = [&](int t)
+  {
+    // (A triangle logged before its mesh was cut back exists in neither now.)
+    if (static_cast<size_t>(t) < TouchMark.size() && TouchMark[t] != TouchStamp)
+    {
+      TouchMark[t] = TouchStamp;
+      triangles.push_back(t);
+    }
+  };
+  for (size_t i = 0; i < count; ++i)
+  {
+    touch(touched[i]);
+  }
+  // Born in either since they last agreed: logged too, but taken whatever the log says.
+  for (size_t t = std::min(oldTriangles, nt); t < std::max(oldTriangles, nt); ++t)
+  {
+    touch(static_cast<int>(t));
+  }
+  for (int t : triangles)
+  {
+    if (static_cast<size_t>(t) < oldTriangles)
+    {
+      vertices.insert(vertices.end(), T[t].begin(), T[t].end());
+    }
+    if (static_cast<size_t>(t) < nt)
+    {
+      vertices.insert(vertices.end(), other.T[t].begin(), other.T[t].end());
+    }
+  }
+  for (size_t v = oldVertices; v < nv; ++v)
+  {
+    vertices.push_back(static_cast<int>(v));
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+
+  // Triangles: those beyond the other's count leave the index, the rest take its state.
+  for (int t : triangles)
+  {
+    if (static_cast<size_t>(t) >= nt)
+    {
+      Grid.Remove(t, Slots[t].Bounds);
+    }
+  }
+  T.resize(nt);
+  Dead.resize(nt);
+  Slots.resize(nt); // a new slot's box is empty: listed nowhere yet
+  for (int t : triangles)
+  {
+    if (static_cast<size_t>(t) >= nt)
+    {
+      continue;
+    }
+    T[t] = other.T[t];
+    Dead[t] = other.Dead[t];
+    const Box& to = other.Slots[t].Bounds;
+    Box& bounds = Slots[t].Bounds;
+    if (!Grid.SameCells(bounds, to))
+    {
+      Grid.Remove(t, bounds);
+      Grid.Insert(t, to);
+    }
+    bounds = to;
+  }
+  X.resize(nv);
+  Normal.resize(nv);
+  Hint.resize(nv);
+  VertexDead.resize(nv);
+  Star.resize(nv);
+  Mark.resize(nv, 0);
+  for (int v : vertices)
+  {
+    if (static_cast<size_t>(v) < nv)
+    {
+      X[v] = other.X[v];
+      Normal[v] = other.Normal[v];
+      Hint[v] = other.Hint[v];
+      VertexDead[v] = other.VertexDead[v];
+      Star[v] = other.Star[v];
+    }
+  }
+  // Logged as edited, for the copies of this mesh and for the figures kept per triangle (which
+  // skip the triangles past the end of a cut mesh). This mesh is no longer a copy of its
+  // source, unless the caller says it is.
+  for (int t : triangles)
+  {
+    LogEdit(t);
+  }
+}
+
+void EditableMesh::CopyStateFrom(const EditableMesh& other)
+{
+  // Copying costs about as much per logged edit as a whole copy per triangle: past a quarter
+  // of the triangles, the whole copy is the cheaper.
+  const size_t cheaper = std::max(T.size(), other.T.size()) / 4;
+  if (other.Id != 0 && SourceId == other.Id && other.Journal.size() - SourceAt <= cheaper)
+  {
+    // This mesh is an unedited copy of the other: take what the other edited since.
+    this->CopyTouched(other, other.Journal.data() + SourceAt, other.Journal.size() - SourceAt);
+    SourceId = other.Id;
+    SourceAt = other.Journal.size();
+  }
+  else if (Id != 0 && other.SourceId == Id && Journal.size() - other.SourceAt <= cheaper)
+  {
+    // The other is an unedited copy of this mesh: undo what this mesh edited since.
+    const std::vector<int> since(Journal.begin() + other.SourceAt, Journal.end());
+    this->CopyTouched(other, since.data(), since.size());
+    other.SourceAt = Journal.size();
+  }
+  else
+  {
+    this->CopyAll(other);
+  }
 }
 
 void EditableMesh::Restore(int v, const Vec3& x, const Vec3& normal, int hint)

@@ -8,6 +8,7 @@
 #include "RAVirtualGeometry.h"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -19,6 +20,9 @@ public:
   EditableMesh(const VirtualGeometry& geometry,
     std::vector<Vec3> points,
     std::vector<std::array<int, 3>> triangles);
+  /// A copy to go back to (see CopyStateFrom).
+  EditableMesh(const EditableMesh& other);
+  EditableMesh& operator=(const EditableMesh&) = delete;
 
   /// A last say on a vertex removal: sees the corners of the triangles it would make, may
   /// refuse them.
@@ -97,7 +101,12 @@ public:
   /// when none is nearer.
   double Clearance(int v, const Vec3& x, double radius) const;
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
-  /// kept to go back to).
+  /// kept to go back to). Between a mesh and a copy of it that has not been edited since (made
+  /// by the copy constructor or by CopyStateFrom, either way round) only the triangles the mesh
+  /// edited since and their corners are copied: the repairs go back to their best mesh after
+  /// every stalled round, and copying a whole mesh of tens of thousands of triangles each time
+  /// took more than the repairs themselves. Either way the state is the same, to the order of
+  /// every vertex's star.
   void CopyStateFrom(const EditableMesh& other);
   /// Puts v back where an earlier Move found it (no projection, no checks).
   void Restore(int v, const Vec3& x, const Vec3& normal, int hint);
@@ -117,15 +126,34 @@ public:
   std::vector<std::vector<int>> Star; ///< triangles around each vertex
 
   /// Triangles edited (changed, born or killed) since a caller last cleared the log, for figures
-  /// kept per triangle; in no order, with repeats. Only kept while EditedAll is false: a new mesh,
-  /// CopyStateFrom, or a log grown longer than the triangles set it, meaning every triangle may
-  /// have changed.
+  /// kept per triangle; in no order, with repeats, and after CopyStateFrom cut the mesh back,
+  /// some past its end. Only kept while EditedAll is false: a new mesh, a whole copy, or a log
+  /// grown longer than the triangles set it, meaning every triangle may have changed.
   std::vector<int> Edited;
   bool EditedAll = true;
 
 private:
-  /// Logs an edit of triangle t (see Edited).
+  /// Logs an edit of triangle t (see Edited and Journal).
   void LogEdit(int t);
+  /// The whole state of \a other, taken as a copy of it.
+  void CopyAll(const EditableMesh& other);
+  /// Triangles \a touched (and their corners, before and after) and any vertices and triangles
+  /// \a other has beyond this mesh's taken from \a other, this mesh cut to its size: the rest
+  /// is the same in both. The touched triangles are logged as edited.
+  void CopyTouched(const EditableMesh& other, const int* touched, size_t count);
+
+  /// Every triangle ever edited (changed, born or killed, with repeats), in order: what a copy
+  /// linked to this mesh lacks is what was logged after the link's position.
+  std::vector<int> Journal;
+  /// This mesh's identity for such links: a fresh one when its whole state is replaced, which
+  /// unlinks the copies made of it before.
+  uint64_t Id = 0;
+  /// The mesh this one is an unedited copy of, and that mesh's journal length when it was (0:
+  /// none). Mutable: copying this mesh back into its source moves the link on.
+  mutable uint64_t SourceId = 0;
+  mutable size_t SourceAt = 0;
+  mutable std::vector<uint32_t> TouchMark; ///< scratch for CopyTouched
+  uint32_t TouchStamp = 0;
 
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
   int Place(const Vec3& x, int hint, Vec3& p, Vec3& n) const;

@@ -503,6 +503,13 @@ void ForEachIntersectingPair(const std::vector<Vec3>& points,
 size_t CountSelfIntersections(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
   double cell);
+
+/// The pairs ForEachIntersectingPair calls its function with, as (i, j), in the order it calls
+/// it, found on every core as CountSelfIntersections finds them.
+std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  const std::vector<char>* dead);
 }
 
 #endif

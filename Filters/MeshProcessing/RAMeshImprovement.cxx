@@ -270,15 +270,7 @@ public:
   /// Pairs of live triangles that cut through each other.
   std::vector<std::pair<int, int>> Intersections() const
   {
-    std::vector<std::pair<int, int>> pairs;
-    ForEachIntersectingPair(M.X,
-      M.T,
-      O.EdgeLength,
-      &M.Dead,
-      [&](int i, int j) {
-        pairs.push_back({ i, j });
-      });
-    return pairs;
+    return IntersectingPairs(M.X, M.T, O.EdgeLength, &M.Dead);
   }
 
   /// The edge (f[k], f[k + 1]) of triangle f that is the longest, or the shortest.
@@ -996,9 +988,27 @@ private:
       M.Edited.clear();
       return;
     }
+    if (Flags.size() > M.T.size())
+    {
+      // Cut back to a copy with fewer triangles: those past its end go, and their bits.
+      for (size_t t = M.T.size(); t < Flags.size(); ++t)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          Count[k] -= (Flags[t] >> k) & 1;
+        }
+      }
+      const int end = static_cast<int>(M.T.size());
+      Listed.erase(std::remove_if(Listed.begin(), Listed.end(), [end](int t) { return t >= end; }),
+        Listed.end());
+    }
     Flags.resize(M.T.size(), 0);
     for (int t : M.Edited)
     {
+      if (static_cast<size_t>(t) >= M.T.size())
+      {
+        continue;
+      }
       const unsigned char now = Classify(t), was = Flags[t];
       if (now == was)
       {

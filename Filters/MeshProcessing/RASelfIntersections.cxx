@@ -9,9 +9,18 @@
 
 namespace ra
 {
-size_t CountSelfIntersections(const std::vector<Vec3>& points,
+namespace
+{
+/// Calls \a f(i, j, corner) for every intersecting pair (i < j; triangles marked in \a dead
+/// left out), on every core, with the grid cell \a corner the pair is tested in: the grid is a
+/// sorted list of (cell, triangle) entries, and each pair is tested only in the cell at the low
+/// corner of its boxes' overlap. \a f is called from several threads at once.
+template<typename F>
+void ScanIntersectingPairs(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
-  double cell)
+  double cell,
+  const std::vector<char>* dead,
+  F&& f)
 {
   const double inverse = 1.0 / std::max(cell, 1e-12);
   const size_t n = triangles.size();
@@ -30,6 +39,10 @@ size_t CountSelfIntersections(const std::vector<Vec3>& points,
   entries.reserve(8 * n);
   for (size_t i = 0; i < n; ++i)
   {
+    if (dead && (*dead)[i])
+    {
+      continue;
+    }
     boxes[i] =
       TriangleBox({ points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]] });
     int64_t hi[3];
@@ -59,12 +72,10 @@ size_t CountSelfIntersections(const std::vector<Vec3>& points,
     }
   }
   runs.push_back(entries.size());
-  vtkSMPThreadLocal<size_t> found;
   vtkSMPTools::For(0,
     static_cast<vtkIdType>(runs.size() - 1),
     [&](vtkIdType first, vtkIdType last)
     {
-      size_t& count = found.Local();
       for (vtkIdType r = first; r < last; ++r)
       {
         for (size_t e = runs[r]; e < runs[r + 1]; ++e)
@@ -75,10 +86,11 @@ size_t CountSelfIntersections(const std::vector<Vec3>& points,
             const int j = entries[g].Triangle;
             // Boxes that overlap share every cell from the low corner of their overlap on;
             // the pair is tested in that one.
+            const int64_t corner[3] = { std::max(low[i][0], low[j][0]),
+              std::max(low[i][1], low[j][1]),
+              std::max(low[i][2], low[j][2]) };
             if (!boxes[i].Overlaps(boxes[j]) ||
-              CellKey(std::max(low[i][0], low[j][0]),
-                std::max(low[i][1], low[j][1]),
-                std::max(low[i][2], low[j][2])) != entries[e].Cell)
+              CellKey(corner[0], corner[1], corner[2]) != entries[e].Cell)
             {
               continue;
             }
@@ -88,17 +100,83 @@ size_t CountSelfIntersections(const std::vector<Vec3>& points,
             const std::array<Vec3, 3> q = {
               points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
             };
-            count += TrianglesIntersect(triangles[i], p, triangles[j], q);
+            if (TrianglesIntersect(triangles[i], p, triangles[j], q))
+            {
+              f(i, j, corner);
+            }
           }
         }
       }
     });
+}
+}
+
+size_t CountSelfIntersections(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell)
+{
+  vtkSMPThreadLocal<size_t> found;
+  ScanIntersectingPairs(
+    points, triangles, cell, nullptr, [&](int, int, const int64_t*) { ++found.Local(); });
   size_t total = 0;
   for (size_t c : found)
   {
     total += c;
   }
   return total;
+}
+
+std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  const std::vector<char>* dead)
+{
+  // ForEachIntersectingPair meets the pairs by the later triangle, then by the first of its
+  // cells (z, y, x) that lists the earlier one, which is the low corner of their cells'
+  // overlap, then by the earlier triangle: sorted so, the pairs come in that order.
+  struct Found
+  {
+    int Later, Earlier;
+    int64_t Corner[3];
+    bool operator<(const Found& o) const
+    {
+      if (Later != o.Later)
+      {
+        return Later < o.Later;
+      }
+      for (int a = 2; a >= 0; --a)
+      {
+        if (Corner[a] != o.Corner[a])
+        {
+          return Corner[a] < o.Corner[a];
+        }
+      }
+      return Earlier < o.Earlier;
+    }
+  };
+  vtkSMPThreadLocal<std::vector<Found>> found;
+  ScanIntersectingPairs(points,
+    triangles,
+    cell,
+    dead,
+    [&](int i, int j, const int64_t* corner)
+    {
+      found.Local().push_back(
+        { std::max(i, j), std::min(i, j), { corner[0], corner[1], corner[2] } });
+    });
+  std::vector<Found> all;
+  for (const std::vector<Found>& some : found)
+  {
+    all.insert(all.end(), some.begin(), some.end());
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(all.size());
+  for (const Found& x : all)
+  {
+    pairs.push_back({ x.Later, x.Earlier });
+  }
+  return pairs;
 }
 
 std::size_t FindIntersectingTriangles(const std::vector<std::array<double, 3>>& points,

@@ -161,6 +161,82 @@ TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
 
+namespace
+{
+/// The state CopyStateFrom takes, and what the index answers (the nearest live triangle to
+/// points around the sphere), equal in both meshes.
+void ExpectSameState(const ra::EditableMesh& a, ra::EditableMesh& b, const std::string& when)
+{
+  SCOPED_TRACE(when);
+  ASSERT_EQ(a.X.size(), b.X.size());
+  ASSERT_EQ(a.T.size(), b.T.size());
+  for (size_t v = 0; v < a.X.size(); ++v)
+  {
+    ASSERT_EQ(ra::Distance(a.X[v], b.X[v]), 0.0) << "vertex " << v;
+    ASSERT_EQ(ra::Distance(a.Normal[v], b.Normal[v]), 0.0) << "vertex " << v;
+    ASSERT_EQ(a.Hint[v], b.Hint[v]) << "vertex " << v;
+    ASSERT_EQ(a.VertexDead[v], b.VertexDead[v]) << "vertex " << v;
+    ASSERT_EQ(a.Star[v], b.Star[v]) << "vertex " << v; // in the same order
+  }
+  EXPECT_EQ(a.T, b.T);
+  EXPECT_EQ(a.Dead, b.Dead);
+  ra::EditableMesh whole(a); // a whole copy: its index is built afresh
+  for (int i = 0; i < 200; ++i)
+  {
+    const double z = -11 + 0.11 * i, phi = 0.7 * i;
+    const ra::Vec3 x(10 * std::cos(phi), 10 * std::sin(phi), z);
+    ra::Vec3 p, q;
+    ASSERT_EQ(b.Nearest(x, 3.0, p), whole.Nearest(x, 3.0, q)) << "point " << i;
+  }
+}
+
+/// Edits of every kind around vertex \a v, to be undone by copies.
+void EditAround(ra::EditableMesh& mesh, int v)
+{
+  const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
+  std::vector<int> nb;
+  mesh.Neighbours(v, nb);
+  ASSERT_GE(nb.size(), 4u);
+  const int w = mesh.Split(v, nb[0]);
+  ASSERT_GE(w, 0);
+  EXPECT_TRUE(mesh.Move(nb[1], mesh.X[nb[1]] * 0.97 + mesh.X[v] * 0.03, cos60));
+  EXPECT_TRUE(mesh.Flip(v, nb[2], cos60) || mesh.Flip(v, nb[3], cos60));
+  mesh.Neighbours(w, nb);
+  EXPECT_TRUE(mesh.Collapse(w, nb[0], (mesh.X[w] + mesh.X[nb[0]]) * 0.5, cos60) ||
+    mesh.Collapse(w, nb[1], (mesh.X[w] + mesh.X[nb[1]]) * 0.5, cos60));
+}
+}
+
+TEST(EditableMesh, CopiesTakeOnlyWhatWasEditedAndEndAsWholeCopiesDo)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  const ra::EditableMesh start(mesh); // never linked to again: the state to compare with
+  ra::EditableMesh kept(mesh), saved(mesh);
+  EditAround(mesh, 10);
+  EditAround(mesh, 100);
+  ASSERT_GT(mesh.T.size(), start.T.size()); // the splits' triangles
+  // Back to the copy: the triangles and vertices born since go.
+  mesh.CopyStateFrom(kept);
+  ExpectSameState(start, mesh, "back to the copy");
+  // Edited again, and the copy brought up to date from it.
+  EditAround(mesh, 50);
+  kept.CopyStateFrom(mesh);
+  ExpectSameState(mesh, kept, "the copy brought up to date");
+  // The older copy, still unedited, is still one: back to the start through it.
+  EditAround(mesh, 150);
+  mesh.CopyStateFrom(saved);
+  ExpectSameState(start, mesh, "back to the older copy");
+  // And forward again to the newer one, which lacks the edits undone meanwhile.
+  mesh.CopyStateFrom(kept);
+  ExpectSameState(kept, mesh, "forward to the newer copy");
+  // A copy edited itself is no copy any more: taking it is a whole copy, and the same.
+  EditAround(kept, 200);
+  mesh.CopyStateFrom(kept);
+  ExpectSameState(kept, mesh, "from an edited copy");
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+}
+
 TEST(EditableMesh, MatchVolumeGivesBackWhatTheChordsCutOff)
 {
   SphereOnItself s;
@@ -320,8 +396,30 @@ TEST(TriangleIntersection, CountSelfIntersectionsMatchesEveryPairTested)
     }
   }
   EXPECT_GE(expected, 24u);
+  // Some triangles left out as dead, for the pair lists.
+  std::vector<char> dead(triangles.size(), 0);
+  for (size_t t = 0; t < dead.size(); t += 7)
+  {
+    dead[t] = 1;
+  }
   for (double cell : { 0.3, 2.0, 100.0 })
   {
     EXPECT_EQ(ra::CountSelfIntersections(points, triangles, cell), expected) << "cell " << cell;
+    // The pairs found on every core, in the order the one-core search meets them (the
+    // untangling mends them in that order).
+    const std::vector<char>* masks[] = { nullptr, &dead };
+    for (const std::vector<char>* d : masks)
+    {
+      std::vector<std::pair<int, int>> serial;
+      ra::ForEachIntersectingPair(points,
+        triangles,
+        cell,
+        d,
+        [&](int i, int j) {
+          serial.push_back({ i, j });
+        });
+      EXPECT_EQ(serial.size(), d ? serial.size() : expected);
+      EXPECT_EQ(ra::IntersectingPairs(points, triangles, cell, d), serial) << "cell " << cell;
+    }
   }
 }
