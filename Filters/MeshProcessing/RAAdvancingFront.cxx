@@ -78,7 +78,10 @@ public:
     MeshGrid.Reset(sizing.Maximum(), 1024);
   }
 
-  bool Run(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles, std::string& why)
+  bool Run(std::vector<Vec3>& points,
+    std::vector<std::array<int, 3>>& triangles,
+    std::vector<int>& locations,
+    std::string& why)
   {
     // Expected size, for a guard against endless loops.
     const double expected = Sizing.ExpectedTriangles(Geometry);
@@ -125,6 +128,7 @@ public:
     this->CloseSmallLoops();
     points = X;
     triangles = T;
+    locations = Hint;
     if (AliveEdges > 0)
     {
       why =
@@ -697,11 +701,12 @@ bool AdvancingFrontTriangulation(const VirtualGeometry& geometry,
   int seedChoice,
   std::vector<Vec3>& points,
   std::vector<std::array<int, 3>>& triangles,
+  std::vector<int>& locations,
   std::string& why)
 {
   Front front(geometry, sizing, seedChoice);
   // The front's decisions (which side is free, what is the same sheet) use normals at the scale
   // of the new triangles.
-  return front.Run(points, triangles, why);
+  return front.Run(points, triangles, locations, why);
 }
 }

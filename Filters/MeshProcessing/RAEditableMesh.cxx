@@ -19,7 +19,8 @@ uint64_t NewMeshId()
 
 EditableMesh::EditableMesh(const VirtualGeometry& geometry,
   std::vector<Vec3> points,
-  std::vector<std::array<int, 3>> triangles)
+  std::vector<std::array<int, 3>> triangles,
+  const std::vector<int>* locations)
   : X(std::move(points))
   , T(std::move(triangles))
   , Id(NewMeshId())
@@ -46,7 +47,8 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
     {
       for (vtkIdType v = begin; v < end; ++v)
       {
-        const VirtualGeometry::Location at = Geometry.Locate(X[v], -1);
+        const VirtualGeometry::Location at =
+          Geometry.Locate(X[v], locations ? (*locations)[v] : -1);
         Hint[v] = at.Triangle;
         Normal[v] = Geometry.FrameNormal(at);
       }

@@ -17,9 +17,12 @@ namespace ra
 class EditableMesh
 {
 public:
+  /// \a points lie on \a geometry; \a locations (when given) are flat triangles near where
+  /// they lie, for finding their locations faster than a search of the whole surface does.
   EditableMesh(const VirtualGeometry& geometry,
     std::vector<Vec3> points,
-    std::vector<std::array<int, 3>> triangles);
+    std::vector<std::array<int, 3>> triangles,
+    const std::vector<int>* locations = nullptr);
   /// A copy to go back to (see CopyStateFrom).
   EditableMesh(const EditableMesh& other);
   EditableMesh& operator=(const EditableMesh&) = delete;

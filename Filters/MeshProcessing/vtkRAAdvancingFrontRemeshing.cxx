@@ -359,6 +359,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   {
     std::vector<ra::Vec3> Points;
     std::vector<std::array<int, 3>> Triangles;
+    std::vector<int> Locations; ///< the flat triangle each point was placed on
     size_t Crossings = 0;
     bool Improved = false;
   };
@@ -369,7 +370,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   auto grow = [&](int seed, Front& front, std::string& reason)
   {
     bool ok = ra::AdvancingFrontTriangulation(
-      geometry, sizing, seed, front.Points, front.Triangles, reason);
+      geometry, sizing, seed, front.Points, front.Triangles, front.Locations, reason);
     if (ok)
     {
       reason = ra::CheckTriangleMesh(front.Points.size(), front.Triangles, true);
@@ -412,7 +413,10 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   auto improve = [&](Front& front)
   {
     front.Improved = true;
-    auto candidate = std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles);
+    // Located from where the front placed them: a walk of a step or two, where a search of the
+    // whole surface for each point took as long as a round of smoothing.
+    auto candidate =
+      std::make_unique<ra::EditableMesh>(geometry, front.Points, front.Triangles, &front.Locations);
     options.StartsClear = front.Crossings == 0;
     const ra::ImprovementResult r = ra::ImproveMesh(*candidate, options);
     // A front that met itself across a thin neck leaves what lies beyond uncovered (a frog
