@@ -1,6 +1,8 @@
 #include "RAAdvancingFront.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 
 namespace ra
@@ -54,6 +56,21 @@ private:
   uint64_t CellOf(const Vec3& x) const { return CellKey(Floor(x.X), Floor(x.Y), Floor(x.Z)); }
   double Inverse;
   CellTable Cells;
+};
+
+/// The box of a 2-D segment.
+struct Box2
+{
+  Box2(const double* p, const double* q)
+    : Lo{ std::min(p[0], q[0]), std::min(p[1], q[1]) }
+    , Hi{ std::max(p[0], q[0]), std::max(p[1], q[1]) }
+  {
+  }
+  bool Meets(const Box2& o) const
+  {
+    return Lo[0] <= o.Hi[0] && o.Lo[0] <= Hi[0] && Lo[1] <= o.Hi[1] && o.Lo[1] <= Hi[1];
+  }
+  double Lo[2], Hi[2];
 };
 
 /// 2-D segment crossing (proper, endpoints excluded).
@@ -250,6 +267,7 @@ private:
   {
     const int e = static_cast<int>(Edges.size());
     Edges.push_back({ a, b });
+    EdgeStamp.push_back(0);
     Out[a].push_back(e);
     In[b].push_back(e);
     ++AliveEdges;
@@ -444,9 +462,13 @@ private:
     }
     const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
     const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
-    // Nearby front vertices of the same sheet, and their edges.
+    // Nearby front vertices of the same sheet, and their edges: an edge met from both its ends
+    // is tested once, and only against a new edge whose box in the plane its own box meets (a
+    // proper crossing needs both).
     bool ok = true;
     const double sheet = reach;
+    ++EdgeCounter;
+    const Box2 ac(A, C), cb(C, B);
     Grid.Query(f.M,
       2 * reach,
       [&](int v)
@@ -477,14 +499,22 @@ private:
         {
           for (int e : *list)
           {
+            if (EdgeStamp[e] == EdgeCounter)
+            {
+              continue;
+            }
+            EdgeStamp[e] = EdgeCounter;
             const int p = Edges[e].A, q = Edges[e].B;
             double Pp[2], Qq[2];
             f.To2D(X[p], Pp);
             f.To2D(X[q], Qq);
+            const Box2 pq(Pp, Qq);
             // New edges a-c and c-b (unless they are front edges already, about to be closed)
             // against front edge p-q; edges with a shared endpoint do not cross.
-            if ((!closesAC && p != a && q != a && p != c && q != c && Cross2D(A, C, Pp, Qq)) ||
-              (!closesCB && p != b && q != b && p != c && q != c && Cross2D(C, B, Pp, Qq)))
+            if ((!closesAC && p != a && q != a && p != c && q != c && ac.Meets(pq) &&
+                  Cross2D(A, C, Pp, Qq)) ||
+              (!closesCB && p != b && q != b && p != c && q != c && cb.Meets(pq) &&
+                Cross2D(C, B, Pp, Qq)))
             {
               ok = false;
               return;
@@ -682,6 +712,8 @@ private:
   std::vector<double> Size; ///< the edge length asked at each vertex
   std::vector<std::array<int, 3>> T;
   std::vector<FrontEdge> Edges;
+  std::vector<uint32_t> EdgeStamp; ///< the Valid call that last tested each front edge
+  uint32_t EdgeCounter = 0;
   std::vector<std::vector<int>> Out, In; ///< a vertex's live front edges, leaving and entering
   /// The ends of the mesh edges leaving a vertex: a handful, faster scanned than hashed.
   std::vector<std::vector<int>> MeshOut;

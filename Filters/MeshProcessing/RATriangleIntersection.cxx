@@ -140,26 +140,31 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
   // other's plane, by more than floating-point error could move them. The margin takes 1-norms,
   // never below the Euclidean ones: a wider margin only sends more pairs to the exact tests, and
   // no square root is taken (this runs for every neighbour of every trial move).
+  // The corners are taken in turn, and the answer is no at the first that is not clearly on
+  // the side the others are (fan neighbours on a curved surface straddle each other's planes).
   auto apart = [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const int* skip)
   {
     const Vec3 e1 = b[1] - b[0], e2 = b[2] - b[0];
     const Vec3 n = Cross(e1, e2);
     const double scale = 1e-10 * Norm1(n), sides = Norm1(e1) + Norm1(e2);
-    int above = 0, below = 0, counted = 0;
+    int side = 0; // +1 all above so far, -1 all below, 0 none counted yet
     for (int k = 0; k < 3; ++k)
     {
       if (k == skip[0] || k == skip[1])
       {
         continue;
       }
-      ++counted;
       const Vec3 d = a[k] - b[0];
       const double margin = scale * (Norm1(d) + sides);
       const double s = Dot(n, d);
-      above += s > margin;
-      below += s < -margin;
+      const int here = s > margin ? 1 : (s < -margin ? -1 : 0);
+      if (here == 0 || (side != 0 && here != side))
+      {
+        return false;
+      }
+      side = here;
     }
-    return counted > 0 && (above == counted || below == counted);
+    return side != 0;
   };
   if (shared < 2 && (apart(p, q, si) || apart(q, p, sj)))
   {
