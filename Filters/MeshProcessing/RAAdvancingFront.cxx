@@ -421,6 +421,7 @@ private:
     {
       const std::array<int, 3> ids = { b, a, c >= 0 ? c : -2 };
       const std::array<Vec3, 3> corners = { X[b], X[a], pc };
+      const TrianglePlane plane = PlaneOf(corners);
       Box box = TriangleBox(corners);
       const double clearance = (relaxed ? 0.2 : 0.35) * reach;
       if (c < 0)
@@ -440,7 +441,7 @@ private:
           }
           const auto& t = T[g];
           const std::array<Vec3, 3> q = { X[t[0]], X[t[1]], X[t[2]] };
-          if (TrianglesIntersect(ids, corners, t, q))
+          if (TrianglesIntersect(ids, corners, plane, t, q, PlaneOf(q)))
           {
             hit = true;
           }

@@ -133,11 +133,14 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   // One search over the box of all the new triangles (a vertex star's box spans few more cells
   // than one of its triangles'), each triangle met tested against the new ones it may touch.
   std::vector<Box>& boxes = ClashBoxes;
+  std::vector<TrianglePlane>& planes = ClashPlanes;
   boxes.resize(ids.size());
+  planes.resize(ids.size());
   Box all;
   for (size_t i = 0; i < ids.size(); ++i)
   {
     boxes[i] = TriangleBox(corners[i]);
+    planes[i] = PlaneOf(corners[i]);
     all.Add(boxes[i].Min);
     all.Add(boxes[i].Max);
   }
@@ -156,12 +159,20 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
       {
         return;
       }
-      const std::array<Vec3, 3> q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
+      std::array<Vec3, 3> q;
+      TrianglePlane plane;
+      bool seen = false; // the triangle's corners and plane, taken at the first box it meets
       for (size_t i = 0; i < ids.size() && count < limit; ++i)
       {
         if (boxes[i].Overlaps(slot.Bounds))
         {
-          count += TrianglesIntersect(ids[i], corners[i], T[g], q);
+          if (!seen)
+          {
+            q = { X[T[g][0]], X[T[g][1]], X[T[g][2]] };
+            plane = PlaneOf(q);
+            seen = true;
+          }
+          count += TrianglesIntersect(ids[i], corners[i], planes[i], T[g], q, plane);
         }
       }
     });
@@ -169,7 +180,7 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   {
     for (size_t j = i + 1; j < ids.size() && count < limit; ++j)
     {
-      count += TrianglesIntersect(ids[i], corners[i], ids[j], corners[j]);
+      count += TrianglesIntersect(ids[i], corners[i], planes[i], ids[j], corners[j], planes[j]);
     }
   }
   return count;

@@ -243,6 +243,7 @@ private:
   std::vector<std::array<int, 3>> MoveIds;
   std::vector<std::array<Vec3, 3>> MoveCorners;
   std::vector<Box> ClashBoxes;
+  std::vector<TrianglePlane> ClashPlanes;
 };
 }
 

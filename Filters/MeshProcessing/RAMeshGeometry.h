@@ -224,6 +224,25 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
   const std::array<int, 3>& j,
   const std::array<Vec3, 3>& q);
 
+/// What the floating-point rejection of TrianglesIntersect needs of a triangle's plane, computed
+/// once where one triangle is tested against many (a clash search tests each triangle it meets
+/// against every new triangle near it).
+struct TrianglePlane
+{
+  Vec3 Normal;      ///< (t1 - t0) x (t2 - t0), not normalised
+  double Scale = 0; ///< the rounding margin per unit of distance
+  double Sides = 0; ///< 1-norms of the two sides from t0
+};
+TrianglePlane PlaneOf(const std::array<Vec3, 3>& t);
+
+/// TrianglesIntersect with the planes of \a p and \a q given (PlaneOf): the same answers.
+bool TrianglesIntersect(const std::array<int, 3>& i,
+  const std::array<Vec3, 3>& p,
+  const TrianglePlane& pPlane,
+  const std::array<int, 3>& j,
+  const std::array<Vec3, 3>& q,
+  const TrianglePlane& qPlane);
+
 /// Closest point of triangle abc to x as barycentric coordinates (u, v, w); returns the squared
 /// distance (Ericson, Real-Time Collision Detection, 5.1.5).
 inline double ClosestPointOnTriangle(const Vec3& x,

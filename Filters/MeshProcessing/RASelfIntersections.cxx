@@ -62,6 +62,18 @@ void ScanIntersectingPairs(const std::vector<Vec3>& points,
       }
     }
   }
+  // Each triangle meets several others: its plane is taken once.
+  std::vector<TrianglePlane> planes(n);
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(n),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        planes[i] =
+          PlaneOf({ points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]] });
+      }
+    });
   vtkSMPTools::Sort(entries.begin(), entries.end());
   std::vector<size_t> runs; // where each cell's entries start
   for (size_t e = 0; e < entries.size(); ++e)
@@ -100,7 +112,7 @@ void ScanIntersectingPairs(const std::vector<Vec3>& points,
             const std::array<Vec3, 3> q = {
               points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
             };
-            if (TrianglesIntersect(triangles[i], p, triangles[j], q))
+            if (TrianglesIntersect(triangles[i], p, planes[i], triangles[j], q, planes[j]))
             {
               f(i, j, corner);
             }

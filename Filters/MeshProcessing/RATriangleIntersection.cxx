@@ -118,10 +118,30 @@ bool ClosedTrianglesMeet(const std::array<K::Point_3, 3>& p, const std::array<K:
 }
 }
 
+TrianglePlane PlaneOf(const std::array<Vec3, 3>& t)
+{
+  TrianglePlane plane;
+  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+  plane.Normal = Cross(e1, e2);
+  plane.Scale = 1e-10 * Norm1(plane.Normal);
+  plane.Sides = Norm1(e1) + Norm1(e2);
+  return plane;
+}
+
 bool TrianglesIntersect(const std::array<int, 3>& i,
   const std::array<Vec3, 3>& p,
   const std::array<int, 3>& j,
   const std::array<Vec3, 3>& q)
+{
+  return TrianglesIntersect(i, p, PlaneOf(p), j, q, PlaneOf(q));
+}
+
+bool TrianglesIntersect(const std::array<int, 3>& i,
+  const std::array<Vec3, 3>& p,
+  const TrianglePlane& pPlane,
+  const std::array<int, 3>& j,
+  const std::array<Vec3, 3>& q,
+  const TrianglePlane& qPlane)
 {
   int shared = 0, si[2] = { -1, -1 }, sj[2] = { -1, -1 };
   for (int a = 0; a < 3; ++a)
@@ -142,11 +162,13 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
   // no square root is taken (this runs for every neighbour of every trial move).
   // The corners are taken in turn, and the answer is no at the first that is not clearly on
   // the side the others are (fan neighbours on a curved surface straddle each other's planes).
-  auto apart = [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const int* skip)
+  auto apart = [&](const std::array<Vec3, 3>& a,
+                 const std::array<Vec3, 3>& b,
+                 const TrianglePlane& plane,
+                 const int* skip)
   {
-    const Vec3 e1 = b[1] - b[0], e2 = b[2] - b[0];
-    const Vec3 n = Cross(e1, e2);
-    const double scale = 1e-10 * Norm1(n), sides = Norm1(e1) + Norm1(e2);
+    const Vec3& n = plane.Normal;
+    const double scale = plane.Scale, sides = plane.Sides;
     int side = 0; // +1 all above so far, -1 all below, 0 none counted yet
     for (int k = 0; k < 3; ++k)
     {
@@ -166,7 +188,7 @@ bool TrianglesIntersect(const std::array<int, 3>& i,
     }
     return side != 0;
   };
-  if (shared < 2 && (apart(p, q, si) || apart(q, p, sj)))
+  if (shared < 2 && (apart(p, q, qPlane, si) || apart(q, p, pPlane, sj)))
   {
     return false;
   }
