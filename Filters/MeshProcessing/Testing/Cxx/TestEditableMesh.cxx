@@ -163,8 +163,7 @@ TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
 
 namespace
 {
-/// The state CopyStateFrom takes, and what the index answers (the nearest live triangle to
-/// points around the sphere), equal in both meshes.
+/// The state CopyStateFrom takes equal in both meshes, and b's index right for it.
 void ExpectSameState(const ra::EditableMesh& a, ra::EditableMesh& b, const std::string& when)
 {
   SCOPED_TRACE(when);
@@ -180,13 +179,30 @@ void ExpectSameState(const ra::EditableMesh& a, ra::EditableMesh& b, const std::
   }
   EXPECT_EQ(a.T, b.T);
   EXPECT_EQ(a.Dead, b.Dead);
-  ra::EditableMesh whole(a); // a whole copy: its index is built afresh
-  for (int i = 0; i < 200; ++i)
+  // The index: b's nearest live triangle to a point just off each live vertex is the one a
+  // search of every live triangle finds (ties to the lowest id, as Nearest breaks them).
+  for (size_t i = 0; i < a.X.size(); ++i)
   {
-    const double z = -11 + 0.11 * i, phi = 0.7 * i;
-    const ra::Vec3 x(10 * std::cos(phi), 10 * std::sin(phi), z);
-    ra::Vec3 p, q;
-    ASSERT_EQ(b.Nearest(x, 3.0, p), whole.Nearest(x, 3.0, q)) << "point " << i;
+    if (a.VertexDead[i])
+    {
+      continue;
+    }
+    const ra::Vec3 x = a.X[i] * 1.02 + ra::Vec3(0.01, 0.02, 0.03);
+    int expected = -1;
+    double nearest = 3.0 * 3.0;
+    for (size_t t = 0; t < a.T.size(); ++t)
+    {
+      double u, v, w;
+      const auto& f = a.T[t];
+      const double d = ra::ClosestPointOnTriangle(x, a.X[f[0]], a.X[f[1]], a.X[f[2]], u, v, w);
+      if (!a.Dead[t] && d < nearest)
+      {
+        nearest = d;
+        expected = static_cast<int>(t);
+      }
+    }
+    ra::Vec3 p;
+    ASSERT_EQ(b.Nearest(x, 3.0, p), expected) << "point " << i;
   }
 }
 
