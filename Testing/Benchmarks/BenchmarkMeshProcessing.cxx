@@ -317,5 +317,16 @@ int main(int argc, char** argv)
     CGALResult(remeshed),
     {} });
   Compare(remeshing, input);
+  // The 2 s is on a machine where vtkQuadricDecimation takes 1.7 s: as a ratio of the two,
+  // a figure this shared machine's wandering speed moves less than either time.
+  auto median = [](std::vector<double> s)
+  {
+    std::sort(s.begin(), s.end());
+    return s[s.size() / 2];
+  };
+  std::printf("  RapidAnatomy's uniform remesh over vtkQuadricDecimation's time (medians): %.2f "
+              "(2 s where vtkQuadricDecimation takes 1.7 s: %.2f)\n",
+    median(remeshing[0].Seconds) / median(simplification[1].Seconds),
+    2.0 / 1.7);
   return 0;
 }
