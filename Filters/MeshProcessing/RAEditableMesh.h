@@ -155,7 +155,7 @@ private:
   /// none). Mutable: copying this mesh back into its source moves the link on.
   mutable uint64_t SourceId = 0;
   mutable size_t SourceAt = 0;
-  mutable std::vector<uint32_t> TouchMark; ///< scratch for CopyTouched
+  std::vector<uint32_t> TouchMark; ///< scratch for CopyTouched
   uint32_t TouchStamp = 0;
 
   /// Projects x onto the geometry: position, frame normal, and the flat triangle (returned).
