@@ -666,6 +666,16 @@ private:
     std::sort(candidates.begin(),
       candidates.end(),
       [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
+    // The neighbours first: about half the triangles close a sharp turn, and then the ideal
+    // point's projection and the search around it are not needed.
+    for (const Candidate& c : candidates)
+    {
+      if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
+      {
+        Connect(e, a, b, c.Vertex);
+        return true;
+      }
+    }
     const double height = std::sqrt(std::max(rho * rho - 0.25 * L * L, 0.0625 * L * L));
     Vec3 ideal, idealN;
     const auto idealAt = Geometry.Project(f.M + f.V * height, Hint[a], ideal, idealN);
@@ -685,8 +695,7 @@ private:
     std::sort(near.begin(),
       near.end(),
       [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
-    candidates.insert(candidates.end(), near.begin(), near.end());
-    for (const Candidate& c : candidates)
+    for (const Candidate& c : near)
     {
       if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
       {
