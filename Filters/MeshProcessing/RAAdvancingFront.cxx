@@ -393,6 +393,9 @@ private:
     {
       return false;
     }
+    // New edges a-c and c-b that are front edges already close the loop there.
+    const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
+    const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
     double A[2], B[2], C[2];
     f.To2D(X[a], A);
     f.To2D(X[b], B);
@@ -400,8 +403,6 @@ private:
     // New edges must run along the surface: an edge whose middle is off the surface jumps a gap
     // between two parts of the organ (the front would join them at a vertex).
     {
-      const bool closesAC0 = c >= 0 && (FrontEdgeId(c, a) >= 0);
-      const bool closesCB0 = c >= 0 && (FrontEdgeId(b, c) >= 0);
       auto offSurface = [&](const Vec3& p, const Vec3& q)
       {
         const Vec3 mid = (p + q) * 0.5;
@@ -411,7 +412,7 @@ private:
         const Vec3 onFlat = P[t[0]] * at.U + P[t[1]] * at.V + P[t[2]] * at.W;
         return Distance(onFlat, mid) > 0.25 * Distance(p, q) + 0.1 * Geometry.MeanEdgeLength();
       };
-      if ((!closesAC0 && offSurface(X[a], pc)) || (!closesCB0 && offSurface(pc, X[b])))
+      if ((!closesAC && offSurface(X[a], pc)) || (!closesCB && offSurface(pc, X[b])))
       {
         return false;
       }
@@ -461,8 +462,6 @@ private:
     {
       return true;
     }
-    const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
-    const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
     // Nearby front vertices of the same sheet, and their edges: an edge met from both its ends
     // is tested once, and only against a new edge whose box in the plane its own box meets (a
     // proper crossing needs both).
@@ -666,8 +665,8 @@ private:
     std::sort(candidates.begin(),
       candidates.end(),
       [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
-    // The neighbours first: about half the triangles close a sharp turn, and then the ideal
-    // point's projection and the search around it are not needed.
+    // The neighbours first: two steps in five close a sharp turn (the fine liver's fronts: 15.6k
+    // of 38.9k), and then the ideal point's projection and the search around it are not needed.
     for (const Candidate& c : candidates)
     {
       if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))

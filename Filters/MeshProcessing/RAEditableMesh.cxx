@@ -1150,16 +1150,17 @@ void EditableMesh::CopyStateFrom(const EditableMesh& other)
   // Copying costs about as much per logged edit as a whole copy per triangle: past a quarter
   // of the triangles, the whole copy is the cheaper.
   const size_t cheaper = std::max(T.size(), other.T.size()) / 4;
-  if (other.Id != 0 && SourceId == other.Id && other.Journal.size() - SourceAt <= cheaper)
+  if (SourceId == other.Id && other.Journal.size() - SourceAt <= cheaper)
   {
     // This mesh is an unedited copy of the other: take what the other edited since.
     this->CopyTouched(other, other.Journal.data() + SourceAt, other.Journal.size() - SourceAt);
     SourceId = other.Id;
     SourceAt = other.Journal.size();
   }
-  else if (Id != 0 && other.SourceId == Id && Journal.size() - other.SourceAt <= cheaper)
+  else if (other.SourceId == Id && Journal.size() - other.SourceAt <= cheaper)
   {
-    // The other is an unedited copy of this mesh: undo what this mesh edited since.
+    // The other is an unedited copy of this mesh: undo what this mesh edited since (taken out of
+    // the journal first, which the copy appends to as it logs).
     const std::vector<int> since(Journal.begin() + other.SourceAt, Journal.end());
     this->CopyTouched(other, since.data(), since.size());
     other.SourceAt = Journal.size();

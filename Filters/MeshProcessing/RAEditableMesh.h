@@ -148,8 +148,8 @@ private:
   /// Every triangle ever edited (changed, born or killed, with repeats), in order: what a copy
   /// linked to this mesh lacks is what was logged after the link's position.
   std::vector<int> Journal;
-  /// This mesh's identity for such links: a fresh one when its whole state is replaced, which
-  /// unlinks the copies made of it before.
+  /// This mesh's identity for such links (from 1 up): a fresh one when its whole state is
+  /// replaced, which unlinks the copies made of it before.
   uint64_t Id = 0;
   /// The mesh this one is an unedited copy of, and that mesh's journal length when it was (0:
   /// none). Mutable: copying this mesh back into its source moves the link on.

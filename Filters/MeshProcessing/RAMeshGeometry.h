@@ -475,56 +475,18 @@ private:
   CellTable Cells;
 };
 
-/// Calls \a f(i, j) for every pair of triangles that intersect other than in shared corners or
-/// edges (TrianglesIntersect), found through a grid of cells \a cell wide; triangles marked in
-/// \a dead (when given) are left out.
-template<typename F>
-void ForEachIntersectingPair(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& triangles,
-  double cell,
-  const std::vector<char>* dead,
-  F&& f)
-{
-  TriangleGrid grid;
-  grid.Reset(cell, triangles.size());
-  std::vector<uint32_t> stamp(triangles.size(), 0);
-  uint32_t counter = 0;
-  for (size_t i = 0; i < triangles.size(); ++i)
-  {
-    if (dead && (*dead)[i])
-    {
-      continue;
-    }
-    const std::array<Vec3, 3> p = {
-      points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
-    };
-    const Box box = TriangleBox(p);
-    grid.Query(box,
-      stamp,
-      counter,
-      [&](int j)
-      {
-        const std::array<Vec3, 3> q = {
-          points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
-        };
-        if (box.Overlaps(TriangleBox(q)) && TrianglesIntersect(triangles[i], p, triangles[j], q))
-        {
-          f(static_cast<int>(i), j);
-        }
-      });
-    grid.Insert(static_cast<int>(i), box);
-  }
-}
-
-/// How many pairs of triangles intersect (as ForEachIntersectingPair finds them), on every core:
-/// the grid is a sorted list of (cell, triangle) entries, and each pair is tested only in the
-/// cell at the low corner of its boxes' overlap (RASelfIntersections.cxx).
+/// How many pairs of triangles intersect other than in shared corners or edges
+/// (TrianglesIntersect), on every core: the grid of cells \a cell wide is a sorted list of
+/// (cell, triangle) entries, and each pair is tested only in the cell at the low corner of its
+/// boxes' overlap (RASelfIntersections.cxx).
 size_t CountSelfIntersections(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
   double cell);
 
-/// The pairs ForEachIntersectingPair calls its function with, as (i, j), in the order it calls
-/// it, found on every core as CountSelfIntersections finds them.
+/// The pairs CountSelfIntersections counts, as (i, j) with i the later triangle, triangles marked
+/// in \a dead (when given) left out. In the order a one-core search that lists the triangles one
+/// by one in a grid meets them (the later triangle, then the low corner of the two boxes' cells,
+/// then the earlier triangle), the order the untangling has always mended them in.
 std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
   double cell,

@@ -143,9 +143,9 @@ std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& poin
   double cell,
   const std::vector<char>* dead)
 {
-  // ForEachIntersectingPair meets the pairs by the later triangle, then by the first of its
-  // cells (z, y, x) that lists the earlier one, which is the low corner of their cells'
-  // overlap, then by the earlier triangle: sorted so, the pairs come in that order.
+  // A one-core search that queries each triangle's cells (z, y, x) before listing it meets the
+  // pairs by the later triangle, then by the first of its cells that lists the earlier one,
+  // which is the low corner of their cells' overlap, then by the earlier triangle.
   struct Found
   {
     int Later, Earlier;
@@ -207,17 +207,13 @@ std::size_t FindIntersectingTriangles(const std::vector<std::array<double, 3>>& 
     edges += Distance(x[t[0]], x[t[1]]);
   }
   intersecting.assign(triangles.size(), 0);
-  std::size_t pairs = 0;
   // Cells about a mean edge wide hold a few triangles each.
-  ForEachIntersectingPair(x,
-    triangles,
-    triangles.empty() ? 1.0 : edges / triangles.size(),
-    nullptr,
-    [&](int i, int j)
-    {
-      intersecting[i] = intersecting[j] = 1;
-      ++pairs;
-    });
-  return pairs;
+  const auto pairs =
+    IntersectingPairs(x, triangles, triangles.empty() ? 1.0 : edges / triangles.size(), nullptr);
+  for (const auto& pair : pairs)
+  {
+    intersecting[pair.first] = intersecting[pair.second] = 1;
+  }
+  return pairs.size();
 }
 }

@@ -138,16 +138,12 @@ void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
   std::vector<char> meets(parts.size(), 0);
   if (crossings > 0)
   {
-    ra::ForEachIntersectingPair(partPoints,
-      partTriangles,
-      h,
-      nullptr,
-      [&](int i, int j)
-      {
-        const size_t a = partOf(firstTriangle, i), b = partOf(firstTriangle, j);
-        meets[a] = meets[a] || a != b;
-        meets[b] = meets[b] || a != b;
-      });
+    for (const auto& pair : ra::IntersectingPairs(partPoints, partTriangles, h, nullptr))
+    {
+      const size_t a = partOf(firstTriangle, pair.first), b = partOf(firstTriangle, pair.second);
+      meets[a] = meets[a] || a != b;
+      meets[b] = meets[b] || a != b;
+    }
   }
   {
     const double clearance = 0.05 * h;

@@ -106,6 +106,12 @@ struct Method
   std::vector<double> Seconds;
 };
 
+double Median(std::vector<double> s)
+{
+  std::sort(s.begin(), s.end());
+  return s[s.size() / 2];
+}
+
 void Report(const Method& m, vtkPolyData* reference)
 {
   std::vector<double> s = m.Seconds;
@@ -117,7 +123,7 @@ void Report(const Method& m, vtkPolyData* reference)
   std::printf("  %-34s %7.3f s (%.3f-%.3f) %7lld faces  angles [%5.1f, %5.1f]  Hausdorff %6.3f "
               "mm  mean %6.4f mm  watertight %d  self-intersections %lld\n",
     m.Name.c_str(),
-    s[s.size() / 2],
+    Median(s),
     s.front(),
     s.back(),
     static_cast<long long>(q->GetNumberOfTriangles()),
@@ -319,14 +325,9 @@ int main(int argc, char** argv)
   Compare(remeshing, input);
   // The 2 s is on a machine where vtkQuadricDecimation takes 1.7 s: as a ratio of the two,
   // a figure this shared machine's wandering speed moves less than either time.
-  auto median = [](std::vector<double> s)
-  {
-    std::sort(s.begin(), s.end());
-    return s[s.size() / 2];
-  };
   std::printf("  RapidAnatomy's uniform remesh over vtkQuadricDecimation's time (medians): %.2f "
               "(2 s where vtkQuadricDecimation takes 1.7 s: %.2f)\n",
-    median(remeshing[0].Seconds) / median(simplification[1].Seconds),
+    Median(remeshing[0].Seconds) / Median(simplification[1].Seconds),
     2.0 / 1.7);
   return 0;
 }

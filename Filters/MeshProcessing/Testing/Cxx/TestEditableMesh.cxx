@@ -378,6 +378,50 @@ TEST(TriangleIntersection, FindIntersectingTrianglesMarksCrossingsOnly)
   EXPECT_EQ(static_cast<std::size_t>(std::count(marked.begin(), marked.end(), 1)), pairs + 1);
 }
 
+namespace
+{
+/// The one-core search the untangling used to list its pairs with: each live triangle in turn
+/// queries a grid of the triangles before it, cell by cell (z, y, x), then is listed in it.
+std::vector<std::pair<int, int>> OneCorePairs(const std::vector<ra::Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  const std::vector<char>* dead)
+{
+  std::vector<std::pair<int, int>> pairs;
+  ra::TriangleGrid grid;
+  grid.Reset(cell, triangles.size());
+  std::vector<uint32_t> stamp(triangles.size(), 0);
+  uint32_t counter = 0;
+  for (size_t i = 0; i < triangles.size(); ++i)
+  {
+    if (dead && (*dead)[i])
+    {
+      continue;
+    }
+    const std::array<ra::Vec3, 3> p = {
+      points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+    };
+    const ra::Box box = ra::TriangleBox(p);
+    grid.Query(box,
+      stamp,
+      counter,
+      [&](int j)
+      {
+        const std::array<ra::Vec3, 3> q = {
+          points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+        };
+        if (box.Overlaps(ra::TriangleBox(q)) &&
+          ra::TrianglesIntersect(triangles[i], p, triangles[j], q))
+        {
+          pairs.push_back({ static_cast<int>(i), j });
+        }
+      });
+    grid.Insert(static_cast<int>(i), box);
+  }
+  return pairs;
+}
+}
+
 TEST(TriangleIntersection, CountSelfIntersectionsMatchesEveryPairTested)
 {
   // A sphere with triangles strewn across its surface: the cell-list count must find each
@@ -426,14 +470,7 @@ TEST(TriangleIntersection, CountSelfIntersectionsMatchesEveryPairTested)
     const std::vector<char>* masks[] = { nullptr, &dead };
     for (const std::vector<char>* d : masks)
     {
-      std::vector<std::pair<int, int>> serial;
-      ra::ForEachIntersectingPair(points,
-        triangles,
-        cell,
-        d,
-        [&](int i, int j) {
-          serial.push_back({ i, j });
-        });
+      const std::vector<std::pair<int, int>> serial = OneCorePairs(points, triangles, cell, d);
       EXPECT_EQ(serial.size(), d ? serial.size() : expected);
       EXPECT_EQ(ra::IntersectingPairs(points, triangles, cell, d), serial) << "cell " << cell;
     }
