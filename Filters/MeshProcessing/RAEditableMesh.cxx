@@ -15,6 +15,172 @@ uint64_t NewMeshId()
   static std::atomic<uint64_t> next{ 1 };
   return next++;
 }
+
+/// ForEachVertexInBlocks' state on the thread visiting a vertex: what the vertex's edits may
+/// reach, its block's log of edited triangles, and whether an edit was put off.
+struct BlockVisit
+{
+  Box Reach;
+  std::vector<int>* Log = nullptr;
+  bool Deferred = false;
+};
+thread_local BlockVisit Visiting;
+
+/// Reused by every Move and clash search, one set per thread (the smoothing moves every vertex
+/// each pass: fresh vectors there were nine allocations a move).
+thread_local std::vector<std::array<int, 3>> MoveIds;
+thread_local std::vector<std::array<Vec3, 3>> MoveCorners;
+thread_local std::vector<Box> ClashBoxes;
+thread_local std::vector<TrianglePlane> ClashPlanes;
+}
+
+bool EditableMesh::Deferred()
+{
+  return Visiting.Deferred;
+}
+
+void EditableMesh::ForEachVertexInBlocks(const std::function<void(int)>& visit)
+{
+  const int nv = static_cast<int>(X.size());
+  auto live = [&](int v) { return !VertexDead[v] && !Star[v].empty(); };
+  // A vertex's edits reach its star: triangles that hold it, none wider than the widest live one
+  // now (reach) unless a neighbour's edit widened it. Each edit is held to the box of half-side
+  // reach around its vertex (WithinBlock), so no triangle edited in the sweep is wider than
+  // 2 reach, and a check meets the triangles listed in the grid cells that box overlaps. Two
+  // vertices of one colour lie more than a block apart on some axis: with blocks of 4 reach and
+  // two cells, their boxes, the cells around them and the triangles listed there never meet.
+  double reach = 0;
+  for (size_t t = 0; t < T.size(); ++t)
+  {
+    if (!Dead[t])
+    {
+      reach = std::max(reach, Slots[t].Bounds.Side());
+    }
+  }
+  const double side = 1.01 * (4 * reach + 2 * Grid.CellSize());
+  struct Entry
+  {
+    int Colour;
+    uint64_t Block;
+    int V;
+    bool operator<(const Entry& o) const
+    {
+      return Colour != o.Colour ? Colour < o.Colour
+                                : (Block != o.Block ? Block < o.Block : V < o.V);
+    }
+  };
+  std::vector<Entry> entries;
+  entries.reserve(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (live(v))
+    {
+      const int64_t i = static_cast<int64_t>(std::floor(X[v].X / side));
+      const int64_t j = static_cast<int64_t>(std::floor(X[v].Y / side));
+      const int64_t k = static_cast<int64_t>(std::floor(X[v].Z / side));
+      entries.push_back(
+        { static_cast<int>((i & 1) | (j & 1) << 1 | (k & 1) << 2), CellKey(i, j, k), v });
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  // Blocks as runs of entries, and where each colour's blocks begin.
+  std::vector<std::pair<size_t, size_t>> blocks;
+  std::array<size_t, 9> colourBegin{};
+  for (size_t e = 0; e < entries.size(); ++e)
+  {
+    if (e == 0 || entries[e].Block != entries[e - 1].Block ||
+      entries[e].Colour != entries[e - 1].Colour)
+    {
+      blocks.push_back({ e, e });
+    }
+    blocks.back().second = e + 1;
+  }
+  for (int c = 0, b = 0; c <= 8; ++c)
+  {
+    while (b < static_cast<int>(blocks.size()) && entries[blocks[b].first].Colour < c)
+    {
+      ++b;
+    }
+    colourBegin[c] = b;
+  }
+  // A small mesh (or one flattened to a point) has too few blocks to share out.
+  if (!(reach > 0) || blocks.size() < 16)
+  {
+    for (int v = 0; v < nv; ++v)
+    {
+      if (live(v))
+      {
+        visit(v);
+      }
+    }
+    return;
+  }
+  std::vector<int> deferred;
+  for (int c = 0; c < 8; ++c)
+  {
+    const size_t first = colourBegin[c], count = colourBegin[c + 1] - first;
+    std::vector<std::vector<int>> logs(count), later(count);
+    InBlocks = true;
+    auto run = [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        Visiting.Log = &logs[b];
+        const auto& range = blocks[first + b];
+        for (size_t e = range.first; e < range.second; ++e)
+        {
+          const int v = entries[e].V;
+          const Vec3 half{ reach, reach, reach };
+          Visiting.Reach = Box();
+          Visiting.Reach.Add(X[v] - half);
+          Visiting.Reach.Add(X[v] + half);
+          Visiting.Deferred = false;
+          visit(v);
+          if (Visiting.Deferred)
+          {
+            later[b].push_back(v);
+          }
+        }
+      }
+      Visiting.Log = nullptr;
+    };
+    vtkSMPTools::For(0, static_cast<vtkIdType>(count), 1, run);
+    InBlocks = false;
+    for (const auto& log : logs)
+    {
+      for (int t : log)
+      {
+        LogEdit(t);
+      }
+    }
+    for (const auto& l : later)
+    {
+      deferred.insert(deferred.end(), l.begin(), l.end());
+    }
+  }
+  std::sort(deferred.begin(), deferred.end());
+  for (int v : deferred)
+  {
+    Visiting.Deferred = false;
+    visit(v);
+  }
+  Visiting.Deferred = false;
+}
+
+bool EditableMesh::WithinBlock(const std::vector<std::array<Vec3, 3>>& corners,
+  const std::vector<int>& star) const
+{
+  for (size_t i = 0; i < corners.size(); ++i)
+  {
+    const Box now = TriangleBox(corners[i]);
+    const Box& was = Slots[star[i]].Bounds;
+    if (!Visiting.Reach.Contains(now) || !Visiting.Reach.Contains(was) ||
+      (!Grid.SameCells(was, now) && !Grid.HasCells(now)))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 EditableMesh::EditableMesh(const VirtualGeometry& geometry,
@@ -73,6 +239,11 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
 
 void EditableMesh::LogEdit(int t)
 {
+  if (InBlocks)
+  {
+    Visiting.Log->push_back(t);
+    return;
+  }
   SourceId = 0; // an edited copy is no longer a copy
   // A journal far longer than the mesh has no copy left that it could bring up to date more
   // cheaply than a whole copy: it starts anew, under a new identity (unlinking those copies).
@@ -125,10 +296,10 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   const std::vector<int>& replaced,
   int limit)
 {
-  ++ReplacedStamp;
+  const uint32_t replacing = ++ReplacedStamp;
   for (int t : replaced)
   {
-    Slots[t].Replaced = ReplacedStamp;
+    Slots[t].Replaced = replacing;
   }
   // One search over the box of all the new triangles (a vertex star's box spans few more cells
   // than one of its triangles'), each triangle met tested against the new ones it may touch.
@@ -145,17 +316,17 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
     all.Add(boxes[i].Max);
   }
   int count = 0;
-  ++QueryCounter;
+  const uint32_t query = ++QueryCounter;
   Grid.ForEachListed(all,
     [&](int g)
     {
       Slot& slot = Slots[g];
-      if (count >= limit || slot.Queried == QueryCounter)
+      if (count >= limit || slot.Queried == query)
       {
         return;
       }
-      slot.Queried = QueryCounter;
-      if (slot.Replaced == ReplacedStamp || !all.Overlaps(slot.Bounds))
+      slot.Queried = query;
+      if (slot.Replaced == replacing || !all.Overlaps(slot.Bounds))
       {
         return;
       }
@@ -432,18 +603,18 @@ bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
   // Link condition: a and b share exactly the neighbours c and d.
   std::vector<int> nb;
   Neighbours(b, nb);
-  ++Stamp;
+  const uint32_t stamp = ++Stamp;
   for (int t : Star[a])
   {
     for (int v : T[t])
     {
-      Mark[v] = Stamp;
+      Mark[v] = stamp;
     }
   }
   int common = 0;
   for (int v : nb)
   {
-    common += v != a && Mark[v] == Stamp;
+    common += v != a && Mark[v] == stamp;
   }
   if (common != 2 || Star[c].size() <= 3 || Star[d].size() <= 3)
   {
@@ -567,6 +738,12 @@ bool EditableMesh::MoveTo(int v,
       }
       ids.push_back(T[t]);
       corners.push_back(c3);
+    }
+    if (InBlocks && !WithinBlock(corners, Star[v]))
+    {
+      Visiting.Deferred = true;
+      Normal[v] = old;
+      return false;
     }
     // Untangling accepts a move that leaves fewer intersections than before, not only none.
     if (untangle ? !ClashesLess(ids, corners, Star[v]) : !StaysClear(ids, corners, Star[v]))
@@ -936,16 +1113,16 @@ int EditableMesh::Nearest(const Vec3& x, double radius, Vec3& closest)
   box.Add(x + Vec3{ radius, radius, radius });
   int best = -1;
   double bestDistance = radius * radius;
-  ++QueryCounter;
+  const uint32_t query = ++QueryCounter;
   Grid.ForEachListed(box,
     [&](int t)
     {
       Slot& slot = Slots[t];
-      if (slot.Queried == QueryCounter)
+      if (slot.Queried == query)
       {
         return;
       }
-      slot.Queried = QueryCounter;
+      slot.Queried = query;
       // A triangle whose box is farther than the best cannot beat it. Ties go to the lowest id, so
       // the answer does not hang on the order the grid lists triangles in (where x is nearest to a
       // vertex or an edge, the triangles around it tie).
@@ -1003,6 +1180,11 @@ double EditableMesh::Clearance(int v, const Vec3& x, double radius) const
   Box box;
   box.Add(x - Vec3{ radius, radius, radius });
   box.Add(x + Vec3{ radius, radius, radius });
+  if (InBlocks && !Visiting.Reach.Contains(box))
+  {
+    Visiting.Deferred = true;
+    return radius;
+  }
   double nearest2 = radius * radius;
   Grid.ForEachListed(box,
     [&](int t)
@@ -1035,10 +1217,10 @@ void EditableMesh::CopyAll(const EditableMesh& other)
   Star = other.Star;
   Grid = other.Grid;
   Slots = other.Slots;
-  QueryCounter = other.QueryCounter;
-  ReplacedStamp = other.ReplacedStamp;
+  QueryCounter = other.QueryCounter.load();
+  ReplacedStamp = other.ReplacedStamp.load();
   Mark = other.Mark;
-  Stamp = other.Stamp;
+  Stamp = other.Stamp.load();
   EditedAll = true;
   Edited.clear();
   // A new identity: copies of this mesh made before are copies of another state.
@@ -1185,15 +1367,15 @@ void EditableMesh::Restore(int v, const Vec3& x, const Vec3& normal, int hint)
 void EditableMesh::Neighbours(int v, std::vector<int>& out) const
 {
   out.clear();
-  ++Stamp;
-  Mark[v] = Stamp;
+  const uint32_t stamp = ++Stamp;
+  Mark[v] = stamp;
   for (int t : Star[v])
   {
     for (int u : T[t])
     {
-      if (Mark[u] != Stamp)
+      if (Mark[u] != stamp)
       {
-        Mark[u] = Stamp;
+        Mark[u] = stamp;
         out.push_back(u);
       }
     }

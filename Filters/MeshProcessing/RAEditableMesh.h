@@ -8,6 +8,7 @@
 #include "RAVirtualGeometry.h"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -103,6 +104,22 @@ public:
   /// The distance from \a x to the nearest live triangle that v is no corner of, or \a radius
   /// when none is nearer.
   double Clearance(int v, const Vec3& x, double radius) const;
+  /// Calls \a visit(v) once for every live vertex, on every core, in an order that gives the same
+  /// mesh on any number of them (the final volume match, a sweep of one edit per vertex, was an
+  /// eighth of the fine liver's remeshing time on one core). The vertices go into cubic blocks so
+  /// wide that what one vertex's edit reads and writes (its star, the grid cells and triangles its
+  /// checks meet) lies far from any vertex in another block of the same colour; the eight colours
+  /// (the parities of a block's coordinates) take turns, the blocks of a colour run at once, and a
+  /// block's vertices go in index order. \a visit may call Move, Displace, Clearance, Neighbours
+  /// and the const queries. An edit that would reach outside the vertex's own neighbourhood (a
+  /// triangle grown past the blocks' margin, a grid cell not made yet) is refused with Deferred()
+  /// set; \a visit must then leave v as it found it, and v is visited again after the blocks, on
+  /// one core. A mesh with fewer than 16 blocks is swept on one core, in index order.
+  void ForEachVertexInBlocks(const std::function<void(int)>& visit);
+  /// Was an edit on this thread, since the visit began, refused only because ForEachVertexInBlocks
+  /// could not run it there (then v is visited again on one core)?
+  static bool Deferred();
+
   /// Takes the vertices, triangles and index of \a other, a mesh on the same geometry (a copy
   /// kept to go back to). Between a mesh and a copy of it that has not been edited since (made
   /// by the copy constructor or by CopyStateFrom, either way round) only the triangles the mesh
@@ -136,8 +153,14 @@ public:
   bool EditedAll = true;
 
 private:
-  /// Logs an edit of triangle t (see Edited and Journal).
+  /// Logs an edit of triangle t (see Edited and Journal); in ForEachVertexInBlocks, in the block's
+  /// own log, taken in block order after each colour.
   void LogEdit(int t);
+  /// In ForEachVertexInBlocks: may the triangles \a corners (the new star of the vertex being
+  /// visited, or its old one) be written on this thread? They must lie within the vertex's own
+  /// neighbourhood, and, where they leave the grid cells listing them, enter cells that exist.
+  bool WithinBlock(const std::vector<std::array<Vec3, 3>>& corners,
+    const std::vector<int>& star) const;
   /// The whole state of \a other, taken as a copy of it.
   void CopyAll(const EditableMesh& other);
   /// Triangles \a touched (and their corners, before and after) and any vertices and triangles
@@ -235,15 +258,13 @@ private:
     uint32_t Replaced = 0; ///< the edit that last replaced it
   };
   std::vector<Slot> Slots;
-  uint32_t QueryCounter = 0, ReplacedStamp = 0;
+  /// Stamps, one per search: atomic, so that searches on several threads at once
+  /// (ForEachVertexInBlocks) never share one.
+  std::atomic<uint32_t> QueryCounter{ 0 }, ReplacedStamp{ 0 };
   mutable std::vector<uint32_t> Mark;
-  mutable uint32_t Stamp = 0;
-  /// Reused by every Move and clash search (the smoothing moves every vertex each pass: fresh
-  /// vectors there were nine allocations a move).
-  std::vector<std::array<int, 3>> MoveIds;
-  std::vector<std::array<Vec3, 3>> MoveCorners;
-  std::vector<Box> ClashBoxes;
-  std::vector<TrianglePlane> ClashPlanes;
+  mutable std::atomic<uint32_t> Stamp{ 0 };
+  /// ForEachVertexInBlocks is running: edits check WithinBlock and log per block.
+  bool InBlocks = false;
 };
 }
 

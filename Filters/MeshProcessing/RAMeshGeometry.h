@@ -317,6 +317,18 @@ struct Box
     return Min.X <= o.Max.X && o.Min.X <= Max.X && Min.Y <= o.Max.Y && o.Min.Y <= Max.Y &&
       Min.Z <= o.Max.Z && o.Min.Z <= Max.Z;
   }
+  /// Does this box hold all of \a o (an empty \a o included)?
+  bool Contains(const Box& o) const
+  {
+    return o.Empty() ||
+      (Min.X <= o.Min.X && o.Max.X <= Max.X && Min.Y <= o.Min.Y && o.Max.Y <= Max.Y &&
+        Min.Z <= o.Min.Z && o.Max.Z <= Max.Z);
+  }
+  /// The largest side (0 for an empty box).
+  double Side() const
+  {
+    return Empty() ? 0.0 : std::max({ Max.X - Min.X, Max.Y - Min.Y, Max.Z - Min.Z });
+  }
 };
 
 /// Squared distance from \a x to box \a b (0 inside it).
@@ -391,6 +403,16 @@ public:
           }
         }
       });
+  }
+
+  double CellSize() const { return 1.0 / this->Inverse; }
+
+  /// Has every cell \a b overlaps been made (so that listing a triangle there adds no cell)?
+  bool HasCells(const Box& b) const
+  {
+    bool all = true;
+    this->ForEachCell(b, [&](uint64_t key) { all = all && this->Cells.Find(key) != nullptr; });
+    return all;
   }
 
   /// Do boxes \a a and \a b cover the same cells (so a triangle moving from one to the other

@@ -1123,44 +1123,51 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
     // A twentieth of an edge at most in a pass: the first-order step stays a good guess.
     const double limit = 0.05 * options.EdgeLength;
     const double offset = std::max(-limit, std::min(limit, (volume - now) / rate));
-    for (size_t v = 0; v < n; ++v)
-    {
-      const double g = Norm(gradient[v]);
-      if (g <= 0)
+    // On every core (EditableMesh::ForEachVertexInBlocks); a vertex whose edit is put off there
+    // is held only when it is refused on its second visit.
+    mesh.ForEachVertexInBlocks(
+      [&](int iv)
       {
-        continue;
-      }
-      const int iv = static_cast<int>(v);
-      const Vec3 x = mesh.X[v] + gradient[v] * (offset / g);
-      // Triangle by triangle (StarScore's worst of the star would let one leave the bounds
-      // while a worse one gets better).
-      bool keeps = true;
-      for (int t : mesh.Star[v])
-      {
-        const auto& f = mesh.T[t];
-        Vec3 c[3] = { mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]] };
-        for (int k = 0; k < 3; ++k)
+        const size_t v = static_cast<size_t>(iv);
+        const double g = Norm(gradient[v]);
+        if (g <= 0)
         {
-          c[k] = f[k] == iv ? x : c[k];
+          return;
         }
-        keeps = keeps &&
-          improver.Score(c[0], c[1], c[2]) >=
-            std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
-      }
-      // Nor may it bring the mesh near itself elsewhere (tetgen aborted on frog organ 13's model
-      // where the offset had closed gaps): closer than a twentieth of an edge to a triangle it
-      // is no corner of, unless it was closer still before.
-      const double clearance = 0.05 * options.EdgeLength;
-      if (keeps)
-      {
-        const double after = mesh.Clearance(iv, x, clearance);
-        keeps = after >= clearance || after >= mesh.Clearance(iv, mesh.X[v], clearance);
-      }
-      if (!keeps || !mesh.Displace(iv, x, improver.Turn(45.0)))
-      {
-        held[v] = 1;
-      }
-    }
+        const Vec3 x = mesh.X[v] + gradient[v] * (offset / g);
+        // Triangle by triangle (StarScore's worst of the star would let one leave the bounds
+        // while a worse one gets better).
+        bool keeps = true;
+        for (int t : mesh.Star[v])
+        {
+          const auto& f = mesh.T[t];
+          Vec3 c[3] = { mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]] };
+          for (int k = 0; k < 3; ++k)
+          {
+            c[k] = f[k] == iv ? x : c[k];
+          }
+          keeps = keeps &&
+            improver.Score(c[0], c[1], c[2]) >=
+              std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
+        }
+        // Nor may it bring the mesh near itself elsewhere (tetgen aborted on frog organ 13's model
+        // where the offset had closed gaps): closer than a twentieth of an edge to a triangle it
+        // is no corner of, unless it was closer still before.
+        const double clearance = 0.05 * options.EdgeLength;
+        if (keeps)
+        {
+          const double after = mesh.Clearance(iv, x, clearance);
+          keeps = after >= clearance || after >= mesh.Clearance(iv, mesh.X[v], clearance);
+          if (EditableMesh::Deferred())
+          {
+            return;
+          }
+        }
+        if ((!keeps || !mesh.Displace(iv, x, improver.Turn(45.0))) && !EditableMesh::Deferred())
+        {
+          held[v] = 1;
+        }
+      });
     now = enclosed();
   }
   return now;

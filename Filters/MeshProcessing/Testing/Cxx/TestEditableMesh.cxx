@@ -8,7 +8,11 @@
 #include "RASelfIntersections.h"
 #include "RAVirtualGeometry.h"
 
+#include "vtkMath.h"
+#include "vtkSMPTools.h"
+
 #include <algorithm>
+#include <numeric>
 
 namespace
 {
@@ -251,6 +255,88 @@ TEST(EditableMesh, CopiesTakeOnlyWhatWasEditedAndEndAsWholeCopiesDo)
   mesh.CopyStateFrom(kept);
   ExpectSameState(kept, mesh, "from an edited copy");
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+}
+
+namespace
+{
+/// Moves v toward its neighbours' centroid (so the order of the moves matters, as in a
+/// smoothing) plus a step along the surface drawn from its id, up to half an edge (so that some
+/// moves are refused).
+void DrawnMove(ra::EditableMesh& mesh, int v, std::vector<int>& nb)
+{
+  mesh.Neighbours(v, nb);
+  ra::Vec3 centroid;
+  for (int u : nb)
+  {
+    centroid += mesh.X[u] / static_cast<double>(nb.size());
+  }
+  const ra::Vec3 n = mesh.Normal[v];
+  const ra::Vec3 a = ra::Normalized(ra::Cross(n, ra::Vec3(0.3, 0.5, 0.8)));
+  const ra::Vec3 b = ra::Cross(n, a);
+  const double angle = 2.39996 * v, length = 0.5 * (v % 7);
+  mesh.Move(v,
+    centroid + (a * std::cos(angle) + b * std::sin(angle)) * length,
+    std::cos(vtkMath::RadiansFromDegrees(45.0)));
+}
+
+/// One sweep of DrawnMove by ForEachVertexInBlocks; counts each vertex's visits that were not
+/// put off, and those that were.
+void SweepInBlocks(ra::EditableMesh& mesh, std::vector<int>& visits, std::vector<int>& putOff)
+{
+  visits.assign(mesh.X.size(), 0);
+  putOff.assign(mesh.X.size(), 0);
+  mesh.ForEachVertexInBlocks(
+    [&](int v)
+    {
+      thread_local std::vector<int> nb;
+      DrawnMove(mesh, v, nb);
+      (ra::EditableMesh::Deferred() ? putOff : visits)[v] += 1;
+    });
+}
+}
+
+// The volume match's sweep runs on every core, block by block: the mesh must be the one a single
+// core makes, every vertex visited once (one put off is visited again), the mesh clear (moves
+// checked on two threads at once must not miss each other), and the journal complete (a copy
+// from before, brought up to date, equals the mesh).
+TEST(EditableMesh, SweepsInBlocksGiveTheMeshOneCoreGives)
+{
+  ra::IndexedMesh sphere;
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(100.0, 64), true, sphere), "");
+  ra::VirtualGeometry geometry;
+  geometry.Build(sphere.Points, sphere.Triangles);
+  ra::EditableMesh one(geometry, sphere.Points, sphere.Triangles);
+  ra::EditableMesh two(geometry, sphere.Points, sphere.Triangles);
+  ra::EditableMesh inOrder(geometry, sphere.Points, sphere.Triangles);
+  const ra::EditableMesh before(two);
+  ra::EditableMesh copy(two);
+  std::vector<int> visits, putOff;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() { SweepInBlocks(one, visits, putOff); });
+  SweepInBlocks(two, visits, putOff);
+  ExpectSameState(one, two, "one thread and two");
+  size_t moved = 0;
+  for (size_t v = 0; v < two.X.size(); ++v)
+  {
+    EXPECT_EQ(visits[v], 1) << "vertex " << v;
+    moved += ra::Distance(two.X[v], before.X[v]) > 0;
+  }
+  EXPECT_GT(moved, two.X.size() / 2);
+  // Steps of half an edge take some stars out of their vertex's reach: those were put off and
+  // visited again (402 of them).
+  EXPECT_GT(std::accumulate(putOff.begin(), putOff.end(), 0), 0);
+  EXPECT_EQ(ra::CountSelfIntersections(two.X, two.LiveTriangles(), 10.0), 0u);
+  EXPECT_EQ(ra::CheckTriangleMesh(two.X.size(), two.LiveTriangles(), true), "");
+  copy.CopyStateFrom(two);
+  ExpectSameState(two, copy, "a copy from before, brought up to date");
+  // The sweep went by blocks: vertex after vertex, the same moves meet the centroids otherwise.
+  std::vector<int> nb;
+  bool differs = false;
+  for (size_t v = 0; v < inOrder.X.size(); ++v)
+  {
+    DrawnMove(inOrder, static_cast<int>(v), nb);
+    differs = differs || ra::Distance(inOrder.X[v], two.X[v]) > 0;
+  }
+  EXPECT_TRUE(differs);
 }
 
 TEST(EditableMesh, MatchVolumeGivesBackWhatTheChordsCutOff)
