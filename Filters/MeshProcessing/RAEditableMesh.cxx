@@ -17,21 +17,17 @@ uint64_t NewMeshId()
 }
 
 /// ForEachVertexInBlocks' state on the thread visiting a vertex: what the vertex's edits may
-/// reach, its block's log of edited triangles, and whether an edit was put off.
+/// reach, its block's log of edited triangles and scratch, and whether an edit was put off.
+/// (Thread-local storage in a shared library costs a call per access: only the block sweep uses
+/// it, the edits on one core never.)
 struct BlockVisit
 {
   Box Reach;
   std::vector<int>* Log = nullptr;
+  EditScratch* Scratch = nullptr;
   bool Deferred = false;
 };
 thread_local BlockVisit Visiting;
-
-/// Reused by every Move and clash search, one set per thread (the smoothing moves every vertex
-/// each pass: fresh vectors there were nine allocations a move).
-thread_local std::vector<std::array<int, 3>> MoveIds;
-thread_local std::vector<std::array<Vec3, 3>> MoveCorners;
-thread_local std::vector<Box> ClashBoxes;
-thread_local std::vector<TrianglePlane> ClashPlanes;
 }
 
 bool EditableMesh::Deferred()
@@ -123,6 +119,8 @@ void EditableMesh::ForEachVertexInBlocks(const std::function<void(int)>& visit)
     InBlocks = true;
     auto run = [&](vtkIdType begin, vtkIdType end)
     {
+      EditScratch scratch;
+      Visiting.Scratch = &scratch;
       for (vtkIdType b = begin; b < end; ++b)
       {
         Visiting.Log = &logs[b];
@@ -143,6 +141,7 @@ void EditableMesh::ForEachVertexInBlocks(const std::function<void(int)>& visit)
         }
       }
       Visiting.Log = nullptr;
+      Visiting.Scratch = nullptr;
     };
     vtkSMPTools::For(0, static_cast<vtkIdType>(count), 1, run);
     InBlocks = false;
@@ -303,8 +302,9 @@ int EditableMesh::Clashes(const std::vector<std::array<int, 3>>& ids,
   }
   // One search over the box of all the new triangles (a vertex star's box spans few more cells
   // than one of its triangles'), each triangle met tested against the new ones it may touch.
-  std::vector<Box>& boxes = ClashBoxes;
-  std::vector<TrianglePlane>& planes = ClashPlanes;
+  EditScratch& scratch = InBlocks ? *Visiting.Scratch : Scratch;
+  std::vector<Box>& boxes = scratch.ClashBoxes;
+  std::vector<TrianglePlane>& planes = scratch.ClashPlanes;
   boxes.resize(ids.size());
   planes.resize(ids.size());
   Box all;
@@ -725,8 +725,9 @@ bool EditableMesh::MoveTo(int v,
     return false;
   }
   {
-    std::vector<std::array<int, 3>>& ids = MoveIds;
-    std::vector<std::array<Vec3, 3>>& corners = MoveCorners;
+    EditScratch& scratch = InBlocks ? *Visiting.Scratch : Scratch;
+    std::vector<std::array<int, 3>>& ids = scratch.MoveIds;
+    std::vector<std::array<Vec3, 3>>& corners = scratch.MoveCorners;
     ids.clear();
     corners.clear();
     for (int t : Star[v])

@@ -15,6 +15,16 @@
 
 namespace ra
 {
+/// Vectors reused by every Move and clash search of an EditableMesh (the smoothing moves every
+/// vertex each pass: fresh vectors there were nine allocations a move).
+struct EditScratch
+{
+  std::vector<std::array<int, 3>> MoveIds;
+  std::vector<std::array<Vec3, 3>> MoveCorners;
+  std::vector<Box> ClashBoxes;
+  std::vector<TrianglePlane> ClashPlanes;
+};
+
 class EditableMesh
 {
 public:
@@ -263,8 +273,10 @@ private:
   std::atomic<uint32_t> QueryCounter{ 0 }, ReplacedStamp{ 0 };
   mutable std::vector<uint32_t> Mark;
   mutable std::atomic<uint32_t> Stamp{ 0 };
-  /// ForEachVertexInBlocks is running: edits check WithinBlock and log per block.
+  /// ForEachVertexInBlocks is running: edits check WithinBlock, log per block and take the
+  /// visiting thread's scratch, not Scratch.
   bool InBlocks = false;
+  EditScratch Scratch;
 };
 }
 
