@@ -260,8 +260,8 @@ TEST(EditableMesh, CopiesTakeOnlyWhatWasEditedAndEndAsWholeCopiesDo)
 namespace
 {
 /// Moves v toward its neighbours' centroid (so the order of the moves matters, as in a
-/// smoothing) plus a step along the surface drawn from its id, up to half an edge (so that some
-/// moves are refused).
+/// smoothing) plus a step along the surface drawn from its id, of up to 3 mm (a third of the
+/// sphere's edges, so that some moves are refused and some stars leave their vertex's reach).
 void DrawnMove(ra::EditableMesh& mesh, int v, std::vector<int>& nb)
 {
   mesh.Neighbours(v, nb);
@@ -321,7 +321,7 @@ TEST(EditableMesh, SweepsInBlocksGiveTheMeshOneCoreGives)
     moved += ra::Distance(two.X[v], before.X[v]) > 0;
   }
   EXPECT_GT(moved, two.X.size() / 2);
-  // Steps of half an edge take some stars out of their vertex's reach: those were put off and
+  // The longer steps take some stars out of their vertex's reach: those were put off and
   // visited again (402 of them).
   EXPECT_GT(std::accumulate(putOff.begin(), putOff.end(), 0), 0);
   EXPECT_EQ(ra::CountSelfIntersections(two.X, two.LiveTriangles(), 10.0), 0u);
