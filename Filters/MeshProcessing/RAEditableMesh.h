@@ -115,16 +115,17 @@ public:
   /// when none is nearer.
   double Clearance(int v, const Vec3& x, double radius) const;
   /// Calls \a visit(v) once for every live vertex, on every core, in an order that gives the same
-  /// mesh on any number of them (the final volume match, a sweep of one edit per vertex, was an
-  /// eighth of the fine liver's remeshing time on one core). The vertices go into cubic blocks so
-  /// wide that what one vertex's edit reads and writes (its star, the grid cells and triangles its
-  /// checks meet) lies far from any vertex in another block of the same colour; the eight colours
-  /// (the parities of a block's coordinates) take turns, the blocks of a colour run at once, and a
-  /// block's vertices go in index order. \a visit may call Move, Displace, Clearance, Neighbours
-  /// and the const queries. An edit that would reach outside the vertex's own neighbourhood (a
-  /// triangle grown past the blocks' margin, a grid cell not made yet) is refused with Deferred()
-  /// set; \a visit must then leave v as it found it, and v is visited again after the blocks, on
-  /// one core. A mesh with fewer than 16 blocks is swept on one core, in index order.
+  /// mesh on any number of them (the smoothing passes and the final volume match, sweeps of one
+  /// edit per vertex, were two fifths of the fine liver's remeshing time on one core). The
+  /// vertices go into cubic blocks so wide that what one vertex's edit reads and writes (its star,
+  /// the grid cells and triangles its checks meet) lies far from any vertex in another block of
+  /// the same colour; the eight colours (the parities of a block's coordinates) take turns, the
+  /// blocks of a colour run at once, and a block's vertices go in index order. \a visit may call
+  /// Move, Displace, Clearance, Neighbours and the const queries. An edit that would reach outside
+  /// the vertex's own neighbourhood (a triangle grown past the blocks' margin, a grid cell not made
+  /// yet) is refused with Deferred() set; \a visit must then leave v as it found it, and v is
+  /// visited again after the blocks, on one core. A mesh with fewer than 16 blocks is swept on one
+  /// core, in index order.
   void ForEachVertexInBlocks(const std::function<void(int)>& visit);
   /// Was an edit on this thread, since the visit began, refused only because ForEachVertexInBlocks
   /// could not run it there (then v is visited again on one core)?

@@ -253,18 +253,16 @@ public:
     return M.X[v] + d - n * Dot(d, n);
   }
 
+  /// Each vertex toward its neighbours' centroid in the tangent plane, on every core
+  /// (EditableMesh::ForEachVertexInBlocks: the vertices go block by block, not in index order).
   void Smooth()
   {
-    std::vector<int> nb;
-    for (size_t v = 0; v < M.X.size(); ++v)
-    {
-      if (!M.VertexDead[v] && !M.Star[v].empty())
+    M.ForEachVertexInBlocks(
+      [this](int v)
       {
-        M.Move(static_cast<int>(v),
-          TangentialCentroid(static_cast<int>(v), nb),
-          std::cos(45.0 / Degrees));
-      }
-    }
+        thread_local std::vector<int> nb;
+        M.Move(v, TangentialCentroid(v, nb), std::cos(45.0 / Degrees));
+      });
   }
 
   /// Pairs of live triangles that cut through each other.

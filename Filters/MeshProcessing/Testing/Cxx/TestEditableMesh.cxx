@@ -295,10 +295,10 @@ void SweepInBlocks(ra::EditableMesh& mesh, std::vector<int>& visits, std::vector
 }
 }
 
-// The volume match's sweep runs on every core, block by block: the mesh must be the one a single
-// core makes, every vertex visited once (one put off is visited again), the mesh clear (moves
-// checked on two threads at once must not miss each other), and the journal complete (a copy
-// from before, brought up to date, equals the mesh).
+// The smoothing's and the volume match's sweeps run on every core, block by block: the mesh must
+// be the one a single core makes, every vertex visited once (one put off is visited again), the
+// mesh clear (moves checked on two threads at once must not miss each other), and the journal
+// complete (a copy from before, brought up to date, equals the mesh).
 TEST(EditableMesh, SweepsInBlocksGiveTheMeshOneCoreGives)
 {
   ra::IndexedMesh sphere;
