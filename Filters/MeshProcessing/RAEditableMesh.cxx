@@ -111,6 +111,7 @@ void EditableMesh::ForEachVertexInBlocks(const std::function<void(int)>& visit)
     }
     return;
   }
+  const Vec3 half{ reach, reach, reach };
   std::vector<int> deferred;
   for (int c = 0; c < 8; ++c)
   {
@@ -128,7 +129,6 @@ void EditableMesh::ForEachVertexInBlocks(const std::function<void(int)>& visit)
         for (size_t e = range.first; e < range.second; ++e)
         {
           const int v = entries[e].V;
-          const Vec3 half{ reach, reach, reach };
           Visiting.Reach = Box();
           Visiting.Reach.Add(X[v] - half);
           Visiting.Reach.Add(X[v] + half);

@@ -73,8 +73,9 @@ TEST(AdvancingFrontRemeshing, RunsAgreeWhileSeedsGrowTogether)
 
 TEST(AdvancingFrontRemeshing, OneThreadGivesTheMeshTwoGive)
 {
-  // Two seeds' fronts grow on two threads and the virtual geometry's normals are computed on
-  // all of them: the mesh must not depend on how many there are.
+  // Two seeds' fronts grow on two threads, the virtual geometry's normals are computed on all of
+  // them, and the smoothing and the volume match sweep the vertices block by block (32 blocks on
+  // this torus): the mesh must not depend on how many threads there are.
   auto torus = ratest::Torus(10.0, 3.0, 60);
   Remeshed one;
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1 }, [&]() { one = Remesh(torus, 0.8); });
