@@ -665,15 +665,24 @@ private:
     std::sort(candidates.begin(),
       candidates.end(),
       [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
+    // The first of \a list (best first) that makes a valid triangle over edge e, connected.
+    auto connectFirstValid = [&](const std::vector<Candidate>& list)
+    {
+      for (const Candidate& c : list)
+      {
+        if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
+        {
+          Connect(e, a, b, c.Vertex);
+          return true;
+        }
+      }
+      return false;
+    };
     // The neighbours first: two steps in five close a sharp turn (the fine liver's fronts: 15.6k
     // of 38.9k), and then the ideal point's projection and the search around it are not needed.
-    for (const Candidate& c : candidates)
+    if (connectFirstValid(candidates))
     {
-      if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
-      {
-        Connect(e, a, b, c.Vertex);
-        return true;
-      }
+      return true;
     }
     const double height = std::sqrt(std::max(rho * rho - 0.25 * L * L, 0.0625 * L * L));
     Vec3 ideal, idealN;
@@ -694,13 +703,9 @@ private:
     std::sort(near.begin(),
       near.end(),
       [](const Candidate& p, const Candidate& q) { return p.Score < q.Score; });
-    for (const Candidate& c : near)
+    if (connectFirstValid(near))
     {
-      if (Valid(f, a, b, c.Vertex, X[c.Vertex], N[c.Vertex], reach))
-      {
-        Connect(e, a, b, c.Vertex);
-        return true;
-      }
+      return true;
     }
     if (!Desperate && Valid(f, a, b, -1, ideal, idealN, reach))
     {
