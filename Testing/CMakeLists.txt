@@ -243,6 +243,11 @@ if (RAPIDANATOMY_HAVE_DATA)
       COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-liver/model.vtp"
         "${work}/tetgen-liver")
     set_tests_properties(CLI.TetgenAcceptsLiver PROPERTIES DEPENDS CLI.BuildLiver LABELS cli)
+    add_test(NAME CLI.TetgenAcceptsLiverFromCT
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-liver-ct/model.vtp"
+        "${work}/tetgen-liver-ct")
+    set_tests_properties(CLI.TetgenAcceptsLiverFromCT
+      PROPERTIES DEPENDS CLI.BuildLiverFromCT LABELS cli)
   endif ()
   # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
   # than the model's edge length, where advancing fronts meet folded before.
@@ -281,6 +286,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
   # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts; frog
   # organ 15, genus 86 in 38 parts): within the angle bounds, topology and volume (1%) kept.
+  set(ra_built_models "")
   foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan12;--labels;${data}/frog-tissue/frogtissue.mhd;--label;12"
       "FrogOrgan15;--labels;${data}/frog-tissue/frogtissue.mhd;--label;15"
@@ -291,8 +297,22 @@ if (RAPIDANATOMY_HAVE_DATA)
       "FrogOrgan8;--labels;${data}/frog-tissue/frogtissue.mhd;--label;8"
       "LeftLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_L"
       "BreastBody;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;BODY"
-      "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung")
+      "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung"
+      # The other cases of ../shared/data, clean since the first sweeps: held there by a test each.
+      "Gallbladder;--labels;${data}/totalseg-abdomen-3mm/gallbladder.nii.gz;--label;1"
+      "RightLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_R"
+      "PancreasROI;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;ROI"
+      "BreastHeart;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Heart"
+      "Breast;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Breast"
+      "BreastNodes;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Nodes"
+      "BreastScar;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Scar"
+      "FrogOrgan5;--labels;${data}/frog-tissue/frogtissue.mhd;--label;5"
+      "FrogOrgan6;--labels;${data}/frog-tissue/frogtissue.mhd;--label;6"
+      "FrogOrgan7;--labels;${data}/frog-tissue/frogtissue.mhd;--label;7"
+      "FrogOrgan9;--labels;${data}/frog-tissue/frogtissue.mhd;--label;9"
+      "FrogOrgan14;--labels;${data}/frog-tissue/frogtissue.mhd;--label;14")
     list(POP_FRONT case name)
+    list(APPEND ra_built_models ${name})
     ra_cli_test(Build${name}
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
       -- ${ra} build ${case} --output "${work}/build-${name}")
@@ -311,10 +331,23 @@ if (RAPIDANATOMY_HAVE_DATA)
           "${work}/tetgen-${folder}")
       set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
     endforeach ()
-    add_test(NAME CLI.TetgenAcceptsLeftLung
-      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-LeftLung/model.vtp"
-        "${work}/tetgen-left-lung")
-    set_tests_properties(CLI.TetgenAcceptsLeftLung PROPERTIES DEPENDS CLI.BuildLeftLung LABELS cli)
+    # Every other built model too (issue 4: tetgen accepts every final mesh). Frog organ 13's
+    # takes tetgen about three minutes, frog organ 15's one and a half.
+    foreach (name IN LISTS ra_built_models ITEMS FrogOrgan13)
+      set(build_test CLI.Build${name})
+      if (name STREQUAL "FrogOrgan13")
+        set(build_test CLI.Build${name}IsValid)
+      endif ()
+      add_test(NAME CLI.TetgenAccepts${name}
+        COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-${name}/model.vtp"
+          "${work}/tetgen-${name}")
+      set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS ${build_test} LABELS cli)
+    endforeach ()
+    add_test(NAME CLI.TetgenAcceptsFrogOrgan1
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-frog1/model.vtp"
+        "${work}/tetgen-frog1")
+    set_tests_properties(CLI.TetgenAcceptsFrogOrgan1
+      PROPERTIES DEPENDS CLI.BuildFrogOrgan1CoversEveryPart LABELS cli)
   endif ()
   ra_cli_test(ContoursLiver --stderr "wrote 66 contours" --present "${work}/liver-contours.vtp"
     -- ${ra} contours --labels "${data}/totalseg-abdomen-3mm/liver.nii.gz" --label 1 --output "${work}/liver-contours.vtp")
