@@ -404,9 +404,31 @@ public:
     for (int pass = 0; pass < passes && !far.empty(); ++pass)
     {
       far = PullOnce(far, split, anyEdge);
+      if (pass == 0)
+      {
+        EverFar.insert(EverFar.end(), far.begin(), far.end());
+      }
     }
     return far.size();
   }
+
+  /// The input vertices the mesh is now farther than the tolerance from, of those any pull
+  /// found far (the meshes a round gave up on included).
+  std::vector<int> OffInput()
+  {
+    std::sort(EverFar.begin(), EverFar.end());
+    EverFar.erase(std::unique(EverFar.begin(), EverFar.end()), EverFar.end());
+    std::vector<int> off;
+    for (int i : EverFar)
+    {
+      if (!M.HasTriangleWithin((*O.Input)[i], O.Tolerance))
+      {
+        off.push_back(i);
+      }
+    }
+    return off;
+  }
+  std::vector<int> EverFar; ///< input vertices a first pull pass found far, with repeats
 
   /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
   /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
@@ -1345,6 +1367,8 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       mesh.CopyStateFrom(saved);
     }
   }
-  return measure();
+  ImprovementResult result = measure();
+  result.OffInput = improver.OffInput();
+  return result;
 }
 }

@@ -35,6 +35,9 @@ struct ImprovementResult
   int BadTriangles = 0;  ///< still outside the angle bounds
   int Intersections = 0; ///< pairs of triangles still cutting through each other
   int Degenerate = 0;    ///< triangles with an angle below 1 or above 179 degrees
+  /// Input vertices (ImprovementOptions::Input) the mesh ends farther than the tolerance from:
+  /// the tips and fins the pulls could not reach. Only ImproveMesh's own result lists them.
+  std::vector<int> OffInput;
 
   /// Which of two meshes is better: fewer intersecting, then degenerate, then bad triangles.
   bool operator<(const ImprovementResult& o) const

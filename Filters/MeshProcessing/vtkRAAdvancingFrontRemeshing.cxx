@@ -45,6 +45,9 @@ struct PartSettings
 constexpr double RefinedEdgeRatio = 0.35, RefinedRadius = 2.0;
 /// An input vertex farther than this fraction of the target length from the mesh is off it.
 constexpr double FarFromMesh = 0.4;
+/// A uniform mesh that leaves an input vertex farther off than this fraction of its edge length
+/// is tried once more with shorter edges there (see RemeshPartAsAsked).
+constexpr double FarRetryRatio = 0.6;
 
 /// Remeshed part by part, a part with less area than this many triangles of the asked length
 /// would come out as a handful of slivers: it gets the edge length that gives it this many, but
@@ -74,6 +77,12 @@ struct PartRemesh
   bool Retried = false;       ///< kept from a try at another edge length
   bool Finer = false;         ///< kept from the try at FinerEdgeRatio of the edge length
   std::vector<ra::Vec3> Far;  ///< input vertices off the mesh (graded tries only)
+  /// Uniform tries: the input vertices left more than FarRetryRatio of an edge off the mesh, and
+  /// the farthest distance of any the pulls left off (0: none).
+  std::vector<ra::Vec3> FarOff;
+  double Farthest = 0;
+  bool RefinedAtTips = false; ///< kept from the try with shorter edges around FarOff
+  double EdgeLength = 0;      ///< of the try kept
   /// Points before MatchVolume's offset (the same triangles): parts offset into each other
   /// go back to these.
   std::vector<ra::Vec3> OnSurface;
@@ -299,6 +308,24 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
     if (IsClean(best) || (!local && best.Triangles.empty()) || !retry)
     {
       break;
+    }
+  }
+  // A tip or fin thinner than an edge that the pulls did not reach (the benchmark's fine liver
+  // with its points rounded to floats, as a file keeps them, kept a cone tip 1.51 mm off at
+  // 2.245 mm edges): a clean uniform mesh that leaves input vertices more than FarRetryRatio of an
+  // edge off is remeshed once more with shorter edges around them, as a graded one is, and that
+  // mesh is kept when it is clean too and comes closer.
+  if (retry && !settings.Graded && IsClean(best) && !best.FarOff.empty())
+  {
+    PartSettings refined = uniform;
+    refined.EdgeLength = best.EdgeLength;
+    refined.RefineSpots = best.FarOff;
+    PartRemesh other = RemeshPart(mesh, refined, local);
+    if (IsClean(other) && other.Farthest < best.Farthest)
+    {
+      other.Retried = best.Retried;
+      other.RefinedAtTips = true;
+      best = std::move(other);
     }
   }
   // Fronts close handles narrower than an edge, the genus check turns them down, and the local
@@ -559,7 +586,24 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   out.Result = result;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
-  if (settings.Graded)
+  out.EdgeLength = h;
+  if (!settings.Graded)
+  {
+    // Only the input vertices the pulls left off can be far: a few hundred distances, where a
+    // test of every input vertex would cost a twentieth of the fine liver's remesh.
+    for (int i : result.OffInput)
+    {
+      const ra::Vec3& x = mesh.Points[i];
+      ra::Vec3 closest;
+      const double d = editable->Nearest(x, 2 * h, closest) < 0 ? 2 * h : ra::Distance(closest, x);
+      out.Farthest = std::max(out.Farthest, d);
+      if (d > FarRetryRatio * h)
+      {
+        out.FarOff.push_back(x);
+      }
+    }
+  }
+  else
   {
     std::vector<char> far(mesh.Points.size(), 0);
     vtkSMPTools::For(0,
@@ -598,6 +642,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   this->EffectiveEdgeLength = 0;
   this->UniformParts = 0;
   this->RetriedParts = 0;
+  this->TipRefinedParts = 0;
   this->FinerParts = 0;
   ra::IndexedMesh mesh;
   const std::string problem = ra::ImportTriangleMesh(input, true, mesh);
@@ -762,6 +807,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     this->RemainingSelfIntersections += r.Result.Intersections;
     this->UniformParts += r.GaveUpGrading ? 1 : 0;
     this->RetriedParts += r.Retried ? 1 : 0;
+    this->TipRefinedParts += r.RefinedAtTips ? 1 : 0;
     this->FinerParts += r.Finer ? 1 : 0;
     if (!r.Fallback.empty())
     {
@@ -820,5 +866,6 @@ void vtkRAAdvancingFrontRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemainingSelfIntersections: " << this->RemainingSelfIntersections << "\n";
   os << indent << "UniformParts: " << this->UniformParts << "\n";
   os << indent << "RetriedParts: " << this->RetriedParts << "\n";
+  os << indent << "TipRefinedParts: " << this->TipRefinedParts << "\n";
   os << indent << "FinerParts: " << this->FinerParts << "\n";
 }

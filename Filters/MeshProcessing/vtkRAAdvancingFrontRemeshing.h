@@ -127,6 +127,10 @@ public:
   /// Parts whose mesh comes from a try at an edge length 3% off the target: at the target
   /// they kept triangles outside the bounds (where fronts meet changes with the length).
   vtkGetMacro(RetriedParts, int);
+  /// Parts whose uniform mesh left input vertices more than 0.6 edge off (a tip or fin thinner
+  /// than an edge, which the pulls onto the input did not reach): their mesh comes from a try
+  /// with shorter edges around those vertices, which was clean too and came closer.
+  vtkGetMacro(TipRefinedParts, int);
   /// Parts whose fronts failed (handles narrower than an edge, which fronts close) and whose
   /// local remesh kept triangles outside the bounds: their mesh comes from a try at half the
   /// edge length, which did better, and has more faces than asked.
@@ -157,6 +161,7 @@ protected:
   vtkIdType RemainingSelfIntersections = 0;
   int UniformParts = 0;
   int RetriedParts = 0;
+  int TipRefinedParts = 0;
   int FinerParts = 0;
 
 private:

@@ -10,6 +10,7 @@
 #include "vtkRAAdvancingFrontRemeshing.h"
 #include "vtkRAQuadricSimplification.h"
 
+#include "vtkPoints.h"
 #include "vtkQuadricDecimation.h"
 
 namespace
@@ -112,6 +113,36 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
               << q.Hausdorff << " mm, Dice " << f.Dice << ", volume "
               << 100 * (q.Volume / before.Volume - 1) << "%\n";
   }
+}
+
+TEST(MeshProcessingData, FineLiverFromFloatPointsReachesItsConeTip)
+{
+  // The benchmark's liver with its points rounded to floats, as a .vtp file keeps them: the
+  // uniform remesh then ends elsewhere and left a cone tip (about 1.3 mm across, 1.5 mm tall)
+  // 1.51 mm off, more than 0.6 of its 2.245 mm edges (1.59 mm read back from a file by
+  // `rapid-anatomy remesh`). The part is remeshed again with shorter edges around the tip, and
+  // that mesh is kept: clean, and within half a 3 mm slice.
+  const Organ organ = Reconstructed("totalseg-abdomen-3mm/liver.nii.gz", 0.5);
+  vtkNew<vtkPolyData> rounded;
+  rounded->DeepCopy(organ.Surface);
+  vtkNew<vtkPoints> floats;
+  floats->SetDataTypeToFloat();
+  floats->DeepCopy(organ.Surface->GetPoints());
+  rounded->SetPoints(floats);
+  vtkNew<vtkRAAdvancingFrontRemeshing> remesh;
+  remesh->SetInputData(rounded);
+  remesh->SetTargetEdgeLength(2.245);
+  remesh->Update();
+  const auto q = ratest::Measure(remesh->GetOutput(), rounded);
+  ratest::ExpectClosedManifold(q, ratest::Measure(rounded).Genus, "fine liver, float points");
+  EXPECT_EQ(remesh->GetTipRefinedParts(), 1);
+  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
+  EXPECT_GE(q.MinAngle, 30.0);
+  EXPECT_LE(q.MaxAngle, 120.0);
+  EXPECT_LE(q.Mean, 0.3);
+  EXPECT_LE(q.Hausdorff, 1.5);
+  std::cout << "fine liver, float points: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
+            << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
 }
 
 TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBounds)
