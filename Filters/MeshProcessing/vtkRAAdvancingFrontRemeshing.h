@@ -31,7 +31,10 @@
  * A part whose fronts all fail (they close handles narrower than an edge, and the genus check
  * turns them down) and whose remesh by local operations keeps triangles outside the bounds is
  * remeshed again at half the edge length, and kept if that does better (GetFinerParts): such a
- * part then has more faces than asked.
+ * part then has more faces than asked. A clean uniform part that leaves an input vertex more
+ * than 0.6 edge off (a tip or fin thinner than an edge, which the pulls onto the input missed)
+ * is remeshed once more with shorter edges around such vertices, and kept if that is clean too
+ * and comes closer (GetTipRefinedParts).
  *
  * A surface of several parts that does not come out clean and within the bounds as a whole is
  * remeshed part by part, which is kept when it does better; one with a part smaller than 40

@@ -115,6 +115,24 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
   }
 }
 
+/// A remesh of a liver as issue 4 asks: closed, manifold, of the input's genus, every angle in
+/// [30, 120] degrees, and within 0.3 mm on average and half a 3 mm slice at most of the input.
+ratest::QualitySummary ExpectLiverRemeshWithinBounds(vtkRAAdvancingFrontRemeshing* remesh,
+  vtkPolyData* input,
+  const std::string& what)
+{
+  const auto q = ratest::Measure(remesh->GetOutput(), input);
+  ratest::ExpectClosedManifold(q, ratest::Measure(input).Genus, what);
+  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0) << what;
+  EXPECT_GE(q.MinAngle, 30.0) << what;
+  EXPECT_LE(q.MaxAngle, 120.0) << what;
+  EXPECT_LE(q.Mean, 0.3) << what;
+  EXPECT_LE(q.Hausdorff, 1.5) << what;
+  std::cout << what << ": " << q.Faces << " faces, angles [" << q.MinAngle << ", " << q.MaxAngle
+            << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
+  return q;
+}
+
 TEST(MeshProcessingData, FineLiverFromFloatPointsReachesItsConeTip)
 {
   // The benchmark's liver with its points rounded to floats, as a .vtp file keeps them: the
@@ -133,16 +151,8 @@ TEST(MeshProcessingData, FineLiverFromFloatPointsReachesItsConeTip)
   remesh->SetInputData(rounded);
   remesh->SetTargetEdgeLength(2.245);
   remesh->Update();
-  const auto q = ratest::Measure(remesh->GetOutput(), rounded);
-  ratest::ExpectClosedManifold(q, ratest::Measure(rounded).Genus, "fine liver, float points");
+  ExpectLiverRemeshWithinBounds(remesh, rounded, "fine liver, float points");
   EXPECT_EQ(remesh->GetTipRefinedParts(), 1);
-  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
-  EXPECT_GE(q.MinAngle, 30.0);
-  EXPECT_LE(q.MaxAngle, 120.0);
-  EXPECT_LE(q.Mean, 0.3);
-  EXPECT_LE(q.Hausdorff, 1.5);
-  std::cout << "fine liver, float points: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
-            << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
 }
 
 TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBounds)
@@ -158,15 +168,7 @@ TEST(MeshProcessingData, FineLiverRemeshedToFortyThousandFacesKeepsTheAngleBound
   remesh->SetInputData(organ.Surface);
   remesh->SetTargetNumberOfFaces(40000);
   remesh->Update();
-  const auto q = ratest::Measure(remesh->GetOutput(), organ.Surface);
-  ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "fine liver remesh");
-  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
-  EXPECT_GE(q.MinAngle, 30.0);
-  EXPECT_LE(q.MaxAngle, 120.0);
-  EXPECT_LE(q.Mean, 0.3);
-  EXPECT_LE(q.Hausdorff, 1.5);
-  std::cout << "fine liver remeshed: " << q.Faces << " faces, angles [" << q.MinAngle << ", "
-            << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff << " mm\n";
+  ExpectLiverRemeshWithinBounds(remesh, organ.Surface, "fine liver remeshed");
 }
 
 TEST(MeshProcessingData, FineLiverWithGradedEdgesStaysWithinHalfASlice)
@@ -180,17 +182,9 @@ TEST(MeshProcessingData, FineLiverWithGradedEdgesStaysWithinHalfASlice)
   remesh->SetTargetNumberOfFaces(40000);
   remesh->GradeByCurvatureOn();
   remesh->Update();
-  const auto q = ratest::Measure(remesh->GetOutput(), organ.Surface);
-  ratest::ExpectClosedManifold(q, ratest::Measure(organ.Surface).Genus, "graded fine liver");
-  EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0);
+  const auto q =
+    ExpectLiverRemeshWithinBounds(remesh, organ.Surface, "fine liver remeshed, graded");
   EXPECT_EQ(remesh->GetUniformParts(), 0);
   EXPECT_EQ(remesh->GetFinerParts(), 0); // the fronts keep the liver's genus at this length
-  EXPECT_GE(q.MinAngle, 30.0);
-  EXPECT_LE(q.MaxAngle, 120.0);
-  EXPECT_LE(q.Mean, 0.3);
-  EXPECT_LE(q.Hausdorff, 1.5);
   EXPECT_LT(q.Faces, 50000);
-  std::cout << "fine liver remeshed, graded: " << q.Faces << " faces, angles [" << q.MinAngle
-            << ", " << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff " << q.Hausdorff
-            << " mm\n";
 }
