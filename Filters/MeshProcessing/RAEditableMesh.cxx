@@ -593,7 +593,7 @@ int EditableMesh::Split(int a, int b, bool untangle)
   return v;
 }
 
-bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
+bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn, bool project)
 {
   int t1, c, t2, d;
   if (!EdgeTriangles(a, b, t1, c, t2, d) || c == d)
@@ -620,12 +620,12 @@ bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn)
   {
     return false;
   }
-  Vec3 p, n;
-  const int hint = this->Place(x, Hint[a], p, n);
+  Vec3 p = x, n = Normal[a];
+  const int hint = project ? this->Place(x, Hint[a], p, n) : Hint[a];
   const Vec3 normalA = Normal[a], normalB = Normal[b];
   Normal[a] = Normal[b] = n;
-  const bool valid =
-    StarStaysValid(a, p, t1, t2, cosMaxTurn) && StarStaysValid(b, p, t1, t2, cosMaxTurn);
+  const bool valid = StarStaysValid(a, p, t1, t2, cosMaxTurn, !project) &&
+    StarStaysValid(b, p, t1, t2, cosMaxTurn, !project);
   Normal[a] = normalA;
   Normal[b] = normalB;
   if (!valid)
@@ -707,6 +707,13 @@ bool EditableMesh::Move(int v, const Vec3& x, double cosMaxTurn, bool untangle, 
 bool EditableMesh::Displace(int v, const Vec3& x, double cosMaxTurn)
 {
   return this->MoveTo(v, x, Normal[v], Hint[v], cosMaxTurn, false, true);
+}
+
+double EditableMesh::OffSurface(int v, const Vec3& x) const
+{
+  Vec3 p, n;
+  this->Place(x, Hint[v], p, n);
+  return Distance(p, x);
 }
 
 bool EditableMesh::MoveTo(int v,
@@ -1176,7 +1183,7 @@ int EditableMesh::TriangleWithin(const Vec3& x, double radius, int first) const
   return found;
 }
 
-double EditableMesh::Clearance(int v, const Vec3& x, double radius) const
+double EditableMesh::Clearance(int v, const Vec3& x, double radius, int w) const
 {
   Box box;
   box.Add(x - Vec3{ radius, radius, radius });
@@ -1191,7 +1198,9 @@ double EditableMesh::Clearance(int v, const Vec3& x, double radius) const
     [&](int t)
     {
       const auto& f = T[t];
-      if (f[0] == v || f[1] == v || f[2] == v || BoxDistance2(x, Slots[t].Bounds) >= nearest2)
+      if (f[0] == v || f[1] == v || f[2] == v ||
+        (w >= 0 && (f[0] == w || f[1] == w || f[2] == w)) ||
+        BoxDistance2(x, Slots[t].Bounds) >= nearest2)
       {
         return;
       }

@@ -57,9 +57,11 @@ public:
   /// than the two they replace (smaller triangles follow the surface closer where two sheets of
   /// it come within the target length of each other).
   int Split(int a, int b, bool untangle = false);
-  /// Merges b into a, moved to \a x (projected). Refused unless the link condition holds and no
-  /// triangle of the stars folds or turns more than \a maxTurn.
-  bool Collapse(int a, int b, const Vec3& x, double cosMaxTurn);
+  /// Merges b into a, moved to \a x (projected onto the virtual geometry, unless \a project is
+  /// false: then x itself, with a's normal, and a triangle that turns too far is let through
+  /// when it turned as far before, as Displace's are). Refused unless the link condition holds
+  /// and no triangle of the stars folds or turns more than \a maxTurn.
+  bool Collapse(int a, int b, const Vec3& x, double cosMaxTurn, bool project = true);
   /// Moves v to the virtual geometry's point nearest \a x; refused when a triangle of its star
   /// would turn more than \a maxTurn.
   /// With \a untangle, a move is also taken when the star cuts through fewer triangles after it
@@ -68,9 +70,11 @@ public:
   /// crease a star with one such triangle would otherwise refuse every move.
   bool Move(int v, const Vec3& x, double cosMaxTurn, bool untangle = false, bool orNoWorse = false);
   /// Moves v to \a x itself, off the virtual geometry (its normal and location kept), refused
-  /// as Move with \a orNoWorse is. For the volume correction that ends the remeshing: no edit
-  /// that projects may follow.
+  /// as Move with \a orNoWorse is. For the volume correction that ends the remeshing (no edit
+  /// that projects may follow it) and the off-surface repairs before it.
   bool Displace(int v, const Vec3& x, double cosMaxTurn);
+  /// How far \a x lies from the virtual geometry (found from vertex v's location).
+  double OffSurface(int v, const Vec3& x) const;
 
   /// Does triangle abc (corners ia, ib, ic) face within acos(cosMaxTurn) of the surface normal?
   /// The surface's normal is the virtual geometry's at the corners, or, where the triangle turns
@@ -111,9 +115,9 @@ public:
   /// tested before the search, which it usually makes unnecessary. Safe on several threads at
   /// once, as HasTriangleWithin.
   int TriangleWithin(const Vec3& x, double radius, int first = -1) const;
-  /// The distance from \a x to the nearest live triangle that v is no corner of, or \a radius
-  /// when none is nearer.
-  double Clearance(int v, const Vec3& x, double radius) const;
+  /// The distance from \a x to the nearest live triangle that v (nor \a w, if given) is no
+  /// corner of, or \a radius when none is nearer.
+  double Clearance(int v, const Vec3& x, double radius, int w = -1) const;
   /// Calls \a visit(v) once for every live vertex, on every core, in an order that gives the same
   /// mesh on any number of them (the smoothing passes and the final volume match, sweeps of one
   /// edit per vertex, were two fifths of the fine liver's remeshing time on one core). The

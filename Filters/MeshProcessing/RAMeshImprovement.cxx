@@ -806,7 +806,14 @@ public:
         const double kind = uniform();
         if (kind < 0.6)
         {
-          SearchMove(v, uniform(), uniform(), allowance, nb);
+          if (SearchOffSurface && uniform() < 0.5)
+          {
+            SearchOffSurfaceMove(v, uniform(), uniform(), uniform(), allowance, nb);
+          }
+          else
+          {
+            SearchMove(v, uniform(), uniform(), allowance, nb);
+          }
         }
         else if (kind < 0.85)
         {
@@ -944,6 +951,345 @@ public:
     if (after < before)
     {
       M.Collapse(a, b, mid, Turn(35.0));
+    }
+  }
+
+  /// Off-surface repairs (after the search, where triangles outside the bounds are left): the
+  /// corners of the triangles outside the bounds may leave the virtual geometry by up to
+  /// OffSurfaceReach of their edges' mean length. At a knife-edge or a fin thinner than an edge
+  /// (frog organ 13: folds of 140-177 degrees with edges of 0.05-2 mm in a 4 mm mesh) every
+  /// position on the surface leaves some triangle of a star badly shaped, while one a little off
+  /// it, inside the fin, does not. Each edit is checked as Displace's are (turn, clash), the turn
+  /// up to OffSurfaceTurn, and by KeepsApart.
+  static constexpr double OffSurfaceTurn = 85.0;
+
+  /// The distance from \a p to the nearest of the triangles \a ids at \a corners that \a u is no
+  /// corner of (HUGE_VAL: none).
+  static double NearestOther(const Vec3& p,
+    int u,
+    const std::vector<std::array<int, 3>>& ids,
+    const std::vector<std::array<Vec3, 3>>& corners)
+  {
+    double nearest2 = HUGE_VAL;
+    for (size_t i = 0; i < ids.size(); ++i)
+    {
+      if (ids[i][0] != u && ids[i][1] != u && ids[i][2] != u)
+      {
+        double a, b, c;
+        nearest2 = std::min(nearest2,
+          ClosestPointOnTriangle(p, corners[i][0], corners[i][1], corners[i][2], a, b, c));
+      }
+    }
+    return std::sqrt(nearest2);
+  }
+
+  /// Off-surface edits may not bring the mesh near itself: where they folded a fin flat, tetgen
+  /// gave up on frog organ 13's model ("two facets nearly overlap"). Vertex v (with w merged
+  /// into it, for a collapse) at x must stay a twentieth of an edge from every triangle it is no
+  /// corner of, and the corners of its new triangles \a newIds (at \a newCorners, replacing
+  /// \a oldIds at \a oldCorners) as far from those of them they are no corner of, unless they
+  /// were nearer before (the rule MatchVolume's offsets keep). A twentieth of the triangles' own
+  /// mean edge let more edits through (frog organ 13: 47 bad triangles left instead of 116), but
+  /// tetgen then failed an assertion on the model.
+  bool KeepsApart(int v,
+    int w,
+    const Vec3& x,
+    const std::vector<std::array<int, 3>>& oldIds,
+    const std::vector<std::array<Vec3, 3>>& oldCorners,
+    const std::vector<std::array<int, 3>>& newIds,
+    const std::vector<std::array<Vec3, 3>>& newCorners) const
+  {
+    const double gap = 0.05 * O.EdgeLength;
+    const double after = M.Clearance(v, x, gap, w);
+    if (after < gap)
+    {
+      double before = M.Clearance(v, M.X[v], gap, w);
+      if (w >= 0)
+      {
+        before = std::min(before, M.Clearance(w, M.X[w], gap, v));
+      }
+      if (after < before)
+      {
+        return false;
+      }
+    }
+    for (const auto& f : newIds)
+    {
+      for (int u : f)
+      {
+        if (u == v)
+        {
+          continue;
+        }
+        const double now = NearestOther(M.X[u], u, newIds, newCorners);
+        if (now < gap && now < NearestOther(M.X[u], u, oldIds, oldCorners))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  /// KeepsApart for v moved to x.
+  bool MoveKeepsApart(int v, const Vec3& x) const
+  {
+    std::vector<std::array<int, 3>> ids;
+    std::vector<std::array<Vec3, 3>> before, after;
+    for (int t : M.Star[v])
+    {
+      const auto& f = M.T[t];
+      ids.push_back(f);
+      before.push_back({ M.X[f[0]], M.X[f[1]], M.X[f[2]] });
+      after.push_back(before.back());
+      for (int k = 0; k < 3; ++k)
+      {
+        after.back()[k] = f[k] == v ? x : after.back()[k];
+      }
+    }
+    return KeepsApart(v, -1, x, ids, before, ids, after);
+  }
+
+  /// KeepsApart for edge ab collapsed into a at x (t1, t2: the triangles on the edge).
+  bool CollapseKeepsApart(int a, int b, int t1, int t2, const Vec3& x) const
+  {
+    std::vector<std::array<int, 3>> oldIds, newIds;
+    std::vector<std::array<Vec3, 3>> before, after;
+    for (int end : { a, b })
+    {
+      for (int t : M.Star[end])
+      {
+        const auto& f = M.T[t];
+        if (end == b && (t == t1 || t == t2))
+        {
+          continue; // listed with a's star
+        }
+        oldIds.push_back(f);
+        before.push_back({ M.X[f[0]], M.X[f[1]], M.X[f[2]] });
+        if (t == t1 || t == t2)
+        {
+          continue;
+        }
+        std::array<int, 3> g = f;
+        std::array<Vec3, 3> c = before.back();
+        for (int k = 0; k < 3; ++k)
+        {
+          if (g[k] == a || g[k] == b)
+          {
+            g[k] = a;
+            c[k] = x;
+          }
+        }
+        newIds.push_back(g);
+        after.push_back(c);
+      }
+    }
+    return KeepsApart(a, b, x, oldIds, before, newIds, after);
+  }
+
+  /// Mean length of v's edges; \a nb gets its neighbours.
+  double MeanEdge(int v, std::vector<int>& nb) const
+  {
+    M.Neighbours(v, nb);
+    double length = 0;
+    for (int u : nb)
+    {
+      length += Distance(M.X[u], M.X[v]);
+    }
+    return length / static_cast<double>(std::max<size_t>(nb.size(), 1));
+  }
+
+  /// Moves v off the surface to the best of a few dozen nearby points (its neighbours' centroid
+  /// in space, and random offsets of 3-30% of its edges drawn from \a salt) where its star's
+  /// worst triangle is better; the best first, down the list until one passes the checks and
+  /// stays within the reach.
+  bool MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
+  {
+    const double length = MeanEdge(v, nb);
+    Vec3 centroid;
+    for (int u : nb)
+    {
+      centroid += M.X[u];
+    }
+    centroid = centroid / static_cast<double>(std::max<size_t>(nb.size(), 1));
+    const double current = StarScore(v, M.X[v]);
+    std::vector<std::pair<double, Vec3>> better;
+    Vec3 best = M.X[v];
+    double bestScore = current;
+    auto consider = [&](const Vec3& x)
+    {
+      const double s = StarScore(v, x);
+      if (s > current + 1e-6)
+      {
+        better.push_back({ s, x });
+      }
+      if (s > bestScore)
+      {
+        bestScore = s;
+        best = x;
+      }
+    };
+    for (double step : { 1.0, 0.5, 0.25 })
+    {
+      consider(M.X[v] + (centroid - M.X[v]) * step);
+    }
+    // Half the offsets around the vertex, half around the best point found so far.
+    uint64_t h = (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ salt;
+    for (int s = 0; s < 64; ++s)
+    {
+      h ^= h >> 29;
+      h *= 0x94D049BB133111EBull;
+      h ^= h >> 32;
+      const double z = static_cast<double>(h & 0xFFFF) / 65535.0 * 2 - 1;
+      const double angle = static_cast<double>((h >> 16) & 0xFFFF) / 65535.0 * 6.283185307179586;
+      const double r = std::sqrt(std::max(0.0, 1 - z * z));
+      const Vec3 direction(r * std::cos(angle), r * std::sin(angle), z);
+      constexpr double scales[] = { 0.03, 0.08, 0.15, 0.3 };
+      consider((s < 32 ? M.X[v] : best) + direction * (scales[s % 4] * length));
+    }
+    std::sort(better.begin(),
+      better.end(),
+      [](const std::pair<double, Vec3>& p, const std::pair<double, Vec3>& q)
+      { return p.first > q.first; });
+    const double cosTurn = std::cos(OffSurfaceTurn / Degrees);
+    for (size_t i = 0; i < better.size() && i < 12; ++i)
+    {
+      const Vec3& x = better[i].second;
+      if (M.OffSurface(v, x) <= O.OffSurfaceReach * length && MoveKeepsApart(v, x) &&
+        M.Displace(v, x, cosTurn))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Collapses t's shortest edge, off the surface: to its midpoint or either end, whichever
+  /// leaves the merged star's worst triangle best, when that is better than the two stars' worst.
+  bool CollapseOffSurface(int t)
+  {
+    const auto f = M.T[t];
+    const int k = Edge(f, false);
+    const int a = f[k], b = f[(k + 1) % 3];
+    int t1, c, t2, d;
+    if (!M.EdgeTriangles(a, b, t1, c, t2, d))
+    {
+      return false;
+    }
+    const double before = std::min(StarScore(a, M.X[a]), StarScore(b, M.X[b]));
+    Vec3 best;
+    double bestScore = before;
+    for (const Vec3& x : { (M.X[a] + M.X[b]) * 0.5, M.X[a], M.X[b] })
+    {
+      double worst = HUGE_VAL;
+      for (int end : { a, b })
+      {
+        for (int s : M.Star[end])
+        {
+          if (s == t1 || s == t2)
+          {
+            continue;
+          }
+          Vec3 p[3];
+          for (int i = 0; i < 3; ++i)
+          {
+            p[i] = M.T[s][i] == a || M.T[s][i] == b ? x : M.X[M.T[s][i]];
+          }
+          worst = std::min(worst, Score(p[0], p[1], p[2]));
+        }
+      }
+      if (worst > bestScore + 1e-6)
+      {
+        bestScore = worst;
+        best = x;
+      }
+    }
+    return bestScore > before + 1e-6 && CollapseKeepsApart(a, b, t1, t2, best) &&
+      M.Collapse(a, b, best, std::cos(OffSurfaceTurn / Degrees), false);
+  }
+
+  /// Rounds of off-surface repairs on the triangles outside the bounds: a flip that betters the
+  /// pair, else each corner moved (MoveOffSurface), then the shortest edge collapsed
+  /// (CollapseOffSurface). Ends when a round changes nothing; returns the edits made.
+  int RepairOffSurface(int rounds, unsigned seed)
+  {
+    std::vector<int> nb;
+    int edits = 0;
+    for (int round = 0; round < rounds; ++round)
+    {
+      const uint64_t salt =
+        (static_cast<uint64_t>(round) + 1000 * static_cast<uint64_t>(seed) + 7) *
+        0xBF58476D1CE4E5B9ull;
+      int done = 0;
+      for (int t : PoorTriangles())
+      {
+        if (M.Dead[t] || Score(t) >= 1.0)
+        {
+          continue;
+        }
+        const auto f = M.T[t];
+        bool flipped = false;
+        for (int k = 0; k < 3 && !flipped; ++k)
+        {
+          const int a = f[k], b = f[(k + 1) % 3];
+          int t1, c, t2, d;
+          if (M.EdgeTriangles(a, b, t1, c, t2, d))
+          {
+            const double old = std::min(Score(t1), Score(t2));
+            const double now =
+              std::min(Score(M.X[a], M.X[d], M.X[c]), Score(M.X[b], M.X[c], M.X[d]));
+            flipped = now > old + 1e-6 && M.Flip(a, b, Turn(75.0), true);
+          }
+        }
+        if (flipped)
+        {
+          ++done;
+          continue;
+        }
+        for (int v : f)
+        {
+          done += MoveOffSurface(v, salt, nb);
+        }
+        if (!M.Dead[t] && Score(t) < 1.0)
+        {
+          done += CollapseOffSurface(t);
+        }
+      }
+      edits += done;
+      if (done == 0)
+      {
+        break;
+      }
+    }
+    return edits;
+  }
+
+  /// Search's moves go off the surface too (half of them), within the reach (see
+  /// SearchOffSurfaceMove).
+  bool SearchOffSurface = false;
+
+  /// Moves v off the surface by up to 0.4 of its mean edge in a direction drawn from \a u, \a z
+  /// and a share drawn from \a w, within the reach; undone as SearchMove's are.
+  void SearchOffSurfaceMove(int v,
+    double u,
+    double z,
+    double w,
+    double allowance,
+    std::vector<int>& nb)
+  {
+    const double length = MeanEdge(v, nb);
+    const double angle = u * 6.283185307179586;
+    const double zz = 2 * z - 1, r = std::sqrt(std::max(0.0, 1 - zz * zz));
+    const Vec3 x = M.X[v] + Vec3(r * std::cos(angle), r * std::sin(angle), zz) * (0.4 * w * length);
+    if (M.OffSurface(v, x) > O.OffSurfaceReach * length || !MoveKeepsApart(v, x))
+    {
+      return;
+    }
+    const double before = StarPenalty(v);
+    const Vec3 old = M.X[v];
+    if (M.Displace(v, x, std::cos(OffSurfaceTurn / Degrees)) && StarPenalty(v) > before + allowance)
+    {
+      M.Restore(v, old, M.Normal[v], M.Hint[v]);
     }
   }
 
@@ -1367,8 +1713,66 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       mesh.CopyStateFrom(saved);
     }
   }
+  // Off the surface, where bad triangles are still left (see RepairOffSurface): passes of those
+  // repairs with the surface's between them, each kept when it does better, until three in a
+  // row do not; then the search again with off-surface moves among its edits. Frog organ 13
+  // (189 parts, genus 181) kept 286 triangles outside the bounds before these repairs, 116 after.
+  bool offSurface = false;
+  if (options.OffSurfaceReach > 0 && measure().BadTriangles > 0)
+  {
+    EditableMesh saved(mesh);
+    ImprovementResult kept = measure();
+    const ImprovementResult start = kept;
+    // Fewer intersecting, then bad triangles, then degenerate ones, and no more degenerate than
+    // at the start: a pass that mends hundreds of bad triangles and leaves one degenerate (bad
+    // too) is a step on, but a triangle of no area could make a tetrahedral mesher give up.
+    auto fewer = [&start](const ImprovementResult& a, const ImprovementResult& b)
+    {
+      return a.Degenerate <= start.Degenerate &&
+        std::tie(a.Intersections, a.BadTriangles, a.Degenerate) <
+        std::tie(b.Intersections, b.BadTriangles, b.Degenerate);
+    };
+    for (unsigned pass = 0, stale = 0; pass < 16 && stale < 3 && kept.BadTriangles > 0; ++pass)
+    {
+      improver.RepairOffSurface(20, pass);
+      for (int round = 0; round < 4; ++round)
+      {
+        improver.Repair();
+      }
+      improver.RepairOffSurface(20, pass);
+      const ImprovementResult now = measure();
+      stale = fewer(now, kept) ? 0 : stale + 1;
+      if (fewer(now, kept))
+      {
+        kept = now;
+        saved.CopyStateFrom(mesh);
+      }
+      else
+      {
+        mesh.CopyStateFrom(saved);
+      }
+    }
+    improver.SearchOffSurface = true;
+    for (unsigned seed = 11; seed <= 13 && kept.BadTriangles > 0; ++seed)
+    {
+      improver.Search(std::min(std::max(2000 * kept.BadTriangles, 10000), 40000), seed);
+      const ImprovementResult now = measure();
+      if (fewer(now, kept))
+      {
+        kept = now;
+        saved.CopyStateFrom(mesh);
+      }
+      else
+      {
+        mesh.CopyStateFrom(saved);
+      }
+    }
+    improver.SearchOffSurface = false;
+    offSurface = fewer(kept, start);
+  }
   ImprovementResult result = measure();
   result.OffInput = improver.OffInput();
+  result.OffSurface = offSurface;
   return result;
 }
 }

@@ -28,6 +28,9 @@ struct ImprovementOptions
   /// The mesh has no self-intersections to begin with (CountSelfIntersections found none, as an
   /// advancing front that closed clean does): every edit keeps it so, and it is never scanned.
   bool StartsClear = false;
+  /// Where triangles outside the bounds are left at the end, their corners may leave the virtual
+  /// geometry by up to this fraction of their edges' mean length (0: never).
+  double OffSurfaceReach = 0.5;
 };
 
 struct ImprovementResult
@@ -38,6 +41,9 @@ struct ImprovementResult
   /// Input vertices (ImprovementOptions::Input) the mesh ends farther than the tolerance from:
   /// the tips and fins the pulls could not reach. Only ImproveMesh's own result lists them.
   std::vector<int> OffInput;
+  /// The off-surface repairs (ImprovementOptions::OffSurfaceReach) left edits in the mesh: its
+  /// vertices may lie off the virtual geometry, and so nearer another surface than it does.
+  bool OffSurface = false;
 
   /// Which of two meshes is better: fewer intersecting, then degenerate, then bad triangles.
   bool operator<(const ImprovementResult& o) const

@@ -38,6 +38,8 @@ struct PartSettings
   /// Where an earlier graded try left input vertices off the mesh or triangles outside the
   /// bounds: edges shortened around them.
   std::vector<ra::Vec3> RefineSpots;
+  /// ImprovementOptions::OffSurfaceReach.
+  double OffSurfaceReach = 0.5;
 };
 
 /// Around a spot an earlier try left unfollowed, edges of this fraction of the target length,
@@ -86,7 +88,8 @@ struct PartRemesh
   /// Points before MatchVolume's offset (the same triangles): parts offset into each other
   /// go back to these.
   std::vector<ra::Vec3> OnSurface;
-  bool Offset = false; ///< MatchVolume moved a vertex
+  bool Offset = false;     ///< MatchVolume moved a vertex
+  bool OffSurface = false; ///< the off-surface repairs' edits were kept (ImprovementResult)
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -120,6 +123,34 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
 /// offset into another part, or within a twentieth of an edge of one (frog organ 13's model made
 /// tetgen abort so), takes back its points from before the offset, in \a parts and in the
 /// combination. \a crossings is the combination's count of intersecting pairs, kept current.
+/// Which of the combined \a parts (\a partPoints, \a partTriangles) cut through another part.
+std::vector<char> PartsThatCross(const std::vector<PartRemesh>& parts,
+  const std::vector<ra::Vec3>& partPoints,
+  const std::vector<std::array<int, 3>>& partTriangles,
+  double h)
+{
+  std::vector<size_t> firstTriangle;
+  size_t triangleCount = 0;
+  for (const PartRemesh& r : parts)
+  {
+    firstTriangle.push_back(triangleCount);
+    triangleCount += r.Triangles.size();
+  }
+  auto partOf = [&](size_t t)
+  {
+    return static_cast<size_t>(
+      std::upper_bound(firstTriangle.begin(), firstTriangle.end(), t) - firstTriangle.begin() - 1);
+  };
+  std::vector<char> cross(parts.size(), 0);
+  for (const auto& pair : ra::IntersectingPairs(partPoints, partTriangles, h, nullptr))
+  {
+    const size_t a = partOf(pair.first), b = partOf(pair.second);
+    cross[a] = cross[a] || a != b;
+    cross[b] = cross[b] || a != b;
+  }
+  return cross;
+}
+
 void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
   std::vector<ra::Vec3>& partPoints,
   std::vector<std::array<int, 3>>& partTriangles,
@@ -144,16 +175,8 @@ void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
     return static_cast<size_t>(
       std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1);
   };
-  std::vector<char> meets(parts.size(), 0);
-  if (crossings > 0)
-  {
-    for (const auto& pair : ra::IntersectingPairs(partPoints, partTriangles, h, nullptr))
-    {
-      const size_t a = partOf(firstTriangle, pair.first), b = partOf(firstTriangle, pair.second);
-      meets[a] = meets[a] || a != b;
-      meets[b] = meets[b] || a != b;
-    }
-  }
+  std::vector<char> meets = crossings > 0 ? PartsThatCross(parts, partPoints, partTriangles, h)
+                                          : std::vector<char>(parts.size(), 0);
   {
     const double clearance = 0.05 * h;
     ra::TriangleGrid grid;
@@ -315,7 +338,10 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   // 2.245 mm edges): a clean uniform mesh that leaves input vertices more than FarRetryRatio of an
   // edge off is remeshed once more with shorter edges around them, as a graded one is, and that
   // mesh is kept when it is clean too and comes closer.
-  if (retry && !settings.Graded && IsClean(best) && !best.FarOff.empty())
+  // Only where the fronts completed: a part they fail on falls back to local operations again,
+  // and the shorter edges only make its fronts slower to fail (frog organ 13's parts, clean
+  // after the off-surface repairs, took its remeshing from 5 to 15 minutes so).
+  if (retry && !settings.Graded && IsClean(best) && best.FrontCompleted && !best.FarOff.empty())
   {
     PartSettings refined = uniform;
     refined.EdgeLength = best.EdgeLength;
@@ -428,6 +454,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   // 0.3 pulls the bowel's vertices out of shape).
   options.Input = &mesh.Points;
   options.Tolerance = 0.4 * h;
+  options.OffSurfaceReach = settings.OffSurfaceReach;
 
   // The clean front improved; else the tangled ones, until one comes out clear.
   std::unique_ptr<ra::EditableMesh> editable;
@@ -584,6 +611,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   out.Offset =
     ra::MatchVolume(*editable, options, ra::EnclosedVolume(mesh.Points, mesh.Triangles)) != before;
   out.Result = result;
+  out.OffSurface = result.OffSurface;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
   out.EdgeLength = h;
@@ -748,6 +776,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
   if (several && (smallParts || !IsClean(remeshed[0])))
   {
     std::vector<PartRemesh> byPart;
+    std::vector<PartSettings> partSettings;
     std::vector<ra::Vec3> partPoints;
     std::vector<std::array<int, 3>> partTriangles;
     ra::ImprovementResult sum;
@@ -765,6 +794,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
         part.MinimumEdgeLength = settings.MinimumEdgeLength * fit / h;
       }
       byPart.push_back(RemeshPartAsAsked(parts[i], part, true, true));
+      partSettings.push_back(part);
       const PartRemesh& r = byPart.back();
       AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
       sum.BadTriangles += r.Result.BadTriangles;
@@ -777,6 +807,38 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
     size_t crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
     UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
+    // The off-surface repairs keep a part clear of itself, not of the others: a part they moved
+    // into another is remeshed again on its surface.
+    if (crossings > 0)
+    {
+      const std::vector<char> cross = PartsThatCross(byPart, partPoints, partTriangles, h);
+      bool again = false;
+      for (size_t i = 0; i < byPart.size(); ++i)
+      {
+        if (cross[i] && byPart[i].OffSurface)
+        {
+          PartSettings onSurface = partSettings[i];
+          onSurface.OffSurfaceReach = 0;
+          byPart[i] = RemeshPartAsAsked(parts[i], onSurface, true, true);
+          again = true;
+        }
+      }
+      if (again)
+      {
+        partPoints.clear();
+        partTriangles.clear();
+        sum = ra::ImprovementResult();
+        for (const PartRemesh& r : byPart)
+        {
+          AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
+          sum.BadTriangles += r.Result.BadTriangles;
+          sum.Intersections += r.Result.Intersections;
+          sum.Degenerate += r.Result.Degenerate;
+        }
+        crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
+        UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
+      }
+    }
     if (crossings == 0)
     {
       if (none || sum < remeshed[0].Result)

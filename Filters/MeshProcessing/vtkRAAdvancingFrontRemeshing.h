@@ -16,7 +16,11 @@
  *    vertices that lie more than 0.4 edge away (thin features the target length would cut
  *    across), where their stars keep their shape; then repairs aimed at the triangles
  *    outside [MinimumAngle, MaximumAngle] (angle-improving flips, smoothing of their vertices,
- *    collapse of slivers, splits of caps) until none is left or no repair helps.
+ *    collapse of slivers, splits of caps) until none is left or no repair helps, and a
+ *    randomised search. Where triangles outside the bounds are left after that (on folds of
+ *    fins thinner than an edge, where no point on the surface gives a star good angles), their
+ *    corners may leave the virtual geometry by up to half an edge, never nearer than a twentieth
+ *    of an edge to another triangle than before.
  *
  * Where fronts meet, triangles may cut through each other; the improvement works them away
  * (vertex moves, collapses and removals, splits that bring the triangles closer to the virtual
@@ -34,7 +38,8 @@
  * part then has more faces than asked. A clean uniform part that leaves an input vertex more
  * than 0.6 edge off (a tip or fin thinner than an edge, which the pulls onto the input missed)
  * is remeshed once more with shorter edges around such vertices, and kept if that is clean too
- * and comes closer (GetTipRefinedParts).
+ * and comes closer (GetTipRefinedParts); only where its fronts completed. Remeshed part by part,
+ * a part whose vertices left the surface into another part is remeshed again on its surface.
  *
  * A surface of several parts that does not come out clean and within the bounds as a whole is
  * remeshed part by part, which is kept when it does better; one with a part smaller than 40

@@ -165,6 +165,28 @@ TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
 
+TEST(EditableMesh, OffSurfaceEditsKeepThePointTheyAreGiven)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  const double cos85 = std::cos(vtkMath::RadiansFromDegrees(85.0));
+  const int a = mesh.T[40][0], b = mesh.T[40][1];
+  // The midpoint of an edge is a chord's, inside the sphere: how far is what OffSurface says.
+  const ra::Vec3 mid = (mesh.X[a] + mesh.X[b]) * 0.5;
+  EXPECT_NEAR(mesh.OffSurface(a, mid), 10.0 - ra::Norm(mid), 0.05);
+  EXPECT_NEAR(mesh.OffSurface(a, mesh.X[a]), 0.0, 1e-9);
+  // Collapsed there without projecting, the merged vertex stays on the chord; a collapse that
+  // projects puts it on the sphere.
+  ra::EditableMesh projected(mesh);
+  ASSERT_TRUE(mesh.Collapse(a, b, mid, cos85, false));
+  EXPECT_EQ(ra::Distance(mesh.X[a], mid), 0.0);
+  EXPECT_TRUE(mesh.VertexDead[b]);
+  ASSERT_TRUE(projected.Collapse(a, b, mid, cos85));
+  EXPECT_NEAR(ra::Norm(projected.X[a]), 10.0, 0.05);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, mesh.LiveTriangles(), 4.0), 0u);
+}
+
 namespace
 {
 /// The state CopyStateFrom takes equal in both meshes, and b's index right for it.
