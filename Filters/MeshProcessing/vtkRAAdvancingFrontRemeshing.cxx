@@ -119,10 +119,6 @@ void AppendMesh(const std::vector<ra::Vec3>& addPoints,
 
 PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool local);
 
-/// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): a part
-/// offset into another part, or within a twentieth of an edge of one (frog organ 13's model made
-/// tetgen abort so), takes back its points from before the offset, in \a parts and in the
-/// combination. \a crossings is the combination's count of intersecting pairs, kept current.
 /// Which of the combined \a parts (\a partPoints, \a partTriangles) cut through another part.
 std::vector<char> PartsThatCross(const std::vector<PartRemesh>& parts,
   const std::vector<ra::Vec3>& partPoints,
@@ -151,6 +147,10 @@ std::vector<char> PartsThatCross(const std::vector<PartRemesh>& parts,
   return cross;
 }
 
+/// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): a part
+/// offset into another part, or within a twentieth of an edge of one (frog organ 13's model made
+/// tetgen abort so), takes back its points from before the offset, in \a parts and in the
+/// combination. \a crossings is the combination's count of intersecting pairs, kept current.
 void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
   std::vector<ra::Vec3>& partPoints,
   std::vector<std::array<int, 3>>& partTriangles,
@@ -338,9 +338,8 @@ PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   // 2.245 mm edges): a clean uniform mesh that leaves input vertices more than FarRetryRatio of an
   // edge off is remeshed once more with shorter edges around them, as a graded one is, and that
   // mesh is kept when it is clean too and comes closer.
-  // Only where the fronts completed: a part they fail on falls back to local operations again,
-  // and the shorter edges only make its fronts slower to fail (frog organ 13's parts, clean
-  // after the off-surface repairs, took its remeshing from 5 to 15 minutes so).
+  // Only where the fronts completed: a part they fail on would fall back to local operations
+  // again.
   if (retry && !settings.Graded && IsClean(best) && best.FrontCompleted && !best.FarOff.empty())
   {
     PartSettings refined = uniform;
@@ -795,13 +794,23 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       }
       byPart.push_back(RemeshPartAsAsked(parts[i], part, true, true));
       partSettings.push_back(part);
-      const PartRemesh& r = byPart.back();
-      AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
-      sum.BadTriangles += r.Result.BadTriangles;
-      sum.Intersections += r.Result.Intersections;
-      sum.Degenerate += r.Result.Degenerate;
       this->UpdateProgress(0.4 + 0.55 * static_cast<double>(i + 1) / parts.size());
     }
+    // The parts together, and their results summed.
+    auto combine = [&]()
+    {
+      partPoints.clear();
+      partTriangles.clear();
+      sum = ra::ImprovementResult();
+      for (const PartRemesh& r : byPart)
+      {
+        AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
+        sum.BadTriangles += r.Result.BadTriangles;
+        sum.Intersections += r.Result.Intersections;
+        sum.Degenerate += r.Result.Degenerate;
+      }
+    };
+    combine();
     // Parts closer than an edge length to each other could have been remeshed into each other,
     // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles).
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
@@ -825,16 +834,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       }
       if (again)
       {
-        partPoints.clear();
-        partTriangles.clear();
-        sum = ra::ImprovementResult();
-        for (const PartRemesh& r : byPart)
-        {
-          AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
-          sum.BadTriangles += r.Result.BadTriangles;
-          sum.Intersections += r.Result.Intersections;
-          sum.Degenerate += r.Result.Degenerate;
-        }
+        combine();
         crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
         UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
       }
