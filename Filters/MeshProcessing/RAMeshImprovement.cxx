@@ -1732,6 +1732,22 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         std::tie(a.Intersections, a.BadTriangles, a.Degenerate) <
         std::tie(b.Intersections, b.BadTriangles, b.Degenerate);
     };
+    // The mesh is kept when it has fewer than the kept one, else it goes back to that.
+    auto keepIfFewer = [&]()
+    {
+      const ImprovementResult now = measure();
+      const bool gained = fewer(now, kept);
+      if (gained)
+      {
+        kept = now;
+        saved.CopyStateFrom(mesh);
+      }
+      else
+      {
+        mesh.CopyStateFrom(saved);
+      }
+      return gained;
+    };
     for (unsigned pass = 0, stale = 0; pass < 16 && stale < 3 && kept.BadTriangles > 0; ++pass)
     {
       improver.RepairOffSurface(20, pass);
@@ -1740,32 +1756,13 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         improver.Repair();
       }
       improver.RepairOffSurface(20, pass);
-      const ImprovementResult now = measure();
-      stale = fewer(now, kept) ? 0 : stale + 1;
-      if (fewer(now, kept))
-      {
-        kept = now;
-        saved.CopyStateFrom(mesh);
-      }
-      else
-      {
-        mesh.CopyStateFrom(saved);
-      }
+      stale = keepIfFewer() ? 0 : stale + 1;
     }
     improver.SearchOffSurface = true;
     for (unsigned seed = 11; seed <= 13 && kept.BadTriangles > 0; ++seed)
     {
       improver.Search(std::min(std::max(2000 * kept.BadTriangles, 10000), 40000), seed);
-      const ImprovementResult now = measure();
-      if (fewer(now, kept))
-      {
-        kept = now;
-        saved.CopyStateFrom(mesh);
-      }
-      else
-      {
-        mesh.CopyStateFrom(saved);
-      }
+      keepIfFewer();
     }
     improver.SearchOffSurface = false;
     offSurface = fewer(kept, start);
