@@ -842,13 +842,7 @@ public:
   /// by a share drawn from \a w; undone when its star costs more than \a allowance over before.
   void SearchMove(int v, double u, double w, double allowance, std::vector<int>& nb)
   {
-    M.Neighbours(v, nb);
-    double length = 0;
-    for (int n : nb)
-    {
-      length += Distance(M.X[n], M.X[v]);
-    }
-    length /= static_cast<double>(std::max<size_t>(nb.size(), 1));
+    const double length = MeanEdge(v, nb);
     const Vec3& n = M.Normal[v];
     const Vec3 e1 = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
     const Vec3 e2 = Cross(n, e1);
