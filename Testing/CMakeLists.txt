@@ -271,11 +271,12 @@ if (RAPIDANATOMY_HAVE_DATA)
   # the reconstruction's topology and volume (within 1%: 5.9% short before MatchVolume), only less
   # well shaped. Its parts whose fronts fail are remeshed at half the edge length too: angles
   # outside [30, 120] degrees 1,351 -> 564 (the histogram's 10-degree bins); the off-surface
-  # repairs then took them to 244 (286 -> 116 triangles outside the bounds).
+  # repairs then took them to 244 (286 -> 116 triangles outside the bounds), and the crumples'
+  # fills to 8 (5 triangles).
   foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and sum(d['stages'][3]['angle_histogram_10deg'][:3]) + sum(d['stages'][3]['angle_histogram_10deg'][12:]) < 400"
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and sum(d['stages'][3]['angle_histogram_10deg'][:3]) + sum(d['stages'][3]['angle_histogram_10deg'][12:]) < 40"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # Where the mesh kept bad triangles at the asked edge length and is clean at another (the

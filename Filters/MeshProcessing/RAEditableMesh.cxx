@@ -942,9 +942,10 @@ bool EditableMesh::FillHole(const std::vector<int>& loop,
 
 bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   double cosMaxTurn,
-  bool untangle)
+  bool untangle,
+  size_t maxTriangles)
 {
-  if (region.size() < 2 || region.size() > 200)
+  if (region.size() < 2 || region.size() > maxTriangles)
   {
     return false;
   }

@@ -101,8 +101,12 @@ public:
   /// inner vertices go. Refused as RemoveVertex's fill is (an outline that does not clip in that
   /// plane, an existing edge, a turned triangle, intersections; with \a untangle, fewer than
   /// the region has). Folds where fronts closed over each other, wider than one vertex's star,
-  /// are undone this way; the fill's long edges are left to the refinement.
-  bool RetriangulateRegion(const std::vector<int>& region, double cosMaxTurn, bool untangle);
+  /// are undone this way; the fill's long edges are left to the refinement. Regions of more than
+  /// \a maxTriangles are refused.
+  bool RetriangulateRegion(const std::vector<int>& region,
+    double cosMaxTurn,
+    bool untangle,
+    size_t maxTriangles = 200);
   /// The live triangle nearest to \a x within \a radius (or -1), and its closest point.
   int Nearest(const Vec3& x, double radius, Vec3& closest);
   /// Is a live triangle nearer than \a radius to \a x? Safe on several threads at once (it

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <map>
 #include <numeric>
 #include <random>
+#include <unordered_map>
 
 namespace ra
 {
@@ -117,6 +119,14 @@ public:
     return worst;
   }
 
+  /// Whether the refinement may edit at v: everywhere, unless Active lists where (vertices made
+  /// after it was set count as listed).
+  bool IsActive(int v) const
+  {
+    return Active.empty() || static_cast<size_t>(v) >= Active.size() || Active[v];
+  }
+
+  /// Calls f(a, b) once for each live edge with an active end.
   template<typename F>
   void ForEachEdge(F&& f)
   {
@@ -130,7 +140,7 @@ public:
       for (int k = 0; k < 3; ++k)
       {
         const int a = M.T[t][k], b = M.T[t][(k + 1) % 3];
-        if (a < b)
+        if (a < b && (IsActive(a) || IsActive(b)))
         {
           f(a, b);
         }
@@ -260,6 +270,10 @@ public:
     M.ForEachVertexInBlocks(
       [this](int v)
       {
+        if (!IsActive(v))
+        {
+          return;
+        }
         thread_local std::vector<int> nb;
         M.Move(v, TangentialCentroid(v, nb), std::cos(45.0 / Degrees));
       });
@@ -363,6 +377,98 @@ public:
         }
       }
     }
+  }
+
+  /// Crumples: where fronts closed over a fold of their own, a patch of tiny triangles turned
+  /// every way (on frog organ 13's largest part, 135 triangles with 0.01 to 0.8 mm edges in a
+  /// 2.4 mm mesh, a third of them facing against the surface), and no edit of one or two
+  /// triangles gets out of it. Each cluster of triangles outside the bounds (joined at corners),
+  /// grown by one to \a rings rings of neighbours until it fills, is filled anew flat across the
+  /// surface (EditableMesh::RetriangulateRegion). The vertices left round the fills, and their
+  /// neighbours, become the Active ones for the refinement that brings the fill's long edges to
+  /// size. Returns how many clusters were filled.
+  int RefillBadClusters(int rings)
+  {
+    Track();
+    std::vector<int> bad;
+    std::copy_if(Listed.begin(),
+      Listed.end(),
+      std::back_inserter(bad),
+      [&](int t) { return !M.Dead[t] && (Flags[t] & Outside); });
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    // Clusters: union-find over the bad triangles, joined where they share a corner.
+    std::vector<int> parent(bad.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](int i)
+    {
+      while (parent[i] != i)
+      {
+        i = parent[i] = parent[parent[i]];
+      }
+      return i;
+    };
+    std::unordered_map<int, int> firstAt; // vertex -> a bad triangle's position in bad
+    for (int i = 0; i < static_cast<int>(bad.size()); ++i)
+    {
+      for (int v : M.T[bad[i]])
+      {
+        const auto found = firstAt.emplace(v, i);
+        if (!found.second)
+        {
+          parent[root(i)] = root(found.first->second);
+        }
+      }
+    }
+    std::map<int, std::vector<int>> clusters;
+    for (int i = 0; i < static_cast<int>(bad.size()); ++i)
+    {
+      clusters[root(i)].push_back(bad[i]);
+    }
+    Active.assign(M.X.size(), 0);
+    int fills = 0;
+    std::vector<int> nb;
+    for (const auto& cluster : clusters)
+    {
+      std::vector<int> region = cluster.second;
+      for (int ring = 1; ring <= rings; ++ring)
+      {
+        if (std::any_of(region.begin(), region.end(), [&](int t) { return M.Dead[t]; }))
+        {
+          break; // an earlier cluster's fill took some of it
+        }
+        region = M.Grown(region);
+        std::vector<int> corners;
+        for (int t : region)
+        {
+          corners.insert(corners.end(), M.T[t].begin(), M.T[t].end());
+        }
+        if (!M.RetriangulateRegion(region, std::cos(60.0 / Degrees), false, 2000))
+        {
+          continue;
+        }
+        ++fills;
+        for (int v : corners)
+        {
+          if (!M.VertexDead[v])
+          {
+            Active[v] = 1;
+            M.Neighbours(v, nb);
+            for (int u : nb)
+            {
+              Active[u] = 1;
+            }
+          }
+        }
+        break;
+      }
+    }
+    if (fills == 0)
+    {
+      Active.clear();
+    }
+    Refilled = Refilled || fills > 0;
+    return fills;
   }
 
   /// One round of the size, valence and smoothing edits that follow the front.
@@ -1398,6 +1504,8 @@ public:
   std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
   bool Untangled = false;
   bool Refilled = false; ///< regions were filled anew, with long edges
+  /// Where the refinement may edit (IsActive); empty: everywhere.
+  std::vector<unsigned char> Active;
   /// For each input vertex, the triangle the last pull pass found within the tolerance of it
   /// (or -1): tested first the next time, it spares most vertices the search (the searches were
   /// a quarter of the fine liver's remeshing instructions).
@@ -1634,6 +1742,42 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     }
   };
   repairAll();
+  // Crumples the repairs could not get out of (see RefillBadClusters): filled anew, the fills
+  // brought to size, then repaired; kept when that leaves a better mesh. Rounds go on while they
+  // do better, up to four: a fill that meets a crumple's edge leaves the rest of it to the next
+  // round. Frog organ 13's largest part at half its edge length: 319 bad triangles after the
+  // repairs, 230 and 116 after two rounds, 44 after the search; 5 at the end, against 116
+  // without the fills. (The same rounds after the search filled nothing there.)
+  bool refilled = false;
+  if (options.RefillCrumples)
+  {
+    for (int round = 0; round < 4 && best.BadTriangles > 0; ++round)
+    {
+      const ImprovementResult before = best;
+      EditableMesh saved(mesh);
+      if (improver.RefillBadClusters(6) == 0)
+      {
+        break;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        improver.Refine();
+      }
+      improver.Active.clear();
+      improver.ResolveIntersections();
+      best = measure();
+      kept.CopyStateFrom(mesh);
+      repairAll();
+      if (!(best < before))
+      {
+        mesh.CopyStateFrom(saved);
+        best = before;
+        kept.CopyStateFrom(mesh);
+        break;
+      }
+      refilled = true;
+    }
+  }
   // Once more with the repairs' widest turn limits: creases held some vertices back before.
   improver.Relax = 45;
   // A fin thinner than an edge whose tip no corner reaches without spoiling its star (where a
@@ -1764,6 +1908,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   ImprovementResult result = measure();
   result.OffInput = improver.OffInput();
   result.OffSurface = offSurface;
+  result.Refilled = refilled;
   return result;
 }
 }

@@ -31,6 +31,10 @@ struct ImprovementOptions
   /// Where triangles outside the bounds are left at the end, their corners may leave the virtual
   /// geometry by up to this fraction of their edges' mean length (0: never).
   double OffSurfaceReach = 0.5;
+  /// Where clusters of triangles outside the bounds are left after the repairs, and again after
+  /// the search, they and a few rings around them are filled anew and refined (crumples where
+  /// fronts closed over a fold of their own); kept when the mesh comes out better.
+  bool RefillCrumples = true;
 };
 
 struct ImprovementResult
@@ -44,6 +48,9 @@ struct ImprovementResult
   /// The off-surface repairs (ImprovementOptions::OffSurfaceReach) left edits in the mesh: its
   /// vertices may lie off the virtual geometry, and so nearer another surface than it does.
   bool OffSurface = false;
+  /// Crumples were filled anew (ImprovementOptions::RefillCrumples): the flat fills, checked
+  /// against this mesh only, may come nearer another surface than the virtual geometry does.
+  bool Refilled = false;
 
   /// Which of two meshes is better: fewer intersecting, then degenerate, then bad triangles.
   bool operator<(const ImprovementResult& o) const

@@ -38,8 +38,9 @@ struct PartSettings
   /// Where an earlier graded try left input vertices off the mesh or triangles outside the
   /// bounds: edges shortened around them.
   std::vector<ra::Vec3> RefineSpots;
-  /// ImprovementOptions::OffSurfaceReach.
+  /// ImprovementOptions::OffSurfaceReach and RefillCrumples.
   double OffSurfaceReach = 0.5;
+  bool RefillCrumples = true;
 };
 
 /// Around a spot an earlier try left unfollowed, edges of this fraction of the target length,
@@ -90,6 +91,7 @@ struct PartRemesh
   std::vector<ra::Vec3> OnSurface;
   bool Offset = false;     ///< MatchVolume moved a vertex
   bool OffSurface = false; ///< the off-surface repairs' edits were kept (ImprovementResult)
+  bool Refilled = false;   ///< crumples were filled anew (ImprovementResult)
 };
 
 double SurfaceArea(const std::vector<ra::Vec3>& points,
@@ -454,6 +456,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   options.Input = &mesh.Points;
   options.Tolerance = 0.4 * h;
   options.OffSurfaceReach = settings.OffSurfaceReach;
+  options.RefillCrumples = settings.RefillCrumples;
 
   // The clean front improved; else the tangled ones, until one comes out clear.
   std::unique_ptr<ra::EditableMesh> editable;
@@ -611,6 +614,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
     ra::MatchVolume(*editable, options, ra::EnclosedVolume(mesh.Points, mesh.Triangles)) != before;
   out.Result = result;
   out.OffSurface = result.OffSurface;
+  out.Refilled = result.Refilled;
   out.Points = editable->X;
   out.Triangles = editable->LiveTriangles();
   out.EdgeLength = h;
@@ -816,18 +820,19 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
     size_t crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
     UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
-    // The off-surface repairs keep a part clear of itself, not of the others: a part they moved
-    // into another is remeshed again on its surface.
+    // The off-surface repairs and the crumples' fills keep a part clear of itself, not of the
+    // others: a part they moved into another is remeshed again on its surface, without them.
     if (crossings > 0)
     {
       const std::vector<char> cross = PartsThatCross(byPart, partPoints, partTriangles, h);
       bool again = false;
       for (size_t i = 0; i < byPart.size(); ++i)
       {
-        if (cross[i] && byPart[i].OffSurface)
+        if (cross[i] && (byPart[i].OffSurface || byPart[i].Refilled))
         {
           PartSettings onSurface = partSettings[i];
           onSurface.OffSurfaceReach = 0;
+          onSurface.RefillCrumples = false;
           byPart[i] = RemeshPartAsAsked(parts[i], onSurface, true, true);
           again = true;
         }

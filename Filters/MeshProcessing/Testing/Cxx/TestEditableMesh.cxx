@@ -69,6 +69,36 @@ TEST(EditableMesh, RegionFilledAnewStaysAClosedManifold)
   EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
 }
 
+TEST(EditableMesh, RegionsPastTheSizeAskedAreRefused)
+{
+  // A polar cap of a fine sphere, some 700 triangles: past the default 200, within 2000.
+  ra::IndexedMesh fine;
+  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 48), true, fine), "");
+  ra::VirtualGeometry geometry;
+  geometry.Build(fine.Points, fine.Triangles);
+  ra::EditableMesh mesh(geometry, fine.Points, fine.Triangles);
+  std::vector<int> cap;
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    if (std::all_of(mesh.T[t].begin(), mesh.T[t].end(), [&](int v) { return mesh.X[v].Z > 8.5; }))
+    {
+      cap.push_back(static_cast<int>(t));
+    }
+  }
+  ASSERT_GT(cap.size(), 200u);
+  ASSERT_LT(cap.size(), 2000u);
+  const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
+  const size_t before = mesh.LiveTriangles().size();
+  EXPECT_FALSE(mesh.RetriangulateRegion(cap, cos60, false));
+  EXPECT_EQ(mesh.LiveTriangles().size(), before);
+  ASSERT_TRUE(mesh.RetriangulateRegion(cap, cos60, false, 2000));
+  const auto live = mesh.LiveTriangles();
+  EXPECT_LT(live.size(), before);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
+  EXPECT_EQ(ra::ClosedMeshTopology(mesh.X.size(), live).EulerCharacteristic, 2);
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+}
+
 TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
 {
   SphereOnItself s;
