@@ -1854,7 +1854,8 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   // Off the surface, where bad triangles are still left (see RepairOffSurface): passes of those
   // repairs with the surface's between them, each kept when it does better, until three in a
   // row do not; then the search again with off-surface moves among its edits. Frog organ 13
-  // (189 parts, genus 181) kept 286 triangles outside the bounds before these repairs, 116 after.
+  // (189 parts, genus 181) kept 286 triangles outside the bounds before these repairs, 116 after
+  // (both before the crumples' fills above).
   bool offSurface = false;
   if (options.OffSurfaceReach > 0 && measure().BadTriangles > 0)
   {
