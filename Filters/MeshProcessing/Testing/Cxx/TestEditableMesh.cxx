@@ -20,12 +20,23 @@ struct SphereOnItself
 {
   ra::IndexedMesh Mesh;
   ra::VirtualGeometry Geometry;
-  SphereOnItself()
+  explicit SphereOnItself(int resolution = 16)
   {
-    EXPECT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 16), true, Mesh), "");
+    EXPECT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, resolution), true, Mesh), "");
     Geometry.Build(Mesh.Points, Mesh.Triangles);
   }
 };
+
+/// The live triangles of \a mesh make one closed, manifold sphere that does not cut itself.
+void ExpectClosedSphere(const ra::EditableMesh& mesh)
+{
+  const auto live = mesh.LiveTriangles();
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
+  const ra::Topology topology = ra::ClosedMeshTopology(mesh.X.size(), live);
+  EXPECT_EQ(topology.Components, 1);
+  EXPECT_EQ(topology.EulerCharacteristic, 2);
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+}
 }
 
 TEST(MeshTopology, SpheresAndTori)
@@ -60,23 +71,15 @@ TEST(EditableMesh, RegionFilledAnewStaysAClosedManifold)
   // Two rings around a triangle: a disk with inner vertices, which go.
   const std::vector<int> region = mesh.Grown(mesh.Grown({ 40 }));
   ASSERT_TRUE(mesh.RetriangulateRegion(region, std::cos(vtkMath::RadiansFromDegrees(60.0)), false));
-  const auto live = mesh.LiveTriangles();
-  EXPECT_LT(live.size(), before);
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
-  const ra::Topology topology = ra::ClosedMeshTopology(mesh.X.size(), live);
-  EXPECT_EQ(topology.Components, 1);
-  EXPECT_EQ(topology.EulerCharacteristic, 2);
-  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+  EXPECT_LT(mesh.LiveTriangles().size(), before);
+  ExpectClosedSphere(mesh);
 }
 
 TEST(EditableMesh, RegionsPastTheSizeAskedAreRefused)
 {
   // A polar cap of a fine sphere, some 700 triangles: past the default 200, within 2000.
-  ra::IndexedMesh fine;
-  ASSERT_EQ(ra::ImportTriangleMesh(ratest::Sphere(10.0, 48), true, fine), "");
-  ra::VirtualGeometry geometry;
-  geometry.Build(fine.Points, fine.Triangles);
-  ra::EditableMesh mesh(geometry, fine.Points, fine.Triangles);
+  SphereOnItself s(48);
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   std::vector<int> cap;
   for (size_t t = 0; t < mesh.T.size(); ++t)
   {
@@ -92,11 +95,8 @@ TEST(EditableMesh, RegionsPastTheSizeAskedAreRefused)
   EXPECT_FALSE(mesh.RetriangulateRegion(cap, cos60, false));
   EXPECT_EQ(mesh.LiveTriangles().size(), before);
   ASSERT_TRUE(mesh.RetriangulateRegion(cap, cos60, false, 2000));
-  const auto live = mesh.LiveTriangles();
-  EXPECT_LT(live.size(), before);
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
-  EXPECT_EQ(ra::ClosedMeshTopology(mesh.X.size(), live).EulerCharacteristic, 2);
-  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+  EXPECT_LT(mesh.LiveTriangles().size(), before);
+  ExpectClosedSphere(mesh);
 }
 
 TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
