@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <iterator>
+#include <unordered_map>
 
 namespace ra
 {
@@ -815,6 +816,129 @@ bool EditableMesh::ChainOutline(const std::vector<std::pair<int, int>>& edges,
   return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
+bool EditableMesh::ChainOutlines(const std::vector<std::pair<int, int>>& edges,
+  std::vector<std::vector<int>>& loops)
+{
+  loops.clear();
+  std::unordered_map<int, int> from; // a vertex -> its one edge out
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    if (!from.emplace(edges[e].first, static_cast<int>(e)).second)
+    {
+      return false;
+    }
+  }
+  std::vector<char> used(edges.size(), 0);
+  for (size_t start = 0; start < edges.size(); ++start)
+  {
+    if (used[start])
+    {
+      continue;
+    }
+    std::vector<int> loop;
+    int head = -1;
+    for (int e = static_cast<int>(start); !used[e];)
+    {
+      used[e] = 1;
+      loop.push_back(edges[e].first);
+      head = edges[e].second;
+      const auto next = from.find(head);
+      if (next == from.end())
+      {
+        return false;
+      }
+      e = next->second;
+    }
+    if (head != loop.front())
+    {
+      return false;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return true;
+}
+
+bool EditableMesh::StitchLoops(const std::vector<int>& a,
+  const std::vector<int>& b,
+  double cosMaxTurn,
+  const std::vector<int>& removed,
+  std::vector<std::array<int, 3>>& ids,
+  std::vector<std::array<Vec3, 3>>& corners) const
+{
+  ids.clear();
+  corners.clear();
+  const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
+  if (n < 3 || m < 3)
+  {
+    return false;
+  }
+  int start = 0;
+  for (int j = 1; j < m; ++j)
+  {
+    if (Norm2(X[b[j]] - X[a[0]]) < Norm2(X[b[start]] - X[a[0]]))
+    {
+      start = j;
+    }
+  }
+  auto A = [&](int i) { return a[i % n]; };
+  auto B = [&](int j) { return b[((start - j) % m + m) % m]; };
+  auto kept = [&](int t) { return std::find(removed.begin(), removed.end(), t) == removed.end(); };
+  auto connected = [&](int x, int y)
+  {
+    for (int t : Star[x])
+    {
+      const auto& f = T[t];
+      if ((f[0] == y || f[1] == y || f[2] == y) && kept(t))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // Round a tube thinner than the geometry's normals are averaged over, those normals say little:
+  // a band's triangles must face the way the triangles that stay do at their corners.
+  auto around = [&](int x)
+  {
+    Vec3 n;
+    for (int t : Star[x])
+    {
+      if (kept(t))
+      {
+        n += AreaVector(X[T[t][0]], X[T[t][1]], X[T[t][2]]);
+      }
+    }
+    return Norm(n) > 0 ? Normalized(n) : n;
+  };
+  auto faces = [&](int x, int y, int z)
+  {
+    const Vec3 n = AreaVector(X[x], X[y], X[z]);
+    const double nn = Norm(n);
+    const Vec3 side = around(x) + around(y) + around(z);
+    return nn > 1e-12 * (Norm2(X[y] - X[x]) + Norm2(X[z] - X[x])) && Norm(side) > 0 &&
+      Dot(n, Normalized(side)) >= cosMaxTurn * nn;
+  };
+  // The squared length of new edge uv of triangle xyz, or infinity where it may not be made.
+  auto cost = [&](int x, int y, int z, int u, int v)
+  { return connected(u, v) || !faces(x, y, z) ? HUGE_VAL : Norm2(X[u] - X[v]); };
+  int i = 0, j = 0;
+  while (i < n || j < m)
+  {
+    const double alongA = i < n ? cost(A(i), A(i + 1), B(j), A(i + 1), B(j)) : HUGE_VAL;
+    const double alongB = j < m ? cost(B(j + 1), B(j), A(i), A(i), B(j + 1)) : HUGE_VAL;
+    if (alongA == HUGE_VAL && alongB == HUGE_VAL)
+    {
+      return false;
+    }
+    const bool advanceA = alongA <= alongB;
+    const std::array<int, 3> f = advanceA ? std::array<int, 3>{ A(i), A(i + 1), B(j) }
+                                          : std::array<int, 3>{ B(j + 1), B(j), A(i) };
+    (advanceA ? i : j) += 1;
+    ids.push_back(f);
+    corners.push_back({ X[f[0]], X[f[1]], X[f[2]] });
+  }
+  return true;
+}
+
 void EditableMesh::ReplaceTriangles(const std::vector<int>& old,
   const std::vector<std::array<int, 3>>& ids)
 {
@@ -943,7 +1067,8 @@ bool EditableMesh::FillHole(const std::vector<int>& loop,
 bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   double cosMaxTurn,
   bool untangle,
-  size_t maxTriangles)
+  size_t maxTriangles,
+  bool annulus)
 {
   if (region.size() < 2 || region.size() > maxTriangles)
   {
@@ -983,12 +1108,26 @@ bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   std::vector<int> loop;
-  if (!ChainOutline(edges, loop))
+  std::vector<std::vector<int>> loops;
+  if (ChainOutline(edges, loop))
+  {
+    loops = { loop };
+  }
+  else if (!annulus || !ChainOutlines(edges, loops) || loops.size() != 2)
   {
     return false; // more than one loop, or one that passes a vertex twice
   }
+  else
+  {
+    loop = loops[0];
+    loop.insert(loop.end(), loops[1].begin(), loops[1].end());
+  }
   std::vector<int> sorted = loop;
   std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  {
+    return false; // the two outlines share a vertex
+  }
   // A disk: its inner vertices lie in the region only, and V - E + F = 1.
   std::vector<int> inner;
   std::set_difference(
@@ -1003,10 +1142,11 @@ bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
       }
     }
   }
+  // A disk, V - E + F = 1; a band, 0.
   const size_t innerEdges = (3 * region.size() - edges.size()) / 2;
   if (static_cast<long>(vertices.size()) - static_cast<long>(innerEdges + edges.size()) +
       static_cast<long>(region.size()) !=
-    1)
+    2 - static_cast<long>(loops.size()))
   {
     return false;
   }
@@ -1024,7 +1164,8 @@ bool EditableMesh::RetriangulateRegion(const std::vector<int>& region,
   normal = Normalized(normal);
   std::vector<std::array<int, 3>> ids;
   std::vector<std::array<Vec3, 3>> corners;
-  if (!FillHole(loop, centre, normal, cosMaxTurn, region, ids, corners))
+  if (loops.size() == 2 ? !StitchLoops(loops[0], loops[1], cosMaxTurn, region, ids, corners)
+                        : !FillHole(loop, centre, normal, cosMaxTurn, region, ids, corners))
   {
     return false;
   }

@@ -102,11 +102,13 @@ public:
   /// plane, an existing edge, a turned triangle, intersections; with \a untangle, fewer than
   /// the region has). Folds where fronts closed over each other, wider than one vertex's star,
   /// are undone this way; the fill's long edges are left to the refinement. Regions of more than
-  /// \a maxTriangles are refused.
+  /// \a maxTriangles are refused. With \a annulus, a region with two outlines and V - E + F = 0
+  /// (a band round a tube) is filled too, by stitching its outlines (StitchLoops).
   bool RetriangulateRegion(const std::vector<int>& region,
     double cosMaxTurn,
     bool untangle,
-    size_t maxTriangles = 200);
+    size_t maxTriangles = 200,
+    bool annulus = false);
   /// The live triangle nearest to \a x within \a radius (or -1), and its closest point.
   int Nearest(const Vec3& x, double radius, Vec3& closest);
   /// Is a live triangle nearer than \a radius to \a x? Safe on several threads at once (it
@@ -220,6 +222,22 @@ private:
     const std::vector<int>& removed,
     std::vector<std::array<int, 3>>& ids,
     std::vector<std::array<Vec3, 3>>& corners) const;
+
+  /// Triangles between two outlines \a a and \a b of a band (each in the orientation of the
+  /// triangles it bounded), \a a walked forward and \a b backward from its vertex nearest a's
+  /// first, each step taking the triangle with the shorter new edge of the two that advance one
+  /// outline: facing the way the triangles outside \a removed do at its corners, adding no edge
+  /// one of them has. False when a step has neither.
+  bool StitchLoops(const std::vector<int>& a,
+    const std::vector<int>& b,
+    double cosMaxTurn,
+    const std::vector<int>& removed,
+    std::vector<std::array<int, 3>>& ids,
+    std::vector<std::array<Vec3, 3>>& corners) const;
+  /// Chains directed edges head to tail into loops: false unless each vertex starts at most one
+  /// edge and every edge is used (ChainOutline's rule for each loop).
+  static bool ChainOutlines(const std::vector<std::pair<int, int>>& edges,
+    std::vector<std::vector<int>>& loops);
 
   /// The normal of the input triangle under \a x (located from vertex \a near's hint).
   Vec3 InputNormalUnder(const Vec3& x, int near) const;

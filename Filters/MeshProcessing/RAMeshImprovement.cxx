@@ -384,10 +384,11 @@ public:
   /// 2.4 mm mesh, a third of them facing against the surface), and no edit of one or two
   /// triangles gets out of it. Each cluster of triangles outside the bounds (joined at corners),
   /// grown by one to \a rings rings of neighbours until it fills, is filled anew flat across the
-  /// surface (EditableMesh::RetriangulateRegion). The vertices left round the fills, and their
+  /// surface (EditableMesh::RetriangulateRegion), or with \a bands, where it is a band round a
+  /// tube, by stitching its two outlines. The vertices left round the fills, and their
   /// neighbours, become the Active ones for the refinement that brings the fill's long edges to
   /// size. Returns how many clusters were filled.
-  int RefillBadClusters(int rings)
+  int RefillBadClusters(int rings, bool bands)
   {
     Track();
     std::vector<int> bad;
@@ -443,7 +444,7 @@ public:
         {
           corners.insert(corners.end(), M.T[t].begin(), M.T[t].end());
         }
-        if (!M.RetriangulateRegion(region, std::cos(60.0 / Degrees), false, 2000))
+        if (!M.RetriangulateRegion(region, std::cos(60.0 / Degrees), false, 2000, bands))
         {
           continue;
         }
@@ -1749,15 +1750,15 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   // repairs, 230 and 116 after two rounds, 44 after the search; 5 at the end, against 116
   // without the fills. (The same rounds after the search filled nothing there.)
   bool refilled = false;
-  if (options.RefillCrumples)
+  auto refillRounds = [&](bool bands)
   {
     for (int round = 0; round < 4 && best.BadTriangles > 0; ++round)
     {
       const ImprovementResult before = best;
       EditableMesh saved(mesh);
-      if (improver.RefillBadClusters(6) == 0)
+      if (improver.RefillBadClusters(6, bands) == 0)
       {
-        break;
+        return;
       }
       for (int i = 0; i < 3; ++i)
       {
@@ -1773,10 +1774,14 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         mesh.CopyStateFrom(saved);
         best = before;
         kept.CopyStateFrom(mesh);
-        break;
+        return;
       }
       refilled = true;
     }
+  };
+  if (options.RefillCrumples)
+  {
+    refillRounds(false);
   }
   // Once more with the repairs' widest turn limits: creases held some vertices back before.
   improver.Relax = 45;
@@ -1905,6 +1910,16 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
     }
     improver.SearchOffSurface = false;
     offSurface = fewer(kept, start);
+  }
+  // The fills once more at the end, bands too. A band round a tube thinner than an edge (frog
+  // organ 13's last bad triangles sat round one under 1.5 mm across) filled earlier sent the
+  // search and the off-surface repairs elsewhere: its largest part ended with 19 bad triangles
+  // then, against 5 without bands; here, with nothing after them, 3.
+  if (options.RefillCrumples && measure().BadTriangles > 0)
+  {
+    best = measure();
+    kept.CopyStateFrom(mesh);
+    refillRounds(true);
   }
   ImprovementResult result = measure();
   result.OffInput = improver.OffInput();

@@ -31,9 +31,10 @@ struct ImprovementOptions
   /// Where triangles outside the bounds are left at the end, their corners may leave the virtual
   /// geometry by up to this fraction of their edges' mean length (0: never).
   double OffSurfaceReach = 0.5;
-  /// Where clusters of triangles outside the bounds are left after the repairs, and again after
-  /// the search, they and a few rings around them are filled anew and refined (crumples where
-  /// fronts closed over a fold of their own); kept when the mesh comes out better.
+  /// Where clusters of triangles outside the bounds are left after the repairs, they and a few
+  /// rings around them are filled anew and refined (crumples where fronts closed over a fold of
+  /// their own); kept when the mesh comes out better. Once more at the end, where bands round
+  /// tubes thinner than an edge are stitched anew too.
   bool RefillCrumples = true;
 };
 

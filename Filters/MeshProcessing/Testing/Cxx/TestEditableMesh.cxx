@@ -133,6 +133,32 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
 
+TEST(EditableMesh, BandIsStitchedWhenAsked)
+{
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  // Three rings of triangles round the equator: a band with two rows of inner vertices.
+  std::vector<int> band;
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    double z = 0;
+    for (int v : mesh.T[t])
+    {
+      z += mesh.X[v].Z / 3.0;
+    }
+    if (std::abs(z) < 2.5)
+    {
+      band.push_back(static_cast<int>(t));
+    }
+  }
+  const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
+  const size_t before = mesh.LiveTriangles().size();
+  EXPECT_FALSE(mesh.RetriangulateRegion(band, cos60, false));
+  ASSERT_TRUE(mesh.RetriangulateRegion(band, cos60, false, 200, true));
+  EXPECT_LT(mesh.LiveTriangles().size(), before);
+  ExpectClosedSphere(mesh);
+}
+
 TEST(EditableMesh, TriangleWithinTriesTheRememberedOneFirstAndIsRightWithout)
 {
   SphereOnItself s;
