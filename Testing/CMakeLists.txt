@@ -271,8 +271,8 @@ if (RAPIDANATOMY_HAVE_DATA)
   # the reconstruction's topology and volume (within 1%: 5.9% short before MatchVolume), only less
   # well shaped. Its parts whose fronts fail are remeshed at half the edge length too: angles
   # outside [30, 120] degrees 1,351 -> 564 (the histogram's 10-degree bins); the off-surface
-  # repairs then took them to 244 (286 -> 116 triangles outside the bounds), and the crumples'
-  # fills to 8 (5 triangles).
+  # repairs then took them to 244 (286 -> 116 triangles outside the bounds), the crumples'
+  # fills to 8 (5 triangles), and the bands' fills at the end to 3 (3 triangles).
   foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13")
     list(POP_FRONT case name)
     ra_cli_test(Build${name}IsValid
