@@ -816,6 +816,20 @@ bool EditableMesh::ChainOutline(const std::vector<std::pair<int, int>>& edges,
   return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
+bool EditableMesh::HasKeptEdge(int a, int b, const std::vector<int>& removed) const
+{
+  for (int t : Star[a])
+  {
+    const auto& f = T[t];
+    if ((f[0] == b || f[1] == b || f[2] == b) &&
+      std::find(removed.begin(), removed.end(), t) == removed.end())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool EditableMesh::ChainOutlines(const std::vector<std::pair<int, int>>& edges,
   std::vector<std::vector<int>>& loops)
 {
@@ -883,18 +897,7 @@ bool EditableMesh::StitchLoops(const std::vector<int>& a,
   auto A = [&](int i) { return a[i % n]; };
   auto B = [&](int j) { return b[((start - j) % m + m) % m]; };
   auto kept = [&](int t) { return std::find(removed.begin(), removed.end(), t) == removed.end(); };
-  auto connected = [&](int x, int y)
-  {
-    for (int t : Star[x])
-    {
-      const auto& f = T[t];
-      if ((f[0] == y || f[1] == y || f[2] == y) && kept(t))
-      {
-        return true;
-      }
-    }
-    return false;
-  };
+  auto connected = [&](int x, int y) { return HasKeptEdge(x, y, removed); };
   // Round a tube thinner than the geometry's normals are averaged over, those normals say little:
   // a band's triangles must face the way the triangles that stay do at their corners.
   auto around = [&](int x)
@@ -992,19 +995,7 @@ bool EditableMesh::FillHole(const std::vector<int>& loop,
     return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
   };
   auto kept = [&](int t) { return std::find(removed.begin(), removed.end(), t) == removed.end(); };
-  // Is ab an edge of a triangle that stays?
-  auto connected = [&](int a, int b)
-  {
-    for (int t : Star[a])
-    {
-      const auto& f = T[t];
-      if ((f[0] == b || f[1] == b || f[2] == b) && kept(t))
-      {
-        return true;
-      }
-    }
-    return false;
-  };
+  auto connected = [&](int a, int b) { return HasKeptEdge(a, b, removed); };
   std::vector<int> polygon = loop;
   while (polygon.size() > 3)
   {

@@ -234,6 +234,8 @@ private:
     const std::vector<int>& removed,
     std::vector<std::array<int, 3>>& ids,
     std::vector<std::array<Vec3, 3>>& corners) const;
+  /// Is ab an edge of a triangle not in \a removed (one that stays)?
+  bool HasKeptEdge(int a, int b, const std::vector<int>& removed) const;
   /// Chains directed edges head to tail into loops: false unless each vertex starts at most one
   /// edge and every edge is used (ChainOutline's rule for each loop).
   static bool ChainOutlines(const std::vector<std::pair<int, int>>& edges,

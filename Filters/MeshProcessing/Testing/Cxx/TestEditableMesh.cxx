@@ -27,6 +27,25 @@ struct SphereOnItself
   }
 };
 
+/// The triangles of \a mesh whose centroids lie within \a halfWidth of the plane z = 0.
+std::vector<int> Equator(const ra::EditableMesh& mesh, double halfWidth)
+{
+  std::vector<int> band;
+  for (size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    double z = 0;
+    for (int v : mesh.T[t])
+    {
+      z += mesh.X[v].Z / 3.0;
+    }
+    if (std::abs(z) < halfWidth)
+    {
+      band.push_back(static_cast<int>(t));
+    }
+  }
+  return band;
+}
+
 /// The live triangles of \a mesh make one closed, manifold sphere that does not cut itself.
 void ExpectClosedSphere(const ra::EditableMesh& mesh)
 {
@@ -104,19 +123,7 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   // A band around the sphere (an annulus: two outlines) and two separate triangles.
-  std::vector<int> band;
-  for (size_t t = 0; t < mesh.T.size(); ++t)
-  {
-    double z = 0;
-    for (int v : mesh.T[t])
-    {
-      z += mesh.X[v].Z / 3.0;
-    }
-    if (std::abs(z) < 1.5)
-    {
-      band.push_back(static_cast<int>(t));
-    }
-  }
+  const std::vector<int> band = Equator(mesh, 1.5);
   ASSERT_GT(band.size(), 10u);
   const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
   EXPECT_FALSE(mesh.RetriangulateRegion(band, cos60, false));
@@ -138,19 +145,7 @@ TEST(EditableMesh, BandIsStitchedWhenAsked)
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   // Three rings of triangles round the equator: a band with two rows of inner vertices.
-  std::vector<int> band;
-  for (size_t t = 0; t < mesh.T.size(); ++t)
-  {
-    double z = 0;
-    for (int v : mesh.T[t])
-    {
-      z += mesh.X[v].Z / 3.0;
-    }
-    if (std::abs(z) < 2.5)
-    {
-      band.push_back(static_cast<int>(t));
-    }
-  }
+  const std::vector<int> band = Equator(mesh, 2.5);
   const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
   const size_t before = mesh.LiveTriangles().size();
   EXPECT_FALSE(mesh.RetriangulateRegion(band, cos60, false));
