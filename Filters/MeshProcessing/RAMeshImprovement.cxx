@@ -468,7 +468,6 @@ public:
     {
       Active.clear();
     }
-    Refilled = Refilled || fills > 0;
     return fills;
   }
 
