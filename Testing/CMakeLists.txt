@@ -266,19 +266,6 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(BuildStomachGraded
     --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['watertight'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus']"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Stomach_duo_planCT --grade-by-curvature --output "${work}/build-stomach-graded")
-  # Where the advancing front ends with folds it cannot mend or closes across a tunnel (a frog
-  # organ of genus 181 in 189 parts), the model is still closed, free of self-intersections and of
-  # the reconstruction's topology and volume (within 1%: 5.9% short before MatchVolume), only less
-  # well shaped. Its parts whose fronts fail are remeshed at half the edge length too: angles
-  # outside [30, 120] degrees 1,351 -> 564 (the histogram's 10-degree bins); the off-surface
-  # repairs then took them to 244 (286 -> 116 triangles outside the bounds), the crumples'
-  # fills to 8 (5 triangles), and the bands' fills at the end to 3 (3 triangles).
-  foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13")
-    list(POP_FRONT case name)
-    ra_cli_test(Build${name}IsValid
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and sum(d['stages'][3]['angle_histogram_10deg'][:3]) + sum(d['stages'][3]['angle_histogram_10deg'][12:]) < 40"
-      -- ${ra} build ${case} --output "${work}/build-${name}")
-  endforeach ()
   # Where the mesh kept bad triangles at the asked edge length and is clean at another (the
   # pancreas case's left lung, genus 2; frog organs 2 and 11, whose fronts meet in folds at one
   # length and not at the next), where fronts close across tunnels on some parts (the breast
@@ -287,9 +274,15 @@ if (RAPIDANATOMY_HAVE_DATA)
   # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
   # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
   # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts; frog
-  # organ 15, genus 86 in 38 parts): within the angle bounds, topology and volume (1%) kept.
+  # organ 15, genus 86 in 38 parts), or where the fronts end with folds they cannot mend and close
+  # across tunnels, and the local operations that take over leave crumples (frog organ 13, genus
+  # 181 in 189 parts: 5.9% of its volume short before MatchVolume; angles outside the bounds
+  # 1,351 -> 564 with its failed parts remeshed at half the edge, 244 after the off-surface
+  # repairs, 8 after the crumples' fills, 3 after the bands' at the end, none since the off-surface
+  # repairs after those): within the angle bounds, topology and volume (1%) kept.
   set(ra_built_models "")
-  foreach (case IN ITEMS "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
+  foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
+      "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
       "FrogOrgan12;--labels;${data}/frog-tissue/frogtissue.mhd;--label;12"
       "FrogOrgan15;--labels;${data}/frog-tissue/frogtissue.mhd;--label;15"
       "FrogOrgan3;--labels;${data}/frog-tissue/frogtissue.mhd;--label;3"
@@ -335,15 +328,11 @@ if (RAPIDANATOMY_HAVE_DATA)
     endforeach ()
     # Every other built model too (issue 4: tetgen accepts every final mesh). Frog organ 13's
     # takes tetgen about three minutes, frog organ 15's one and a half.
-    foreach (name IN LISTS ra_built_models ITEMS FrogOrgan13)
-      set(build_test CLI.Build${name})
-      if (name STREQUAL "FrogOrgan13")
-        set(build_test CLI.Build${name}IsValid)
-      endif ()
+    foreach (name IN LISTS ra_built_models)
       add_test(NAME CLI.TetgenAccepts${name}
         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-${name}/model.vtp"
           "${work}/tetgen-${name}")
-      set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS ${build_test} LABELS cli)
+      set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
     endforeach ()
     add_test(NAME CLI.TetgenAcceptsFrogOrgan1
       COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-frog1/model.vtp"

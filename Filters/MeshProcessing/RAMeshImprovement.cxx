@@ -1861,8 +1861,12 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
   // (189 parts, genus 181) kept 286 triangles outside the bounds before these repairs, 116 after
   // (both before the crumples' fills above).
   bool offSurface = false;
-  if (options.OffSurfaceReach > 0 && measure().BadTriangles > 0)
+  auto repairOffSurface = [&]()
   {
+    if (options.OffSurfaceReach <= 0 || measure().BadTriangles == 0)
+    {
+      return;
+    }
     EditableMesh saved(mesh);
     ImprovementResult kept = measure();
     const ImprovementResult start = kept;
@@ -1908,17 +1912,21 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       keepIfFewer();
     }
     improver.SearchOffSurface = false;
-    offSurface = fewer(kept, start);
-  }
-  // The fills once more at the end, bands too. A band round a tube thinner than an edge (frog
-  // organ 13's last bad triangles sat round one under 1.5 mm across) filled earlier sent the
-  // search and the off-surface repairs elsewhere: its largest part ended with 19 bad triangles
-  // then, against 5 without bands; here, with nothing after them, 3.
+    offSurface = offSurface || fewer(kept, start);
+  };
+  repairOffSurface();
+  // The fills once more at the end, bands too, and the off-surface repairs after them (each
+  // kept only when it does better). A band round a tube thinner than an edge (frog organ 13's
+  // last bad triangles sat round one under 1.5 mm across) filled earlier sent the search and the
+  // off-surface repairs elsewhere: its largest part ended with 19 bad triangles then, against 5
+  // without bands. Filled here it kept 3, all round the tube, and the off-surface repairs after
+  // the fill mended them.
   if (options.RefillCrumples && measure().BadTriangles > 0)
   {
     best = measure();
     kept.CopyStateFrom(mesh);
     refillRounds(true);
+    repairOffSurface();
   }
   ImprovementResult result = measure();
   result.OffInput = improver.OffInput();
