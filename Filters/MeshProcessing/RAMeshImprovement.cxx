@@ -1868,8 +1868,8 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       return;
     }
     EditableMesh saved(mesh);
-    ImprovementResult kept = measure();
-    const ImprovementResult start = kept;
+    ImprovementResult fewest = measure();
+    const ImprovementResult start = fewest;
     // Fewer intersecting, then bad triangles, then degenerate ones, and no more degenerate than
     // at the start: a pass that mends hundreds of bad triangles and leaves one degenerate (bad
     // too) is a step on, but a triangle of no area could make a tetrahedral mesher give up.
@@ -1879,14 +1879,14 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
         std::tie(a.Intersections, a.BadTriangles, a.Degenerate) <
         std::tie(b.Intersections, b.BadTriangles, b.Degenerate);
     };
-    // The mesh is kept when it has fewer than the kept one, else it goes back to that.
+    // The mesh is kept when it has fewer than the fewest so far, else it goes back to that mesh.
     auto keepIfFewer = [&]()
     {
       const ImprovementResult now = measure();
-      const bool gained = fewer(now, kept);
+      const bool gained = fewer(now, fewest);
       if (gained)
       {
-        kept = now;
+        fewest = now;
         saved.CopyStateFrom(mesh);
       }
       else
@@ -1895,7 +1895,7 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       }
       return gained;
     };
-    for (unsigned pass = 0, stale = 0; pass < 16 && stale < 3 && kept.BadTriangles > 0; ++pass)
+    for (unsigned pass = 0, stale = 0; pass < 16 && stale < 3 && fewest.BadTriangles > 0; ++pass)
     {
       improver.RepairOffSurface(20, pass);
       for (int round = 0; round < 4; ++round)
@@ -1906,13 +1906,13 @@ ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& opti
       stale = keepIfFewer() ? 0 : stale + 1;
     }
     improver.SearchOffSurface = true;
-    for (unsigned seed = 11; seed <= 13 && kept.BadTriangles > 0; ++seed)
+    for (unsigned seed = 11; seed <= 13 && fewest.BadTriangles > 0; ++seed)
     {
-      improver.Search(std::min(std::max(2000 * kept.BadTriangles, 10000), 40000), seed);
+      improver.Search(std::min(std::max(2000 * fewest.BadTriangles, 10000), 40000), seed);
       keepIfFewer();
     }
     improver.SearchOffSurface = false;
-    offSurface = offSurface || fewer(kept, start);
+    offSurface = offSurface || fewer(fewest, start);
   };
   repairOffSurface();
   // The fills once more at the end, bands too, and the off-surface repairs after them (each
