@@ -363,6 +363,29 @@ if (RAPIDANATOMY_HAVE_PYTHON)
       COMMAND "${ra_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_pipeline.py")
     set_tests_properties(Python.Pipeline PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION};RA_TEST_DATA_DIR=${RAPIDANATOMY_DATA_DIR}")
+    # Slice spacings the data folder does not have: the frog's label map with every second and
+    # every third slice (3 and 4.5 mm), its hardest organ built from each. At 3 mm a crumple on a
+    # wafer 0.4 mm thick kept 19 triangles outside the bounds until pinched regions were filled
+    # (EditableMesh::Unpinched); at 4.5 mm the model was 1.1% short of the volume until parts
+    # offset into each other went back only round where they meet (UndoOffsetsThatMeet).
+    if (RAPIDANATOMY_HAVE_DATA)
+      add_test(NAME CLI.MakeThickerSlices
+        COMMAND sh -c "mkdir -p '${work}' && '${ra_python}' '${CMAKE_CURRENT_SOURCE_DIR}/subsample-slices.py' '${data}/frog-tissue/frogtissue.mhd' '${work}/frog-3mm.mha' 2 && '${ra_python}' '${CMAKE_CURRENT_SOURCE_DIR}/subsample-slices.py' '${data}/frog-tissue/frogtissue.mhd' '${work}/frog-4.5mm.mha' 3")
+      set_tests_properties(CLI.MakeThickerSlices PROPERTIES FIXTURES_SETUP thicker_slices LABELS cli)
+      foreach (slices IN ITEMS 3mm 4.5mm)
+        string(REPLACE "." "_" name "FrogOrgan13At${slices}Slices")
+        ra_cli_test(Build${name}
+          --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
+          -- ${ra} build --labels "${work}/frog-${slices}.mha" --label 13 --output "${work}/build-${name}")
+        set_tests_properties(CLI.Build${name} PROPERTIES FIXTURES_REQUIRED thicker_slices)
+        if (TETGEN)
+          add_test(NAME CLI.TetgenAccepts${name}
+            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tetgen-check.sh" "${work}/build-${name}/model.vtp"
+              "${work}/tetgen-${name}")
+          set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
+        endif ()
+      endforeach ()
+    endif ()
   else ()
     message(STATUS "RapidAnatomy: no Python with VTK (python3-vtk9); Python tests not registered")
   endif ()

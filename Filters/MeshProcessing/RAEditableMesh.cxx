@@ -6,6 +6,7 @@
 #include <atomic>
 #include <iterator>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace ra
 {
@@ -783,6 +784,48 @@ std::vector<int> EditableMesh::Grown(const std::vector<int>& region) const
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<int> EditableMesh::Unpinched(const std::vector<int>& region, size_t maxTriangles) const
+{
+  std::vector<int> out = region;
+  std::unordered_set<int> inside(out.begin(), out.end());
+  // Each pass takes in the stars of the pinches it finds, which can make new ones one ring out;
+  // a region that outgrows the cap is left for the caller to refuse.
+  for (int pass = 0; pass < 8 && out.size() <= maxTriangles; ++pass)
+  {
+    std::unordered_map<int, int> leaving; // outline vertex -> outline edges leaving it
+    std::vector<int> pinches;
+    for (int t : out)
+    {
+      const auto& f = T[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        int t1, c, t2, d;
+        if (EdgeTriangles(f[k], f[(k + 1) % 3], t1, c, t2, d) && !inside.count(t2) &&
+          ++leaving[f[k]] == 2)
+        {
+          pinches.push_back(f[k]);
+        }
+      }
+    }
+    if (pinches.empty())
+    {
+      break;
+    }
+    for (int v : pinches)
+    {
+      for (int t : Star[v])
+      {
+        if (inside.insert(t).second)
+        {
+          out.push_back(t);
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -154,6 +154,11 @@ public:
 
   /// \a region and the live triangles that share a vertex with it (one ring more), sorted.
   std::vector<int> Grown(const std::vector<int>& region) const;
+  /// \a region with the star of each vertex its outline passes twice taken in, until the outline
+  /// passes none twice or the region has more than \a maxTriangles; sorted. Round a crumple on a
+  /// wafer thinner than an edge, a region grown ring by ring wraps round the wafer's rim and
+  /// touches itself there, and its outline is no simple loop to fill.
+  std::vector<int> Unpinched(const std::vector<int>& region, size_t maxTriangles) const;
   /// Distinct neighbours of v, in no particular order.
   void Neighbours(int v, std::vector<int>& out) const;
   /// Live triangles, compacted.

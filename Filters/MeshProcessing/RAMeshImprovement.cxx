@@ -390,6 +390,7 @@ public:
   /// size. Returns how many clusters were filled.
   int RefillBadClusters(int rings, bool bands)
   {
+    constexpr size_t MaxFill = 2000; // triangles in a region filled anew
     Track();
     std::vector<int> bad;
     std::copy_if(Listed.begin(),
@@ -440,11 +441,28 @@ public:
         }
         region = M.Grown(region);
         std::vector<int> corners;
-        for (int t : region)
+        // The corners of the region filled, whose neighbourhoods the refinement brings to size.
+        auto fill = [&](const std::vector<int>& what)
         {
-          corners.insert(corners.end(), M.T[t].begin(), M.T[t].end());
+          corners.clear();
+          for (int t : what)
+          {
+            corners.insert(corners.end(), M.T[t].begin(), M.T[t].end());
+          }
+          return M.RetriangulateRegion(what, std::cos(60.0 / Degrees), false, MaxFill, bands);
+        };
+        // A region that touches itself is no disk to fill; with its pinches taken in it may be
+        // one (frog organ 13 at 3 mm slices kept 19 triangles in a crumple on a wafer 0.4 mm
+        // thick, whose grown regions' outlines all passed a vertex twice; none with this). Only
+        // where the region as grown is refused: taken in everywhere, the pinches changed which
+        // fills the 1.5 mm frog organ 13 got, and its model kept 11 bad triangles, against none.
+        bool filled = fill(region);
+        if (!filled)
+        {
+          const std::vector<int> unpinched = M.Unpinched(region, MaxFill);
+          filled = unpinched.size() > region.size() && fill(unpinched);
         }
-        if (!M.RetriangulateRegion(region, std::cos(60.0 / Degrees), false, 2000, bands))
+        if (!filled)
         {
           continue;
         }

@@ -149,20 +149,16 @@ std::vector<char> PartsThatCross(const std::vector<PartRemesh>& parts,
   return cross;
 }
 
-/// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): a part
-/// offset into another part, or within a twentieth of an edge of one (frog organ 13's model made
-/// tetgen abort so), takes back its points from before the offset, in \a parts and in the
-/// combination. \a crossings is the combination's count of intersecting pairs, kept current.
-void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
-  std::vector<ra::Vec3>& partPoints,
-  std::vector<std::array<int, 3>>& partTriangles,
+/// Where, in each part offset by MatchVolume, the combination of \a parts (\a partPoints,
+/// \a partTriangles) meets another part: its offset corners closer than a twentieth of an edge
+/// to another part's triangle, and its triangles that cross another part's (the combination has
+/// \a crossings intersecting pairs). Empty for a part that meets none.
+std::vector<std::vector<ra::Vec3>> OffsetsThatMeet(const std::vector<PartRemesh>& parts,
+  const std::vector<ra::Vec3>& partPoints,
+  const std::vector<std::array<int, 3>>& partTriangles,
   double h,
-  size_t& crossings)
+  size_t crossings)
 {
-  if (std::none_of(parts.begin(), parts.end(), [](const PartRemesh& r) { return r.Offset; }))
-  {
-    return;
-  }
   std::vector<size_t> firstTriangle, firstPoint;
   size_t triangleCount = 0, pointCount = 0;
   for (const PartRemesh& r : parts)
@@ -177,66 +173,75 @@ void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
     return static_cast<size_t>(
       std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1);
   };
-  std::vector<char> meets = crossings > 0 ? PartsThatCross(parts, partPoints, partTriangles, h)
-                                          : std::vector<char>(parts.size(), 0);
+  std::vector<std::vector<ra::Vec3>> spots(parts.size());
+  auto centroid = [&](int t)
   {
-    const double clearance = 0.05 * h;
-    ra::TriangleGrid grid;
-    grid.Reset(h, partTriangles.size());
-    for (size_t t = 0; t < partTriangles.size(); ++t)
+    const auto& f = partTriangles[t];
+    return (partPoints[f[0]] + partPoints[f[1]] + partPoints[f[2]]) / 3.0;
+  };
+  if (crossings > 0)
+  {
+    for (const auto& pair : ra::IntersectingPairs(partPoints, partTriangles, h, nullptr))
     {
-      const auto& f = partTriangles[t];
-      grid.Insert(static_cast<int>(t),
-        ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
-    }
-    // The points of collapsed vertices are still listed, where they were: only corners count.
-    std::vector<char> corner(partPoints.size(), 0);
-    for (const auto& f : partTriangles)
-    {
-      corner[f[0]] = corner[f[1]] = corner[f[2]] = 1;
-    }
-    for (size_t v = 0; v < partPoints.size(); ++v)
-    {
-      const size_t a = partOf(firstPoint, v);
-      if (!corner[v] || !parts[a].Offset)
+      const size_t a = partOf(firstTriangle, pair.first), b = partOf(firstTriangle, pair.second);
+      if (a != b)
       {
-        continue; // not offset: as near as the remeshing left it
-      }
-      const ra::Vec3& x = partPoints[v];
-      ra::Box box;
-      box.Add(x - ra::Vec3{ clearance, clearance, clearance });
-      box.Add(x + ra::Vec3{ clearance, clearance, clearance });
-      grid.ForEachListed(box,
-        [&](int t)
+        for (const auto& [part, t] :
+          { std::make_pair(a, pair.first), std::make_pair(b, pair.second) })
         {
-          const size_t b = partOf(firstTriangle, static_cast<size_t>(t));
-          const auto& f = partTriangles[t];
-          double u, w, z;
-          if (b != a &&
+          if (parts[part].Offset)
+          {
+            spots[part].push_back(centroid(t));
+          }
+        }
+      }
+    }
+  }
+  const double clearance = 0.05 * h;
+  ra::TriangleGrid grid;
+  grid.Reset(h, partTriangles.size());
+  for (size_t t = 0; t < partTriangles.size(); ++t)
+  {
+    const auto& f = partTriangles[t];
+    grid.Insert(static_cast<int>(t),
+      ra::TriangleBox({ partPoints[f[0]], partPoints[f[1]], partPoints[f[2]] }));
+  }
+  // The points of collapsed vertices are still listed, where they were: only corners count.
+  std::vector<char> corner(partPoints.size(), 0);
+  for (const auto& f : partTriangles)
+  {
+    corner[f[0]] = corner[f[1]] = corner[f[2]] = 1;
+  }
+  for (size_t v = 0; v < partPoints.size(); ++v)
+  {
+    const size_t a = partOf(firstPoint, v);
+    if (!corner[v] || !parts[a].Offset)
+    {
+      continue; // not offset: as near as the remeshing left it
+    }
+    const ra::Vec3& x = partPoints[v];
+    ra::Box box;
+    box.Add(x - ra::Vec3{ clearance, clearance, clearance });
+    box.Add(x + ra::Vec3{ clearance, clearance, clearance });
+    bool meets = false;
+    grid.ForEachListed(box,
+      [&](int t)
+      {
+        const size_t b = partOf(firstTriangle, static_cast<size_t>(t));
+        const auto& f = partTriangles[t];
+        double u, w, z;
+        meets = meets ||
+          (b != a &&
             ra::ClosestPointOnTriangle(
               x, partPoints[f[0]], partPoints[f[1]], partPoints[f[2]], u, w, z) <
-              clearance * clearance)
-          {
-            meets[a] = 1;
-          }
-        });
-    }
-  }
-  if (std::find(meets.begin(), meets.end(), 1) != meets.end())
-  {
-    partPoints.clear();
-    partTriangles.clear();
-    for (size_t i = 0; i < parts.size(); ++i)
+              clearance * clearance);
+      });
+    if (meets)
     {
-      if (meets[i])
-      {
-        parts[i].Points = parts[i].OnSurface;
-        parts[i].Offset = false;
-      }
-      AppendMesh(parts[i].Points, parts[i].Triangles, partPoints, partTriangles);
+      spots[a].push_back(x);
     }
-    crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
   }
+  return spots;
 }
 
 /// The centroids of the triangles of \a r outside [minimum, maximum] degrees.
@@ -256,6 +261,80 @@ std::vector<ra::Vec3> BadSpots(const PartRemesh& r, double minimum, double maxim
     }
   }
   return spots;
+}
+
+/// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): where a
+/// part was offset into another part, or within a twentieth of an edge of one (frog organ 13's
+/// model made tetgen abort so), it takes back its points from before the offset around those
+/// spots, within one, two, then four edges, and all of them if it still meets one then or if
+/// going back round the spots left triangles outside [\a minimum, \a maximum] degrees. (Going
+/// back whole parts lost frog organ 13 at 4.5 mm slices 4.5% of its second largest part's volume,
+/// and the model 1.1%.) In \a parts and in the combination; \a crossings is the combination's
+/// count of intersecting pairs, kept current.
+void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
+  std::vector<ra::Vec3>& partPoints,
+  std::vector<std::array<int, 3>>& partTriangles,
+  double h,
+  double minimum,
+  double maximum,
+  size_t& crossings)
+{
+  if (std::none_of(parts.begin(), parts.end(), [](const PartRemesh& r) { return r.Offset; }))
+  {
+    return;
+  }
+  auto combine = [&]()
+  {
+    partPoints.clear();
+    partTriangles.clear();
+    for (const PartRemesh& r : parts)
+    {
+      AppendMesh(r.Points, r.Triangles, partPoints, partTriangles);
+    }
+    crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
+  };
+  for (int round = 0; round <= 3; ++round)
+  {
+    const auto spots = OffsetsThatMeet(parts, partPoints, partTriangles, h, crossings);
+    if (std::all_of(spots.begin(), spots.end(), [](const auto& s) { return s.empty(); }))
+    {
+      return;
+    }
+    const double radius = (1 << round) * h;
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      if (spots[i].empty())
+      {
+        continue;
+      }
+      PartRemesh& r = parts[i];
+      if (round == 3)
+      {
+        r.Points = r.OnSurface;
+        r.Offset = false;
+        continue;
+      }
+      const size_t badBefore = BadSpots(r, minimum, maximum).size();
+      const std::vector<ra::Vec3> offset = r.Points;
+      for (size_t v = 0; v < r.Points.size(); ++v)
+      {
+        for (const ra::Vec3& x : spots[i])
+        {
+          if (ra::Norm(r.Points[v] - x) < radius)
+          {
+            r.Points[v] = r.OnSurface[v];
+            break;
+          }
+        }
+      }
+      if (BadSpots(r, minimum, maximum).size() > badBefore)
+      {
+        r.Points = r.OnSurface;
+        r.Offset = false;
+      }
+    }
+    combine();
+  }
 }
 
 /// Fronts that completed, with every triangle within the bounds and none cutting another.
@@ -816,10 +895,22 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
     };
     combine();
     // Parts closer than an edge length to each other could have been remeshed into each other,
-    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles).
+    // or offset into each other by MatchVolume (frog organ 13: four pairs of triangles): the
+    // combination's crossings, counted once the offsets that meet are undone.
     const bool none = remeshed.empty() || remeshed[0].Triangles.empty();
-    size_t crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
-    UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
+    size_t crossings = 0;
+    auto countCrossings = [&]()
+    {
+      crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
+      UndoOffsetsThatMeet(byPart,
+        partPoints,
+        partTriangles,
+        h,
+        settings.MinimumAngle,
+        settings.MaximumAngle,
+        crossings);
+    };
+    countCrossings();
     // The off-surface repairs and the crumples' fills keep a part clear of itself, not of the
     // others: a part they moved into another is remeshed again on its surface, without them.
     if (crossings > 0)
@@ -840,8 +931,7 @@ int vtkRAAdvancingFrontRemeshing::RequestData(vtkInformation*,
       if (again)
       {
         combine();
-        crossings = ra::CountSelfIntersections(partPoints, partTriangles, h);
-        UndoOffsetsThatMeet(byPart, partPoints, partTriangles, h, crossings);
+        countCrossings();
       }
     }
     if (crossings == 0)

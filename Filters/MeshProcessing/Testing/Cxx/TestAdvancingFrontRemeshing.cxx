@@ -157,6 +157,41 @@ TEST(AdvancingFrontRemeshing, PartSmallerThanAnEdgeKeepsItsShape)
             << q.MaxAngle << "], Hausdorff " << q.Hausdorff << " mm\n";
 }
 
+TEST(AdvancingFrontRemeshing, PartsOffsetTowardEachOtherKeepTheirVolume)
+{
+  // Two spheres 0.1 mm apart and a droplet less than a triangle across (so that the parts are
+  // remeshed one by one), at 4 mm: the chords cut some of the volume off and each sphere's
+  // MatchVolume offset gives it back, but where the spheres face each other the offsets bring
+  // them within a twentieth of an edge (0.2 mm). Only the offsets round there are undone: the
+  // volume came out 6.5% short when both spheres went back whole.
+  auto place = [](vtkPolyData* mesh, double x, double squash)
+  {
+    vtkNew<vtkTransform> transform;
+    transform->Translate(x, 0, 0);
+    transform->Scale(1.0, 1.0, squash);
+    vtkNew<vtkTransformPolyDataFilter> moved;
+    moved->SetInputData(mesh);
+    moved->SetTransform(transform);
+    moved->Update();
+    return vtkSmartPointer<vtkPolyData>(moved->GetOutput());
+  };
+  vtkNew<vtkAppendPolyData> parts;
+  parts->AddInputData(ratest::Sphere(10.0, 60));
+  parts->AddInputData(place(ratest::Sphere(10.0, 60), 20.1, 1.0));
+  parts->AddInputData(place(ratest::Sphere(0.4, 10), -14.0, 0.5));
+  parts->Update();
+  Remeshed r = Remesh(parts->GetOutput(), 4.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  const auto q = ratest::Measure(r.Output, parts->GetOutput());
+  const auto before = ratest::Measure(parts->GetOutput());
+  ratest::ExpectClosedManifold(q, 0, "two spheres and a droplet");
+  EXPECT_GE(q.MinAngle, 30.0);
+  EXPECT_LE(q.MaxAngle, 120.0);
+  EXPECT_NEAR(q.Volume, before.Volume, 0.01 * before.Volume) << "the offsets stay elsewhere";
+  std::cout << "two spheres 0.1 mm apart: " << q.Faces << " faces, volume "
+            << 100 * (q.Volume / before.Volume - 1) << "%\n";
+}
+
 TEST(AdvancingFrontRemeshing, PartWithoutAreaEnds)
 {
   // A sphere and a closed part flattened onto a line (four collinear corners), which once hung

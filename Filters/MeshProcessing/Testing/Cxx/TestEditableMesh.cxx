@@ -140,6 +140,46 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
 }
 
+TEST(EditableMesh, PinchedRegionIsUnpinchedIntoADisk)
+{
+  // Two triangles of a vertex's star that share only that vertex: their outline passes it twice,
+  // so the region is no disk to fill until the rest of the star is taken in.
+  SphereOnItself s;
+  ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
+  int v = -1;
+  for (size_t i = 0; i < mesh.Star.size() && v < 0; ++i)
+  {
+    v = mesh.Star[i].size() >= 5 && std::abs(mesh.X[i].Z) < 5 ? static_cast<int>(i) : -1;
+  }
+  ASSERT_GE(v, 0);
+  const std::vector<int>& star = mesh.Star[v];
+  std::vector<int> pinched = { star[0] };
+  for (int t : star)
+  {
+    int shared = 0;
+    for (int a : mesh.T[t])
+    {
+      shared += std::count(mesh.T[star[0]].begin(), mesh.T[star[0]].end(), a) > 0;
+    }
+    if (shared == 1)
+    {
+      pinched.push_back(t);
+      break;
+    }
+  }
+  ASSERT_EQ(pinched.size(), 2u);
+  const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
+  EXPECT_FALSE(mesh.RetriangulateRegion(pinched, cos60, false));
+  std::vector<int> region = mesh.Unpinched(pinched, 2000);
+  std::vector<int> starSorted = star;
+  std::sort(starSorted.begin(), starSorted.end());
+  EXPECT_EQ(region, starSorted) << "the pinch's star, no more";
+  EXPECT_EQ(mesh.Unpinched(starSorted, 2000), starSorted) << "a disk is left as it is";
+  ASSERT_TRUE(mesh.RetriangulateRegion(region, cos60, false));
+  EXPECT_TRUE(mesh.VertexDead[v]);
+  ExpectClosedSphere(mesh);
+}
+
 TEST(EditableMesh, BandIsStitchedWhenAsked)
 {
   SphereOnItself s;
