@@ -315,7 +315,6 @@ void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
         continue;
       }
       const size_t badBefore = BadSpots(r, minimum, maximum).size();
-      const std::vector<ra::Vec3> offset = r.Points;
       for (size_t v = 0; v < r.Points.size(); ++v)
       {
         for (const ra::Vec3& x : spots[i])
