@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Runs one rapid-anatomy command and checks its outcome, for CTest.
-#   cli-test.sh [--fail] [--stderr REGEX] [--stdout REGEX] [--json PY_EXPR] [--absent PATH]...
-#               [--present PATH]... -- COMMAND ARGS...
+#   cli-test.sh [--fail | --exit N] [--stderr REGEX] [--stdout REGEX] [--json PY_EXPR]
+#               [--absent PATH]... [--present PATH]... -- COMMAND ARGS...
 # --fail: the command must exit non-zero with a one-line "rapid-anatomy: error:" message.
+# --exit N: the command must exit with status N (a partial result, say).
 # --json: a Python expression over d (stdout parsed as JSON) that must be true.
 # --absent: after the run, PATH must not exist, nor any temporary file beside it.
 set -u
-fail=0; stderr_re=""; stdout_re=""; json=""; absent=(); present=()
+fail=0; expect=0; stderr_re=""; stdout_re=""; json=""; absent=(); present=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --fail) fail=1; shift ;;
+    --exit) expect="$2"; shift 2 ;;
     --stderr) stderr_re="$2"; shift 2 ;;
     --stdout) stdout_re="$2"; shift 2 ;;
     --json) json="$2"; shift 2 ;;
@@ -29,7 +31,7 @@ if [ $fail = 1 ]; then
   grep -q "^rapid-anatomy: error: " "$err" || { echo "FAIL: no 'rapid-anatomy: error:' line"; status=1; }
   [ "$(grep -c "error" "$err")" -le 1 ] || { echo "FAIL: more than one error line"; status=1; }
 else
-  [ $rc -eq 0 ] || { echo "FAIL: expected exit status 0"; status=1; }
+  [ $rc -eq "$expect" ] || { echo "FAIL: expected exit status $expect"; status=1; }
 fi
 if [ -n "$stderr_re" ] && ! grep -Eq "$stderr_re" "$err"; then echo "FAIL: stderr lacks /$stderr_re/"; status=1; fi
 if [ -n "$stdout_re" ] && ! grep -Eq "$stdout_re" "$out"; then echo "FAIL: stdout lacks /$stdout_re/"; status=1; fi

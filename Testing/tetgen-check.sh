@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # Checks that Debian's tetgen accepts a closed surface for constrained tetrahedralisation with a
 # quality bound (tetgen -pq1.4): the mesh is converted to OFF (tetgen reads no binary STL/PLY),
-# tetgen must exit 0, report no self-intersection and write a tetrahedral mesh.
-#   tetgen-check.sh MESH.vtp WORKDIR
+# tetgen must exit 0, report no self-intersection and write a tetrahedral mesh. Several meshes
+# are meshed together, as one domain of touching organs.
+#   tetgen-check.sh MESH.vtp [MESH.vtp...] WORKDIR
 set -eu
-mesh=$1; work=$2
+work=${!#}; meshes=("${@:1:$#-1}")
 rm -rf "$work"; mkdir -p "$work"
-/usr/bin/python3 - "$mesh" "$work/surface.off" <<'PY'
+/usr/bin/python3 - "$work/surface.off" "${meshes[@]}" <<'PY'
 import sys
 import vtk
-r = vtk.vtkXMLPolyDataReader() if sys.argv[1].endswith(".vtp") else vtk.vtkSTLReader()
-r.SetFileName(sys.argv[1]); r.Update(); m = r.GetOutput()
-with open(sys.argv[2], "w") as f:
+union = vtk.vtkAppendPolyData()
+for path in sys.argv[2:]:
+    r = vtk.vtkXMLPolyDataReader() if path.endswith(".vtp") else vtk.vtkSTLReader()
+    r.SetFileName(path); r.Update()
+    part = vtk.vtkPolyData(); part.DeepCopy(r.GetOutput())
+    union.AddInputData(part)
+union.Update(); m = union.GetOutput()
+with open(sys.argv[1], "w") as f:
     f.write("OFF\n%d %d 0\n" % (m.GetNumberOfPoints(), m.GetNumberOfPolys()))
     for i in range(m.GetNumberOfPoints()):
         f.write("%.17g %.17g %.17g\n" % m.GetPoint(i))

@@ -5,10 +5,12 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <tiny_gltf.h>
 
@@ -69,35 +71,20 @@ int AddAccessor(tinygltf::Model& model,
   return static_cast<int>(model.accessors.size() - 1);
 }
 
-/// An RGB(A) uchar image as a glTF texture (rows top first, as image files store them).
+/// An RGB(A) uchar image as a glTF texture: PNG bytes in a buffer view of the binary chunk, as
+/// the glTF specification prefers for .glb (a data URI there draws validator warnings).
 int AddTexture(tinygltf::Model& model, vtkImageData* image, const std::string& name)
 {
-  int dims[3];
-  image->GetDimensions(dims);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  const int components = scalars->GetNumberOfComponents();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputData(image);
+  png->WriteToMemoryOn();
+  png->Write();
+  vtkUnsignedCharArray* bytes = png->GetResult();
   tinygltf::Image gltfImage;
   gltfImage.name = name;
-  gltfImage.width = dims[0];
-  gltfImage.height = dims[1];
-  gltfImage.component = components;
-  gltfImage.bits = 8;
-  gltfImage.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   gltfImage.mimeType = "image/png";
-  gltfImage.image.resize(static_cast<std::size_t>(dims[0]) * dims[1] * components);
-  for (int j = 0; j < dims[1]; ++j)
-  {
-    for (int i = 0; i < dims[0]; ++i)
-    {
-      for (int c = 0; c < components; ++c)
-      {
-        gltfImage
-          .image[(static_cast<std::size_t>(dims[1] - 1 - j) * dims[0] + i) * components + c] =
-          static_cast<unsigned char>(
-            scalars->GetComponent(i + static_cast<vtkIdType>(dims[0]) * j, c));
-      }
-    }
-  }
+  gltfImage.bufferView =
+    AddView(model, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), 0);
   model.images.push_back(gltfImage);
   tinygltf::Texture texture;
   texture.source = static_cast<int>(model.images.size() - 1);
@@ -128,7 +115,8 @@ void vtkRAModelExporter::AddOrgan(const char* name,
   const double color[3],
   vtkImageData* colorTexture,
   vtkImageData* normalTexture,
-  double roughness)
+  double roughness,
+  int labelValue)
 {
   Organ organ;
   organ.Name = name ? name : "organ";
@@ -137,6 +125,7 @@ void vtkRAModelExporter::AddOrgan(const char* name,
   organ.ColorTexture = colorTexture;
   organ.NormalTexture = normalTexture;
   organ.Roughness = roughness;
+  organ.LabelValue = labelValue;
   this->Organs.push_back(organ);
   this->Modified();
 }
@@ -284,6 +273,11 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
     model.meshes.push_back(gltfMesh);
     tinygltf::Node node;
     node.name = organ.Name;
+    if (organ.LabelValue >= 0)
+    {
+      node.extras =
+        tinygltf::Value(tinygltf::Value::Object{ { "label", tinygltf::Value(organ.LabelValue) } });
+    }
     node.mesh = static_cast<int>(model.meshes.size() - 1);
     model.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));

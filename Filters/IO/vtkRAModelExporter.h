@@ -1,11 +1,12 @@
 /**
  * \class vtkRAModelExporter
- * \brief Writes organ models for engines and viewers (paper §6, issue "realistic rendering"):
+ * \brief Writes organ models for engines and viewers (paper §6):
  * glTF 2.0 binary (.glb) and Wavefront OBJ with its .mtl and textures.
  *
  * Each organ added becomes one glTF node and mesh (positions, normals, texture coordinates,
  * tangents, a metallic-roughness material with base-colour and normal textures, or a base
- * colour alone) and one OBJ object with its material. Meshes need triangles, point normals,
+ * colour alone) and one OBJ object with its material. The .glb keeps its textures as PNG
+ * bytes in buffer views of its binary chunk. Meshes need triangles, point normals,
  * texture coordinates and tangents (vtkRASurfaceTexturing makes them).
  *
  * glTF is metres and +Y up: the exporter maps patient LPS millimetres to glTF as
@@ -34,13 +35,15 @@ public:
   vtkTypeMacro(vtkRAModelExporter, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Adds an organ. \a color: base colour (linear RGB, 0-1); the textures may be null.
+  /// Adds an organ. \a color: base colour (linear RGB, 0-1); the textures may be null. A
+  /// \a labelValue of 0 or more is written in the glTF node's extras as {"label": value}.
   void AddOrgan(const char* name,
     vtkPolyData* mesh,
     const double color[3],
     vtkImageData* colorTexture = nullptr,
     vtkImageData* normalTexture = nullptr,
-    double roughness = 0.6);
+    double roughness = 0.6,
+    int labelValue = -1);
   void RemoveAllOrgans();
   int GetNumberOfOrgans() const { return static_cast<int>(this->Organs.size()); }
 
@@ -66,6 +69,7 @@ private:
     double Color[3];
     vtkSmartPointer<vtkImageData> ColorTexture, NormalTexture;
     double Roughness;
+    int LabelValue;
   };
   std::vector<Organ> Organs;
   /// Empty when every organ can be written, else what is missing.

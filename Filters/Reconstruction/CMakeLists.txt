@@ -1,5 +1,6 @@
 set(classes
   vtkRALabelMapToContours
+  vtkRALabelMapIslands
   vtkRAPlanarContoursToSurface)
 
 vtk_module_add_module(RapidAnatomy::FiltersReconstruction

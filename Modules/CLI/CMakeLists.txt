@@ -12,7 +12,16 @@ add_executable(rapid-anatomy
   RACommandEdit.cxx
   RACommandExport.cxx
   RACommandView.cxx
-  RACommandReport.cxx)
+  RACommandReport.cxx
+  RACommandScene.cxx)
+# TotalSegmentator's v2 "total" class names (Apache-2.0), compiled in for `scene --names
+# totalsegmentator`.
+file(READ "${CMAKE_SOURCE_DIR}/Resources/totalsegmentator-classes.json" RA_TOTALSEGMENTATOR_JSON)
+configure_file(vtkRATotalSegmentatorClasses.h.in
+  "${CMAKE_CURRENT_BINARY_DIR}/vtkRATotalSegmentatorClasses.h" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_SOURCE_DIR}/Resources/totalsegmentator-classes.json")
+target_include_directories(rapid-anatomy PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom

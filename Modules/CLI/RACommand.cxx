@@ -37,6 +37,9 @@ namespace ra
 {
 namespace
 {
+/// The organ this thread works on, when organs are built side by side (ScopedOrganContext).
+thread_local std::string OrganContext;
+
 /// vtkErrorMacro text is "ERROR: In file.cxx, line N\nvtkClass (0x...): message\n\n"; users need
 /// only the message.
 std::string CleanMessage(const char* text)
@@ -70,10 +73,13 @@ public:
     }
     else if (event == vtkCommand::WarningEvent)
     {
-      std::cerr << "rapid-anatomy: warning: " << CleanMessage(static_cast<const char*>(data))
-                << "\n";
+      // One write per line, so that lines of organs built side by side never mix.
+      const std::string line =
+        "rapid-anatomy: warning: " + (OrganContext.empty() ? "" : OrganContext + ": ") +
+        CleanMessage(static_cast<const char*>(data)) + "\n";
+      std::cerr << line << std::flush;
     }
-    else if (event == vtkCommand::ProgressEvent && this->Terminal)
+    else if (event == vtkCommand::ProgressEvent && this->Terminal && OrganContext.empty())
     {
       const double progress = *static_cast<double*>(data);
       const double elapsed =
@@ -107,6 +113,16 @@ public:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 };
 } // namespace
+
+ScopedOrganContext::ScopedOrganContext(const std::string& organ)
+{
+  OrganContext = organ;
+}
+
+ScopedOrganContext::~ScopedOrganContext()
+{
+  OrganContext.clear();
+}
 
 std::string VtkErrorText(const char* text)
 {

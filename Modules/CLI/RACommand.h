@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkImageData;
@@ -28,6 +29,26 @@ class CommandError : public std::runtime_error
 {
 public:
   using std::runtime_error::runtime_error;
+};
+
+/// The command's work is written, but only in part (a scene with organs that failed): printed
+/// as "rapid-anatomy: <what>", exit status ExitStatus.
+class PartialResult : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+  static constexpr int ExitStatus = 3;
+};
+
+/// While alive, this thread's messages name \a organ and draw no progress bar (organs built side
+/// by side would garble one another's).
+class ScopedOrganContext
+{
+public:
+  explicit ScopedOrganContext(const std::string& organ);
+  ~ScopedOrganContext();
+  ScopedOrganContext(const ScopedOrganContext&) = delete;
+  ScopedOrganContext& operator=(const ScopedOrganContext&) = delete;
 };
 
 /// The message of a vtkErrorMacro text, without its file, line and object address.
@@ -188,9 +209,16 @@ SegmentationResult SegmentOrgan(vtkImageData* ct, const SegmentationOptions& opt
 /// Dice coefficient of label \a a of \a first and label \a b of \a second (same grid).
 double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
 
+/// A file-name-safe organ name (letters and digits kept, anything else '_').
+std::string NodeName(const std::string& name);
+
 /// Adds \a mesh to \a exporter with texture coordinates, tangents and the procedural textures
-/// of the organ its \a name names (liver, gallbladder, else generic tissue).
-void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std::string& name);
+/// and roughness of the look its \a name names (Resources/organ-looks.json); a \a labelValue of
+/// 0 or more goes into the glTF node's extras.
+void AddTexturedOrgan(vtkRAModelExporter* exporter,
+  vtkPolyData* mesh,
+  const std::string& name,
+  int labelValue = -1);
 
 /// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ; returns the stage.
 nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir);
@@ -198,6 +226,20 @@ nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const st
 /// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, surface_simplified.vtp,
 /// model.{vtp,stl,obj,ply} (the remeshed surface), report.json (returned).
 nlohmann::json BuildModel(const BuildInput& input, const std::string& dir);
+
+/// What BuildSurfaces made: the report so far, the remeshed model and the reconstruction.
+struct BuiltModel
+{
+  nlohmann::json Report;
+  vtkSmartPointer<vtkPolyData> Model, Reconstruction;
+};
+
+/// BuildModel up to the model: every stage but the model files and the export (which a scene
+/// writes once its organs are apart).
+BuiltModel BuildSurfaces(const BuildInput& input, const std::string& dir);
+
+/// The rest of BuildModel: model.{vtp,stl,ply}, the textured export and report.json.
+void WriteModel(BuiltModel& built, const std::string& dir);
 
 /// Subcommand registration, one per file.
 void AddInfoCommand(CLI::App& app);
@@ -212,6 +254,19 @@ void AddSegmentCommand(CLI::App& app);
 void AddEditCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
+void AddSceneCommand(CLI::App& app);
+
+/// Is there an X display to render pictures on?
+bool HasDisplay();
+
+/// A picture of all \a organs together as the viewer shows them, as a PNG data URI.
+std::string ScenePicture(const std::vector<std::pair<vtkPolyData*, std::string>>& organs);
+
+/// The report page of build folders \a dirs, with \a preface (HTML) before the organs'
+/// sections; returns what `report` prints.
+nlohmann::json WriteReportPage(const std::vector<std::string>& dirs,
+  const std::string& output,
+  const std::string& preface);
 }
 
 #endif

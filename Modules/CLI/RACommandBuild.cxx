@@ -38,7 +38,7 @@ nlohmann::json ContourStage(vtkPolyData* contours, double seconds)
 }
 } // namespace
 
-nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
+BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
 {
   MakeDirectory(dir);
   CheckOutputFile(dir + "/report.json");
@@ -109,16 +109,31 @@ nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
   // Distances are to the reconstructed surface, which the model must stay faithful to.
   stage.update(DescribeMesh(model, surface));
   stages.push_back(stage);
-  for (const char* ext : { ".vtp", ".stl", ".ply" })
-  {
-    WriteMesh(model, dir + "/model" + ext);
-  }
-  stages.push_back(ExportModel(model, in.Name, dir));
-  const nlohmann::json report = {
+  BuiltModel built;
+  built.Report = {
     { "coordinate_system", "LPS" }, { "input", source }, { "organ", in.Name }, { "stages", stages }
   };
-  WriteJSON(report, dir + "/report.json");
-  return report;
+  built.Model = model;
+  built.Reconstruction = surface;
+  return built;
+}
+
+void WriteModel(BuiltModel& built, const std::string& dir)
+{
+  for (const char* ext : { ".vtp", ".stl", ".ply" })
+  {
+    WriteMesh(built.Model, dir + "/model" + ext);
+  }
+  built.Report["stages"].push_back(
+    ExportModel(built.Model, built.Report["organ"].get<std::string>(), dir));
+  WriteJSON(built.Report, dir + "/report.json");
+}
+
+nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
+{
+  BuiltModel built = BuildSurfaces(in, dir);
+  WriteModel(built, dir);
+  return built.Report;
 }
 
 void AddBuildCommand(CLI::App& app)

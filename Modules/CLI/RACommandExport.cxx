@@ -13,9 +13,6 @@
 
 namespace ra
 {
-namespace
-{
-/// A file-name-safe organ name.
 std::string NodeName(const std::string& name)
 {
   std::string out;
@@ -25,9 +22,11 @@ std::string NodeName(const std::string& name)
   }
   return out.empty() ? "organ" : out;
 }
-}
 
-void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std::string& name)
+void AddTexturedOrgan(vtkRAModelExporter* exporter,
+  vtkPolyData* mesh,
+  const std::string& name,
+  int labelValue)
 {
   vtkNew<vtkRASurfaceTexturing> texturing;
   texturing->SetInputData(mesh);
@@ -49,7 +48,8 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter, vtkPolyData* mesh, const std
     color,
     colorTexture,
     normalTexture,
-    look == "gallbladder" ? 0.35 : 0.6);
+    vtkRAOrganTextureSource::GetOrganRoughness(look.c_str()),
+    labelValue);
 }
 
 nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir)

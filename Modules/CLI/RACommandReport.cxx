@@ -232,6 +232,131 @@ std::string Machine()
 }
 }
 
+bool HasDisplay()
+{
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+std::string ScenePicture(const std::vector<std::pair<vtkPolyData*, std::string>>& organs)
+{
+  vtkNew<vtkRARealisticScene> scene;
+  for (const auto& [mesh, name] : organs)
+  {
+    scene->AddOrgan(mesh, name.c_str());
+  }
+  scene->SetShading(vtkRARealisticScene::Bump);
+  scene->SetTexturing(true);
+  scene->SetShadows(vtkRARealisticScene::JitteredShadows);
+  scene->ResetView();
+  return Snapshot(scene->GetRenderer(), 960, 720);
+}
+
+nlohmann::json WriteReportPage(const std::vector<std::string>& dirs,
+  const std::string& output,
+  const std::string& preface)
+{
+  CheckOutputFile(output);
+  const bool pictures = HasDisplay();
+  if (!pictures)
+  {
+    std::cerr << "rapid-anatomy: warning: no X display: the report has no pictures (run "
+                 "under xvfb-run for them)"
+              << std::endl;
+  }
+  std::ostringstream table, sections;
+  int rows = 0;
+  for (const std::string& dir : dirs)
+  {
+    const std::string path = dir + "/report.json";
+    std::ifstream in(path);
+    if (!in)
+    {
+      throw CommandError(path + ": no such file (is " + dir + " a build folder?)");
+    }
+    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    if (report.is_discarded() || !report.contains("stages"))
+    {
+      throw CommandError(path + ": not a build report");
+    }
+    const std::string organ = report.value("organ", std::filesystem::path(dir).filename().string());
+    for (const auto& stage : report["stages"])
+    {
+      table << "<tr><td>" << Escape(organ) << "</td><td>" << Escape(stage.value("name", ""))
+            << "</td><td>" << Number(stage.value("seconds", nlohmann::json()), 3) << "</td><td>"
+            << Number(stage.value("vertices", nlohmann::json()), 0) << "</td><td>"
+            << Number(stage.value("faces", nlohmann::json()), 0) << "</td><td>"
+            << Number(stage.value("min_angle", nlohmann::json()), 2) << "</td><td>"
+            << Number(stage.value("max_angle", nlohmann::json()), 2) << "</td><td>"
+            << Number(stage.value("watertight", nlohmann::json()), 0) << "</td><td>"
+            << Number(stage.value("self_intersections", nlohmann::json()), 0) << "</td></tr>\n";
+      ++rows;
+    }
+    sections << "<section><h2>" << Escape(organ) << "</h2><p class='source'>"
+             << Escape(report.value("input", "")) << "</p><div class='histograms'>";
+    for (const auto& stage : report["stages"])
+    {
+      if (stage.contains("angle_histogram_10deg"))
+      {
+        sections << "<figure>" << HistogramSVG(stage["angle_histogram_10deg"]) << "<figcaption>"
+                 << Escape(stage.value("name", "")) << "</figcaption></figure>";
+      }
+    }
+    sections << "</div>";
+    if (pictures && std::filesystem::exists(dir + "/model.vtp"))
+    {
+      vtkSmartPointer<vtkPolyData> model = ReadMesh(dir + "/model.vtp");
+      sections << "<figure><img alt='" << Escape(organ) << " model' src='"
+               << ModelPicture(model, organ) << "'><figcaption>model (bump, texture, jittered "
+               << "soft shadows)</figcaption></figure>";
+      if (std::filesystem::exists(dir + "/surface_initial.vtp"))
+      {
+        double largest = 0;
+        const std::string map =
+          DistancePicture(model, ReadMesh(dir + "/surface_initial.vtp"), largest);
+        sections << "<figure><img alt='" << Escape(organ) << " distance map' src='" << map
+                 << "'><figcaption>distance to the reconstructed surface (largest "
+                 << Number(largest, 2) << " mm)</figcaption></figure>";
+      }
+    }
+    sections << "</section>\n";
+  }
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>RapidAnatomy "
+          "report</title><style>body{font-family:sans-serif;margin:2em;color:#222}"
+          "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;"
+          "text-align:right}td:first-child,td:nth-child(2){text-align:left}"
+          "figure{display:inline-block;margin:0 1em 1em 0}.histograms figure{margin:0 .5em 0 0}"
+          "figcaption{font-size:.8em;color:#555}</style></head><body>\n"
+       << "<h1>RapidAnatomy report</h1>\n<p class='machine'>Machine: " << Escape(Machine())
+       << "</p>\n<table id='stages'><thead><tr><th>organ</th><th>stage</th><th>seconds</th>"
+          "<th>vertices</th><th>faces</th><th>min angle °</th><th>max angle °</th>"
+          "<th>watertight</th><th>self-intersections</th></tr></thead><tbody>\n"
+       << table.str() << "</tbody></table>\n"
+       << "<p>Histograms: corner angles in 10° bins, red outside [30°, 120°].</p>\n"
+       << sections.str()
+       // For readers that check the page (a headless browser test): how many images decoded.
+       << "<script>window.addEventListener('load',function(){var n=0;"
+          "document.querySelectorAll('img').forEach(function(i){if(i.complete&&i.naturalWidth>0)"
+          "n++;});document.body.setAttribute('data-images-decoded',n);});</script>\n"
+       << "</body></html>\n";
+  vtkRAAtomicFile file(output);
+  {
+    std::ofstream out(file.GetTemporaryPath(), std::ios::binary);
+    out << html.str();
+    if (!out.good())
+    {
+      throw CommandError(output + ": cannot write");
+    }
+  }
+  std::string error;
+  if (!file.Commit(error))
+  {
+    throw CommandError(output + ": " + error);
+  }
+  return { { "report", output }, { "rows", rows }, { "pictures", pictures } };
+}
+
 void AddReportCommand(CLI::App& app)
 {
   auto* cmd = app.add_subcommand("report",
@@ -244,110 +369,8 @@ void AddReportCommand(CLI::App& app)
   cmd->callback(
     [dirs, output]()
     {
-      CheckOutputFile(*output);
-      const char* display = std::getenv("DISPLAY");
-      const bool pictures = display && *display;
-      if (!pictures)
-      {
-        std::cerr << "rapid-anatomy: warning: no X display: the report has no pictures (run "
-                     "under xvfb-run for them)"
-                  << std::endl;
-      }
-      std::ostringstream table, sections;
-      int rows = 0;
-      for (const std::string& dir : *dirs)
-      {
-        const std::string path = dir + "/report.json";
-        std::ifstream in(path);
-        if (!in)
-        {
-          throw CommandError(path + ": no such file (is " + dir + " a build folder?)");
-        }
-        const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-        if (report.is_discarded() || !report.contains("stages"))
-        {
-          throw CommandError(path + ": not a build report");
-        }
-        const std::string organ =
-          report.value("organ", std::filesystem::path(dir).filename().string());
-        for (const auto& stage : report["stages"])
-        {
-          table << "<tr><td>" << Escape(organ) << "</td><td>" << Escape(stage.value("name", ""))
-                << "</td><td>" << Number(stage.value("seconds", nlohmann::json()), 3) << "</td><td>"
-                << Number(stage.value("vertices", nlohmann::json()), 0) << "</td><td>"
-                << Number(stage.value("faces", nlohmann::json()), 0) << "</td><td>"
-                << Number(stage.value("min_angle", nlohmann::json()), 2) << "</td><td>"
-                << Number(stage.value("max_angle", nlohmann::json()), 2) << "</td><td>"
-                << Number(stage.value("watertight", nlohmann::json()), 0) << "</td><td>"
-                << Number(stage.value("self_intersections", nlohmann::json()), 0) << "</td></tr>\n";
-          ++rows;
-        }
-        sections << "<section><h2>" << Escape(organ) << "</h2><p class='source'>"
-                 << Escape(report.value("input", "")) << "</p><div class='histograms'>";
-        for (const auto& stage : report["stages"])
-        {
-          if (stage.contains("angle_histogram_10deg"))
-          {
-            sections << "<figure>" << HistogramSVG(stage["angle_histogram_10deg"]) << "<figcaption>"
-                     << Escape(stage.value("name", "")) << "</figcaption></figure>";
-          }
-        }
-        sections << "</div>";
-        if (pictures && std::filesystem::exists(dir + "/model.vtp"))
-        {
-          vtkSmartPointer<vtkPolyData> model = ReadMesh(dir + "/model.vtp");
-          sections << "<figure><img alt='" << Escape(organ) << " model' src='"
-                   << ModelPicture(model, organ) << "'><figcaption>model (bump, texture, jittered "
-                   << "soft shadows)</figcaption></figure>";
-          if (std::filesystem::exists(dir + "/surface_initial.vtp"))
-          {
-            double largest = 0;
-            const std::string map =
-              DistancePicture(model, ReadMesh(dir + "/surface_initial.vtp"), largest);
-            sections << "<figure><img alt='" << Escape(organ) << " distance map' src='" << map
-                     << "'><figcaption>distance to the reconstructed surface (largest "
-                     << Number(largest, 2) << " mm)</figcaption></figure>";
-          }
-        }
-        sections << "</section>\n";
-      }
-      std::ostringstream html;
-      html
-        << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>RapidAnatomy "
-           "report</title><style>body{font-family:sans-serif;margin:2em;color:#222}"
-           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;"
-           "text-align:right}td:first-child,td:nth-child(2){text-align:left}"
-           "figure{display:inline-block;margin:0 1em 1em 0}.histograms figure{margin:0 .5em 0 0}"
-           "figcaption{font-size:.8em;color:#555}</style></head><body>\n"
-        << "<h1>RapidAnatomy report</h1>\n<p class='machine'>Machine: " << Escape(Machine())
-        << "</p>\n<table id='stages'><thead><tr><th>organ</th><th>stage</th><th>seconds</th>"
-           "<th>vertices</th><th>faces</th><th>min angle °</th><th>max angle °</th>"
-           "<th>watertight</th><th>self-intersections</th></tr></thead><tbody>\n"
-        << table.str() << "</tbody></table>\n"
-        << "<p>Histograms: corner angles in 10° bins, red outside [30°, 120°].</p>\n"
-        << sections.str()
-        // For readers that check the page (a headless browser test): how many images decoded.
-        << "<script>window.addEventListener('load',function(){var n=0;"
-           "document.querySelectorAll('img').forEach(function(i){if(i.complete&&i.naturalWidth>0)"
-           "n++;});document.body.setAttribute('data-images-decoded',n);});</script>\n"
-        << "</body></html>\n";
-      vtkRAAtomicFile file(*output);
-      {
-        std::ofstream out(file.GetTemporaryPath(), std::ios::binary);
-        out << html.str();
-        if (!out.good())
-        {
-          throw CommandError(*output + ": cannot write");
-        }
-      }
-      std::string error;
-      if (!file.Commit(error))
-      {
-        throw CommandError(*output + ": " + error);
-      }
-      std::cout << nlohmann::json{
-        { "report", *output }, { "rows", rows }, { "pictures", pictures }
-      }.dump(2) << std::endl;
+      const nlohmann::json written = WriteReportPage(*dirs, *output, "");
+      std::cout << written.dump(2) << std::endl;
     });
 }
 }

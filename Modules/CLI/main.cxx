@@ -69,6 +69,7 @@ int main(int argc, char** argv)
   ra::AddBuildCommand(app);
   ra::AddSimplifyCommand(app);
   ra::AddRemeshCommand(app);
+  ra::AddSceneCommand(app);
   ra::AddDemoCommand(app);
   try
   {
@@ -82,6 +83,11 @@ int main(int argc, char** argv)
     }
     std::cerr << "rapid-anatomy: error: " << e.what() << " (see 'rapid-anatomy --help')\n";
     return 2;
+  }
+  catch (const ra::PartialResult& e)
+  {
+    std::cerr << "rapid-anatomy: " << e.what() << "\n";
+    return ra::PartialResult::ExitStatus;
   }
   catch (const std::exception& e)
   {

@@ -8,10 +8,15 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "vtkRAOrganLookTable.h"
+
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkRAOrganTextureSource);
@@ -20,35 +25,79 @@ namespace
 {
 struct Look
 {
-  const char* Organ;
+  std::string Organ;
+  std::vector<std::string> Match;
   double Color[3];   // base colour, sRGB
   double Variation;  // colour change from hollow to crest
   double Lobules;    // weight of the fine ridge pattern
   int BaseFrequency; // lattice cells across the tile, coarsest octave
+  double Roughness;  // glTF metallic-roughness
 };
 
-const Look Looks[] = {
-  { "liver", { 0.56, 0.20, 0.15 }, 0.35, 0.5, 4 },
-  { "gallbladder", { 0.36, 0.52, 0.22 }, 0.20, 0.1, 3 },
-  { "generic", { 0.80, 0.50, 0.46 }, 0.25, 0.3, 4 },
-};
-
-/// The look a name asks for: the first organ it mentions, case-insensitively ("Liver",
-/// "ts-liver/model.vtp" -> liver), else the generic tissue.
-const Look& LookOf(std::string organ)
+std::string Lower(std::string s)
 {
-  std::transform(organ.begin(),
-    organ.end(),
-    organ.begin(),
+  std::transform(s.begin(),
+    s.end(),
+    s.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const Look& look : Looks)
+  return s;
+}
+
+/// The looks of Resources/organ-looks.json (compiled in), in the table's order; the last one
+/// (no match words) is the fallback.
+const std::vector<Look>& Looks()
+{
+  static const std::vector<Look> looks = []()
   {
-    if (organ.find(look.Organ) != std::string::npos)
+    std::vector<Look> table;
+    const nlohmann::json parsed = nlohmann::json::parse(RAOrganLookTable);
+    for (const auto& row : parsed.at("looks"))
+    {
+      Look look;
+      look.Organ = row["name"].get<std::string>();
+      for (const auto& word : row["match"])
+      {
+        look.Match.push_back(Lower(word.get<std::string>()));
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        look.Color[c] = row["color"][c].get<double>();
+      }
+      look.Variation = row["variation"].get<double>();
+      look.Lobules = row["lobules"].get<double>();
+      look.BaseFrequency = row["base_frequency"].get<int>();
+      look.Roughness = row["roughness"].get<double>();
+      table.push_back(look);
+    }
+    return table;
+  }();
+  return looks;
+}
+
+/// The look a name asks for: the first whose match words it contains, case-insensitively
+/// ("Liver", "ts-liver/model.vtp" -> liver; "kidney_left" -> kidney), else the fallback.
+const Look& LookOf(const std::string& name)
+{
+  const std::string organ = Lower(name);
+  const std::vector<Look>& looks = Looks();
+  for (const Look& look : looks)
+  {
+    if (look.Organ == organ)
     {
       return look;
     }
   }
-  return Looks[2];
+  for (const Look& look : looks)
+  {
+    for (const std::string& word : look.Match)
+    {
+      if (organ.find(word) != std::string::npos)
+      {
+        return look;
+      }
+    }
+  }
+  return looks.back();
 }
 
 /// Deterministic lattice hash (no std::rand: same texture everywhere).
@@ -90,7 +139,12 @@ void vtkRAOrganTextureSource::GetOrganColor(const char* organ, double rgb[3])
 
 const char* vtkRAOrganTextureSource::GetLookName(const char* name)
 {
-  return LookOf(name ? name : "").Organ;
+  return LookOf(name ? name : "").Organ.c_str();
+}
+
+double vtkRAOrganTextureSource::GetOrganRoughness(const char* organ)
+{
+  return LookOf(organ ? organ : "").Roughness;
 }
 
 vtkImageData* vtkRAOrganTextureSource::GetColorOutput()

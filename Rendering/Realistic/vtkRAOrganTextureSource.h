@@ -6,9 +6,11 @@
  * Both come from one height field: octaves of smooth value noise (Perlin's fractal sum), lattice
  * periodic so the textures tile without seams, with a few fine ridges for the lobular pattern of
  * parenchyma. The colour varies around the organ's base colour with the height (darker in the
- * hollows); the normal map is the height field's gradient scaled by BumpDepth. Organ names with
- * a look of their own: "liver" (red-brown, lobular), "gallbladder" (green, smooth, glossy);
- * anything else gets a generic pink tissue. The same Seed gives the same texture on every machine.
+ * hollows); the normal map is the height field's gradient scaled by BumpDepth. Each kind of
+ * tissue has a look of its own in the table Resources/organ-looks.json, compiled in (liver,
+ * gallbladder, kidney, spleen, pancreas, stomach, bowel, bladder, adrenal, arteries red, veins
+ * blue, bone, muscle, lung, heart, fat); anything else gets a neutral pink tissue. The same Seed
+ * gives the same texture on every machine.
  */
 #ifndef vtkRAOrganTextureSource_h
 #define vtkRAOrganTextureSource_h
@@ -49,9 +51,13 @@ public:
   vtkGetMacro(BumpDepth, double);
   ///@}
 
-  /// The look a name asks for: "liver" or "gallbladder" when the name mentions one
-  /// (case-insensitive, so file names and ROI names work), else "generic".
+  /// The look a name asks for, from the table in Resources/organ-looks.json: the first look
+  /// whose match words the name contains (case-insensitive, so file names, label names and ROI
+  /// names work: "kidney_left" -> "kidney", "Hepatic vein" -> "vein"), else "generic".
   static const char* GetLookName(const char* name);
+
+  /// The organ's glTF roughness (wet, glossy tissue low).
+  static double GetOrganRoughness(const char* organ);
 
   /// The organ's base colour (sRGB in [0, 1]), also used without a texture.
   static void GetOrganColor(const char* organ, double rgb[3]);

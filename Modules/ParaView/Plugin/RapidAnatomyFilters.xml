@@ -704,5 +704,90 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="RALabelMapIslands" class="vtkRALabelMapIslands"
+                 label="RA Label Map Islands">
+      <Documentation long_help="Removes the specks and pinholes of a label map."
+                     short_help="Drop label islands below a volume.">
+        Every island of a label (26-connected voxels of one value) smaller than
+        MinimumIslandVolume becomes the value most of its face neighbours hold; background counts
+        as a label, so pinholes inside an organ are filled. Each label's largest island always
+        stays.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>An integer label map (its active scalars).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MinimumIslandVolume" command="SetMinimumIslandVolume"
+                            number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1000000" />
+        <Documentation>Islands below this volume (ml) are dropped; 0 keeps every island.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="RapidAnatomy" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="RAOrganContacts" class="vtkRAOrganContacts" label="RA Organ Contacts">
+      <Documentation long_help="Makes the organs of one patient touch without interpenetrating."
+                     short_help="Separate touching organs; measure their contacts.">
+        Input: a multiblock of closed organ surfaces (Group Datasets), one block per organ. The
+        vertices of each organ inside another move out of it to the Clearance beyond its surface,
+        the two meeting halfway; triangles bent out of [30, 120] degrees are relaxed. Output 0:
+        the organs, moved; output 1: a table with a row per pair of organs whose boxes meet
+        (crossing triangle pairs, vertices inside, depth, before and after; with the label map on
+        the second input and an int field array "Label" per block, the gap at their shared
+        boundary).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkMultiBlockDataSet" />
+        </DataTypeDomain>
+        <Documentation>The organs' closed surfaces, one block each.</Documentation>
+      </InputProperty>
+      <InputProperty name="Labels" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>Optional: the label map the organs were built from.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="Separate" command="SetSeparate" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Move vertices until the organs are apart; off, only measure.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Clearance" command="SetClearance" number_of_elements="1"
+                            default_values="0.05">
+        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+        <Documentation>How far apart touching organs end, mm.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumRounds" command="SetMaximumRounds" number_of_elements="1"
+                         default_values="30">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Rounds of pushes before giving up with a warning.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Organs" index="0" />
+      <OutputPort name="Contacts" index="1" />
+      <Hints>
+        <ShowInMenu category="RapidAnatomy" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,866 @@
+#include "RAOrganContacts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+
+namespace ra
+{
+namespace
+{
+/// Grid cells per mean edge for the signed distance: one edge per cell keeps a query to a few
+/// dozen triangles.
+constexpr double CellsPerEdge = 1.0;
+/// Empty cells round the surface's box, so the flood fill of the outside starts outside.
+constexpr int GridPadding = 2;
+
+double MeanEdge(const SurfaceMesh& mesh)
+{
+  double sum = 0;
+  for (const auto& t : mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      sum += Distance(mesh.Points[t[k]], mesh.Points[t[(k + 1) % 3]]);
+    }
+  }
+  return mesh.Triangles.empty() ? 1.0 : sum / (3.0 * mesh.Triangles.size());
+}
+
+Box BoxOf(const SurfaceMesh& mesh)
+{
+  Box box;
+  for (const Vec3& p : mesh.Points)
+  {
+    box.Add(p);
+  }
+  return box;
+}
+
+Box Grown(Box box, double margin)
+{
+  box.Min -= Vec3(margin, margin, margin);
+  box.Max += Vec3(margin, margin, margin);
+  return box;
+}
+
+/// Enclosed volume (divergence theorem; mm^3).
+double Volume(const SurfaceMesh& mesh)
+{
+  double six = 0;
+  for (const auto& t : mesh.Triangles)
+  {
+    six += Dot(mesh.Points[t[0]], Cross(mesh.Points[t[1]], mesh.Points[t[2]]));
+  }
+  return std::abs(six) / 6.0;
+}
+
+/// Area-weighted vertex normals (unit), for moving a vertex into its own organ.
+std::vector<Vec3> VertexNormals(const SurfaceMesh& mesh)
+{
+  std::vector<Vec3> normals(mesh.Points.size());
+  for (const auto& t : mesh.Triangles)
+  {
+    const Vec3 n = AreaVector(mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]);
+    for (int k = 0; k < 3; ++k)
+    {
+      normals[t[k]] += n;
+    }
+  }
+  for (Vec3& n : normals)
+  {
+    n = Normalized(n);
+  }
+  return normals;
+}
+
+std::vector<std::vector<int>> Neighbours(const SurfaceMesh& mesh)
+{
+  std::vector<std::vector<int>> ring(mesh.Points.size());
+  for (const auto& t : mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ring[t[k]].push_back(t[(k + 1) % 3]);
+      ring[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  for (auto& r : ring)
+  {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  return ring;
+}
+
+/// Points in a hash grid, for "is any within r of x" (r up to the cell).
+class PointGrid
+{
+public:
+  PointGrid(const std::vector<Vec3>& points, double cell)
+    : Points(points)
+    , Inverse(1.0 / cell)
+  {
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      this->Cells[this->Key(points[i], 0, 0, 0)].push_back(static_cast<int>(i));
+    }
+  }
+  bool Within(const Vec3& x, double r) const
+  {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const auto it = this->Cells.find(this->Key(x, dx, dy, dz));
+          if (it == this->Cells.end())
+          {
+            continue;
+          }
+          for (int i : it->second)
+          {
+            if (Norm2(this->Points[i] - x) <= r * r)
+            {
+              return true;
+            }
+          }
+        }
+    return false;
+  }
+
+private:
+  uint64_t Key(const Vec3& x, int dx, int dy, int dz) const
+  {
+    return CellKey(static_cast<int64_t>(std::floor(x.X * this->Inverse)) + dx,
+      static_cast<int64_t>(std::floor(x.Y * this->Inverse)) + dy,
+      static_cast<int64_t>(std::floor(x.Z * this->Inverse)) + dz);
+  }
+  const std::vector<Vec3>& Points;
+  double Inverse;
+  std::unordered_map<uint64_t, std::vector<int>> Cells;
+};
+
+/// How far triangle abc's angles fall outside [minimum, maximum] degrees (0: within).
+double AngleExcess(const Vec3& a, const Vec3& b, const Vec3& c, const SeparationTuning& tuning)
+{
+  constexpr double Degrees = 180.0 / 3.14159265358979323846;
+  double excess = 0;
+  for (double angle : Angles(a, b, c))
+  {
+    excess += std::max(0.0, tuning.MinimumAngle - angle * Degrees) +
+      std::max(0.0, angle * Degrees - tuning.MaximumAngle);
+  }
+  return excess;
+}
+
+/// Moves the corners of triangles outside the angle bounds towards the centre of their ring, in
+/// their tangent plane, where that shrinks the worst excess round them and turns no triangle
+/// over; returns the moves made.
+size_t RelaxAngles(SurfaceMesh& mesh,
+  const std::vector<std::vector<int>>& rings,
+  const SeparationTuning& tuning)
+{
+  std::vector<std::vector<int>> fans(mesh.Points.size());
+  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      fans[v].push_back(static_cast<int>(t));
+    }
+  }
+  auto corners = [&](int t) -> std::array<Vec3, 3>
+  {
+    const auto& tri = mesh.Triangles[t];
+    return { mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]] };
+  };
+  auto worst = [&](int v)
+  {
+    double excess = 0;
+    for (int t : fans[v])
+    {
+      const auto p = corners(t);
+      excess = std::max(excess, AngleExcess(p[0], p[1], p[2], tuning));
+    }
+    return excess;
+  };
+  size_t moves = 0;
+  for (int sweep = 0; sweep < tuning.RelaxSweeps; ++sweep)
+  {
+    std::vector<int> candidates;
+    for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+    {
+      const auto p = corners(static_cast<int>(t));
+      if (AngleExcess(p[0], p[1], p[2], tuning) > 0)
+      {
+        candidates.insert(candidates.end(), mesh.Triangles[t].begin(), mesh.Triangles[t].end());
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    const std::vector<Vec3> normals = VertexNormals(mesh);
+    size_t moved = 0;
+    for (int v : candidates)
+    {
+      const double before = worst(v);
+      Vec3 centre;
+      for (int u : rings[v])
+      {
+        centre += mesh.Points[u];
+      }
+      centre = centre / static_cast<double>(std::max<size_t>(rings[v].size(), 1));
+      Vec3 step = centre - mesh.Points[v];
+      step -= normals[v] * Dot(step, normals[v]);
+      const Vec3 home = mesh.Points[v];
+      std::vector<Vec3> facing;
+      for (int t : fans[v])
+      {
+        const auto p = corners(t);
+        facing.push_back(AreaVector(p[0], p[1], p[2]));
+      }
+      bool kept = false;
+      for (double fraction : { 1.0, 0.5, 0.25 })
+      {
+        mesh.Points[v] = home + step * fraction;
+        bool upright = true;
+        for (size_t k = 0; k < fans[v].size() && upright; ++k)
+        {
+          const auto p = corners(fans[v][k]);
+          upright = Dot(AreaVector(p[0], p[1], p[2]), facing[k]) > 0;
+        }
+        if (upright && worst(v) < before)
+        {
+          kept = true;
+          break;
+        }
+      }
+      if (!kept)
+      {
+        mesh.Points[v] = home;
+      }
+      moved += kept;
+    }
+    moves += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moves;
+}
+
+/// The pairs of triangles, one of \a a (first) and one of \a b, that intersect.
+std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a, const SurfaceMesh& b)
+{
+  const Box boxA = BoxOf(a), boxB = BoxOf(b);
+  if (!boxA.Overlaps(boxB))
+  {
+    return {};
+  }
+  // Only triangles that reach into the other's box can cross it.
+  std::vector<Vec3> points = a.Points;
+  points.insert(points.end(), b.Points.begin(), b.Points.end());
+  const int offset = static_cast<int>(a.Points.size());
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> source; // triangle of a (>= 0) or of b (-1 - index)
+  auto take = [&](const SurfaceMesh& mesh, const Box& other, int shift, bool first)
+  {
+    for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+    {
+      const auto& tri = mesh.Triangles[t];
+      if (TriangleBox({ mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]] })
+            .Overlaps(other))
+      {
+        triangles.push_back({ tri[0] + shift, tri[1] + shift, tri[2] + shift });
+        source.push_back(first ? static_cast<int>(t) : -1 - static_cast<int>(t));
+      }
+    }
+  };
+  take(a, boxB, 0, true);
+  take(b, boxA, offset, false);
+  std::vector<std::pair<int, int>> crossing;
+  if (triangles.empty())
+  {
+    return crossing;
+  }
+  for (const auto& [i, j] :
+    IntersectingPairs(points, triangles, std::max(MeanEdge(a), MeanEdge(b)), nullptr))
+  {
+    const int si = source[i], sj = source[j];
+    if ((si >= 0) != (sj >= 0))
+    {
+      crossing.emplace_back(std::max(si, sj), -1 - std::min(si, sj));
+    }
+  }
+  return crossing;
+}
+
+} // namespace
+
+SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
+  : Mesh(mesh)
+  , Cell(cell)
+{
+  this->Bounds_ = BoxOf(mesh);
+  const Vec3 origin = this->Bounds_.Min - Vec3(1, 1, 1) * (GridPadding * cell);
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Dims[a] =
+      static_cast<int>(std::ceil((this->Bounds_.Max[a] - this->Bounds_.Min[a]) / cell)) +
+      2 * GridPadding + 1;
+  }
+  this->Bounds_ = { origin, origin + Vec3(this->Dims[0], this->Dims[1], this->Dims[2]) * cell };
+  const size_t cells = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+
+  // Each triangle is listed in every cell its box meets: two passes, counting then filling.
+  auto range = [&](const std::array<int, 3>& t, std::array<int, 3>& lo, std::array<int, 3>& hi)
+  {
+    const Box b = TriangleBox({ mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]] });
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::clamp(
+        static_cast<int>(std::floor((b.Min[a] - origin[a]) / cell)), 0, this->Dims[a] - 1);
+      hi[a] = std::clamp(
+        static_cast<int>(std::floor((b.Max[a] - origin[a]) / cell)), 0, this->Dims[a] - 1);
+    }
+  };
+  this->Start.assign(cells + 1, 0);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    std::vector<int> fill;
+    if (pass == 1)
+    {
+      for (size_t c = 0; c < cells; ++c)
+      {
+        this->Start[c + 1] += this->Start[c];
+      }
+      this->Items.resize(this->Start[cells]);
+      fill.assign(this->Start.begin(), this->Start.end() - 1);
+    }
+    for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+    {
+      std::array<int, 3> lo, hi;
+      range(mesh.Triangles[t], lo, hi);
+      for (int z = lo[2]; z <= hi[2]; ++z)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+          for (int x = lo[0]; x <= hi[0]; ++x)
+          {
+            const size_t c = this->Index(x, y, z);
+            if (pass == 0)
+            {
+              ++this->Start[c + 1];
+            }
+            else
+            {
+              this->Items[fill[c]++] = static_cast<int>(t);
+            }
+          }
+    }
+  }
+
+  // Empty cells reached from the padding without crossing a listed cell are outside; no surface
+  // passes between two face-adjacent empty cells, so the rest are inside.
+  this->Side.assign(cells, -1);
+  for (size_t c = 0; c < cells; ++c)
+  {
+    if (this->Start[c + 1] > this->Start[c])
+    {
+      this->Side[c] = 0;
+    }
+  }
+  std::vector<size_t> stack = { 0 };
+  this->Side[0] = 1;
+  while (!stack.empty())
+  {
+    const size_t c = stack.back();
+    stack.pop_back();
+    const int x = static_cast<int>(c % this->Dims[0]);
+    const int y = static_cast<int>((c / this->Dims[0]) % this->Dims[1]);
+    const int z = static_cast<int>(c / (static_cast<size_t>(this->Dims[0]) * this->Dims[1]));
+    const int step[6][3] = {
+      { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }
+    };
+    for (const auto& s : step)
+    {
+      const int nx = x + s[0], ny = y + s[1], nz = z + s[2];
+      if (nx < 0 || ny < 0 || nz < 0 || nx >= this->Dims[0] || ny >= this->Dims[1] ||
+        nz >= this->Dims[2])
+      {
+        continue;
+      }
+      const size_t n = this->Index(nx, ny, nz);
+      if (this->Side[n] == -1)
+      {
+        this->Side[n] = 1;
+        stack.push_back(n);
+      }
+    }
+  }
+
+  // Pseudonormals: faces, edges (the two faces' sum), vertices (angle-weighted).
+  const size_t nt = mesh.Triangles.size();
+  this->FaceNormal.resize(nt);
+  this->VertexNormal.assign(mesh.Points.size(), Vec3());
+  std::unordered_map<uint64_t, int> faceOfEdge;
+  faceOfEdge.reserve(3 * nt);
+  for (size_t t = 0; t < nt; ++t)
+  {
+    const auto& tri = mesh.Triangles[t];
+    const Vec3 &a = mesh.Points[tri[0]], &b = mesh.Points[tri[1]], &c = mesh.Points[tri[2]];
+    this->FaceNormal[t] = Normalized(AreaVector(a, b, c));
+    const std::array<double, 3> angle = Angles(a, b, c);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->VertexNormal[tri[k]] += this->FaceNormal[t] * angle[k];
+      faceOfEdge[EdgeKey(tri[k], tri[(k + 1) % 3])] = static_cast<int>(t);
+    }
+  }
+  for (Vec3& n : this->VertexNormal)
+  {
+    n = Normalized(n);
+  }
+  this->EdgeNormal.resize(nt);
+  for (size_t t = 0; t < nt; ++t)
+  {
+    const auto& tri = mesh.Triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto twin = faceOfEdge.find(EdgeKey(tri[(k + 1) % 3], tri[k]));
+      this->EdgeNormal[t][k] = Normalized(this->FaceNormal[t] +
+        (twin != faceOfEdge.end() ? this->FaceNormal[twin->second] : this->FaceNormal[t]));
+    }
+  }
+}
+
+bool SignedDistance::CellOf(const Vec3& x, std::array<int, 3>& c) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double f = std::floor((x[a] - this->Bounds_.Min[a]) / this->Cell);
+    if (!(f >= 0 && f < this->Dims[a]))
+    {
+      return false;
+    }
+    c[a] = static_cast<int>(f);
+  }
+  return true;
+}
+
+void SignedDistance::ScanRing(const Vec3& x,
+  const std::array<int, 3>& c,
+  int ring,
+  double& best,
+  int& triangle,
+  std::array<double, 3>& weights) const
+{
+  const int lo[3] = {
+    std::max(c[0] - ring, 0), std::max(c[1] - ring, 0), std::max(c[2] - ring, 0)
+  };
+  const int hi[3] = { std::min(c[0] + ring, this->Dims[0] - 1),
+    std::min(c[1] + ring, this->Dims[1] - 1),
+    std::min(c[2] + ring, this->Dims[2] - 1) };
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int xi = lo[0]; xi <= hi[0]; ++xi)
+      {
+        if (std::max({ std::abs(xi - c[0]), std::abs(y - c[1]), std::abs(z - c[2]) }) != ring)
+        {
+          continue;
+        }
+        const size_t cell = this->Index(xi, y, z);
+        for (int i = this->Start[cell]; i < this->Start[cell + 1]; ++i)
+        {
+          const auto& t = this->Mesh.Triangles[this->Items[i]];
+          double u, v, w;
+          const double d2 = ClosestPointOnTriangle(
+            x, this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u, v, w);
+          if (d2 < best)
+          {
+            best = d2;
+            triangle = this->Items[i];
+            weights = { u, v, w };
+          }
+        }
+      }
+}
+
+SignedDistance::Result SignedDistance::Query(const Vec3& x) const
+{
+  Result result;
+  std::array<int, 3> c;
+  if (!this->CellOf(x, c))
+  {
+    result.Distance = std::max(this->Cell, std::sqrt(BoxDistance2(x, this->Bounds_)));
+    return result;
+  }
+  double best = HUGE_VAL;
+  int triangle = -1;
+  std::array<double, 3> weights{};
+  this->ScanRing(x, c, 0, best, triangle, weights);
+  this->ScanRing(x, c, 1, best, triangle, weights);
+  const size_t cell = this->Index(c[0], c[1], c[2]);
+  if (!(best <= this->Cell * this->Cell) && this->Side[cell] == 1)
+  {
+    result.Distance = this->Cell;
+    return result;
+  }
+  // Cells of ring r + 1 are at least r cells away: stop once the best is nearer.
+  const int rings = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
+  for (int ring = 2; ring <= rings && !(best <= (ring - 1) * (ring - 1) * this->Cell * this->Cell);
+       ++ring)
+  {
+    this->ScanRing(x, c, ring, best, triangle, weights);
+  }
+  const auto& t = this->Mesh.Triangles[triangle];
+  const Vec3& a = this->Mesh.Points[t[0]];
+  const Vec3& b = this->Mesh.Points[t[1]];
+  const Vec3& d = this->Mesh.Points[t[2]];
+  result.Closest = a * weights[0] + b * weights[1] + d * weights[2];
+  // Ericson's closest point puts exact zeros on the weights outside the closest feature.
+  const int zeros = (weights[0] == 0) + (weights[1] == 0) + (weights[2] == 0);
+  if (zeros == 2)
+  {
+    const int k = weights[0] != 0 ? 0 : (weights[1] != 0 ? 1 : 2);
+    result.Outward = this->VertexNormal[t[k]];
+  }
+  else if (zeros == 1)
+  {
+    const int opposite = weights[0] == 0 ? 0 : (weights[1] == 0 ? 1 : 2);
+    result.Outward = this->EdgeNormal[triangle][(opposite + 1) % 3];
+  }
+  else
+  {
+    result.Outward = this->FaceNormal[triangle];
+  }
+  const double distance = std::sqrt(best);
+  result.Distance = Dot(x - result.Closest, result.Outward) < 0 ? -distance : distance;
+  result.Exact = true;
+  return result;
+}
+
+ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b)
+{
+  ContactMeasure m;
+  if (!BoxOf(a).Overlaps(BoxOf(b)))
+  {
+    return m;
+  }
+  m.CrossingPairs = CrossingPairs(a, b).size();
+  auto inside = [&m](const SurfaceMesh& x, const SurfaceMesh& y, std::size_t& count)
+  {
+    const SignedDistance distance(y, CellsPerEdge * MeanEdge(y));
+    for (const Vec3& p : x.Points)
+    {
+      const SignedDistance::Result r = distance.Query(p);
+      if (r.Distance < 0)
+      {
+        ++count;
+        m.MaximumDepth = std::max(m.MaximumDepth, -r.Distance);
+      }
+    }
+  };
+  inside(a, b, m.AInsideB);
+  inside(b, a, m.BInsideA);
+  return m;
+}
+
+GapMeasure MeasureGap(const SurfaceMesh& a, const SurfaceMesh& b, const std::vector<Vec3>& shared)
+{
+  GapMeasure g;
+  g.Points = shared.size();
+  if (shared.empty())
+  {
+    return g;
+  }
+  const SignedDistance da(a, CellsPerEdge * MeanEdge(a)), db(b, CellsPerEdge * MeanEdge(b));
+  std::vector<double> gaps;
+  gaps.reserve(shared.size());
+  for (const Vec3& p : shared)
+  {
+    gaps.push_back(std::max(0.0, da.Query(p).Distance) + std::max(0.0, db.Query(p).Distance));
+  }
+  std::sort(gaps.begin(), gaps.end());
+  for (double x : gaps)
+  {
+    g.Mean += x / gaps.size();
+  }
+  g.P95 = gaps[static_cast<size_t>(0.95 * (gaps.size() - 1))];
+  g.Maximum = gaps.back();
+  return g;
+}
+
+bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
+  const std::vector<SharedBoundary>& shared,
+  const SeparationTuning& tuning,
+  const std::function<void(double)>& progress)
+{
+  const size_t n = organs.size();
+  std::vector<double> cell(n);
+  std::vector<std::vector<std::vector<int>>> rings(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    cell[i] = CellsPerEdge * MeanEdge(organs[i]);
+    rings[i] = Neighbours(organs[i]);
+  }
+  // Where two organs meet, each moves in proportion to its volume: a millimetre costs a large
+  // organ a smaller share of its volume and fidelity than a small one (a vessel on the liver).
+  std::vector<double> volume(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    volume[i] = Volume(organs[i]);
+  }
+  auto share = [&](size_t x, size_t y)
+  {
+    const double total = volume[x] + volume[y];
+    return total > 0 ? volume[x] / total : 0.5;
+  };
+
+  // Organs whose boxes, grown by the clearance, overlap.
+  std::vector<std::vector<size_t>> partners(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (size_t j = i + 1; j < n; ++j)
+    {
+      if (Grown(BoxOf(organs[i]), tuning.Clearance).Overlaps(BoxOf(organs[j])))
+      {
+        partners[i].push_back(j);
+        partners[j].push_back(i);
+      }
+    }
+  }
+
+  // A push of vertex v by d moves its neighbours k rings away by d / 2^k (mean of the ring
+  // before), so a contact patch shifts as one piece.
+  auto fade = [&](size_t organ, std::vector<Vec3>& push, std::vector<char>& pushed)
+  {
+    std::vector<int> front;
+    for (size_t v = 0; v < pushed.size(); ++v)
+    {
+      if (pushed[v])
+      {
+        front.push_back(static_cast<int>(v));
+      }
+    }
+    for (int ring = 0; ring < tuning.FadeRings && !front.empty(); ++ring)
+    {
+      std::unordered_map<int, std::pair<Vec3, int>> next;
+      for (int v : front)
+      {
+        for (int u : rings[organ][v])
+        {
+          if (!pushed[u])
+          {
+            auto& [sum, count] = next[u];
+            sum += push[v];
+            ++count;
+          }
+        }
+      }
+      front.clear();
+      for (const auto& [u, sc] : next)
+      {
+        push[u] = sc.first * (0.5 / sc.second);
+        pushed[u] = 1;
+        front.push_back(u);
+      }
+    }
+  };
+
+  // Each organ's signed distance, rebuilt only after the organ moved.
+  std::vector<std::unique_ptr<SignedDistance>> distances(n);
+  std::vector<char> stale(n, 1);
+  auto distanceTo = [&](size_t y) -> const SignedDistance&
+  {
+    if (stale[y])
+    {
+      distances[y] = std::make_unique<SignedDistance>(organs[y], cell[y]);
+      stale[y] = 0;
+    }
+    return *distances[y];
+  };
+
+  // Rounds of pushes (and crossing repairs) until nothing moves; \a meeting: the first, where
+  // touching organs each go their share.
+  auto pushApart = [&](bool meeting)
+  {
+    for (int round = 0; round < tuning.MaximumRounds; ++round)
+    {
+      bool settled = true;
+      for (size_t x = 0; x < n; ++x)
+      {
+        for (size_t y : partners[x])
+        {
+          const SignedDistance& distance = distanceTo(y);
+          const Box reach = Grown(distance.Bounds(), tuning.Clearance);
+          std::vector<Vec3> push(organs[x].Points.size());
+          std::vector<char> pushed(organs[x].Points.size(), 0);
+          // On the first meeting the earlier organ goes its share of the way and the later one
+          // the rest, so the two meet between their surfaces, near the labels' shared boundary.
+          const bool first = meeting && round == 0 && x < y;
+          for (size_t v = 0; v < organs[x].Points.size(); ++v)
+          {
+            const Vec3& p = organs[x].Points[v];
+            if (BoxDistance2(p, reach) > 0)
+            {
+              continue;
+            }
+            const SignedDistance::Result r = distance.Query(p);
+            // Pushed to the clearance, but only once nearer than half of it, so that two organs
+            // at the clearance leave each other alone.
+            if (!r.Exact || r.Distance >= 0.5 * tuning.Clearance)
+            {
+              continue;
+            }
+            const Vec3 target = first ? p + r.Outward * (share(x, y) * std::max(0.0, -r.Distance))
+                                      : r.Closest + r.Outward * tuning.Clearance;
+            push[v] = target - p;
+            pushed[v] = 1;
+          }
+          if (std::find(pushed.begin(), pushed.end(), 1) == pushed.end())
+          {
+            continue;
+          }
+          settled = false;
+          fade(x, push, pushed);
+          for (size_t v = 0; v < push.size(); ++v)
+          {
+            organs[x].Points[v] += push[v];
+          }
+          stale[x] = 1;
+        }
+      }
+      // Triangles can still cross where neither has a vertex inside the other (an edge through a
+      // triangle): both step into their own organs by the clearance.
+      for (size_t x = 0; x < n; ++x)
+      {
+        for (size_t y : partners[x])
+        {
+          if (y < x)
+          {
+            continue;
+          }
+          const auto crossing = CrossingPairs(organs[x], organs[y]);
+          if (crossing.empty())
+          {
+            continue;
+          }
+          settled = false;
+          for (size_t organ : { x, y })
+          {
+            const std::vector<Vec3> normals = VertexNormals(organs[organ]);
+            std::vector<char> step(organs[organ].Points.size(), 0);
+            for (const auto& [tx, ty] : crossing)
+            {
+              for (int v : organs[organ].Triangles[organ == x ? tx : ty])
+              {
+                step[v] = 1;
+              }
+            }
+            for (size_t v = 0; v < step.size(); ++v)
+            {
+              if (step[v])
+              {
+                organs[organ].Points[v] -= normals[v] * tuning.Clearance;
+              }
+            }
+            stale[organ] = 1;
+          }
+        }
+      }
+      if (settled)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+
+  // Where the labels touch, the surfaces are drawn together across their gap, each by its share
+  // of what it sees (so a small organ never fills a gap alone): smoothing pulls each surface
+  // off the shared boundary.
+  auto closeGaps = [&]()
+  {
+    for (const SharedBoundary& boundary : shared)
+    {
+      if (boundary.Points.empty() || boundary.A >= n || boundary.B >= n)
+      {
+        continue;
+      }
+      const PointGrid near(boundary.Points, tuning.GapReach);
+      for (const auto& [x, y] :
+        { std::pair(boundary.A, boundary.B), std::pair(boundary.B, boundary.A) })
+      {
+        const SignedDistance& distance = distanceTo(y);
+        const std::vector<Vec3> normals = VertexNormals(organs[x]);
+        std::vector<Vec3> push(organs[x].Points.size());
+        std::vector<char> pushed(organs[x].Points.size(), 0);
+        bool any = false;
+        for (size_t v = 0; v < organs[x].Points.size(); ++v)
+        {
+          const Vec3& p = organs[x].Points[v];
+          if (!near.Within(p, tuning.GapReach))
+          {
+            continue;
+          }
+          const SignedDistance::Result r = distance.Query(p);
+          if (!r.Exact || r.Distance <= tuning.GapLeft || r.Distance > tuning.GapReach)
+          {
+            continue;
+          }
+          // Only a side that faces the other organ is drawn to it (not the far side of a thin
+          // organ, which is as near).
+          const Vec3 towards = Normalized(r.Closest - p);
+          if (Dot(normals[v], towards) < tuning.GapFacing)
+          {
+            continue;
+          }
+          const double along = (r.Distance - tuning.GapLeft) * share(x, y);
+          push[v] = towards * along;
+          pushed[v] = 1;
+          any = true;
+        }
+        if (any)
+        {
+          fade(x, push, pushed);
+          for (size_t v = 0; v < push.size(); ++v)
+          {
+            organs[x].Points[v] += push[v];
+          }
+          stale[x] = 1;
+        }
+      }
+    }
+  };
+
+  bool separated = pushApart(true);
+  if (!shared.empty())
+  {
+    closeGaps();
+    separated = pushApart(false);
+  }
+  for (int pass = 0; pass < tuning.RelaxPasses; ++pass)
+  {
+    if (progress)
+    {
+      progress((pass + 1.0) / (tuning.RelaxPasses + 1.0));
+    }
+    size_t relaxed = 0;
+    for (size_t x = 0; x < n; ++x)
+    {
+      if (!partners[x].empty())
+      {
+        const size_t moves = RelaxAngles(organs[x], rings[x], tuning);
+        stale[x] = stale[x] || moves > 0;
+        relaxed += moves;
+      }
+    }
+    if (relaxed == 0)
+    {
+      break;
+    }
+    separated = pushApart(false);
+  }
+  return separated;
+}
+}
