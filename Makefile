@@ -15,7 +15,7 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libtinygltf-dev gltfpack python3-dev
 
 # Only the tests need these: a headless browser opens the HTML report; ParaView builds and runs
-# the plugin.
+# the plugin; Node.js runs the Khronos glTF validator (npm ci from package-lock.json).
 TEST_PACKAGES := chromium paraview paraview-dev
 
 # pvpython comes in python3-paraview, which conflicts with python3-vtk9 (both ship `vtkmodules`)
@@ -34,6 +34,8 @@ deps:
 
 test-deps:
 	@$(MAKE) --no-print-directory install-packages LIST="$(TEST_PACKAGES)"
+	@command -v npm >/dev/null 2>&1 || $(MAKE) --no-print-directory install-packages LIST="nodejs npm"
+	@if [ ! -d node_modules/gltf-validator ]; then echo "npm ci (package-lock.json)"; npm ci --no-audit --no-fund; fi
 	@if [ ! -x $(PARAVIEW_PYTHON)/usr/bin/pvpython ]; then \
 	  echo "Unpacking python3-paraview (pvpython) into $(PARAVIEW_PYTHON)"; \
 	  rm -rf $(PARAVIEW_PYTHON).part && mkdir -p $(PARAVIEW_PYTHON).part && \
@@ -73,12 +75,17 @@ test: test-deps configure
 
 # The report's pictures need an X display: Xvfb (installed by deps) stands in on a headless machine.
 REPORT := $(BUILD)/bin/rapid-anatomy report $(DEMO_DIR)/liver $(DEMO_DIR)/gallbladder --output $(DEMO_DIR)/report.html
+# The phantom's whole patient: every organ, touching but never interpenetrating.
+SCENE := $(BUILD)/bin/rapid-anatomy scene --labels $(DEMO_DIR)/phantom/labels.nii.gz --output $(DEMO_DIR)/scene
+XRUN = if [ -z "$$DISPLAY" ] && command -v xvfb-run >/dev/null 2>&1; then \
+	  echo xvfb-run $(1); xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" $(1); \
+	else echo $(1); $(1); fi
 
 demo: build
 	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
-	@if [ -z "$$DISPLAY" ] && command -v xvfb-run >/dev/null 2>&1; then \
-	  echo xvfb-run $(REPORT); xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" $(REPORT); \
-	else echo $(REPORT); $(REPORT); fi
+	@$(call XRUN,$(REPORT))
+	@$(call XRUN,$(SCENE) > $(DEMO_DIR)/scene.json)
+	@echo "Scene: $(DEMO_DIR)/scene (scene.glb, report.html; figures in $(DEMO_DIR)/scene/report.json)"
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

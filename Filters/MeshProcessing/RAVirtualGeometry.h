@@ -1,6 +1,7 @@
 // The "virtual geometry" of paper §5.2 (private to the module): a smooth surface over a triangle
-// mesh, one quartic triangular Bézier patch per triangle, built from the vertex positions and
-// normals only, so that neighbouring patches share their boundary curve exactly (C0). Along each
+// mesh, one patch per triangle: a cubic PN triangle built from the vertex positions and normals
+// only, degree-elevated to a quartic Bézier net, so that neighbouring patches share their
+// boundary curve exactly (C0). Along each
 // edge the patches' tangent planes are aligned with one normal field shared by both sides (the
 // Gregory-style interior points: one copy per edge, blended rationally), so the surface is
 // visually smooth (G1 at the corners and at the third-points of every edge, nearly so between).

@@ -3,8 +3,9 @@
  * \brief Remeshes a closed surface into well-shaped triangles of a target size, with points on a
  * smooth "virtual geometry" over the input (paper §5.2).
  *
- * 1. Virtual geometry: one quartic Bézier patch per input triangle from the vertex positions and
- *    normals (neighbouring patches share their edges; tangent planes agree along them).
+ * 1. Virtual geometry: per input triangle a cubic PN patch from the vertex positions and normals,
+ *    degree-elevated to quartic with rational Gregory-style interior points (neighbouring
+ *    patches share their edges; tangent planes agree along them).
  * 2. Advancing front: a seed triangle at an arbitrary point; a front of mesh edges (shortest
  *    first) grows triangles toward TargetEdgeLength, each new point placed on the virtual
  *    geometry. A front edge closes against a neighbouring front edge when the angle between them

@@ -9,9 +9,10 @@
  *    (p·U, p·V) at height p·N. Contours whose heights agree to SliceTolerance form one slice.
  * 2. Cleaning: duplicate consecutive points (closer than 1e-6 of the contour's size) and the
  *    repeated closing point are removed.
- * 3. Pruning (the stated criterion): a vertex whose interior angle is below SpikeAngle is a spike
- *    or the tip of a keyhole channel and is removed, repeatedly, which also collapses zero-width
- *    keyholes; afterwards a loop whose area is below MinimumArea (noise) is dropped.
+ * 3. Pruning (paper §4.1 prunes irregularities without a criterion; this one is ours): a vertex
+ *    whose interior angle is below SpikeAngle is a spike or the tip of a keyhole channel and is
+ *    removed, repeatedly, which also collapses zero-width keyholes; afterwards a loop whose area
+ *    is below MinimumArea (noise) is dropped.
  * 4. Nesting by CGAL point location (CGAL::bounded_side_2): a loop's depth is the number of loops
  * of its slice that contain it. Orientation by depth: even depth counter-clockwise (material on the
  *    left), odd depth clockwise, alternating.

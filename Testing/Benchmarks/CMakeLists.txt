@@ -35,3 +35,11 @@ add_executable(ra-benchmark-rendering BenchmarkRendering.cxx)
 target_link_libraries(ra-benchmark-rendering PRIVATE
   RapidAnatomy::RenderingRealistic VTK::FiltersCore VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::CommonDataModel)
+
+add_executable(ra-benchmark-scene BenchmarkScene.cxx)
+target_link_libraries(ra-benchmark-scene PRIVATE
+  RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
+  VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
+target_compile_definitions(ra-benchmark-scene PRIVATE
+  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
+add_dependencies(ra-benchmark-scene rapid-anatomy)

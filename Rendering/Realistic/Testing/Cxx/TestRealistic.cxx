@@ -87,7 +87,13 @@ TEST(Realistic, TexturesAreSeededAndTile)
   // Names pick looks the way users name files and ROIs.
   EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("ts-liver/model.vtp"), "liver");
   EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Gallbladder_planCT"), "gallbladder");
-  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Stomach_duo_planCT"), "generic");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Stomach_duo_planCT"), "stomach");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("kidney_left"), "kidney");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Hepatic vein"), "vein");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("urinary_bladder"), "bladder");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("aorta"), "artery");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("vertebrae_L1"), "bone");
+  EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName("Areola"), "generic");
   EXPECT_STREQ(vtkRAOrganTextureSource::GetLookName(nullptr), "generic");
   // Liver and gallbladder look different.
   double liver[3], gallbladder[3];
