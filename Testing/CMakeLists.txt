@@ -176,6 +176,31 @@ if (RAPIDANATOMY_HAVE_DATA)
     --rtstruct "${data}/dicompyler-breast-rtss/rtss.dcm" --roi Areola)
   ra_bad_contours(UnknownROI "no ROI named 'Pancreas'"
     --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Pancreas)
+  # Hostile files: refused at the reader, before anything is allocated by their headers, in one
+  # line naming the file and the problem (never a crash, never a silent 1 mm spacing).
+  foreach (case IN ITEMS
+      "NanSpacing:nan-spacing.nii:voxel spacing nan x 1 x 1 mm is not a finite number"
+      "NanSpacingWithOrientation:nan-spacing-qform.nii:is not a finite number"
+      "InfiniteSpacing:inf-spacing.nii:voxel spacing 1 x inf x 1 mm is not a finite number"
+      "InfiniteSpacingGzip:inf-spacing-qform.nii.gz:is not a finite number"
+      "HugeSpacing:huge-spacing.nii:is absurd"
+      "TinySpacing:tiny-spacing.nii:is absurd"
+      "HugeSpacingMeta:huge-spacing.mhd:is absurd"
+      "NanSpacingNrrd:nan-spacing.nrrd:is not a finite number"
+      "HugeDimensionsNifti:huge-dims.nii:truncated NIfTI"
+      "HugeDimensionsMeta:huge.mhd:the header claims 1000000000000000 bytes of voxel data"
+      "HugeDimensionsNrrd:huge.nrrd:the header claims 1000000000000000 bytes of voxel data"
+      "MissingDataFile:missing-data.mhd:voxel data file .*not-there.raw is missing"
+      "GarbageGzipNrrd:garbage-gzip.nrrd:corrupt NRRD voxel data"
+      "UnknownVoxelType:bad-type.nii:voxel type code 1234 is not one NIfTI defines"
+      "FourD:four-d.nii:4-D image series"
+      "RandomBytes:random.nii.gz:not a readable image")
+    string(REPLACE ":" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 file)
+    list(GET parts 2 message)
+    ra_bad_contours(Hostile.${name} "${file}: .*${message}" --labels "${bad}/hostile/${file}")
+  endforeach ()
   # Issue 3's bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")

@@ -43,3 +43,6 @@ mesh() { # name, points (x y z per line), triangles (ids per line)
 mesh open-mesh "$(printf '%s\n' '0 0 0' '10 0 0' '10 10 0' '0 10 0')" "$(printf '%s\n' '0 1 2' '0 2 3')"
 mesh nonmanifold-mesh "$(printf '%s\n' '0 0 0' '10 0 0' '0 10 0' '0 -10 0' '0 0 10')" \
   "$(printf '%s\n' '0 1 2' '0 1 3' '0 1 4')"
+# Hostile image files (NaN and absurd spacings, headers claiming more voxels than the file holds,
+# a missing data file, garbage compressed data, an unknown voxel type, random bytes).
+python3 "$(dirname "$0")/make-hostile-inputs.py" "$out/hostile"

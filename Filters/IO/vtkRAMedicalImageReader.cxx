@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -181,6 +182,329 @@ bool IsCompleteNifti(const std::string& path, uint64_t dataBytes)
   gzerror(gz, &err);
   gzclose(gz);
   return n == 0 && err == Z_OK && total >= expected;
+}
+
+/// An ITK exception's description as one line, without the "ITK ERROR: Class(0x...): " prefix:
+/// a refusal is one line naming the file and the problem.
+std::string FirstLine(const char* text)
+{
+  std::string s = text ? text : "";
+  const auto marker = s.find("): ");
+  if (s.rfind("ITK ERROR", 0) == 0 && marker != std::string::npos)
+  {
+    s = s.substr(marker + 3);
+  }
+  s = s.substr(0, s.find('\n'));
+  while (!s.empty() && (s.back() == ' ' || s.back() == ':' || s.back() == '.'))
+  {
+    s.pop_back();
+  }
+  return s.empty() ? "unreadable" : s;
+}
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// Voxel spacings a scanner can produce, mm: beyond them a header is broken or hostile, and the
+/// pipeline would allocate by it (contour point counts scale with the spacing).
+constexpr double SmallestSpacing = 1e-3; // 1 µm
+constexpr double LargestSpacing = 1e3;   // 1 m
+/// Deflate never shrinks data more than about 1032 : 1, so compressed voxel data can justify at
+/// most that many bytes per byte of file.
+constexpr double DeflateRatio = 1032.0;
+
+/// Empty when \a spacing (mm) is one a scanner can produce, else what is wrong with it.
+std::string SpacingProblem(const double spacing[3])
+{
+  std::ostringstream s;
+  s << "voxel spacing " << spacing[0] << " x " << spacing[1] << " x " << spacing[2] << " mm ";
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(spacing[a]))
+    {
+      return s.str() + "is not a finite number";
+    }
+    if (!(spacing[a] > 0.0))
+    {
+      return s.str() + "is not positive";
+    }
+    if (spacing[a] <= SmallestSpacing || spacing[a] >= LargestSpacing)
+    {
+      return s.str() + "is absurd (at or under 1 µm, or at or over 1 m)";
+    }
+  }
+  return "";
+}
+
+uint64_t FileSize(const std::string& path)
+{
+  std::error_code ec;
+  const uint64_t size = fs::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
+/// The NIfTI header's own spacing and orientation, read before ITK does: ITK replaces a NaN
+/// spacing with 1 mm without a word, and aborts on a NaN quaternion.
+std::string NiftiHeaderProblem(const std::string& path)
+{
+  gzFile gz = gzopen(path.c_str(), "rb");
+  if (!gz)
+  {
+    return "";
+  }
+  unsigned char h[540] = {};
+  const int got = gzread(gz, h, sizeof(h));
+  gzclose(gz);
+  auto swapped = [](unsigned char* p, int n) { std::reverse(p, p + n); };
+  int32_t size = 0;
+  std::memcpy(&size, h, 4);
+  bool swap = false;
+  if (size != 348 && size != 540)
+  {
+    swapped(h, 4);
+    std::memcpy(&size, h, 4);
+    swap = true;
+  }
+  auto f32 = [&](int at)
+  {
+    unsigned char b[4];
+    std::memcpy(b, h + at, 4);
+    if (swap)
+    {
+      swapped(b, 4);
+    }
+    float v;
+    std::memcpy(&v, b, 4);
+    return static_cast<double>(v);
+  };
+  auto f64 = [&](int at)
+  {
+    unsigned char b[8];
+    std::memcpy(b, h + at, 8);
+    if (swap)
+    {
+      swapped(b, 8);
+    }
+    double v;
+    std::memcpy(&v, b, 8);
+    return v;
+  };
+  auto i16 = [&](int at)
+  {
+    unsigned char b[2];
+    std::memcpy(b, h + at, 2);
+    if (swap)
+    {
+      swapped(b, 2);
+    }
+    int16_t v;
+    std::memcpy(&v, b, 2);
+    return v;
+  };
+  if ((size != 348 || got < 348) && (size != 540 || got < 540))
+  {
+    return ""; // not NIfTI after all: ITK's own checks speak
+  }
+  // NIfTI's voxel types; anything else makes the nifti library print its own error first.
+  static const int types[] = {
+    2, 4, 8, 16, 32, 64, 128, 256, 512, 768, 1024, 1280, 1536, 1792, 2048, 2304
+  };
+  const int type = i16(size == 348 ? 70 : 12);
+  if (std::find(std::begin(types), std::end(types), type) == std::end(types))
+  {
+    return "voxel type code " + std::to_string(type) + " is not one NIfTI defines";
+  }
+  double spacing[3];
+  std::vector<double> orientation; // quaternion, offsets, affine rows
+  if (size == 348 && got >= 348)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      spacing[a] = f32(80 + 4 * a);
+    }
+    for (int at = 256; at < 328; at += 4)
+    {
+      orientation.push_back(f32(at));
+    }
+  }
+  else if (size == 540 && got >= 540)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      spacing[a] = f64(112 + 8 * a);
+    }
+    for (int at = 344; at < 488; at += 8)
+    {
+      orientation.push_back(f64(at));
+    }
+  }
+  else
+  {
+    return ""; // not NIfTI after all: ITK's own checks speak
+  }
+  for (double& x : spacing)
+  {
+    x = std::abs(x); // NIfTI's pixdim may carry the qfac sign
+  }
+  const std::string problem = SpacingProblem(spacing);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  for (double v : orientation)
+  {
+    if (!std::isfinite(v))
+    {
+      return "the orientation (qform or sform) holds a NaN or infinite value";
+    }
+  }
+  return "";
+}
+
+/// The header lines of a NRRD or MetaImage file ("key: value" or "key = value"), keys in lower
+/// case, up to the blank line (NRRD) or the data (MetaImage's ElementDataFile ends the header).
+std::map<std::string, std::string> HeaderFields(const std::string& path, char separator)
+{
+  std::map<std::string, std::string> fields;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 256 && std::getline(in, line); ++n)
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (line.empty() && separator == ':')
+    {
+      break;
+    }
+    const auto at = line.find(separator);
+    if (at == std::string::npos || line[0] == '#')
+    {
+      continue;
+    }
+    std::string key = line.substr(0, at), value = line.substr(at + 1);
+    auto trim = [](std::string& t)
+    {
+      t.erase(0, t.find_first_not_of(" \t="));
+      t.erase(t.find_last_not_of(" \t") + 1);
+    };
+    trim(key);
+    trim(value);
+    std::transform(
+      key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+    fields[key] = value;
+    if (key == "elementdatafile")
+    {
+      break;
+    }
+  }
+  return fields;
+}
+
+std::vector<double> Numbers(std::string text)
+{
+  std::replace_if(
+    text.begin(), text.end(), [](char c) { return c == '(' || c == ')' || c == ','; }, ' ');
+  std::istringstream in(text);
+  std::vector<double> values;
+  for (std::string word; in >> word;)
+  {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    values.push_back(end && *end == '\0' ? v : std::nan(""));
+  }
+  return values;
+}
+
+/// NRRD and MetaImage spacings as the header states them, and whether the voxel data the header
+/// claims (\a bytes) can be in the file: checked before anything is allocated for it.
+std::string TextHeaderProblem(const std::string& path, const std::string& format, uint64_t bytes)
+{
+  const bool nrrd = format == "NRRD";
+  const auto fields = HeaderFields(path, nrrd ? ':' : '=');
+  auto field = [&](std::initializer_list<const char*> keys) -> std::string
+  {
+    for (const char* key : keys)
+    {
+      const auto it = fields.find(key);
+      if (it != fields.end())
+      {
+        return it->second;
+      }
+    }
+    return "";
+  };
+  std::vector<double> spacing;
+  if (nrrd)
+  {
+    spacing = Numbers(field({ "spacings" }));
+    const std::vector<double> directions = Numbers(field({ "space directions" }));
+    if (spacing.empty() && directions.size() >= 9)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        spacing.push_back(std::sqrt(directions[3 * a] * directions[3 * a] +
+          directions[3 * a + 1] * directions[3 * a + 1] +
+          directions[3 * a + 2] * directions[3 * a + 2]));
+      }
+    }
+  }
+  else
+  {
+    spacing = Numbers(field({ "elementspacing", "elementsize" }));
+  }
+  if (spacing.size() >= 3)
+  {
+    const double s[3] = { spacing[0], spacing[1], spacing[2] };
+    const std::string problem = SpacingProblem(s);
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  // Where the voxel data lives, and how much of it the file could hold.
+  std::string data = nrrd ? field({ "data file", "datafile" }) : field({ "elementdatafile" });
+  const std::string encoding = Lower(field({ "encoding" }));
+  const bool compressed =
+    nrrd ? (encoding == "gzip" || encoding == "gz") : Lower(field({ "compresseddata" })) == "true";
+  if (nrrd ? (encoding == "bzip2" || encoding == "bz2") : false)
+  {
+    return ""; // bzip2 has no useful bound
+  }
+  uint64_t available = 0;
+  if (data.empty() || Lower(data) == "local")
+  {
+    available = FileSize(path);
+  }
+  else if (data.find('%') != std::string::npos || Lower(data).rfind("list", 0) == 0)
+  {
+    return ""; // one file per slice: ITK reads them slice by slice
+  }
+  else
+  {
+    const fs::path file =
+      fs::path(data).is_absolute() ? fs::path(data) : fs::path(path).parent_path() / data;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+    {
+      return "its voxel data file " + file.string() + " is missing";
+    }
+    available = FileSize(file.string());
+  }
+  const double most =
+    compressed ? DeflateRatio * available + 1024.0 : static_cast<double>(available);
+  if (static_cast<double>(bytes) > most)
+  {
+    std::ostringstream s;
+    s << "the header claims " << bytes << " bytes of voxel data, more than the "
+      << (compressed ? "compressed " : "") << "data (" << available << " bytes) can hold";
+    return s.str();
+  }
+  return "";
 }
 
 struct DicomSlice
@@ -417,7 +741,7 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
     catch (const itk::ExceptionObject& e)
     {
       vtkErrorMacro(<< series.Slices.front().File << ": unreadable DICOM slice ("
-                    << e.GetDescription() << ").");
+                    << FirstLine(e.GetDescription()) << ").");
       return 0;
     }
     d.Dims[0] = static_cast<int>(io->GetDimensions(0));
@@ -473,14 +797,23 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
     }
     itk::ImageIOBase* io = d.VolumeIO;
     io->SetFileName(path);
+    if (d.Format == std::string("NIfTI"))
+    {
+      const std::string problem = NiftiHeaderProblem(path);
+      if (!problem.empty())
+      {
+        vtkErrorMacro(<< path << ": " << problem << ".");
+        return 0;
+      }
+    }
     try
     {
       io->ReadImageInformation();
     }
     catch (const itk::ExceptionObject& e)
     {
-      vtkErrorMacro(<< path << ": corrupt " << d.Format << " header (" << e.GetDescription()
-                    << ").");
+      vtkErrorMacro(<< path << ": corrupt " << d.Format << " header ("
+                    << FirstLine(e.GetDescription()) << ").");
       return 0;
     }
     const unsigned nd = io->GetNumberOfDimensions();
@@ -522,6 +855,15 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
       vtkErrorMacro(<< path << ": truncated NIfTI file (the voxel data is incomplete).");
       return 0;
     }
+    if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
+    {
+      const std::string problem = TextHeaderProblem(path, d.Format, io->GetImageSizeInBytes());
+      if (!problem.empty())
+      {
+        vtkErrorMacro(<< path << ": " << problem << ".");
+        return 0;
+      }
+    }
     if (d.Dims[2] < 2)
     {
       vtkErrorMacro(<< path << ": the volume has one slice; a volume needs at least two.");
@@ -529,14 +871,14 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
     }
   }
 
+  const std::string spacingProblem = SpacingProblem(d.Spacing);
+  if (!spacingProblem.empty())
+  {
+    vtkErrorMacro(<< path << ": " << spacingProblem << ".");
+    return 0;
+  }
   for (int a = 0; a < 3; ++a)
   {
-    if (!(d.Spacing[a] > 0.0) || !std::isfinite(d.Spacing[a]))
-    {
-      vtkErrorMacro(<< path << ": voxel spacing " << d.Spacing[0] << " x " << d.Spacing[1] << " x "
-                    << d.Spacing[2] << " mm is not positive.");
-      return 0;
-    }
     if (d.Dims[a] < 1)
     {
       vtkErrorMacro(<< path << ": the image has no voxels.");
@@ -596,7 +938,7 @@ int vtkRAMedicalImageReader::RequestData(vtkInformation*,
     catch (const itk::ExceptionObject& e)
     {
       vtkErrorMacro(<< this->FileName << ": truncated or corrupt " << d.Format << " voxel data ("
-                    << e.GetDescription() << ").");
+                    << FirstLine(e.GetDescription()) << ").");
       output->Initialize();
       return 0;
     }
@@ -639,7 +981,8 @@ int vtkRAMedicalImageReader::RequestData(vtkInformation*,
     }
     catch (const itk::ExceptionObject& e)
     {
-      vtkErrorMacro(<< file << ": unreadable DICOM slice (" << e.GetDescription() << ").");
+      vtkErrorMacro(<< file << ": unreadable DICOM slice (" << FirstLine(e.GetDescription())
+                    << ").");
       output->Initialize();
       return 0;
     }
