@@ -100,3 +100,9 @@ if (RAPIDANATOMY_HAVE_DATA)
     -- ${ra} scene --rtstruct "${data}/dicompyler-breast-rtss/rtss.dcm" --rois BODY,Heart,Areola
        --output "${scene}/rt-out")
 endif ()
+
+# Ctrl-C or SIGTERM in the middle of a scene leaves only complete files and says so.
+add_test(NAME CLI.SceneInterrupted
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/interrupt-check.sh" 3 "${scene}/interrupted-out" --
+    ${ra} scene --labels "${scene}/phantom/labels.nii.gz" --output "${scene}/interrupted-out")
+set_tests_properties(CLI.SceneInterrupted PROPERTIES FIXTURES_REQUIRED scene_input LABELS cli)

@@ -13,6 +13,53 @@ namespace fs = std::filesystem;
 namespace
 {
 std::atomic<unsigned> TemporaryCounter{ 0 };
+
+/// The temporary files being written, for RemoveTemporaryFiles() from a signal handler: fixed
+/// slots of plain characters, claimed and released with atomics, since a handler may neither
+/// lock nor allocate. More files at once than slots go unlisted (a handler cannot remove them).
+constexpr int Slots = 256;
+constexpr size_t SlotPath = 4096;
+std::atomic<int> SlotState[Slots]; // 0 free, 1 being filled, 2 listed
+char SlotPaths[Slots][SlotPath];
+
+int ListTemporary(const std::string& path)
+{
+  if (path.size() >= SlotPath)
+  {
+    return -1;
+  }
+  for (int i = 0; i < Slots; ++i)
+  {
+    int free = 0;
+    if (SlotState[i].compare_exchange_strong(free, 1))
+    {
+      std::copy(path.begin(), path.end(), SlotPaths[i]);
+      SlotPaths[i][path.size()] = '\0';
+      SlotState[i].store(2);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void Unlist(int slot)
+{
+  if (slot >= 0)
+  {
+    SlotState[slot].store(0);
+  }
+}
+}
+
+void vtkRAAtomicFile::RemoveTemporaryFiles()
+{
+  for (int i = 0; i < Slots; ++i)
+  {
+    if (SlotState[i].load() == 2)
+    {
+      ::unlink(SlotPaths[i]);
+    }
+  }
 }
 
 std::string vtkRAAtomicFile::GetExtension(const std::string& path)
@@ -45,6 +92,7 @@ vtkRAAtomicFile::vtkRAAtomicFile(const std::string& finalPath)
   const std::string tempName = "." + stem + ".partial-" + std::to_string(::getpid()) + "-" +
     std::to_string(TemporaryCounter++) + ext;
   this->TemporaryPath = (target.parent_path() / tempName).string();
+  this->Slot = ListTemporary(this->TemporaryPath);
 }
 
 vtkRAAtomicFile::~vtkRAAtomicFile()
@@ -53,6 +101,7 @@ vtkRAAtomicFile::~vtkRAAtomicFile()
   {
     this->Discard();
   }
+  Unlist(this->Slot);
 }
 
 std::string vtkRAAtomicFile::CheckWritable() const
@@ -99,6 +148,8 @@ bool vtkRAAtomicFile::Commit(std::string& error)
     return false;
   }
   this->Committed = true;
+  Unlist(this->Slot);
+  this->Slot = -1;
   return true;
 }
 

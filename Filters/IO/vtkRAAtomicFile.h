@@ -38,10 +38,15 @@ public:
   /// The file extension as writers see it: ".nii.gz", ".vtp", ... (lower case).
   static std::string GetExtension(const std::string& path);
 
+  /// Removes every temporary file of this process not yet committed or discarded. Safe to call
+  /// from a signal handler (it only unlinks), so an interrupted run leaves only complete files.
+  static void RemoveTemporaryFiles();
+
 private:
   std::string FinalPath;
   std::string TemporaryPath;
   bool Committed = false;
+  int Slot = -1; ///< where RemoveTemporaryFiles finds the temporary path
 };
 
 #endif

@@ -1,13 +1,18 @@
 // rapid-anatomy: patient-specific anatomical models from CT, on the command line.
 #include "RACommand.h"
 
+#include "vtkRAAtomicFile.h"
+
 #include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
+
+#include <unistd.h>
 
 namespace
 {
@@ -45,6 +50,17 @@ public:
   void DisplayDebugText(const char*) override {}
 };
 vtkStandardNewMacro(QuietOutputWindow);
+
+/// Ctrl-C or SIGTERM: the temporary files of the writes under way go, so only complete files are
+/// left, and the tool says so (only async-signal-safe calls here).
+extern "C" void Interrupted(int signal)
+{
+  vtkRAAtomicFile::RemoveTemporaryFiles();
+  const char message[] = "rapid-anatomy: interrupted; no file was left half-written\n";
+  const ssize_t written = ::write(STDERR_FILENO, message, sizeof(message) - 1);
+  (void)written;
+  ::_exit(128 + signal);
+}
 }
 
 int main(int argc, char** argv)
@@ -53,6 +69,8 @@ int main(int argc, char** argv)
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<QuietOutputWindow> window;
   vtkOutputWindow::SetInstance(window);
+  std::signal(SIGINT, Interrupted);
+  std::signal(SIGTERM, Interrupted);
 
   CLI::App app(
     "RapidAnatomy: CT scans and contours to watertight, VR-ready organ models", "rapid-anatomy");
