@@ -18,8 +18,12 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkRAModelExporter);
 
@@ -71,20 +75,50 @@ int AddAccessor(tinygltf::Model& model,
   return static_cast<int>(model.accessors.size() - 1);
 }
 
-/// An RGB(A) uchar image as a glTF texture: PNG bytes in a buffer view of the binary chunk, as
-/// the glTF specification prefers for .glb (a data URI there draws validator warnings).
-int AddTexture(tinygltf::Model& model, vtkImageData* image, const std::string& name)
+/// An image's PNG bytes, encoded once per image and modification: organs of one look share their
+/// textures, and PNG's deflate is most of an export's time. Keyed by the image and its MTime
+/// (unique across objects, so a new image at a freed one's address never matches).
+std::shared_ptr<const std::vector<unsigned char>> EncodePNG(vtkImageData* image)
 {
+  static std::mutex mutex;
+  static std::map<std::pair<const void*, vtkMTimeType>,
+    std::shared_ptr<const std::vector<unsigned char>>>
+    encoded;
+  constexpr std::size_t Kept = 64; // a scene's looks, a few times over
+  const auto key = std::make_pair(static_cast<const void*>(image), image->GetMTime());
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = encoded.find(key);
+    if (it != encoded.end())
+    {
+      return it->second;
+    }
+  }
   vtkNew<vtkPNGWriter> png;
   png->SetInputData(image);
   png->WriteToMemoryOn();
   png->Write();
-  vtkUnsignedCharArray* bytes = png->GetResult();
+  vtkUnsignedCharArray* result = png->GetResult();
+  auto bytes = std::make_shared<const std::vector<unsigned char>>(
+    result->GetPointer(0), result->GetPointer(0) + result->GetNumberOfValues());
+  std::lock_guard<std::mutex> lock(mutex);
+  if (encoded.size() >= Kept)
+  {
+    encoded.clear();
+  }
+  encoded[key] = bytes;
+  return bytes;
+}
+
+/// An RGB(A) uchar image as a glTF texture: PNG bytes in a buffer view of the binary chunk, as
+/// the glTF specification prefers for .glb (a data URI there draws validator warnings).
+int AddTexture(tinygltf::Model& model, vtkImageData* image, const std::string& name)
+{
+  const auto bytes = EncodePNG(image);
   tinygltf::Image gltfImage;
   gltfImage.name = name;
   gltfImage.mimeType = "image/png";
-  gltfImage.bufferView =
-    AddView(model, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), 0);
+  gltfImage.bufferView = AddView(model, bytes->data(), bytes->size(), 0);
   model.images.push_back(gltfImage);
   tinygltf::Texture texture;
   texture.source = static_cast<int>(model.images.size() - 1);
@@ -185,6 +219,13 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
   sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
   model.samplers.push_back(sampler);
   tinygltf::Scene scene;
+  // Organs of one look share their images: one texture each in the file.
+  std::map<vtkImageData*, int> textures;
+  auto textureOf = [&](vtkImageData* image, const std::string& name)
+  {
+    const auto it = textures.find(image);
+    return it != textures.end() ? it->second : (textures[image] = AddTexture(model, image, name));
+  };
   for (const Organ& organ : this->Organs)
   {
     vtkPolyData* mesh = organ.Mesh;
@@ -252,7 +293,7 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
     if (organ.ColorTexture)
     {
       material.pbrMetallicRoughness.baseColorTexture.index =
-        AddTexture(model, organ.ColorTexture, organ.Name + "_color");
+        textureOf(organ.ColorTexture, organ.Name + "_color");
     }
     else
     {
@@ -262,7 +303,7 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
     }
     if (organ.NormalTexture)
     {
-      material.normalTexture.index = AddTexture(model, organ.NormalTexture, organ.Name + "_normal");
+      material.normalTexture.index = textureOf(organ.NormalTexture, organ.Name + "_normal");
     }
     model.materials.push_back(material);
     primitive.material = static_cast<int>(model.materials.size() - 1);
@@ -321,11 +362,11 @@ bool vtkRAModelExporter::WriteOBJ(const char* path)
   auto writePNG = [&](vtkImageData* image, const std::string& name)
   {
     files.emplace_back(new vtkRAAtomicFile(folder + name));
-    vtkNew<vtkPNGWriter> png;
-    png->SetInputData(image);
-    png->SetFileName(files.back()->GetTemporaryPath().c_str());
-    png->Write();
-    return png->GetErrorCode() == 0;
+    const auto bytes = EncodePNG(image);
+    std::ofstream out(files.back()->GetTemporaryPath(), std::ios::binary);
+    out.write(
+      reinterpret_cast<const char*>(bytes->data()), static_cast<std::streamsize>(bytes->size()));
+    return out.good();
   };
   std::ostringstream mtl, obj;
   mtl << "# RapidAnatomy organ materials\n";

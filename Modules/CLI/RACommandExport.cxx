@@ -10,9 +10,39 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace ra
 {
+namespace
+{
+/// A look's colour and normal textures, made once per process: they depend on the look alone
+/// (same seed, same bytes), and a scene's organs and exports share them.
+std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> LookTextures(
+  const std::string& look)
+{
+  static std::mutex mutex;
+  static std::map<std::string,
+    std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>>>
+    made;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& textures = made[look];
+  if (!textures.first)
+  {
+    vtkNew<vtkRAOrganTextureSource> source;
+    source->SetOrgan(look.c_str());
+    source->Update();
+    textures.first = vtkSmartPointer<vtkImageData>::New();
+    textures.first->DeepCopy(source->GetColorOutput());
+    textures.second = vtkSmartPointer<vtkImageData>::New();
+    textures.second->DeepCopy(source->GetNormalOutput());
+  }
+  return textures;
+}
+} // namespace
+
 std::string NodeName(const std::string& name)
 {
   std::string out;
@@ -32,15 +62,9 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
   texturing->SetInputData(mesh);
   Execute(texturing, "texture coordinates", name);
   const std::string look = vtkRAOrganTextureSource::GetLookName(name.c_str());
-  vtkNew<vtkRAOrganTextureSource> textures;
-  textures->SetOrgan(look.c_str());
-  textures->Update();
   double color[3];
   vtkRAOrganTextureSource::GetOrganColor(look.c_str(), color);
-  auto colorTexture = vtkSmartPointer<vtkImageData>::New();
-  colorTexture->DeepCopy(textures->GetColorOutput());
-  auto normalTexture = vtkSmartPointer<vtkImageData>::New();
-  normalTexture->DeepCopy(textures->GetNormalOutput());
+  const auto [colorTexture, normalTexture] = LookTextures(look);
   auto textured = vtkSmartPointer<vtkPolyData>::New();
   textured->DeepCopy(texturing->GetOutput());
   exporter->AddOrgan(NodeName(name).c_str(),
