@@ -15,8 +15,9 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libtinygltf-dev gltfpack python3-dev
 
 # Only the tests need these: a headless browser opens the HTML report; ParaView builds and runs
-# the plugin; Node.js runs the Khronos glTF validator (npm ci from package-lock.json).
-TEST_PACKAGES := chromium paraview paraview-dev
+# the plugin; Snakemake runs the cohort workflow; Node.js runs the Khronos glTF validator (npm ci
+# from package-lock.json).
+TEST_PACKAGES := chromium paraview paraview-dev snakemake
 
 # pvpython comes in python3-paraview, which conflicts with python3-vtk9 (both ship `vtkmodules`)
 # and so with libvtk9-dev: it is unpacked into the build tree instead of installed.

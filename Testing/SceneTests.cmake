@@ -106,3 +106,14 @@ add_test(NAME CLI.SceneInterrupted
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/interrupt-check.sh" 3 "${scene}/interrupted-out" --
     ${ra} scene --labels "${scene}/phantom/labels.nii.gz" --output "${scene}/interrupted-out")
 set_tests_properties(CLI.SceneInterrupted PROPERTIES FIXTURES_REQUIRED scene_input LABELS cli)
+
+# Cohorts: the Snakemake workflow over three phantoms and a broken file.
+find_program(RA_SNAKEMAKE snakemake)
+if (RA_SNAKEMAKE)
+  add_test(NAME CLI.Cohort
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cohort-test.sh" "$<TARGET_FILE:rapid-anatomy>"
+      "${CMAKE_SOURCE_DIR}/workflow/Snakefile" "${work}/cohort")
+  set_tests_properties(CLI.Cohort PROPERTIES LABELS cli)
+else ()
+  message(STATUS "RapidAnatomy: no snakemake; the cohort workflow test is not registered")
+endif ()
