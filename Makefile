@@ -10,7 +10,7 @@ DEMO_DIR  ?= demo-output
 # Everything the build, the tests and the demo need, by Debian package name.
 PACKAGES := cmake make g++ pkg-config ccache \
   libvtk9-dev python3-vtk9 libinsighttoolkit5-dev libgdcm-dev libgdcm-tools zlib1g-dev \
-  libcgal-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev libgtest-dev tetgen \
+  libcgal-dev libgeos-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev libgtest-dev tetgen \
   libmeshoptimizer-dev libeigen3-dev libopencv-dev xvfb xauth \
   libtinygltf-dev gltfpack python3-dev
 

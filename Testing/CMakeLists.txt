@@ -215,7 +215,9 @@ if (RAPIDANATOMY_HAVE_DATA)
     --absent "${res}/nonmanifold-simplified.vtp"
     -- ${ra} simplify --input "${bad}/nonmanifold-mesh.vtk" --ratio 0.5 --output "${res}/nonmanifold-simplified.vtp")
   set_tests_properties(CLI.Bad.Simplify.NonManifold PROPERTIES FIXTURES_REQUIRED bad_inputs)
-  ra_cli_test(Bad.SelfCrossingContour --fail --stderr "crosses or touches itself" --absent "${res}/figure8.vtp"
+  ra_cli_test(SelfCrossingContourRepaired --stderr "contours repaired on 1 slices"
+    --json "d['watertight'] and d['self_intersections'] == 0 and d['contour_repairs'] >= 1"
+    --present "${res}/figure8.vtp"
     -- ${ra} surface --contours "${bad}/figure8.vtk" --output "${res}/figure8.vtp")
   ra_cli_test(SingleSliceSlab --json "d['watertight'] and d['self_intersections'] == 0"
     --present "${res}/single.vtp" -- ${ra} surface --contours "${bad}/single.vtk" --output "${res}/single.vtp")
@@ -224,7 +226,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     -- ${ra} surface --contours "${bad}/open.vtk" --output "${res}/open.vtp")
   ra_cli_test(Bad.SurfaceMissingInput --fail --stderr "no such file" --absent "${res}/none.vtp"
     -- ${ra} surface --contours "${bad}/none.vtp" --output "${res}/none.vtp")
-  foreach (t IN ITEMS Bad.SelfCrossingContour SingleSliceSlab OpenAndShortContours Bad.SurfaceMissingInput)
+  foreach (t IN ITEMS SelfCrossingContourRepaired SingleSliceSlab OpenAndShortContours Bad.SurfaceMissingInput)
     set_tests_properties(CLI.${t} PROPERTIES FIXTURES_REQUIRED bad_inputs)
   endforeach ()
 

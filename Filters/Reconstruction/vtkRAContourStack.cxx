@@ -1,5 +1,7 @@
 #include "vtkRAContourStack.h"
 
+#include "RAContourRepair.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -20,6 +22,10 @@
 
 namespace
 {
+/// Where repaired loops touch, they are pulled apart by this fraction of the point spacing: far
+/// above the vertex lattice (1e-5 of it), far below anything a reader of the model could see.
+constexpr double TouchGap = 0.01;
+
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P2 = vtkRAContourStack::Point2;
 using Loop = vtkRAContourStack::Loop;
@@ -478,6 +484,9 @@ bool vtkRAContourStack::Prepare(const Options& o,
 {
   const double minArea = o.MinimumArea > 0 ? o.MinimumArea : 0.25 * o.Spacing * o.Spacing;
   int noise = 0, refined = 0;
+  this->RepairedSlices = 0;
+  this->Repairs = 0;
+  std::vector<std::string> repairNotes;
   for (size_t s = 0; s < this->Slices.size(); ++s)
   {
     Slice& slice = this->Slices[s];
@@ -495,7 +504,6 @@ bool vtkRAContourStack::Prepare(const Options& o,
       loop.Points = std::move(points);
       slice.Loops.push_back(std::move(loop));
     }
-    std::vector<Loop> cleaned;
     for (Loop& loop : slice.Loops)
     {
       double size = 0.0;
@@ -505,19 +513,82 @@ bool vtkRAContourStack::Prepare(const Options& o,
       }
       RemoveDuplicates(loop.Points, 1e-9 * std::max(1.0, size));
       PruneSpikes(loop.Points, o.SpikeAngle);
-      if (loop.Points.size() >= 4 && CountIntersections({ loop }) > 0)
+    }
+    auto dropNoise = [&](std::vector<Loop>& loops)
+    {
+      std::vector<Loop> kept;
+      for (Loop& loop : loops)
       {
-        std::ostringstream e;
-        e << "a contour of the slice at " << slice.Height << " mm crosses or touches itself";
-        error = e.str();
+        if (loop.Points.size() < 3 || 0.5 * std::fabs(SignedArea2(loop.Points)) < minArea)
+        {
+          ++noise;
+          continue;
+        }
+        kept.push_back(std::move(loop));
+      }
+      return kept;
+    };
+    // Loops that cross themselves, or one another once noise is gone, are repaired (the slice's
+    // loops as a whole); valid slices are left exactly as they are.
+    const bool selfCrossing = std::any_of(slice.Loops.begin(),
+      slice.Loops.end(),
+      [](const Loop& l) { return l.Points.size() >= 4 && CountIntersections({ l }) > 0; });
+    std::vector<Loop> cleaned;
+    bool crossing = selfCrossing;
+    if (!crossing)
+    {
+      std::vector<Loop> loops = slice.Loops;
+      const int before = noise;
+      cleaned = dropNoise(loops);
+      crossing = CountIntersections(cleaned) > 0;
+      if (crossing)
+      {
+        noise = before; // counted again after the repair
+      }
+    }
+    if (crossing)
+    {
+      std::vector<std::vector<ra::ContourPoint>> loops;
+      for (const Loop& loop : slice.Loops)
+      {
+        loops.push_back(loop.Points);
+      }
+      ra::ContourRepairs repairs;
+      std::string problem;
+      if (!ra::RepairContours(loops, TouchGap * o.Spacing, repairs, problem))
+      {
+        error = problem;
         return false;
       }
-      if (loop.Points.size() < 3 || 0.5 * std::fabs(SignedArea2(loop.Points)) < minArea)
+      ++this->RepairedSlices;
+      this->Repairs += repairs.Total();
+      if (this->RepairedSlices <= 3)
       {
-        ++noise;
-        continue;
+        std::ostringstream r;
+        r << "at " << slice.Height << " mm:";
+        const std::pair<int, const char*> kinds[] = { { repairs.SelfCrossing, "crossing itself" },
+          { repairs.Duplicates, "drawn twice" },
+          { repairs.Overlapping, "overlapping pairs" },
+          { repairs.Touching, "touching" },
+          { repairs.Dropped, "without area" } };
+        for (const auto& [count, what] : kinds)
+        {
+          if (count)
+          {
+            r << " " << count << " " << what;
+          }
+        }
+        repairNotes.push_back(r.str());
       }
-      cleaned.push_back(std::move(loop));
+      std::vector<Loop> repaired;
+      for (auto& points : loops)
+      {
+        Loop loop;
+        loop.Points = std::move(points);
+        RemoveDuplicates(loop.Points, 0.0);
+        repaired.push_back(std::move(loop));
+      }
+      cleaned = dropNoise(repaired);
     }
     if (cleaned.empty())
     {
@@ -528,7 +599,7 @@ bool vtkRAContourStack::Prepare(const Options& o,
     {
       std::ostringstream e;
       e << "the contours of the slice at " << slice.Height
-        << " mm cross or touch each other or themselves";
+        << " mm cross or touch each other or themselves, even after repair";
       error = e.str();
       return false;
     }
@@ -603,6 +674,16 @@ bool vtkRAContourStack::Prepare(const Options& o,
       slice.Loops = std::move(cleaned);
       ++refined;
     }
+  }
+  if (this->RepairedSlices)
+  {
+    std::string notes;
+    for (const std::string& note : repairNotes)
+    {
+      notes += (notes.empty() ? " (" : "; ") + note;
+    }
+    warnings.push_back("contours repaired on " + std::to_string(this->RepairedSlices) + " slices" +
+      notes + (this->RepairedSlices > 3 ? "; ...)" : ")"));
   }
   if (noise)
   {

@@ -21,6 +21,9 @@
  * 6. Quantisation: vertices are rounded to a lattice of pitch Options::Quantum (1e-5 of the
  *    spacing by default), so that two distinct vertices of the stack are never closer than that
  *    and near-coincidences between slices become exact shared vertices.
+ * Between 3 and 4, a slice whose loops cross themselves or one another is repaired
+ *    (RAContourRepair.h: every region a loop encloses is material, identical loops merge, loops
+ *    inside others are holes by depth, partly overlapping ones unite); valid slices are untouched.
  * 7. Validation: no two edges of a slice may cross or touch. A slice that re-spacing made invalid
  *    (contours closer than the spacing) is re-spaced at half and a quarter of the spacing, then
  *    kept at its cleaned input vertices; an input slice that is itself invalid is reported.
@@ -72,7 +75,7 @@ public:
     std::string& error,
     std::vector<std::string>& warnings);
 
-  /// Steps 2-6 above. False with \a error when a slice's input contours cross.
+  /// Steps 2-6 above. False with \a error when a slice's contours cross even after repair.
   bool Prepare(const Options& options, std::string& error, std::vector<std::string>& warnings);
 
   /// The median edge length of the input contours (the automatic P_spacing).
@@ -88,6 +91,9 @@ public:
   static double SignedArea2(const std::vector<Point2>& p);
 
   std::vector<Slice> Slices; ///< sorted by increasing height
+  /// What the last Prepare repaired: slices whose contours crossed or touched, and repairs made.
+  int RepairedSlices = 0;
+  int Repairs = 0;
   double U[3] = { 1, 0, 0 };
   double V[3] = { 0, 1, 0 };
   double N[3] = { 0, 0, 1 };

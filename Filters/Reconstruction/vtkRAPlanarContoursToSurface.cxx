@@ -315,6 +315,15 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
     a->InsertNextValue(count.second);
     output->GetFieldData()->AddArray(a);
   }
+  // Only where contours were repaired, so that the output of clean contours is unchanged.
+  if (stack.Repairs > 0)
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName("ContourRepairs");
+    a->InsertNextValue(stack.Repairs);
+    output->GetFieldData()->AddArray(a);
+  }
+
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -322,9 +322,10 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference)
     d["hausdorff_to_previous_mm"] = quality->GetHausdorffDistance();
   }
   // Reconstruction bookkeeping, when the mesh carries it.
-  const std::pair<const char*, const char*> counts[] = {
-    { "StitchedRegions", "regions_advancing_rule" }, { "OtherRegions", "regions_cdt" }
-  };
+  const std::pair<const char*, const char*> counts[] = { { "StitchedRegions",
+                                                           "regions_advancing_rule" },
+    { "OtherRegions", "regions_cdt" },
+    { "ContourRepairs", "contour_repairs" } };
   for (const auto& c : counts)
   {
     if (vtkDataArray* a = mesh->GetFieldData()->GetArray(c.first))

@@ -226,16 +226,78 @@ TEST(PlanarContoursToSurface, UnevenGapsSingleSliceAndObliquePlanes)
   ratest::ExpectValidClosedSurface(tilted.Surface, "oblique slices", 0);
 }
 
+TEST(PlanarContoursToSurface, RepairsClinicalDefects)
+{
+  // Each defect clinicians' contours carry, on the middle slice of five circles: repaired with a
+  // warning naming the slice, and the surface sound and about the clean stack's volume.
+  const Shape circle = Circle(0, 0, 10);
+  auto volumeOf = [](vtkPolyData* surface)
+  {
+    vtkNew<vtkRAMeshQuality> q;
+    q->SetInputData(surface);
+    q->Update();
+    return q->GetVolume();
+  };
+  auto clean = ratest::Reconstruct(
+    Stack({ { circle }, { circle }, { circle }, { circle }, { circle } }, Heights(5)), 1.0);
+  ASSERT_TRUE(clean.Errors.empty());
+  const double cleanVolume = volumeOf(clean.Surface);
+
+  // A curl: the outline loops out and crosses its own last edge, about a millimetre across.
+  Shape twist = circle;
+  {
+    const auto& p = circle[10];
+    const auto& q = circle[11];
+    const double t[2] = { q[0] - p[0], q[1] - p[1] };
+    const double length = std::hypot(t[0], t[1]);
+    const double tx = t[0] / length, ty = t[1] / length, nx = ty, ny = -tx; // outward
+    twist.insert(twist.begin() + 11,
+      { { p[0] + 1.5 * length * tx + 0.7 * nx, p[1] + 1.5 * length * ty + 0.7 * ny },
+        { p[0] + 0.5 * length * tx + 0.7 * nx, p[1] + 0.5 * length * ty + 0.7 * ny } });
+  }
+  Shape spike = circle; // out past the outline and back across it
+  spike.insert(spike.begin() + 5, { { 14, 6 }, { 7, 2 }, { 12.5, 3 } });
+  Shape twice = circle; // the outline traced round twice
+  twice.insert(twice.end(), circle.begin(), circle.end());
+  Shape eight = { { -10, -5 }, { 10, 5 }, { 10, -5 }, { -10, 5 } }; // a bow-tie as big as the slice
+  struct Case
+  {
+    const char* Name;
+    std::vector<Shape> Middle;
+    double MinimumRatio, MaximumRatio; // volume against the clean stack
+    int Genus = 0;
+  };
+  const std::vector<Case> cases = {
+    { "self-crossing twist", { twist }, 0.97, 1.03 },
+    { "spike folding back across the outline", { spike }, 0.97, 1.06 },
+    { "loop traced twice", { twice }, 0.97, 1.03 },
+    { "two identical loops", { circle, circle }, 0.97, 1.03 },
+    { "two partly overlapping loops", { Circle(-3, 0, 10), Circle(3, 0, 10) }, 1.02, 1.25 },
+    // Two lobes meeting at a point, pulled apart: circles above and below join them, a handle.
+    { "figure of eight", { eight }, 0.7, 1.0, 1 },
+  };
+  for (const Case& c : cases)
+  {
+    auto r = ratest::Reconstruct(
+      Stack({ { circle }, { circle }, c.Middle, { circle }, { circle } }, Heights(5)), 1.0);
+    ASSERT_TRUE(r.Errors.empty()) << c.Name << ": " << r.Errors[0];
+    ASSERT_FALSE(r.Warnings.empty()) << c.Name;
+    EXPECT_NE(r.Warnings[0].find("contours repaired on 1 slices (at 6 mm"), std::string::npos)
+      << c.Name << ": " << r.Warnings[0];
+    ratest::ExpectValidClosedSurface(r.Surface, c.Name, c.Genus);
+    const double ratio = volumeOf(r.Surface) / cleanVolume;
+    EXPECT_GE(ratio, c.MinimumRatio) << c.Name;
+    EXPECT_LE(ratio, c.MaximumRatio) << c.Name;
+    vtkDataArray* repairs = r.Surface->GetFieldData()->GetArray("ContourRepairs");
+    ASSERT_NE(repairs, nullptr) << c.Name;
+    EXPECT_GE(repairs->GetComponent(0, 0), 1) << c.Name;
+  }
+  // Clean contours carry no repair record (their output is what it always was).
+  EXPECT_EQ(clean.Surface->GetFieldData()->GetArray("ContourRepairs"), nullptr);
+}
+
 TEST(PlanarContoursToSurface, BadInputs)
 {
-  // A figure of eight crosses itself: an error naming the slice, no mesh.
-  Shape eight = { { -10, -5 }, { 10, 5 }, { 10, -5 }, { -10, 5 } };
-  auto crossed = ratest::Reconstruct(Stack({ { Circle(0, 0, 10) }, { eight } }, Heights(2)), 1.0);
-  ASSERT_FALSE(crossed.Errors.empty());
-  EXPECT_NE(crossed.Errors[0].find("crosses or touches itself"), std::string::npos)
-    << crossed.Errors[0];
-  EXPECT_NE(crossed.Errors[0].find("slice at 3"), std::string::npos) << crossed.Errors[0];
-
   // Two points: skipped with a warning; the rest still reconstructs.
   auto few = ratest::Reconstruct(
     Stack({ { Circle(0, 0, 10) }, { Circle(0, 0, 10), { { 1, 1 }, { 2, 2 } } } }, Heights(2)), 1.0);
@@ -250,12 +312,14 @@ TEST(PlanarContoursToSurface, BadInputs)
   ASSERT_FALSE(none.Errors.empty());
   EXPECT_NE(none.Errors[0].find("no contours"), std::string::npos);
 
-  // Touching contours on one slice.
+  // Contours touching along an edge on one slice: united into one.
   Shape left = { { -10, 0 }, { 0, -5 }, { 0, 5 } }, right = { { 0, -5 }, { 10, 0 }, { 0, 5 } };
   auto touching = ratest::Reconstruct(Stack({ { left, right } }, { 0.0 }), 1.0);
-  ASSERT_FALSE(touching.Errors.empty());
-  EXPECT_NE(touching.Errors[0].find("cross or touch each other"), std::string::npos)
-    << touching.Errors[0];
+  ASSERT_TRUE(touching.Errors.empty()) << touching.Errors[0];
+  ASSERT_FALSE(touching.Warnings.empty());
+  EXPECT_NE(touching.Warnings[0].find("contours repaired"), std::string::npos)
+    << touching.Warnings[0];
+  ratest::ExpectValidClosedSurface(touching.Surface, "touching contours, united", 0);
 }
 
 TEST(PlanarContoursToSurface, ProximityMatchingVotesAndScores)
