@@ -186,6 +186,39 @@ bool SegmentsMeet(const P2& a, const P2& b, const P2& c, const P2& d)
   }
   return false;
 }
+/// Nesting by point location (a vertex of a valid loop is never on another loop), then
+/// orientation by depth: even depth counter-clockwise, odd clockwise.
+void OrientByDepth(std::vector<Loop>& cleaned)
+{
+  for (size_t i = 0; i < cleaned.size(); ++i)
+  {
+    int depth = 0;
+    const K::Point_2 probe = ToCGAL(cleaned[i].Points[0]);
+    for (size_t j = 0; j < cleaned.size(); ++j)
+    {
+      if (i == j)
+      {
+        continue;
+      }
+      std::vector<K::Point_2> poly;
+      poly.reserve(cleaned[j].Points.size());
+      for (const P2& p : cleaned[j].Points)
+      {
+        poly.push_back(ToCGAL(p));
+      }
+      if (CGAL::bounded_side_2(poly.begin(), poly.end(), probe, K()) == CGAL::ON_BOUNDED_SIDE)
+      {
+        ++depth;
+      }
+    }
+    const bool ccw = vtkRAContourStack::SignedArea2(cleaned[i].Points) > 0;
+    if (ccw != (depth % 2 == 0))
+    {
+      std::reverse(cleaned[i].Points.begin(), cleaned[i].Points.end());
+    }
+  }
+}
+
 } // namespace
 
 vtkRAContourStack::Point2 vtkRAContourStack::Quantize(const Point2& p, double quantum)
@@ -546,10 +579,11 @@ bool vtkRAContourStack::Prepare(const Options& o,
         noise = before; // counted again after the repair
       }
     }
-    if (crossing)
+    // Rewrites \a loops as simple disjoint loops (RepairContours) and notes what was done.
+    auto repair = [&](const std::vector<Loop>& loopsIn, std::vector<Loop>& out) -> bool
     {
       std::vector<std::vector<ra::ContourPoint>> loops;
-      for (const Loop& loop : slice.Loops)
+      for (const Loop& loop : loopsIn)
       {
         loops.push_back(loop.Points);
       }
@@ -588,6 +622,16 @@ bool vtkRAContourStack::Prepare(const Options& o,
         RemoveDuplicates(loop.Points, 0.0);
         repaired.push_back(std::move(loop));
       }
+      out = std::move(repaired);
+      return true;
+    };
+    if (crossing)
+    {
+      std::vector<Loop> repaired;
+      if (!repair(slice.Loops, repaired))
+      {
+        return false;
+      }
       cleaned = dropNoise(repaired);
     }
     if (cleaned.empty())
@@ -603,34 +647,7 @@ bool vtkRAContourStack::Prepare(const Options& o,
       error = e.str();
       return false;
     }
-    // Nesting by point location; a vertex of a valid loop is never on another loop.
-    for (size_t i = 0; i < cleaned.size(); ++i)
-    {
-      int depth = 0;
-      const K::Point_2 probe = ToCGAL(cleaned[i].Points[0]);
-      for (size_t j = 0; j < cleaned.size(); ++j)
-      {
-        if (i == j)
-        {
-          continue;
-        }
-        std::vector<K::Point_2> poly;
-        poly.reserve(cleaned[j].Points.size());
-        for (const P2& p : cleaned[j].Points)
-        {
-          poly.push_back(ToCGAL(p));
-        }
-        if (CGAL::bounded_side_2(poly.begin(), poly.end(), probe, K()) == CGAL::ON_BOUNDED_SIDE)
-        {
-          ++depth;
-        }
-      }
-      const bool ccw = SignedArea2(cleaned[i].Points) > 0;
-      if (ccw != (depth % 2 == 0))
-      {
-        std::reverse(cleaned[i].Points.begin(), cleaned[i].Points.end());
-      }
-    }
+    OrientByDepth(cleaned);
     // Re-spacing, made finer where contours run closer than the spacing.
     bool done = false;
     for (double factor : { 1.0, 0.5, 0.25 })
@@ -663,13 +680,29 @@ bool vtkRAContourStack::Prepare(const Options& o,
     }
     if (!done)
     {
-      for (Loop& loop : cleaned)
+      auto quantize = [&](std::vector<Loop>& loops)
       {
-        for (P2& p : loop.Points)
+        for (Loop& loop : loops)
         {
-          p = Quantize(p, o.Quantum);
+          for (P2& p : loop.Points)
+          {
+            p = Quantize(p, o.Quantum);
+          }
+          RemoveDuplicates(loop.Points, 0.0);
         }
-        RemoveDuplicates(loop.Points, 0.0);
+      };
+      quantize(cleaned);
+      if (CountIntersections(cleaned) > 0)
+      {
+        // Loops closer than the lattice pitch met once rounded to it: pulled apart.
+        std::vector<Loop> repaired;
+        if (!repair(cleaned, repaired))
+        {
+          return false;
+        }
+        cleaned = dropNoise(repaired);
+        OrientByDepth(cleaned);
+        quantize(cleaned);
       }
       slice.Loops = std::move(cleaned);
       ++refined;
