@@ -148,3 +148,8 @@ add_subdirectory(Modules)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
+# libFuzzer targets (make fuzz), or their regression runs in an ordinary build.
+option(RAPIDANATOMY_FUZZ "Build the fuzz targets for libFuzzer (clang)" OFF)
+if (BUILD_TESTING OR RAPIDANATOMY_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+endif ()

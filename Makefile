@@ -26,7 +26,13 @@ PARAVIEW_PYTHON := $(BUILD)/paraview-python
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 
-.PHONY: all deps test-deps install-packages configure build test demo install format clean
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+DATA_DIR ?= $(abspath ../shared/data)
+SANITIZERS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+
+.PHONY: all deps test-deps install-packages configure build test demo install format clean sanitize fuzz
 
 all: build
 
@@ -88,6 +94,31 @@ demo: build
 	@$(call XRUN,$(SCENE) > $(DEMO_DIR)/scene.json)
 	@echo "Scene: $(DEMO_DIR)/scene (scene.glb, report.html; figures in $(DEMO_DIR)/scene/report.json)"
 
+# The unit tests (and the data tests, which fit the time) under AddressSanitizer and
+# UndefinedBehaviorSanitizer, in a build tree of their own. VTK's own singletons live until exit,
+# so leak checking is off; any other report fails the test.
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAPIDANATOMY_WRAP_PYTHON=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZERS)" -DCMAKE_C_FLAGS="$(SANITIZERS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZERS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZERS)" \
+	  $(if $(CCACHE),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest -L "unit|data" -j $(JOBS) --output-on-failure
+
+# libFuzzer on the readers, label map -> contours and contours -> surface, FUZZ_SECONDS each
+# (make fuzz FUZZ_SECONDS=600), with clang and AddressSanitizer; finds go to $(FUZZ_BUILD)/fuzz-finds.
+fuzz: deps
+	@$(MAKE) --no-print-directory install-packages LIST="clang libfuzzer-14-dev"
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DRAPIDANATOMY_WRAP_PYTHON=OFF \
+	  -DRAPIDANATOMY_FUZZ=ON -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address" \
+	  -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address" \
+	  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address" \
+	  $(if $(CCACHE),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz-targets
+	Testing/Fuzz/run-fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(DATA_DIR)
+
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
@@ -95,4 +126,4 @@ format:
 	find Filters Modules Rendering Testing -name '*.h' -o -name '*.cxx' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(DEMO_DIR)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) $(DEMO_DIR)

@@ -391,6 +391,7 @@ if (RAPIDANATOMY_HAVE_PYTHON)
     set_tests_properties(Python.Pipeline PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${RAPIDANATOMY_PYTHON_DESTINATION};RA_TEST_DATA_DIR=${RAPIDANATOMY_DATA_DIR}")
     include("${CMAKE_CURRENT_SOURCE_DIR}/SceneTests.cmake")
+    include("${CMAKE_CURRENT_SOURCE_DIR}/ReliabilityTests.cmake")
     # Slice spacings the data folder does not have: the frog's label map with every second and
     # every third slice (3 and 4.5 mm), its hardest organ built from each. At 3 mm a crumple on a
     # wafer 0.4 mm thick kept 19 triangles outside the bounds until pinched regions were filled
