@@ -30,7 +30,7 @@ SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 DATA_DIR ?= $(abspath ../shared/data)
-SANITIZERS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZERS := -fsanitize=address,undefined -fno-omit-frame-pointer
 
 .PHONY: all deps test-deps install-packages configure build test demo install format clean sanitize fuzz
 
@@ -96,14 +96,16 @@ demo: build
 
 # The unit tests (and the data tests, which fit the time) under AddressSanitizer and
 # UndefinedBehaviorSanitizer, in a build tree of their own. VTK's own singletons live until exit,
-# so leak checking is off; any other report fails the test.
+# so leak checking is off; any other report stops the test (halt_on_error), but for the
+# third-party code Testing/ubsan.supp names.
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAPIDANATOMY_WRAP_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZERS)" -DCMAKE_C_FLAGS="$(SANITIZERS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZERS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZERS)" \
 	  $(if $(CCACHE),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$(abspath Testing/ubsan.supp) \
 	  ctest -L "unit|data" -j $(JOBS) --output-on-failure
 
 # libFuzzer on the readers, label map -> contours and contours -> surface, FUZZ_SECONDS each

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <unordered_map>
 #include <utility>
@@ -250,35 +251,61 @@ size_t RelaxAngles(SurfaceMesh& mesh,
   return moves;
 }
 
-/// The pairs of triangles, one of \a a (first) and one of \a b, that intersect.
-std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a, const SurfaceMesh& b)
+double MaxEdge(const SurfaceMesh& mesh)
 {
-  const Box boxA = BoxOf(a), boxB = BoxOf(b);
-  if (!boxA.Overlaps(boxB))
+  double longest = 0;
+  for (const auto& t : mesh.Triangles)
   {
-    return {};
+    for (int k = 0; k < 3; ++k)
+    {
+      longest = std::max(longest, Distance(mesh.Points[t[k]], mesh.Points[t[(k + 1) % 3]]));
+    }
   }
-  // Only triangles that reach into the other's box can cross it.
+  return longest;
+}
+
+/// The vertices of \a a within \a reach of the surface of \a b (inside it included). A triangle
+/// of a can meet b's surface only if all its corners are within its longest edge of it (each
+/// point of a triangle is that near each corner), so these vertices bound the crossing test.
+std::vector<char> NearVertices(const SurfaceMesh& a, double reach, const SignedDistance& b)
+{
+  std::vector<char> near(a.Points.size(), 0);
+  const Box box = Grown(b.Bounds(), reach);
+  for (size_t v = 0; v < a.Points.size(); ++v)
+  {
+    const Vec3& p = a.Points[v];
+    near[v] = BoxDistance2(p, box) == 0 && b.MaybeWithin(p, reach);
+  }
+  return near;
+}
+
+/// The pairs of triangles, one of \a a (first) and one of \a b, that intersect.
+/// The pairs of triangles, one of \a a and one of \a b, that intersect, among the triangles
+/// whose corners are all near the other organ (NearVertices).
+std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
+  const std::vector<char>& nearA,
+  const SurfaceMesh& b,
+  const std::vector<char>& nearB)
+{
   std::vector<Vec3> points = a.Points;
   points.insert(points.end(), b.Points.begin(), b.Points.end());
   const int offset = static_cast<int>(a.Points.size());
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> source; // triangle of a (>= 0) or of b (-1 - index)
-  auto take = [&](const SurfaceMesh& mesh, const Box& other, int shift, bool first)
+  auto take = [&](const SurfaceMesh& mesh, const std::vector<char>& near, int shift, bool first)
   {
     for (size_t t = 0; t < mesh.Triangles.size(); ++t)
     {
       const auto& tri = mesh.Triangles[t];
-      if (TriangleBox({ mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]] })
-            .Overlaps(other))
+      if (near[tri[0]] && near[tri[1]] && near[tri[2]])
       {
         triangles.push_back({ tri[0] + shift, tri[1] + shift, tri[2] + shift });
         source.push_back(first ? static_cast<int>(t) : -1 - static_cast<int>(t));
       }
     }
   };
-  take(a, boxB, 0, true);
-  take(b, boxA, offset, false);
+  take(a, nearA, 0, true);
+  take(b, nearB, offset, false);
   std::vector<std::pair<int, int>> crossing;
   if (triangles.empty())
   {
@@ -294,6 +321,54 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a, const Surfa
     }
   }
   return crossing;
+}
+
+/// NearVertices among \a candidates only (the others known to be farther).
+std::vector<char> NearVertices(const SurfaceMesh& a,
+  double reach,
+  const std::vector<int>& candidates,
+  const SignedDistance& b)
+{
+  std::vector<char> near(a.Points.size(), 0);
+  for (int v : candidates)
+  {
+    near[v] = b.MaybeWithin(a.Points[v], reach);
+  }
+  return near;
+}
+
+/// CrossingPairs among the candidate vertices of each organ (SeparateOrgans' margins).
+std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
+  double longestA,
+  const std::vector<int>& candidatesA,
+  const SignedDistance& da,
+  const SurfaceMesh& b,
+  double longestB,
+  const std::vector<int>& candidatesB,
+  const SignedDistance& db)
+{
+  const std::vector<char> nearA = NearVertices(a, longestA, candidatesA, db);
+  if (std::find(nearA.begin(), nearA.end(), 1) == nearA.end())
+  {
+    return {};
+  }
+  return CrossingPairs(a, nearA, b, NearVertices(b, longestB, candidatesB, da));
+}
+
+/// CrossingPairs with the near vertices found from the two organs' signed distances.
+std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
+  double longestA,
+  const SignedDistance& da,
+  const SurfaceMesh& b,
+  double longestB,
+  const SignedDistance& db)
+{
+  const std::vector<char> nearA = NearVertices(a, longestA, db);
+  if (std::find(nearA.begin(), nearA.end(), 1) == nearA.end())
+  {
+    return {};
+  }
+  return CrossingPairs(a, nearA, b, NearVertices(b, longestB, da));
 }
 
 } // namespace
@@ -398,6 +473,70 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
     }
   }
 
+  // Each cell's Chebyshev distance in cells to the nearest cell holding triangles (capped), by a
+  // forward and a backward sweep: a query skips the rings it cannot find a triangle in.
+  this->Gap.assign(cells, 255);
+  for (size_t c = 0; c < cells; ++c)
+  {
+    if (this->Side[c] == 0)
+    {
+      this->Gap[c] = 0;
+    }
+  }
+  // The grid's outer layer is padding (no triangles), so the sweeps skip it and read their 13
+  // passed neighbours at fixed offsets without bounds checks.
+  const long sx = 1, sy = this->Dims[0], sz = static_cast<long>(this->Dims[0]) * this->Dims[1];
+  std::vector<long> passed;
+  for (int dz = -1; dz <= 0; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        if (!(dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))))
+        {
+          passed.push_back(dx * sx + dy * sy + dz * sz);
+        }
+      }
+  unsigned char* gap = this->Gap.data();
+  // The outer layer, which the sweeps skip, gets the bound every empty cell has: one ring.
+  for (int z = 0; z < this->Dims[2]; ++z)
+    for (int y = 0; y < this->Dims[1]; ++y)
+      for (int x = 0; x < this->Dims[0]; ++x)
+      {
+        if (x == 0 || y == 0 || z == 0 || x == this->Dims[0] - 1 || y == this->Dims[1] - 1 ||
+          z == this->Dims[2] - 1)
+        {
+          gap[this->Index(x, y, z)] = 1;
+        }
+      }
+  for (int z = 1; z + 1 < this->Dims[2]; ++z)
+    for (int y = 1; y + 1 < this->Dims[1]; ++y)
+    {
+      const long row = z * sz + y * sy;
+      for (long i = row + 1; i < row + this->Dims[0] - 1; ++i)
+      {
+        int g = gap[i];
+        for (long o : passed)
+        {
+          g = std::min(g, gap[i + o] + 1);
+        }
+        gap[i] = static_cast<unsigned char>(g);
+      }
+    }
+  for (int z = this->Dims[2] - 2; z >= 1; --z)
+    for (int y = this->Dims[1] - 2; y >= 1; --y)
+    {
+      const long row = z * sz + y * sy;
+      for (long i = row + this->Dims[0] - 2; i >= row + 1; --i)
+      {
+        int g = gap[i];
+        for (long o : passed)
+        {
+          g = std::min(g, gap[i - o] + 1);
+        }
+        gap[i] = static_cast<unsigned char>(g);
+      }
+    }
+
   // Pseudonormals: faces, edges (the two faces' sum), vertices (angle-weighted).
   const size_t nt = mesh.Triangles.size();
   this->FaceNormal.resize(nt);
@@ -433,6 +572,18 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
   }
 }
 
+bool SignedDistance::MaybeWithin(const Vec3& x, double reach) const
+{
+  std::array<int, 3> c;
+  if (!this->CellOf(x, c))
+  {
+    return BoxDistance2(x, this->Bounds_) <= reach * reach;
+  }
+  const size_t cell = this->Index(c[0], c[1], c[2]);
+  // Inside, or the nearest cell holding triangles no farther than the reach.
+  return this->Side[cell] == -1 || (this->Gap[cell] - 1) * this->Cell <= reach;
+}
+
 bool SignedDistance::CellOf(const Vec3& x, std::array<int, 3>& c) const
 {
   for (int a = 0; a < 3; ++a)
@@ -460,54 +611,86 @@ void SignedDistance::ScanRing(const Vec3& x,
   const int hi[3] = { std::min(c[0] + ring, this->Dims[0] - 1),
     std::min(c[1] + ring, this->Dims[1] - 1),
     std::min(c[2] + ring, this->Dims[2] - 1) };
-  for (int z = lo[2]; z <= hi[2]; ++z)
-    for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int xi = lo[0]; xi <= hi[0]; ++xi)
+  auto scanCell = [&](int xi, int y, int z)
+  {
+    const size_t cell = this->Index(xi, y, z);
+    for (int i = this->Start[cell]; i < this->Start[cell + 1]; ++i)
+    {
+      const auto& t = this->Mesh.Triangles[this->Items[i]];
+      double u, v, w;
+      const double d2 = ClosestPointOnTriangle(
+        x, this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u, v, w);
+      if (d2 < best)
       {
-        if (std::max({ std::abs(xi - c[0]), std::abs(y - c[1]), std::abs(z - c[2]) }) != ring)
+        best = d2;
+        triangle = this->Items[i];
+        weights = { u, v, w };
+      }
+    }
+  };
+  // Only the shell of the ring: whole rows where y or z is on it, else its two ends in x.
+  for (int z = lo[2]; z <= hi[2]; ++z)
+  {
+    for (int y = lo[1]; y <= hi[1]; ++y)
+    {
+      if (std::abs(z - c[2]) == ring || std::abs(y - c[1]) == ring)
+      {
+        for (int xi = lo[0]; xi <= hi[0]; ++xi)
         {
-          continue;
-        }
-        const size_t cell = this->Index(xi, y, z);
-        for (int i = this->Start[cell]; i < this->Start[cell + 1]; ++i)
-        {
-          const auto& t = this->Mesh.Triangles[this->Items[i]];
-          double u, v, w;
-          const double d2 = ClosestPointOnTriangle(
-            x, this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u, v, w);
-          if (d2 < best)
-          {
-            best = d2;
-            triangle = this->Items[i];
-            weights = { u, v, w };
-          }
+          scanCell(xi, y, z);
         }
       }
+      else
+      {
+        if (c[0] - ring >= 0)
+        {
+          scanCell(c[0] - ring, y, z);
+        }
+        if (ring > 0 && c[0] + ring < this->Dims[0])
+        {
+          scanCell(c[0] + ring, y, z);
+        }
+      }
+    }
+  }
 }
 
-SignedDistance::Result SignedDistance::Query(const Vec3& x) const
+SignedDistance::Result SignedDistance::Query(const Vec3& x, double reach) const
 {
   Result result;
+  // Points within r cells of x lie in the cells up to ring r round its own.
+  const int near = std::max(1, static_cast<int>(std::ceil(reach / this->Cell)));
   std::array<int, 3> c;
   if (!this->CellOf(x, c))
   {
-    result.Distance = std::max(this->Cell, std::sqrt(BoxDistance2(x, this->Bounds_)));
+    result.Distance = std::max(near * this->Cell, std::sqrt(BoxDistance2(x, this->Bounds_)));
     return result;
   }
   double best = HUGE_VAL;
   int triangle = -1;
   std::array<double, 3> weights{};
-  this->ScanRing(x, c, 0, best, triangle, weights);
-  this->ScanRing(x, c, 1, best, triangle, weights);
   const size_t cell = this->Index(c[0], c[1], c[2]);
-  if (!(best <= this->Cell * this->Cell) && this->Side[cell] == 1)
+  // No triangle lies in the rings inside the cell's gap; beyond the reach outside, a bound.
+  const int first = this->Gap[cell];
+  if (this->Side[cell] == 1 && first - 1 >= near)
   {
-    result.Distance = this->Cell;
+    result.Distance = (first - 1) * this->Cell;
+    return result;
+  }
+  for (int ring = first; ring <= std::max(first, near); ++ring)
+  {
+    this->ScanRing(x, c, ring, best, triangle, weights);
+  }
+  const double covered = std::max(first, near) * this->Cell;
+  if (!(best <= covered * covered) && this->Side[cell] == 1)
+  {
+    result.Distance = covered;
     return result;
   }
   // Cells of ring r + 1 are at least r cells away: stop once the best is nearer.
   const int rings = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
-  for (int ring = 2; ring <= rings && !(best <= (ring - 1) * (ring - 1) * this->Cell * this->Cell);
+  for (int ring = std::max(first, near) + 1;
+       ring <= rings && !(best <= (ring - 1) * (ring - 1) * this->Cell * this->Cell);
        ++ring)
   {
     this->ScanRing(x, c, ring, best, triangle, weights);
@@ -539,19 +722,40 @@ SignedDistance::Result SignedDistance::Query(const Vec3& x) const
   return result;
 }
 
+double DistanceCell(const SurfaceMesh& mesh)
+{
+  return CellsPerEdge * MeanEdge(mesh);
+}
+
 ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b)
+{
+  if (!BoxOf(a).Overlaps(BoxOf(b)))
+  {
+    return {};
+  }
+  const SignedDistance da(a, CellsPerEdge * MeanEdge(a)), db(b, CellsPerEdge * MeanEdge(b));
+  return MeasureContact(a, da, b, db);
+}
+
+ContactMeasure MeasureContact(const SurfaceMesh& a,
+  const SignedDistance& da,
+  const SurfaceMesh& b,
+  const SignedDistance& db)
 {
   ContactMeasure m;
   if (!BoxOf(a).Overlaps(BoxOf(b)))
   {
     return m;
   }
-  m.CrossingPairs = CrossingPairs(a, b).size();
-  auto inside = [&m](const SurfaceMesh& x, const SurfaceMesh& y, std::size_t& count)
+  auto inside = [&m](const SurfaceMesh& x, const SignedDistance& distance, std::size_t& count)
   {
-    const SignedDistance distance(y, CellsPerEdge * MeanEdge(y));
+    const Box reach = distance.Bounds();
     for (const Vec3& p : x.Points)
     {
+      if (BoxDistance2(p, reach) > 0)
+      {
+        continue;
+      }
       const SignedDistance::Result r = distance.Query(p);
       if (r.Distance < 0)
       {
@@ -560,8 +764,9 @@ ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b)
       }
     }
   };
-  inside(a, b, m.AInsideB);
-  inside(b, a, m.BInsideA);
+  inside(a, db, m.AInsideB);
+  inside(b, da, m.BInsideA);
+  m.CrossingPairs = CrossingPairs(a, MaxEdge(a), da, b, MaxEdge(b), db).size();
   return m;
 }
 
@@ -596,11 +801,12 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
   const std::function<void(double)>& progress)
 {
   const size_t n = organs.size();
-  std::vector<double> cell(n);
+  std::vector<double> cell(n), longest(n);
   std::vector<std::vector<std::vector<int>>> rings(n);
   for (size_t i = 0; i < n; ++i)
   {
     cell[i] = CellsPerEdge * MeanEdge(organs[i]);
+    longest[i] = MaxEdge(organs[i]);
     rings[i] = Neighbours(organs[i]);
   }
   // Where two organs meet, each moves in proportion to its volume: a millimetre costs a large
@@ -680,6 +886,33 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
     return *distances[y];
   };
 
+  // The vertices of x that can meet y during the separation: those within a margin of it at the
+  // start, wider than any distance the separation moves a vertex (an overlap's depth, a voxel of
+  // gap drawn shut, and an edge). Later rounds query only these.
+  const double margin =
+    2.0 * tuning.GapReach + 2.0 * *std::max_element(longest.begin(), longest.end());
+  std::map<std::pair<size_t, size_t>, std::vector<int>> candidates;
+  auto candidatesOf = [&](size_t x, size_t y) -> const std::vector<int>&
+  {
+    const auto key = std::make_pair(x, y);
+    auto it = candidates.find(key);
+    if (it == candidates.end())
+    {
+      const SignedDistance& distance = distanceTo(y);
+      const double margin = 2.0 * tuning.GapReach + 2.0 * longest[x];
+      std::vector<int> near;
+      for (size_t v = 0; v < organs[x].Points.size(); ++v)
+      {
+        if (distance.MaybeWithin(organs[x].Points[v], margin))
+        {
+          near.push_back(static_cast<int>(v));
+        }
+      }
+      it = candidates.emplace(key, std::move(near)).first;
+    }
+    return it->second;
+  };
+
   // Rounds of pushes (and crossing repairs) until nothing moves; \a meeting: the first, where
   // touching organs each go their share.
   auto pushApart = [&](bool meeting)
@@ -698,7 +931,7 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
           // On the first meeting the earlier organ goes its share of the way and the later one
           // the rest, so the two meet between their surfaces, near the labels' shared boundary.
           const bool first = meeting && round == 0 && x < y;
-          for (size_t v = 0; v < organs[x].Points.size(); ++v)
+          for (int v : candidatesOf(x, y))
           {
             const Vec3& p = organs[x].Points[v];
             if (BoxDistance2(p, reach) > 0)
@@ -740,7 +973,14 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
           {
             continue;
           }
-          const auto crossing = CrossingPairs(organs[x], organs[y]);
+          const auto crossing = CrossingPairs(organs[x],
+            longest[x],
+            candidatesOf(x, y),
+            distanceTo(x),
+            organs[y],
+            longest[y],
+            candidatesOf(y, x),
+            distanceTo(y));
           if (crossing.empty())
           {
             continue;

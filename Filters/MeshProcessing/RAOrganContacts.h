@@ -39,8 +39,13 @@ public:
     Vec3 Outward;        ///< unit pseudonormal at Closest (Exact only)
   };
 
-  /// The signed distance at \a x; points outside farther than a cell get only a bound.
-  Result Query(const Vec3& x) const;
+  /// The signed distance at \a x: exact inside and within \a reach (at least a cell) outside;
+  /// farther outside, a lower bound.
+  Result Query(const Vec3& x, double reach = 0) const;
+
+  /// Might \a x be within \a reach of the surface, or inside it? Never false when it is; a
+  /// look-up of a cell, for choosing the points worth a query.
+  bool MaybeWithin(const Vec3& x, double reach) const;
 
   const Box& Bounds() const { return this->Bounds_; }
 
@@ -51,6 +56,7 @@ private:
   std::array<int, 3> Dims{};
   std::vector<int> Start, Items;  // cell -> triangles (compressed rows)
   std::vector<signed char> Side;  // empty cell: -1 inside, +1 outside; 0: holds triangles
+  std::vector<unsigned char> Gap; // rings of cells to the nearest cell holding triangles
   std::vector<Vec3> FaceNormal;   // unit
   std::vector<Vec3> VertexNormal; // angle-weighted, unit
   std::vector<std::array<Vec3, 3>> EdgeNormal; // per triangle side k (corners k, k+1)
@@ -80,6 +86,14 @@ struct ContactMeasure
 
 /// Measures A against B (exact crossing test; vertices inside by signed distance).
 ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b);
+/// The same with each organ's signed distance already built (one per organ serves all pairs).
+ContactMeasure MeasureContact(const SurfaceMesh& a,
+  const SignedDistance& da,
+  const SurfaceMesh& b,
+  const SignedDistance& db);
+
+/// The cell a signed distance to \a mesh is built with.
+double DistanceCell(const SurfaceMesh& mesh);
 
 /// The surfaces' gap at points of the two labels' shared boundary: at each point, how far it is
 /// outside both surfaces (0 where a surface covers it).

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 vtkStandardNewMacro(vtkRAOrganContacts);
 
@@ -221,6 +222,17 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   {
     meshes.push_back(organ.Mesh);
   }
+  // One signed distance per organ serves all its pairs.
+  auto distances = [](const std::vector<ra::SurfaceMesh>& of)
+  {
+    std::vector<std::unique_ptr<ra::SignedDistance>> d;
+    for (const ra::SurfaceMesh& mesh : of)
+    {
+      d.push_back(std::make_unique<ra::SignedDistance>(mesh, ra::DistanceCell(mesh)));
+    }
+    return d;
+  };
+  const auto distanceBefore = distances(meshes);
   std::vector<std::pair<size_t, size_t>> pairs;
   std::vector<ra::ContactMeasure> before;
   for (size_t i = 0; i < organs.size(); ++i)
@@ -239,7 +251,8 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
       if (a.Overlaps(b))
       {
         pairs.emplace_back(i, j);
-        before.push_back(ra::MeasureContact(meshes[i], meshes[j]));
+        before.push_back(
+          ra::MeasureContact(meshes[i], *distanceBefore[i], meshes[j], *distanceBefore[j]));
       }
     }
   }
@@ -281,11 +294,13 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
       meshes, boundaries, tuning, [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); });
   }
 
+  const auto distanceAfter = this->Separate ? distances(meshes) : decltype(distances(meshes))();
   for (size_t p = 0; p < pairs.size(); ++p)
   {
     const auto [i, j] = pairs[p];
-    const ra::ContactMeasure after =
-      this->Separate ? ra::MeasureContact(meshes[i], meshes[j]) : before[p];
+    const ra::ContactMeasure after = this->Separate
+      ? ra::MeasureContact(meshes[i], *distanceAfter[i], meshes[j], *distanceAfter[j])
+      : before[p];
     Contact c;
     c.OrganA = organs[i].Name;
     c.OrganB = organs[j].Name;

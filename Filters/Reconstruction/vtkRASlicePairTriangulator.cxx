@@ -1196,8 +1196,11 @@ void vtkRASlicePairTriangulator::MatchPoints(const Loops& lower,
   const double cell = std::max(1e-9, m.DistanceThreshold);
   auto key = [cell](const P2& p)
   {
-    return (static_cast<long long>(std::floor(p[0] / cell)) << 32) ^
-      static_cast<long long>(std::floor(p[1] / cell) + 2147483648.0);
+    // The shift on unsigned bits: shifting a negative signed value is undefined.
+    return static_cast<long long>(
+      (static_cast<unsigned long long>(static_cast<long long>(std::floor(p[0] / cell))) << 32) ^
+      static_cast<unsigned long long>(
+        static_cast<long long>(std::floor(p[1] / cell) + 2147483648.0)));
   };
   std::unordered_map<long long, std::vector<std::pair<size_t, size_t>>> grid;
   for (size_t l = 0; l < upper.size(); ++l)
