@@ -50,6 +50,7 @@ struct Run
 /// Runs \a argv as a child process; its wall time and peak resident memory.
 Run RunChild(const std::vector<std::string>& argv, const std::string& log)
 {
+  std::fflush(stdout); // the child must not print the parent's buffer again
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0)
@@ -126,6 +127,7 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
 /// untimed, to count their crossings).
 Run RecipeChild(const std::string& path)
 {
+  std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0)
