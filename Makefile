@@ -29,6 +29,11 @@ CCACHE := $(shell command -v ccache 2>/dev/null)
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# Debian's ITK 5.2 headers know GCC alone (itk_compiler_detection.h stops on clang); the fuzz build
+# reads a copy of them whose detection takes clang (told to present itself as GCC 10, whose
+# dialect it speaks) for GCC.
+ITK_HEADERS := /usr/include/ITK-5.2
+FUZZ_ITK := $(abspath $(FUZZ_BUILD))/itk-include
 DATA_DIR ?= $(abspath ../shared/data)
 SANITIZERS := -fsanitize=address,undefined -fno-omit-frame-pointer
 
@@ -112,9 +117,13 @@ sanitize: deps
 # (make fuzz FUZZ_SECONDS=600), with clang and AddressSanitizer; finds go to $(FUZZ_BUILD)/fuzz-finds.
 fuzz: deps
 	@$(MAKE) --no-print-directory install-packages LIST="clang libfuzzer-14-dev"
+	@if [ ! -f $(FUZZ_ITK)/itk_compiler_detection.h ]; then mkdir -p $(FUZZ_BUILD) && \
+	  cp -r $(ITK_HEADERS) $(FUZZ_ITK).part && \
+	  sed -i 's/^#  if ITK_COMPILER_IS_GNU$$/#  if ITK_COMPILER_IS_GNU || ITK_COMPILER_IS_Clang/' \
+	    $(FUZZ_ITK).part/itk_compiler_detection.h && mv $(FUZZ_ITK).part $(FUZZ_ITK); fi
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DRAPIDANATOMY_WRAP_PYTHON=OFF \
-	  -DRAPIDANATOMY_FUZZ=ON -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address" \
+	  -DRAPIDANATOMY_FUZZ=ON -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address -fgnuc-version=10.0 -I$(FUZZ_ITK)" \
 	  -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address" \
 	  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address" \
 	  $(if $(CCACHE),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

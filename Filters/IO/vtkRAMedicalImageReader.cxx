@@ -850,6 +850,12 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
       }
     }
     d.ScalarType = ToVTKType(io->GetComponentType());
+    // The voxel type first: ITK throws on the size of an image of unknown voxels.
+    if (d.ScalarType == VTK_VOID)
+    {
+      vtkErrorMacro(<< path << ": unsupported voxel type.");
+      return 0;
+    }
     if (d.Format == std::string("NIfTI") && !IsCompleteNifti(path, io->GetImageSizeInBytes()))
     {
       vtkErrorMacro(<< path << ": truncated NIfTI file (the voxel data is incomplete).");
