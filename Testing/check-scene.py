@@ -6,7 +6,7 @@ rather than trusting report.json:
   what its model built alone reaches, where that is less);
 - for every pair of organs whose boxes meet: no two triangles cross (CGAL, on the union of the
   two closed surfaces) and no vertex of one lies inside the other (vtkSelectEnclosedPoints);
-- scene.glb names one node per organ built.
+- scene.glb names one node per organ built; report.html has the contacts and every organ.
   check-scene.py SCENE_DIR [--labels LABELS] [--failures N] [--rtstruct]
 Prints the figures as JSON; exit status 1 on any violation."""
 import argparse
@@ -184,6 +184,9 @@ def main():
             if not args.rtstruct and (pair["crossing_pairs"] != 0 or pair["vertices_inside"] != 0):
                 problems.append("%s and %s: %d crossing pairs, %d vertices inside" % (
                     a, b, pair["crossing_pairs"], pair["vertices_inside"]))
+    page = open(os.path.join(args.scene, "report.html")).read()
+    if "<table id='contacts'>" not in page or page.count("<section>") != len(built):
+        problems.append("report.html lacks the contacts table or an organ's section")
     nodes = glb_nodes(os.path.join(args.scene, "scene.glb"))
     if len(nodes) != len(built):
         problems.append("scene.glb has %d nodes for %d organs" % (len(nodes), len(built)))
