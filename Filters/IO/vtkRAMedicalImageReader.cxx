@@ -268,42 +268,22 @@ std::string NiftiHeaderProblem(const std::string& path)
     std::memcpy(&size, h, 4);
     swap = true;
   }
-  auto f32 = [&](int at)
+  // A value of type T at byte \a at, in the file's byte order.
+  auto read = [&](auto zero, int at)
   {
-    unsigned char b[4];
-    std::memcpy(b, h + at, 4);
+    unsigned char b[sizeof zero];
+    std::memcpy(b, h + at, sizeof zero);
     if (swap)
     {
-      swapped(b, 4);
+      swapped(b, static_cast<int>(sizeof zero));
     }
-    float v;
-    std::memcpy(&v, b, 4);
-    return static_cast<double>(v);
-  };
-  auto f64 = [&](int at)
-  {
-    unsigned char b[8];
-    std::memcpy(b, h + at, 8);
-    if (swap)
-    {
-      swapped(b, 8);
-    }
-    double v;
-    std::memcpy(&v, b, 8);
+    decltype(zero) v;
+    std::memcpy(&v, b, sizeof zero);
     return v;
   };
-  auto i16 = [&](int at)
-  {
-    unsigned char b[2];
-    std::memcpy(b, h + at, 2);
-    if (swap)
-    {
-      swapped(b, 2);
-    }
-    int16_t v;
-    std::memcpy(&v, b, 2);
-    return v;
-  };
+  auto f32 = [&](int at) { return static_cast<double>(read(0.0f, at)); };
+  auto f64 = [&](int at) { return read(0.0, at); };
+  auto i16 = [&](int at) { return read(int16_t{ 0 }, at); };
   if ((size != 348 || got < 348) && (size != 540 || got < 540))
   {
     return ""; // not NIfTI after all: ITK's own checks speak

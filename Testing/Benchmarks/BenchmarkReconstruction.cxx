@@ -4,6 +4,7 @@
 // Each measurement runs in a forked child so that its peak memory is its own.
 //
 //   ra-benchmark-reconstruction [--quick]
+#include "RASlicerRecipe.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRALabelMapToContours.h"
 #include "vtkRAMedicalImageReader.h"
@@ -67,24 +68,7 @@ vtkSmartPointer<vtkPolyData> VoxelSurface(vtkImageData* labels, int label)
   return iso->GetOutput(); // flying edges maps through the direction matrix itself
 }
 
-vtkSmartPointer<vtkPolyData> SlicerRecipe(vtkImageData* labels, int label)
-{
-  vtkNew<vtkDiscreteFlyingEdges3D> iso;
-  iso->SetInputData(labels);
-  iso->SetValue(0, label);
-  iso->ComputeNormalsOff();
-  iso->ComputeGradientsOff();
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(20);
-  smooth->SetPassBand(0.01);
-  smooth->BoundarySmoothingOff();
-  smooth->FeatureEdgeSmoothingOff();
-  smooth->NonManifoldSmoothingOn();
-  smooth->NormalizeCoordinatesOn();
-  smooth->Update();
-  return smooth->GetOutput();
-}
+using rabench::SlicerRecipe;
 
 /// vtkRuledSurfaceFilter between consecutive contours, where it applies: one contour per slice.
 /// It makes an open tube (no caps), so it is measured as the peer for the stitching alone.

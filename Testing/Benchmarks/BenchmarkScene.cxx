@@ -4,6 +4,7 @@
 // run. Each side runs in a child process so that its time and peak memory are its own; the
 // recipe's meshes are then measured for crossings between organs with vtkRAOrganContacts.
 //   ra-benchmark-scene [--keep DIR]
+#include "RASlicerRecipe.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRAMedicalImageReader.h"
 #include "vtkRAMedicalImageWriter.h"
@@ -28,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -47,30 +49,16 @@ struct Run
   int Status = -1;
 };
 
-/// Runs \a argv as a child process; its wall time and peak resident memory.
-Run RunChild(const std::vector<std::string>& argv, const std::string& log)
+/// Runs \a work in a child process; its wall time, peak resident memory and exit status.
+Run InChild(const std::function<void()>& work)
 {
   std::fflush(stdout); // the child must not print the parent's buffer again
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0)
   {
-    if (FILE* out = std::freopen(log.c_str(), "w", stdout))
-    {
-      (void)out;
-    }
-    if (FILE* err = std::freopen((log + ".err").c_str(), "w", stderr))
-    {
-      (void)err;
-    }
-    std::vector<char*> args;
-    for (const std::string& a : argv)
-    {
-      args.push_back(const_cast<char*>(a.c_str()));
-    }
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
+    work();
+    _exit(0);
   }
   int status = 0;
   rusage usage{};
@@ -82,26 +70,29 @@ Run RunChild(const std::vector<std::string>& argv, const std::string& log)
   return run;
 }
 
-vtkSmartPointer<vtkPolyData> SlicerRecipe(vtkImageData* labels, int label)
+/// Runs \a argv as a child process, its output to \a log (and log.err).
+Run RunChild(const std::vector<std::string>& argv, const std::string& log)
 {
-  vtkNew<vtkDiscreteFlyingEdges3D> iso;
-  iso->SetInputData(labels);
-  iso->SetValue(0, label);
-  iso->ComputeNormalsOff();
-  iso->ComputeGradientsOff();
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(20);
-  smooth->SetPassBand(0.01);
-  smooth->BoundarySmoothingOff();
-  smooth->FeatureEdgeSmoothingOff();
-  smooth->NonManifoldSmoothingOn();
-  smooth->NormalizeCoordinatesOn();
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(smooth->GetOutputPort());
-  triangles->Update();
-  return triangles->GetOutput();
+  return InChild(
+    [&]()
+    {
+      if (!std::freopen(log.c_str(), "w", stdout) ||
+        !std::freopen((log + ".err").c_str(), "w", stderr))
+      {
+        _exit(126);
+      }
+      std::vector<char*> args;
+      for (const std::string& a : argv)
+      {
+        args.push_back(const_cast<char*>(a.c_str()));
+      }
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    });
 }
+
+using rabench::SlicerRecipe;
 
 std::set<int> Labels(vtkImageData* image)
 {
@@ -127,26 +118,15 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
 /// untimed, to count their crossings).
 Run RecipeChild(const std::string& path)
 {
-  std::fflush(stdout);
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    vtkSmartPointer<vtkImageData> labels = Read(path);
-    for (int label : Labels(labels))
+  return InChild(
+    [&]()
     {
-      SlicerRecipe(labels, label);
-    }
-    _exit(0);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  Run run;
-  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.PeakMB = usage.ru_maxrss / 1024.0;
-  run.Status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+      vtkSmartPointer<vtkImageData> labels = Read(path);
+      for (int label : Labels(labels))
+      {
+        SlicerRecipe(labels, label);
+      }
+    });
 }
 
 long long RecipeCrossings(const std::string& path, int& pairs)
