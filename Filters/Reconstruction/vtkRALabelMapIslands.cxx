@@ -17,11 +17,18 @@ vtkStandardNewMacro(vtkRALabelMapIslands);
 
 namespace
 {
-/// Union-find over voxel ids (32 bits: a 512 x 512 x 8000 map), with path halving.
+/// A maximal run of one label along a row of the map.
+struct Run
+{
+  int X0, X1; // inclusive
+  int Label;
+};
+
+/// Union-find over runs, with path halving; the smaller index is the root.
 struct Forest
 {
   std::vector<int32_t> Parent;
-  explicit Forest(int64_t n)
+  explicit Forest(size_t n)
     : Parent(n)
   {
     std::iota(this->Parent.begin(), this->Parent.end(), 0);
@@ -45,7 +52,7 @@ struct Forest
     }
   }
 };
-}
+} // namespace
 
 void vtkRALabelMapIslands::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -70,81 +77,110 @@ int vtkRALabelMapIslands::RequestData(vtkInformation*,
   output->DeepCopy(input);
   int dims[3];
   input->GetDimensions(dims);
-  const int64_t nx = dims[0], ny = dims[1], nz = dims[2], n = nx * ny * nz;
+  const int64_t nx = dims[0], ny = dims[1], nz = dims[2];
   const double* spacing = input->GetSpacing();
   const double voxelMl = spacing[0] * spacing[1] * spacing[2] / 1000.0;
-  if (this->MinimumIslandVolume <= 0 || n == 0)
+  if (this->MinimumIslandVolume <= 0 || nx * ny * nz == 0)
   {
     return 1;
   }
-  if (n >= INT32_MAX)
+
+  // Rows as runs of one label: islands are found among runs, a few per row, not among voxels.
+  const int64_t rows = ny * nz;
+  std::vector<int64_t> rowStart(rows + 1, 0);
+  std::vector<Run> runs;
+  for (int64_t r = 0; r < rows; ++r)
   {
-    vtkErrorMacro(<< "label map of " << n << " voxels is too large to search for islands");
+    const vtkIdType base = static_cast<vtkIdType>(r * nx);
+    int x = 0;
+    while (x < nx)
+    {
+      const int label = static_cast<int>(scalars->GetTuple1(base + x));
+      int end = x;
+      while (end + 1 < nx && static_cast<int>(scalars->GetTuple1(base + end + 1)) == label)
+      {
+        ++end;
+      }
+      runs.push_back({ x, end, label });
+      x = end + 1;
+    }
+    rowStart[r + 1] = static_cast<int64_t>(runs.size());
+  }
+  if (runs.size() >= static_cast<size_t>(INT32_MAX))
+  {
+    vtkErrorMacro(<< "label map of " << runs.size() << " runs is too large to search for islands");
     return 0;
   }
-  std::vector<int> label(n);
-  for (int64_t i = 0; i < n; ++i)
-  {
-    label[i] = static_cast<int>(scalars->GetTuple1(i));
-  }
+  this->UpdateProgress(0.3);
 
-  // Raster scan joining each voxel to its 13 neighbours already seen (26-connectivity).
-  Forest forest(n);
+  // 26-connectivity: each row meets the rows before it at (y - 1, z) and (y - 1 .. y + 1, z - 1);
+  // two runs of one label connect where their x ranges, grown by one, overlap.
+  Forest forest(runs.size());
+  auto joinRows = [&](int64_t row, int64_t other)
+  {
+    int64_t j = rowStart[other];
+    for (int64_t i = rowStart[row]; i < rowStart[row + 1]; ++i)
+    {
+      while (j < rowStart[other + 1] && runs[j].X1 < runs[i].X0 - 1)
+      {
+        ++j;
+      }
+      for (int64_t k = j; k < rowStart[other + 1] && runs[k].X0 <= runs[i].X1 + 1; ++k)
+      {
+        if (runs[k].Label == runs[i].Label)
+        {
+          forest.Join(static_cast<int32_t>(i), static_cast<int32_t>(k));
+        }
+      }
+    }
+  };
   for (int64_t z = 0; z < nz; ++z)
   {
     for (int64_t y = 0; y < ny; ++y)
     {
-      for (int64_t x = 0; x < nx; ++x)
+      const int64_t row = y + ny * z;
+      if (y > 0)
       {
-        const int64_t i = x + nx * (y + ny * z);
-        for (int dz = -1; dz <= 0; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-              if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0)))
-              {
-                continue;
-              }
-              const int64_t qx = x + dx, qy = y + dy, qz = z + dz;
-              if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny)
-              {
-                continue;
-              }
-              const int64_t j = qx + nx * (qy + ny * qz);
-              if (label[j] == label[i])
-              {
-                forest.Join(i, j);
-              }
-            }
+        joinRows(row, row - 1);
+      }
+      if (z > 0)
+      {
+        for (int64_t dy = -1; dy <= 1; ++dy)
+        {
+          if (y + dy >= 0 && y + dy < ny)
+          {
+            joinRows(row, y + dy + ny * (z - 1));
+          }
+        }
       }
     }
-    this->UpdateProgress(0.6 * (z + 1.0) / nz);
   }
-  // Every voxel points at its island's root from here on.
-  std::vector<int32_t>& root = forest.Parent;
-  std::map<int64_t, int64_t> size; // root -> voxels
-  for (int64_t i = 0; i < n; ++i)
+  this->UpdateProgress(0.6);
+
+  std::vector<int32_t> root(runs.size());
+  std::map<int32_t, int64_t> size; // root -> voxels
+  for (size_t i = 0; i < runs.size(); ++i)
   {
-    root[i] = root[root[i]];
-    ++size[root[i]];
+    root[i] = forest.Root(static_cast<int32_t>(i));
+    size[root[i]] += runs[i].X1 - runs[i].X0 + 1;
   }
   // Each label's largest island stays, whatever its size.
-  std::map<int, std::pair<int64_t, int64_t>> largest; // label -> (voxels, root)
+  std::map<int, std::pair<int64_t, int32_t>> largest; // label -> (voxels, root)
   for (const auto& [r, count] : size)
   {
-    auto& best = largest[label[r]];
+    auto& best = largest[runs[r].Label];
     if (count > best.first)
     {
       best = { count, r };
     }
   }
-  std::map<int64_t, Island> dropped;
+  std::map<int32_t, Island> dropped;
   for (const auto& [r, count] : size)
   {
-    if (count * voxelMl < this->MinimumIslandVolume && largest[label[r]].second != r)
+    if (count * voxelMl < this->MinimumIslandVolume && largest[runs[r].Label].second != r)
     {
       Island island;
-      island.Label = label[r];
+      island.Label = runs[r].Label;
       island.Voxels = count;
       island.Volume = count * voxelMl;
       dropped[r] = island;
@@ -155,18 +191,30 @@ int vtkRALabelMapIslands::RequestData(vtkInformation*,
     return 1;
   }
 
-  // Neighbour votes and centres of the dropped islands.
-  std::map<int64_t, std::map<int, int64_t>> votes;
-  std::map<int64_t, std::array<double, 3>> centre;
-  for (int64_t z = 0; z < nz; ++z)
-    for (int64_t y = 0; y < ny; ++y)
-      for (int64_t x = 0; x < nx; ++x)
+  // The island each voxel belongs to, by its row's runs (a binary search on x).
+  auto islandAt = [&](int64_t x, int64_t y, int64_t z)
+  {
+    const int64_t row = y + ny * z;
+    const auto first = runs.begin() + rowStart[row], last = runs.begin() + rowStart[row + 1];
+    const auto it = std::upper_bound(
+      first, last, static_cast<int>(x), [](int v, const Run& run) { return v < run.X0; });
+    return root[static_cast<size_t>(it - runs.begin()) - 1];
+  };
+  // Neighbour votes and centres of the dropped islands, over their runs only.
+  std::map<int32_t, std::map<int, int64_t>> votes;
+  std::map<int32_t, std::array<double, 3>> centre;
+  for (int64_t row = 0; row < rows; ++row)
+  {
+    const int64_t y = row % ny, z = row / ny;
+    for (int64_t i = rowStart[row]; i < rowStart[row + 1]; ++i)
+    {
+      const auto d = dropped.find(root[i]);
+      if (d == dropped.end())
       {
-        const int64_t i = x + nx * (y + ny * z);
-        if (!dropped.count(root[i]))
-        {
-          continue;
-        }
+        continue;
+      }
+      for (int64_t x = runs[i].X0; x <= runs[i].X1; ++x)
+      {
         auto& c = centre[root[i]];
         c[0] += x;
         c[1] += y;
@@ -181,13 +229,14 @@ int vtkRALabelMapIslands::RequestData(vtkInformation*,
           {
             continue;
           }
-          const int64_t j = qx + nx * (qy + ny * qz);
-          if (root[j] != root[i])
+          if (islandAt(qx, qy, qz) != root[i])
           {
-            ++votes[root[i]][label[j]];
+            ++votes[root[i]][static_cast<int>(scalars->GetTuple1(qx + nx * (qy + ny * qz)))];
           }
         }
       }
+    }
+  }
   vtkDataArray* out = output->GetPointData()->GetScalars();
   for (auto& [r, island] : dropped)
   {
@@ -206,12 +255,18 @@ int vtkRALabelMapIslands::RequestData(vtkInformation*,
     input->TransformContinuousIndexToPhysicalPoint(
       c[0] / island.Voxels, c[1] / island.Voxels, c[2] / island.Voxels, island.Center);
   }
-  for (int64_t i = 0; i < n; ++i)
+  for (int64_t row = 0; row < rows; ++row)
   {
-    const auto d = dropped.find(root[i]);
-    if (d != dropped.end())
+    for (int64_t i = rowStart[row]; i < rowStart[row + 1]; ++i)
     {
-      out->SetTuple1(i, d->second.BecameLabel);
+      const auto d = dropped.find(root[i]);
+      if (d != dropped.end())
+      {
+        for (int64_t x = runs[i].X0; x <= runs[i].X1; ++x)
+        {
+          out->SetTuple1(x + nx * row, d->second.BecameLabel);
+        }
+      }
     }
   }
   for (const auto& [r, island] : dropped)

@@ -22,7 +22,10 @@ tmp=$(mktemp); trap 'rm -f "$tmp"' EXIT
     echo
     echo "## \`$program\`"
     echo
-    "$build/bin/$program" 2>&1
+    # The tables as printed (stdout; the filters' warnings on stderr are left out).
+    echo '```text'
+    "$build/bin/$program" 2>/dev/null
+    echo '```'
   done
 } > "$tmp"
 mv "$tmp" "$out"
