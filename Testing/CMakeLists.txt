@@ -32,7 +32,7 @@ ra_cli_test(Demo
   --present "${work}/demo/liver/model.glb" --present "${work}/demo/liver/model.mtl"
   --present "${work}/demo/liver/liver_normal.png"
   -- ${ra} demo --output "${work}/demo")
-# Engines take the textured glTF (issue 6): Debian's gltfpack reads and repacks it.
+# Engines take the textured glTF: Debian's gltfpack reads and repacks it.
 find_program(RA_GLTFPACK gltfpack)
 if (RA_GLTFPACK)
   ra_cli_test(GltfpackAcceptsDemo --stdout "output: 1 nodes, 1 meshes"
@@ -41,7 +41,7 @@ if (RA_GLTFPACK)
   set_tests_properties(CLI.GltfpackAcceptsDemo PROPERTIES DEPENDS CLI.Demo)
 endif ()
 find_program(RA_XVFB_RUN xvfb-run)
-# The viewer (issue 6): a screenshot per shading mode and a timed orbit under Xvfb; clear errors
+# The viewer: a screenshot per shading mode and a timed orbit under Xvfb; clear errors
 # without a display and for the shadow modes still to come.
 ra_cli_test(Bad.ViewWithoutDisplay --fail --stderr "no X display.*xvfb-run"
   -- env -u DISPLAY ${ra} view "${work}/demo/liver/model.vtp" --screenshot "${work}/view-none.png")
@@ -66,7 +66,7 @@ if (RA_XVFB_RUN)
          --screenshot "${work}/view-shadows-${shadows}.png")
     set_tests_properties(CLI.ViewShadows.${shadows} PROPERTIES DEPENDS CLI.Demo)
   endforeach ()
-  # The report (issue 7): one self-contained page; its table has a row per stage, its images
+  # The report: one self-contained page; its table has a row per stage, its images
   # decode (checked by Testing/check-report.py).
   ra_cli_test(ReportDemo --json "d['rows'] == 12 and d['pictures']"
     --present "${work}/demo-report.html"
@@ -88,7 +88,7 @@ if (RA_XVFB_RUN)
        --max-detail --size 320 240 --frames 12)
   set_tests_properties(CLI.ViewFrames PROPERTIES DEPENDS CLI.Demo)
 endif ()
-# The demo segments both organs from the phantom's CT (issue 5) before building them.
+# The demo segments both organs from the phantom's CT before building them.
 ra_cli_test(DemoSegmentsFromTheCT
   --json "[o['stages'][0]['name'] for o in d['organs']] == ['segmentation'] * 2 and [o['stages'][0]['method'] for o in d['organs']] == ['deformation', 'propagation'] and all(o['stages'][0]['dice_vs_phantom_labels'] >= 0.85 for o in d['organs'])"
   -- cat "${work}/demo/report.json")
@@ -101,7 +101,7 @@ ra_cli_test(Bad.SeedOutside --fail --stderr "outside the volume" --absent "${wor
   -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ gallbladder --seed=0,0,900 -o "${work}/out.nii.gz")
 ra_cli_test(Bad.EditsNeedPropagation --fail --stderr "use --method propagation"
   -- ${ra} segment --ct "${work}/demo/phantom/ct.nii.gz" --organ liver --seed=-85,-15,10 --method deformation --edits "${work}/demo/liver/contours.vtp" -o "${work}/e.nii.gz")
-# The contour editor (issue 5): no display is a clear error; a recorded session plays back under
+# The contour editor: no display is a clear error; a recorded session plays back under
 # Xvfb (the drag itself is tested in Rendering/ContourEditing).
 ra_cli_test(Bad.EditWithoutDisplay --fail --stderr "no X display" --absent "${work}/edits.vtp"
   -- env -u DISPLAY ${ra} edit --ct "${work}/demo/phantom/ct.nii.gz" --labels "${work}/demo/phantom/labels.nii.gz" --label 2 --contours "${work}/edits.vtp" --corrected-labels "${work}/corrected.nii.gz")
@@ -132,7 +132,7 @@ ra_cli_test(SimplifyTooFewFaces --fail --stderr "at least 4"
 ra_cli_test(RemeshTooCoarse --fail --stderr "too large"
   --absent "${work}/coarse.vtp"
   -- ${ra} remesh --input "${work}/demo/gallbladder/surface_initial.vtp" --edge-length 500 --output "${work}/coarse.vtp")
-# A tetrahedral mesher must accept the final models (issue 4): Debian's tetgen, -pq1.4.
+# A tetrahedral mesher must accept the final models: Debian's tetgen, -pq1.4.
 find_program(TETGEN tetgen)
 if (TETGEN)
   foreach (organ IN ITEMS liver gallbladder)
@@ -157,7 +157,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   set_tests_properties(CLI.MakeBadInputs PROPERTIES FIXTURES_SETUP bad_inputs LABELS cli)
   set(res "${bad}/results")
 
-  # Issue 2's bad inputs, each through the command a user would run; none may leave a file.
+  # The bad inputs, each through the command a user would run; none may leave a file.
   function (ra_bad_contours name message)
     ra_cli_test(Bad.${name} --fail --stderr "${message}" --absent "${res}/${name}.vtp"
       -- ${ra} contours ${ARGN} --output "${res}/${name}.vtp")
@@ -201,7 +201,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     list(GET parts 2 message)
     ra_bad_contours(Hostile.${name} "${file}: .*${message}" --labels "${bad}/hostile/${file}")
   endforeach ()
-  # Issue 3's bad contours, through the surface command.
+  # Bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
@@ -242,7 +242,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(InfoRTStruct
     --json "[(r['name'], r['contours'], r['slices']) for r in d['rois'] if r['name'] == 'Bowel_sm_planCT'] == [('Bowel_sm_planCT', 98, 36)]"
     -- ${ra} info "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm")
-  # Segmentation of the real CT (issue 5): the gallbladder by propagation, the liver built from
+  # Segmentation of the real CT: the gallbladder by propagation, the liver built from
   # the CT by deformation; a seed far from its organ is segmented with a volume warning.
   ra_cli_test(SegmentGallbladder
     --json "d['method'] == 'propagation' and 20 <= d['volume_ml'] <= 60 and 'warning' not in d"
@@ -353,7 +353,7 @@ if (RAPIDANATOMY_HAVE_DATA)
           "${work}/tetgen-${folder}")
       set_tests_properties(CLI.TetgenAccepts${name} PROPERTIES DEPENDS CLI.Build${name} LABELS cli)
     endforeach ()
-    # Every other built model too (issue 4: tetgen accepts every final mesh). Frog organ 13's
+    # Every other built model too (tetgen accepts every final mesh). Frog organ 13's
     # takes tetgen about three minutes, frog organ 15's one and a half.
     foreach (name IN LISTS ra_built_models)
       add_test(NAME CLI.TetgenAccepts${name}
@@ -373,7 +373,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     -- ${ra} contours --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Bowel_sm_planCT --output "${work}/bowel-contours.vtp")
 endif ()
 
-# Python (issue 7): the rapidanatomy package composed by hand, with the interpreter that has VTK.
+# Python: the rapidanatomy package composed by hand, with the interpreter that has VTK.
 if (RAPIDANATOMY_HAVE_PYTHON)
   set(ra_python "")
   foreach (candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
@@ -420,7 +420,7 @@ if (RAPIDANATOMY_HAVE_PYTHON)
   endif ()
 endif ()
 
-# ParaView (issue 7): the plugin loaded by pvpython, its proxies checked against the classes, the
+# ParaView: the plugin loaded by pvpython, its proxies checked against the classes, the
 # chain built from them on the phantom and, with data, on the TotalSegmentator liver.
 if (RAPIDANATOMY_PARAVIEW_PLUGIN)
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")

@@ -334,7 +334,8 @@ nlohmann::json WriteReportPage(const std::vector<std::string>& dirs,
           "<th>watertight</th><th>self-intersections</th></tr></thead><tbody>\n"
        << table.str() << "</tbody></table>\n"
        << "<p>Histograms: corner angles in 10° bins, red outside [30°, 120°].</p>\n"
-       << preface << sections.str()
+       << preface
+       << sections.str()
        // For readers that check the page (a headless browser test): how many images decoded.
        << "<script>window.addEventListener('load',function(){var n=0;"
           "document.querySelectorAll('img').forEach(function(i){if(i.complete&&i.naturalWidth>0)"

@@ -1,4 +1,4 @@
-"""The whole pipeline composed by hand from Python (issue 7): reader -> contours -> surface ->
+"""The whole pipeline composed by hand from Python: reader -> contours -> surface ->
 simplification -> remeshing -> quality, with the C++ tests' assertions; every public property
 settable; progress observers fire. Run by CTest with PYTHONPATH at the build tree's package."""
 import os

@@ -1,4 +1,4 @@
-"""The RapidAnatomy ParaView plugin from pvpython (issue 7): the plugin loads, every filter's proxy
+"""The RapidAnatomy ParaView plugin from pvpython: the plugin loads, every filter's proxy
 matches its class, and the chain built from proxies, as a ParaView user builds it in the Pipeline
 Browser, gives a closed mesh of the expected size.
 

@@ -1,5 +1,5 @@
 // vtkRAMedicalImageReader on real scans: geometry (LPS, slice order and step, direction), HU
-// values, series selection, and every bad input of issue 2.
+// values, series selection, and every bad input.
 #include "RATestSupport.h"
 
 #include "vtkRAMedicalImageReader.h"

@@ -1,4 +1,4 @@
-// vtkRAAdvancingFrontRemeshing on surfaces with known answers (issue 4): every angle within
+// vtkRAAdvancingFrontRemeshing on surfaces with known answers: every angle within
 // [30, 120] degrees, closed and manifold without self-intersections, genus and volume kept, the
 // front completing without the fallback; and its bad inputs.
 #include "RAMeshFixtures.h"

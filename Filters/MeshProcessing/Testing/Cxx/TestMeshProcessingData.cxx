@@ -1,4 +1,4 @@
-// Mesh processing (issue 4) on the TotalSegmentator reconstructions: the simplification keeps the
+// Mesh processing on the TotalSegmentator reconstructions: the simplification keeps the
 // surface closed, manifold, free of self-intersections and of the same genus at 10% of the
 // faces, with a Hausdorff error no larger than vtkQuadricDecimation's at the same face count;
 // the remeshed models stay faithful to the reconstruction and to the label map.
@@ -106,7 +106,7 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
     EXPECT_GE(q.MinAngle, 30.0) << c.File;
     EXPECT_LE(q.MaxAngle, 120.0) << c.File;
     EXPECT_EQ(remesh->GetRemainingBadTriangles(), 0) << c.File;
-    // Half a 3 mm slice (issue 4's bound for livers).
+    // Half a 3 mm slice (the bound for livers).
     EXPECT_LE(q.Hausdorff, 1.5) << c.File;
     std::cout << c.File << (c.Graded ? ", graded" : "") << ": " << q.Faces << " faces, angles ["
               << q.MinAngle << ", " << q.MaxAngle << "], mean " << q.Mean << " mm, Hausdorff "
@@ -115,7 +115,7 @@ TEST(MeshProcessingData, RemeshedModelsStayFaithful)
   }
 }
 
-/// A remesh of a liver as issue 4 asks: closed, manifold, of the input's genus, every angle in
+/// A remesh of a liver as a model must be: closed, manifold, of the input's genus, every angle in
 /// [30, 120] degrees, and within 0.3 mm on average and half a 3 mm slice at most of the input.
 ratest::QualitySummary ExpectLiverRemeshWithinBounds(vtkRAAdvancingFrontRemeshing* remesh,
   vtkPolyData* input,

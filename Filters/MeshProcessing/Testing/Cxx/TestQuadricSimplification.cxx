@@ -1,4 +1,4 @@
-// vtkRAQuadricSimplification on meshes with known answers (issue 4): targets by count, ratio and
+// vtkRAQuadricSimplification on meshes with known answers: targets by count, ratio and
 // error; topology kept (sphere, torus); boundaries held; and every bad input of the issue.
 #include "RAMeshFixtures.h"
 

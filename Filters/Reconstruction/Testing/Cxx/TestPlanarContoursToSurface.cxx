@@ -1,6 +1,6 @@
 // vtkRAPlanarContoursToSurface on synthetic stacks whose answer is known: tubes (holes), branching,
 // appearing and vanishing contours, crossing and identical contours, uneven and single slices,
-// oblique planes, and the bad inputs of issue 3.
+// oblique planes, and the bad inputs.
 #include "RAContourChecks.h"
 #include "RASurfaceChecks.h"
 

@@ -1,4 +1,4 @@
-// vtkRAPlanarContoursToSurface on every organ of the real data (issue 3): TotalSegmentator liver
+// vtkRAPlanarContoursToSurface on every organ of the real data: TotalSegmentator liver
 // and gallbladder, the frog's liver, stomach, kidney and lung, and every ROI with contours of both
 // RT Structure Sets. Each surface must be watertight, manifold, oriented and free of
 // self-intersections; the TotalSegmentator ones must also match their label map.

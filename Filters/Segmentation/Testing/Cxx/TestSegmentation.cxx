@@ -1,5 +1,5 @@
 // Segmentation on the built-in phantom (no data needed): presets, both methods, edited slices and
-// every bad input of issue 5.
+// every bad input.
 #include "RASegmentationChecks.h"
 #include "RASegmentationRuns.h"
 #include "RATestSupport.h"

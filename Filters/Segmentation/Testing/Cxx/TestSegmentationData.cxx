@@ -59,7 +59,7 @@ void Check(const Case& c)
 }
 }
 
-// Issue 5 asks 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds. The
+// The targets are 0.92 for the liver and 0.75 for the gallbladder, and 0.9 between seeds. The
 // liver's bounds are the issue's; the gallbladder's is what propagation reaches today on this
 // unenhanced CT, held as a regression. History: the
 // partial-volume boundary (AddPartialVolumeBoundary) took the liver from 0.886 to 0.903 by
