@@ -264,22 +264,21 @@ double MaxEdge(const SurfaceMesh& mesh)
   return longest;
 }
 
-/// The vertices of \a a within \a reach of the surface of \a b (inside it included). A triangle
-/// of a can meet b's surface only if all its corners are within its longest edge of it (each
-/// point of a triangle is that near each corner), so these vertices bound the crossing test.
-std::vector<char> NearVertices(const SurfaceMesh& a, double reach, const SignedDistance& b)
+/// The vertices of \a a in the box of \a b grown by \a reach: the ones worth asking about b.
+std::vector<int> InBox(const SurfaceMesh& a, double reach, const SignedDistance& b)
 {
-  std::vector<char> near(a.Points.size(), 0);
+  std::vector<int> in;
   const Box box = Grown(b.Bounds(), reach);
   for (size_t v = 0; v < a.Points.size(); ++v)
   {
-    const Vec3& p = a.Points[v];
-    near[v] = BoxDistance2(p, box) == 0 && b.MaybeWithin(p, reach);
+    if (BoxDistance2(a.Points[v], box) == 0)
+    {
+      in.push_back(static_cast<int>(v));
+    }
   }
-  return near;
+  return in;
 }
 
-/// The pairs of triangles, one of \a a (first) and one of \a b, that intersect.
 /// The pairs of triangles, one of \a a and one of \a b, that intersect, among the triangles
 /// whose corners are all near the other organ (NearVertices).
 std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
@@ -323,7 +322,10 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
   return crossing;
 }
 
-/// NearVertices among \a candidates only (the others known to be farther).
+/// The vertices among \a candidates of \a a within \a reach of the surface of \a b (inside it
+/// included). A triangle of a can meet b's surface only if all its corners are within its
+/// longest edge of it (each point of a triangle is that near each corner), so these vertices
+/// bound the crossing test.
 std::vector<char> NearVertices(const SurfaceMesh& a,
   double reach,
   const std::vector<int>& candidates,
@@ -353,22 +355,6 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
     return {};
   }
   return CrossingPairs(a, nearA, b, NearVertices(b, longestB, candidatesB, da));
-}
-
-/// CrossingPairs with the near vertices found from the two organs' signed distances.
-std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
-  double longestA,
-  const SignedDistance& da,
-  const SurfaceMesh& b,
-  double longestB,
-  const SignedDistance& db)
-{
-  const std::vector<char> nearA = NearVertices(a, longestA, db);
-  if (std::find(nearA.begin(), nearA.end(), 1) == nearA.end())
-  {
-    return {};
-  }
-  return CrossingPairs(a, nearA, b, NearVertices(b, longestB, da));
 }
 
 } // namespace
@@ -727,16 +713,6 @@ double DistanceCell(const SurfaceMesh& mesh)
   return CellsPerEdge * MeanEdge(mesh);
 }
 
-ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b)
-{
-  if (!BoxOf(a).Overlaps(BoxOf(b)))
-  {
-    return {};
-  }
-  const SignedDistance da(a, CellsPerEdge * MeanEdge(a)), db(b, CellsPerEdge * MeanEdge(b));
-  return MeasureContact(a, da, b, db);
-}
-
 ContactMeasure MeasureContact(const SurfaceMesh& a,
   const SignedDistance& da,
   const SurfaceMesh& b,
@@ -766,7 +742,10 @@ ContactMeasure MeasureContact(const SurfaceMesh& a,
   };
   inside(a, db, m.AInsideB);
   inside(b, da, m.BInsideA);
-  m.CrossingPairs = CrossingPairs(a, MaxEdge(a), da, b, MaxEdge(b), db).size();
+  const double longestA = MaxEdge(a), longestB = MaxEdge(b);
+  m.CrossingPairs =
+    CrossingPairs(a, longestA, InBox(a, longestA, db), da, b, longestB, InBox(b, longestB, da), db)
+      .size();
   return m;
 }
 

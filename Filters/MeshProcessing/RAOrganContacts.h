@@ -84,9 +84,8 @@ struct ContactMeasure
   double MaximumDepth = 0; ///< deepest vertex of one inside the other, mm
 };
 
-/// Measures A against B (exact crossing test; vertices inside by signed distance).
-ContactMeasure MeasureContact(const SurfaceMesh& a, const SurfaceMesh& b);
-/// The same with each organ's signed distance already built (one per organ serves all pairs).
+/// Measures A against B (exact crossing test; vertices inside by signed distance), with each
+/// organ's signed distance already built (one per organ serves all its pairs).
 ContactMeasure MeasureContact(const SurfaceMesh& a,
   const SignedDistance& da,
   const SurfaceMesh& b,
