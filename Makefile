@@ -14,9 +14,9 @@ PACKAGES := cmake make g++ pkg-config ccache \
   libmeshoptimizer-dev libeigen3-dev libopencv-dev xvfb xauth \
   libtinygltf-dev gltfpack python3-dev
 
-# Only the tests need these: a headless browser opens the HTML report; ParaView builds and runs
-# the plugin; Snakemake runs the cohort workflow; Node.js runs the Khronos glTF validator (npm ci
-# from package-lock.json).
+# Only the tests need these: a headless browser opens the HTML report and the scene pages (driven
+# by npm's puppeteer-core); ParaView builds and runs the plugin; Snakemake runs the cohort
+# workflow. Node.js (from deps) also runs the Khronos glTF validator and ESLint.
 TEST_PACKAGES := chromium paraview paraview-dev snakemake
 
 # pvpython comes in python3-paraview, which conflicts with python3-vtk9 (both ship `vtkmodules`)
@@ -41,13 +41,16 @@ SANITIZERS := -fsanitize=address,undefined -fno-omit-frame-pointer
 
 all: build
 
+# Node.js bundles the scene page's viewer at build time (npm's three and esbuild, from
+# package-lock.json): Debian's nodejs and npm unless a Node.js with npm is already there.
 deps:
 	@$(MAKE) --no-print-directory install-packages LIST="$(PACKAGES)"
+	@command -v npm >/dev/null 2>&1 || $(MAKE) --no-print-directory install-packages LIST="nodejs npm"
+	@if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then \
+	  echo "npm ci (package-lock.json)"; npm ci --no-audit --no-fund; fi
 
 test-deps:
 	@$(MAKE) --no-print-directory install-packages LIST="$(TEST_PACKAGES)"
-	@command -v npm >/dev/null 2>&1 || $(MAKE) --no-print-directory install-packages LIST="nodejs npm"
-	@if [ ! -d node_modules/gltf-validator ]; then echo "npm ci (package-lock.json)"; npm ci --no-audit --no-fund; fi
 	@if [ ! -x $(PARAVIEW_PYTHON)/usr/bin/pvpython ]; then \
 	  echo "Unpacking python3-paraview (pvpython) into $(PARAVIEW_PYTHON)"; \
 	  rm -rf $(PARAVIEW_PYTHON).part && mkdir -p $(PARAVIEW_PYTHON).part && \
@@ -97,7 +100,7 @@ demo: build
 	$(BUILD)/bin/rapid-anatomy demo --output $(DEMO_DIR)
 	@$(call XRUN,$(REPORT))
 	@$(call XRUN,$(SCENE) > $(DEMO_DIR)/scene.json)
-	@echo "Scene: $(DEMO_DIR)/scene (scene.glb, report.html; figures in $(DEMO_DIR)/scene/report.json)"
+	@echo "Scene: $(DEMO_DIR)/scene (index.html opens it in a browser or a headset; scene.glb, report.html; figures in $(DEMO_DIR)/scene/report.json)"
 
 # The unit tests (and the data tests, which fit the time) under AddressSanitizer and
 # UndefinedBehaviorSanitizer, in a build tree of their own. VTK's own singletons live until exit,

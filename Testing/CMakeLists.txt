@@ -30,7 +30,7 @@ ra_cli_test(Demo
   --present "${work}/demo/report.json"
   --present "${work}/demo/liver/labels.nii.gz" --present "${work}/demo/gallbladder/labels.nii.gz"
   --present "${work}/demo/liver/model.glb" --present "${work}/demo/liver/model.mtl"
-  --present "${work}/demo/liver/liver_normal.png"
+  --present "${work}/demo/liver/liver_normal.png" --present "${work}/demo/gallbladder/index.html"
   -- ${ra} demo --output "${work}/demo")
 # Engines take the textured glTF: Debian's gltfpack reads and repacks it.
 find_program(RA_GLTFPACK gltfpack)

@@ -16,6 +16,7 @@ ra_cli_test(ScenePhantom
   --json "d['separated'] and not d['failures'] and [o['name'] for o in d['organs']] == ['liver', 'gallbladder', 'right kidney', 'left kidney', 'spleen', 'spine', 'aorta', 'lungs'] and all(o['status'] == 'built' and o['min_angle'] >= 30 and o['max_angle'] <= 120 for o in d['organs']) and all(c['after']['crossing_pairs'] == 0 and c['after']['vertices_inside'] == 0 for c in d['contacts']) and d['threads'] >= 1"
   --present "${scene}/phantom-out/scene.glb" --present "${scene}/phantom-out/scene.obj"
   --present "${scene}/phantom-out/scene.mtl" --present "${scene}/phantom-out/report.html"
+  --present "${scene}/phantom-out/index.html" --absent "${scene}/phantom-out/liver/index.html"
   --present "${scene}/phantom-out/liver/model.glb" --present "${scene}/phantom-out/right_kidney/model.vtp"
   --present "${scene}/phantom-out/liver/report.json" --present "${scene}/phantom-out/liver/surface_remeshed.vtp"
   -- ${ra} scene --labels "${scene}/phantom/labels.nii.gz" --output "${scene}/phantom-out")
@@ -70,6 +71,40 @@ if (RA_NODE AND EXISTS "${CMAKE_SOURCE_DIR}/node_modules/gltf-validator")
   set_tests_properties(CLI.GltfValidatorAcceptsDemo PROPERTIES DEPENDS CLI.Demo LABELS cli)
 else ()
   message(STATUS "RapidAnatomy: no node or node_modules/gltf-validator (npm ci); glTF validator tests not registered")
+endif ()
+
+# The scene page in a real browser (Debian's Chromium, driven by npm's puppeteer-core), network
+# off: the phantom's scene with the liver clicked, measured and selected in VR on an emulated
+# headset (npm's iwer); one organ (`build` writes the page too); 100 organs with hostile names.
+if (RA_NODE)
+  add_test(NAME WebViewer.Lint
+    COMMAND "${RA_NODE}" "${CMAKE_SOURCE_DIR}/node_modules/eslint/bin/eslint.js" --max-warnings 0
+      Rendering/WebViewer Testing eslint.config.mjs
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(WebViewer.Lint PROPERTIES LABELS cli)
+endif ()
+find_program(RA_CHROMIUM NAMES chromium chromium-browser)
+if (RA_NODE AND RA_CHROMIUM AND EXISTS "${CMAKE_SOURCE_DIR}/node_modules/puppeteer-core")
+  set(web_test "${RA_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/web-viewer-test.mjs" --chromium "${RA_CHROMIUM}")
+  add_test(NAME CLI.ScenePageInBrowser
+    COMMAND ${web_test} --page "${scene}/phantom-out/index.html" --glb "${scene}/phantom-out/scene.glb"
+      --organ liver --xr)
+  set_tests_properties(CLI.ScenePageInBrowser PROPERTIES FIXTURES_REQUIRED scene_phantom LABELS cli)
+  add_test(NAME CLI.OrganPageInBrowser
+    COMMAND ${web_test} --page "${work}/demo/gallbladder/index.html"
+      --glb "${work}/demo/gallbladder/model.glb" --organ gallbladder)
+  set_tests_properties(CLI.OrganPageInBrowser PROPERTIES DEPENDS CLI.Demo LABELS cli)
+  add_test(NAME CLI.MakeHostileScenePage
+    COMMAND "${ra_python}" "${CMAKE_CURRENT_SOURCE_DIR}/make-web-inputs.py" "${scene}/hostile-page")
+  set_tests_properties(CLI.MakeHostileScenePage PROPERTIES FIXTURES_SETUP hostile_page
+    ENVIRONMENT "${scene_env}" LABELS cli)
+  add_test(NAME CLI.Bad.HostileNamesInScenePage
+    COMMAND ${web_test} --page "${scene}/hostile-page/index.html" --glb "${scene}/hostile-page/scene.glb"
+      --title-file "${scene}/hostile-page/title.txt" --organ "a & b$<SEMICOLON> c < d > e" --xr)
+  set_tests_properties(CLI.Bad.HostileNamesInScenePage PROPERTIES FIXTURES_REQUIRED hostile_page
+    LABELS cli)
+else ()
+  message(STATUS "RapidAnatomy: no node, chromium or node_modules/puppeteer-core; scene page tests not registered")
 endif ()
 
 if (RAPIDANATOMY_HAVE_DATA)

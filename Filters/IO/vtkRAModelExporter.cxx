@@ -15,6 +15,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
@@ -153,7 +154,13 @@ void vtkRAModelExporter::AddOrgan(const char* name,
   int labelValue)
 {
   Organ organ;
-  organ.Name = name ? name : "organ";
+  organ.DisplayName = name && *name ? name : "organ";
+  // Node, material and file names keep to letters, digits and underscores, which every engine
+  // and file system takes; the name as given travels in the node's extras.
+  for (char c : organ.DisplayName)
+  {
+    organ.Name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
   organ.Mesh = mesh;
   std::copy(color, color + 3, organ.Color);
   organ.ColorTexture = colorTexture;
@@ -314,11 +321,18 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
     model.meshes.push_back(gltfMesh);
     tinygltf::Node node;
     node.name = organ.Name;
+    // The base colour travels in the extras too: with a colour texture the material's factor is
+    // white, and viewers want the organ's colour for lists and legends.
+    tinygltf::Value::Object extras{ { "name", tinygltf::Value(organ.DisplayName) },
+      { "color",
+        tinygltf::Value(tinygltf::Value::Array{ tinygltf::Value(organ.Color[0]),
+          tinygltf::Value(organ.Color[1]),
+          tinygltf::Value(organ.Color[2]) }) } };
     if (organ.LabelValue >= 0)
     {
-      node.extras =
-        tinygltf::Value(tinygltf::Value::Object{ { "label", tinygltf::Value(organ.LabelValue) } });
+      extras["label"] = tinygltf::Value(organ.LabelValue);
     }
+    node.extras = tinygltf::Value(extras);
     node.mesh = static_cast<int>(model.meshes.size() - 1);
     model.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));

@@ -35,8 +35,11 @@ public:
   vtkTypeMacro(vtkRAModelExporter, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Adds an organ. \a color: base colour (linear RGB, 0-1); the textures may be null. A
-  /// \a labelValue of 0 or more is written in the glTF node's extras as {"label": value}.
+  /// Adds an organ. \a name is written as given in the glTF node's extras ({"name": ...}, any
+  /// UTF-8) and, with every character other than a letter or digit made an underscore, as the
+  /// node, material and OBJ object name. \a color: base colour (linear RGB, 0-1), also in the
+  /// extras ({"color": [r, g, b]}); the textures may be null. A \a labelValue of 0 or more is
+  /// written in the extras too ({"label": value}).
   void AddOrgan(const char* name,
     vtkPolyData* mesh,
     const double color[3],
@@ -64,7 +67,7 @@ private:
 
   struct Organ
   {
-    std::string Name;
+    std::string Name, DisplayName;
     vtkSmartPointer<vtkPolyData> Mesh;
     double Color[3];
     vtkSmartPointer<vtkImageData> ColorTexture, NormalTexture;

@@ -30,6 +30,7 @@ target_link_libraries(rapid-anatomy PRIVATE
   RapidAnatomy::FiltersSegmentation
   RapidAnatomy::RenderingContourEditing
   RapidAnatomy::RenderingRealistic
+  RapidAnatomy::RenderingWebViewer
   VTK::InteractionStyle
   VTK::RenderingCore
   VTK::RenderingOpenGL2

@@ -209,9 +209,6 @@ SegmentationResult SegmentOrgan(vtkImageData* ct, const SegmentationOptions& opt
 /// Dice coefficient of label \a a of \a first and label \a b of \a second (same grid).
 double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
 
-/// A file-name-safe organ name (letters and digits kept, anything else '_').
-std::string NodeName(const std::string& name);
-
 /// Adds \a mesh to \a exporter with texture coordinates, tangents and the procedural textures
 /// and roughness of the look its \a name names (Resources/organ-looks.json); a \a labelValue of
 /// 0 or more goes into the glTF node's extras.
@@ -220,8 +217,15 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
   const std::string& name,
   int labelValue = -1);
 
-/// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ; returns the stage.
-nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir);
+/// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ, and with \a page
+/// DIR/index.html, the page that shows it in a browser or a headset; returns the stage.
+nlohmann::json ExportModel(vtkPolyData* model,
+  const std::string& name,
+  const std::string& dir,
+  bool page = true);
+
+/// Writes \a html, the page that shows the scene \a glb (embedded) under \a title.
+void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title);
 
 /// Runs the pipeline into \a dir: contours.vtp, surface_initial.vtp, surface_simplified.vtp,
 /// model.{vtp,stl,obj,ply} (the remeshed surface), report.json (returned).
@@ -238,8 +242,9 @@ struct BuiltModel
 /// writes once its organs are apart).
 BuiltModel BuildSurfaces(const BuildInput& input, const std::string& dir);
 
-/// The rest of BuildModel: model.{vtp,stl,ply}, the textured export and report.json.
-void WriteModel(BuiltModel& built, const std::string& dir);
+/// The rest of BuildModel: model.{vtp,stl,ply}, the textured export (with \a page, its
+/// index.html) and report.json.
+void WriteModel(BuiltModel& built, const std::string& dir, bool page = true);
 
 /// Subcommand registration, one per file.
 void AddInfoCommand(CLI::App& app);

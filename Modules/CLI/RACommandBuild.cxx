@@ -118,14 +118,14 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
   return built;
 }
 
-void WriteModel(BuiltModel& built, const std::string& dir)
+void WriteModel(BuiltModel& built, const std::string& dir, bool page)
 {
   for (const char* ext : { ".vtp", ".stl", ".ply" })
   {
     WriteMesh(built.Model, dir + "/model" + ext);
   }
   built.Report["stages"].push_back(
-    ExportModel(built.Model, built.Report["organ"].get<std::string>(), dir));
+    ExportModel(built.Model, built.Report["organ"].get<std::string>(), dir, page));
   WriteJSON(built.Report, dir + "/report.json");
 }
 

@@ -5,10 +5,10 @@
 #include "vtkPolyData.h"
 #include "vtkRAModelExporter.h"
 #include "vtkRAOrganTextureSource.h"
+#include "vtkRAScenePageWriter.h"
 #include "vtkRASurfaceTexturing.h"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -43,16 +43,6 @@ std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> LookText
 }
 } // namespace
 
-std::string NodeName(const std::string& name)
-{
-  std::string out;
-  for (char c : name)
-  {
-    out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  }
-  return out.empty() ? "organ" : out;
-}
-
 void AddTexturedOrgan(vtkRAModelExporter* exporter,
   vtkPolyData* mesh,
   const std::string& name,
@@ -67,7 +57,7 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
   const auto [colorTexture, normalTexture] = LookTextures(look);
   auto textured = vtkSmartPointer<vtkPolyData>::New();
   textured->DeepCopy(texturing->GetOutput());
-  exporter->AddOrgan(NodeName(name).c_str(),
+  exporter->AddOrgan(name.c_str(),
     textured,
     color,
     colorTexture,
@@ -76,7 +66,22 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
     labelValue);
 }
 
-nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const std::string& dir)
+void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title)
+{
+  vtkNew<vtkRAScenePageWriter> writer;
+  writer->SetSceneFileName(glb.c_str());
+  writer->SetFileName(html.c_str());
+  writer->SetTitle(title.c_str());
+  if (!writer->Write())
+  {
+    throw CommandError(html + ": cannot write the scene page");
+  }
+}
+
+nlohmann::json ExportModel(vtkPolyData* model,
+  const std::string& name,
+  const std::string& dir,
+  bool page)
 {
   const auto t0 = std::chrono::steady_clock::now();
   vtkNew<vtkRAModelExporter> exporter;
@@ -91,8 +96,15 @@ nlohmann::json ExportModel(vtkPolyData* model, const std::string& name, const st
       throw CommandError(path + ": cannot write the textured model");
     }
   }
+  nlohmann::json files = { "model.glb", "model.obj", "model.mtl" };
+  if (page)
+  {
+    CheckOutputFile(dir + "/index.html");
+    WriteScenePage(dir + "/model.glb", dir + "/index.html", name);
+    files.push_back("index.html");
+  }
   return { { "name", "export" },
     { "seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() },
-    { "files", { "model.glb", "model.obj", "model.mtl" } } };
+    { "files", files } };
 }
 }

@@ -80,6 +80,15 @@ std::string Lower(std::string s)
   return s;
 }
 
+/// The scene page's title: the source file with its folder ("phantom/labels.nii.gz"), which
+/// tells one patient's scene from another's where file names alone ("labels") would not.
+std::string SceneTitle(const std::string& source)
+{
+  const std::filesystem::path path = std::filesystem::absolute(source).lexically_normal();
+  const std::string folder = path.parent_path().filename().string();
+  return (folder.empty() ? "" : folder + "/") + path.filename().string();
+}
+
 /// Names compare without case, with spaces, dashes and underscores alike.
 std::string NameKey(const std::string& name)
 {
@@ -460,7 +469,8 @@ int BuildScene(const SceneOptions& o)
   }
 
   MakeDirectory(o.Output);
-  for (const char* file : { "/report.json", "/scene.glb", "/scene.obj", "/report.html" })
+  for (const char* file :
+    { "/report.json", "/scene.glb", "/scene.obj", "/report.html", "/index.html" })
   {
     CheckOutputFile(o.Output + file);
   }
@@ -617,7 +627,7 @@ int BuildScene(const SceneOptions& o)
       job.Built.Report["stages"].push_back(stage);
       job.Built.Report["label"] = job.Label;
       WriteMesh(job.Remeshed, o.Output + "/" + job.Folder + "/surface_remeshed.vtp");
-      WriteModel(job.Built, o.Output + "/" + job.Folder);
+      WriteModel(job.Built, o.Output + "/" + job.Folder, false);
     });
 
   vtkNew<vtkRAModelExporter> exporter;
@@ -632,6 +642,7 @@ int BuildScene(const SceneOptions& o)
     {
       throw CommandError(o.Output + ": cannot write the scene's glTF or OBJ");
     }
+    WriteScenePage(o.Output + "/scene.glb", o.Output + "/index.html", SceneTitle(source));
   }
   const double exportSeconds = Since(t0);
 
