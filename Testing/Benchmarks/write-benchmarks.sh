@@ -2,12 +2,14 @@
 # Runs the benchmark programs of BUILD and writes their output as docs/benchmarks.md (or FILE):
 # the machine and the date first, then each program's tables as it printed them. The tables are
 # never edited by hand: run this again after a change.
-#   write-benchmarks.sh BUILD [FILE] [PROGRAM...]   (default: every ra-benchmark-* but rendering)
+#   write-benchmarks.sh BUILD [FILE] [PROGRAM...]   (default: every ra-benchmark-* but rendering,
+#   and the scene page's web-frame-time.mjs, run by Node.js)
 set -eu
 build=$1; out=${2:-$(dirname "$0")/../../docs/benchmarks.md}; shift $(( $# > 1 ? 2 : 1 ))
 programs=("$@")
 if [ ${#programs[@]} -eq 0 ]; then
-  programs=(ra-benchmark-reconstruction ra-benchmark-mesh-processing ra-benchmark-segmentation ra-benchmark-scene)
+  programs=(ra-benchmark-reconstruction ra-benchmark-mesh-processing ra-benchmark-segmentation ra-benchmark-scene
+    web-frame-time.mjs)
 fi
 tmp=$(mktemp); trap 'rm -f "$tmp"' EXIT
 {
@@ -24,7 +26,10 @@ tmp=$(mktemp); trap 'rm -f "$tmp"' EXIT
     echo
     # The tables as printed (stdout; the filters' warnings on stderr are left out).
     echo '```text'
-    "$build/bin/$program" 2>/dev/null
+    case $program in
+      *.mjs) node "$(dirname "$0")/$program" "$build" 2>/dev/null ;;
+      *) "$build/bin/$program" 2>/dev/null ;;
+    esac
     echo '```'
   done
 } > "$tmp"

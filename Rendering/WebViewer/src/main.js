@@ -17,6 +17,14 @@ const TISSUE_CLEARCOAT_ROUGHNESS = 0.3;
 const CLICK_SLOP_PX = 5;
 /** Keyboard zoom step (OrbitControls dolly scale). */
 const KEY_ZOOM = 1.15;
+/**
+ * The frame a view must keep to feel live (the paper's 20 fps). Where the first frames take
+ * longer (a software renderer, a weak GPU), the clear coat goes, and then the view is drawn at
+ * half resolution while it moves and sharp again when it stops.
+ */
+const FRAME_BUDGET_MS = 50;
+const MOVING_PIXEL_RATIO = 0.5;
+const FRAMES_TIMED = 1;
 /** Highlight on a pick in VR: emissive yellow for this long. */
 const HIGHLIGHT_MS = 600;
 
@@ -237,14 +245,18 @@ async function start() {
   renderer.domElement.addEventListener('pointerdown', (e) => {
     down = { x: e.clientX, y: e.clientY };
   });
+  /** The organ surface under CSS pixel (x, y) of the page, or null. */
+  const pickAt = (x, y) => {
+    const rect = renderer.domElement.getBoundingClientRect();
+    pointer.set(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1);
+    raycaster.setFromCamera(pointer, camera);
+    return pick(raycaster);
+  };
   renderer.domElement.addEventListener('pointerup', (e) => {
     if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > CLICK_SLOP_PX) {
       return;
     }
-    const rect = renderer.domElement.getBoundingClientRect();
-    pointer.set(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
-    raycaster.setFromCamera(pointer, camera);
-    const hit = pick(raycaster);
+    const hit = pickAt(e.clientX, e.clientY);
     if (distance.active) {
       if (hit) {
         const mm = distance.add(hit.point);
@@ -276,12 +288,54 @@ async function start() {
     requestRender();
   });
 
+  // Quality to fit the frame budget, measured on this device.
+  const gl = renderer.getContext();
+  const onePixel = new Uint8Array(4);
+  const timeRender = (frames) => {
+    const t0 = performance.now();
+    for (let i = 0; i < frames; ++i) {
+      render();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel); // waits for the frame
+    }
+    return (performance.now() - t0) / frames;
+  };
+  const quality = { clearcoat: true, halfWhileMoving: false, msPerFrame: 0 };
+  render(); // compiles the shaders, not to be timed
+  quality.msPerFrame = timeRender(FRAMES_TIMED);
+  if (quality.msPerFrame > FRAME_BUDGET_MS) {
+    quality.clearcoat = false;
+    organs.forEach((o) => {
+      o.mesh.material.clearcoat = 0;
+    });
+    render();
+    quality.msPerFrame = timeRender(FRAMES_TIMED);
+    quality.halfWhileMoving = quality.msPerFrame > FRAME_BUDGET_MS;
+  }
+  const fullPixelRatio = renderer.getPixelRatio();
+  controls.addEventListener('start', () => {
+    if (quality.halfWhileMoving) {
+      renderer.setPixelRatio(fullPixelRatio * MOVING_PIXEL_RATIO);
+    }
+  });
+  controls.addEventListener('end', () => {
+    if (quality.halfWhileMoving) {
+      renderer.setPixelRatio(fullPixelRatio);
+      requestRender();
+    }
+  });
+
   render();
   // For scripts driving the page (tests, benchmarks, kiosks): the scene and a few read-outs.
   window.raViewer = {
     ...viewer,
     xr: xrState,
     triangles: organs.reduce((n, o) => n + o.triangles, 0),
+    quality,
+    /** The name of the organ under CSS pixel (x, y), or null. */
+    organAt(x, y) {
+      const hit = pickAt(x, y);
+      return hit ? hit.organ.name : null;
+    },
     /** CSS pixel position of a point of the model's frame (glTF metres). */
     screenPoint(local) {
       const p = root.localToWorld(new THREE.Vector3(...local)).project(camera);
@@ -301,19 +355,18 @@ async function start() {
       }
       return { width, height, rgba: btoa(text) };
     },
-    /** Mean milliseconds per frame over \p frames frames of a turning view, each waited for. */
-    timeFrames(frames) {
-      const gl = renderer.getContext();
-      const one = new Uint8Array(4);
-      const t0 = performance.now();
+    /** Mean ms per frame over \p frames frames of a turning view at \p pixelRatio, each waited for. */
+    timeFrames(frames, pixelRatio = fullPixelRatio) {
+      renderer.setPixelRatio(pixelRatio);
+      let total = 0;
       for (let i = 0; i < frames; ++i) {
         controls.target.copy(sphere.center);
         camera.position.sub(sphere.center).applyAxisAngle(camera.up, (2 * Math.PI) / frames).add(sphere.center);
         camera.lookAt(sphere.center);
-        render();
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+        total += timeRender(1);
       }
-      return (performance.now() - t0) / frames;
+      renderer.setPixelRatio(fullPixelRatio);
+      return total / frames;
     },
   };
   document.body.dataset.ready = 'true';

@@ -21,8 +21,9 @@ const MENU = {
   headerPx: 190,
   rowPx: 44,
   footerPx: 64,
-  position: new THREE.Vector3(-0.62, 1.25, -0.4),
-  turnY: Math.PI / 6,
+  position: new THREE.Vector3(-0.6, 1.25, -0.35),
+  /** The panel turns to face a user standing where the session starts. */
+  facing: new THREE.Vector3(0, 1.25, 0.1),
 };
 const ROWS_PER_PAGE = Math.floor((MENU.heightPx - MENU.headerPx - MENU.footerPx) / MENU.rowPx);
 
@@ -44,7 +45,7 @@ class OrganMenu {
     );
     this.mesh.name = 'organ list';
     this.mesh.position.copy(MENU.position);
-    this.mesh.rotation.y = MENU.turnY;
+    this.mesh.lookAt(MENU.facing);
     this.mesh.visible = false;
     this.draw();
   }
