@@ -256,8 +256,10 @@ if (RAPIDANATOMY_HAVE_DATA)
     --stderr "warning: .*outside the 600-3500 ml expected"
     --json "'warning' in d"
     -- ${ra} segment --ct "${data}/totalseg-abdomen-3mm/ct.nii.gz" --organ liver --seed=-65,-210.8,364.3 -o "${work}/not-liver.nii.gz")
+  # Every export's texture: stretched over 2x on at most 5% of the area, texel density within 2x.
+  set(ra_texture_ok "d['stages'][-1]['texture']['area_stretched_over_2x'] <= 0.05 and d['stages'][-1]['texture']['texel_density_ratio'] <= 2")
   ra_cli_test(BuildLiver
-    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['hausdorff_to_previous_mm'] <= 1.5 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0"
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['hausdorff_to_previous_mm'] <= 1.5 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0 and ${ra_texture_ok}"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
     --present "${work}/build-liver/surface_simplified.vtp"
     --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
@@ -285,7 +287,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     list(GET case 1 roi)
     list(GET case 2 folder)
     ra_cli_test(Build${name}
-      --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components']"
+      --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and ${ra_texture_ok}"
       -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi ${roi} --output "${work}/build-${folder}")
   endforeach ()
   # Graded edges on the stomach: its graded fronts close over the knife-edge rim into
@@ -336,7 +338,7 @@ if (RAPIDANATOMY_HAVE_DATA)
     list(POP_FRONT case name)
     list(APPEND ra_built_models ${name})
     ra_cli_test(Build${name}
-      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
+      --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and ${ra_texture_ok}"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
   # 160 parts, some of which no front covers: each part is remeshed on its own, none left

@@ -13,7 +13,7 @@ set_tests_properties(CLI.SceneAwkwardInputs PROPERTIES FIXTURES_REQUIRED scene_i
   FIXTURES_SETUP scene_inputs ENVIRONMENT "${scene_env}" LABELS cli)
 
 ra_cli_test(ScenePhantom
-  --json "d['separated'] and not d['failures'] and [o['name'] for o in d['organs']] == ['liver', 'gallbladder', 'right kidney', 'left kidney', 'spleen', 'spine', 'aorta', 'lungs'] and all(o['status'] == 'built' and o['min_angle'] >= 30 and o['max_angle'] <= 120 for o in d['organs']) and all(c['after']['crossing_pairs'] == 0 and c['after']['vertices_inside'] == 0 for c in d['contacts']) and d['threads'] >= 1"
+  --json "d['separated'] and not d['failures'] and [o['name'] for o in d['organs']] == ['liver', 'gallbladder', 'right kidney', 'left kidney', 'spleen', 'spine', 'aorta', 'lungs'] and all(o['status'] == 'built' and o['min_angle'] >= 30 and o['max_angle'] <= 120 for o in d['organs']) and all(c['after']['crossing_pairs'] == 0 and c['after']['vertices_inside'] == 0 for c in d['contacts']) and d['threads'] >= 1 and all(s['texture']['mapping'] == 'charts' and s['texture']['area_stretched_over_2x'] <= 0.05 and s['texture']['texel_density_ratio'] <= 2 for o in d['organs'] for s in o['stages'] if s['name'] == 'export')"
   --present "${scene}/phantom-out/scene.glb" --present "${scene}/phantom-out/scene.obj"
   --present "${scene}/phantom-out/scene.mtl" --present "${scene}/phantom-out/report.html"
   --present "${scene}/phantom-out/index.html" --absent "${scene}/phantom-out/liver/index.html"

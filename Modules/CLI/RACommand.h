@@ -182,6 +182,8 @@ struct BuildInput
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
   bool GradeByCurvature = false;
+  /// Texture coordinates of the exports: vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC.
+  int TextureMapping = 0;
   /// When the label map came from segmentation: its stage, reported first.
   nlohmann::json Segmentation;
 };
@@ -209,20 +211,26 @@ SegmentationResult SegmentOrgan(vtkImageData* ct, const SegmentationOptions& opt
 /// Dice coefficient of label \a a of \a first and label \a b of \a second (same grid).
 double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
 
-/// Adds \a mesh to \a exporter with texture coordinates, tangents and the procedural textures
-/// and roughness of the look its \a name names (Resources/organ-looks.json); a \a labelValue of
-/// 0 or more goes into the glTF node's extras.
-void AddTexturedOrgan(vtkRAModelExporter* exporter,
+/// --texture-mapping charts|orthographic, into \a mapping (vtkRASurfaceTexturing's values).
+void AddTextureMappingOption(CLI::App& cmd, int& mapping);
+
+/// Adds \a mesh to \a exporter with texture coordinates (by \a mapping), tangents and the
+/// procedural textures and roughness of the look its \a name names
+/// (Resources/organ-looks.json); a \a labelValue of 0 or more goes into the glTF node's extras.
+/// Returns how the texture lies (mapping, charts, seams, stretch, density) for the report.
+nlohmann::json AddTexturedOrgan(vtkRAModelExporter* exporter,
   vtkPolyData* mesh,
   const std::string& name,
-  int labelValue = -1);
+  int labelValue = -1,
+  int mapping = 0);
 
 /// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ, and with \a page
 /// DIR/index.html, the page that shows it in a browser or a headset; returns the stage.
 nlohmann::json ExportModel(vtkPolyData* model,
   const std::string& name,
   const std::string& dir,
-  bool page = true);
+  bool page = true,
+  int mapping = 0);
 
 /// Writes \a html, the page that shows the scene \a glb (embedded) under \a title.
 void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title);
@@ -236,6 +244,7 @@ struct BuiltModel
 {
   nlohmann::json Report;
   vtkSmartPointer<vtkPolyData> Model, Reconstruction;
+  int TextureMapping = 0; ///< of the exports, as BuildInput's
 };
 
 /// BuildModel up to the model: every stage but the model files and the export (which a scene

@@ -110,6 +110,7 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
   stage.update(DescribeMesh(model, surface));
   stages.push_back(stage);
   BuiltModel built;
+  built.TextureMapping = in.TextureMapping;
   built.Report = {
     { "coordinate_system", "LPS" }, { "input", source }, { "organ", in.Name }, { "stages", stages }
   };
@@ -124,8 +125,8 @@ void WriteModel(BuiltModel& built, const std::string& dir, bool page)
   {
     WriteMesh(built.Model, dir + "/model" + ext);
   }
-  built.Report["stages"].push_back(
-    ExportModel(built.Model, built.Report["organ"].get<std::string>(), dir, page));
+  built.Report["stages"].push_back(ExportModel(
+    built.Model, built.Report["organ"].get<std::string>(), dir, page, built.TextureMapping));
   WriteJSON(built.Report, dir + "/report.json");
 }
 
@@ -149,12 +150,14 @@ void AddBuildCommand(CLI::App& app)
     vtkIdType TargetFaces = 30000;
     double EdgeLength = 0;
     bool GradeByCurvature = false;
+    int TextureMapping = 0;
     SegmentationOptions Segmentation;
   };
   auto o = std::make_shared<Options>();
   AddContourSourceOptions(*cmd, o->Source);
   AddSegmentationOptions(*cmd, o->Segmentation, false);
   AddReconstructionOptions(*cmd, o->Reconstruction);
+  AddTextureMappingOption(*cmd, o->TextureMapping);
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
   cmd
     ->add_option("--target-faces",
@@ -180,6 +183,7 @@ void AddBuildCommand(CLI::App& app)
       in.TargetFaces = o->TargetFaces;
       in.EdgeLength = o->EdgeLength;
       in.GradeByCurvature = o->GradeByCurvature;
+      in.TextureMapping = o->TextureMapping;
       if (!segmentation.CT.empty())
       {
         if (!source.Labels.empty() || !source.RTStruct.empty())

@@ -8,6 +8,8 @@
 #include "vtkRAScenePageWriter.h"
 #include "vtkRASurfaceTexturing.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -43,13 +45,29 @@ std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> LookText
 }
 } // namespace
 
-void AddTexturedOrgan(vtkRAModelExporter* exporter,
+void AddTextureMappingOption(CLI::App& cmd, int& mapping)
+{
+  static const std::map<std::string, int> mappings = {
+    { "charts", vtkRASurfaceTexturing::CHARTS },
+    { "orthographic", vtkRASurfaceTexturing::ORTHOGRAPHIC },
+  };
+  cmd
+    .add_option("--texture-mapping",
+      mapping,
+      "Texture coordinates: charts (each projected along its own direction, no streaks) or "
+      "orthographic (the paper's single projection); default charts")
+    ->transform(CLI::CheckedTransformer(mappings, CLI::ignore_case));
+}
+
+nlohmann::json AddTexturedOrgan(vtkRAModelExporter* exporter,
   vtkPolyData* mesh,
   const std::string& name,
-  int labelValue)
+  int labelValue,
+  int mapping)
 {
   vtkNew<vtkRASurfaceTexturing> texturing;
   texturing->SetInputData(mesh);
+  texturing->SetMapping(mapping);
   Execute(texturing, "texture coordinates", name);
   const std::string look = vtkRAOrganTextureSource::GetLookName(name.c_str());
   double color[3];
@@ -64,6 +82,12 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
     normalTexture,
     vtkRAOrganTextureSource::GetOrganRoughness(look.c_str()),
     labelValue);
+  return { { "mapping", mapping == vtkRASurfaceTexturing::CHARTS ? "charts" : "orthographic" },
+    { "charts", texturing->GetCharts() },
+    { "seam_edges", texturing->GetSeamEdges() },
+    { "area_stretched_over_2x", texturing->GetAreaStretchedOver2x() },
+    { "stretch_p95", texturing->GetStretch95() },
+    { "texel_density_ratio", texturing->GetDensityRatio() } };
 }
 
 void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title)
@@ -81,11 +105,12 @@ void WriteScenePage(const std::string& glb, const std::string& html, const std::
 nlohmann::json ExportModel(vtkPolyData* model,
   const std::string& name,
   const std::string& dir,
-  bool page)
+  bool page,
+  int mapping)
 {
   const auto t0 = std::chrono::steady_clock::now();
   vtkNew<vtkRAModelExporter> exporter;
-  AddTexturedOrgan(exporter, model, name);
+  const nlohmann::json texture = AddTexturedOrgan(exporter, model, name, -1, mapping);
   for (const std::string path : { dir + "/model.glb", dir + "/model.obj" })
   {
     CheckOutputFile(path);
@@ -105,6 +130,7 @@ nlohmann::json ExportModel(vtkPolyData* model,
   }
   return { { "name", "export" },
     { "seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() },
-    { "files", files } };
+    { "files", files },
+    { "texture", texture } };
 }
 }

@@ -57,6 +57,7 @@ struct SceneOptions
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
   bool GradeByCurvature = false;
+  int TextureMapping = 0;
   double MinIslandMl = vtkNew<vtkRALabelMapIslands>()->GetMinimumIslandVolume();
   bool KeepIslands = false;
   int Jobs = 0;
@@ -490,6 +491,7 @@ int BuildScene(const SceneOptions& o)
     in.TargetFaces = o.TargetFaces;
     in.EdgeLength = o.EdgeLength;
     in.GradeByCurvature = o.GradeByCurvature;
+    in.TextureMapping = o.TextureMapping;
     if (fromLabels)
     {
       in.LabelMap = labels;
@@ -633,7 +635,11 @@ int BuildScene(const SceneOptions& o)
   vtkNew<vtkRAModelExporter> exporter;
   for (std::size_t i : built)
   {
-    AddTexturedOrgan(exporter, jobs[i].Built.Model, jobs[i].Name, fromLabels ? jobs[i].Label : -1);
+    AddTexturedOrgan(exporter,
+      jobs[i].Built.Model,
+      jobs[i].Name,
+      fromLabels ? jobs[i].Label : -1,
+      jobs[i].Input.TextureMapping);
   }
   if (!built.empty())
   {
@@ -754,6 +760,7 @@ void AddSceneCommand(CLI::App& app)
   cmd->add_option("--ct", o->CT, "The CT the labels were drawn on (checked to share its grid)");
   cmd->add_option("--output,-o", o->Output, "Output folder (created if missing)")->required();
   AddReconstructionOptions(*cmd, o->Reconstruction);
+  AddTextureMappingOption(*cmd, o->TextureMapping);
   cmd->add_option("--target-faces", o->TargetFaces, "Faces of each organ's model (default 30000)")
     ->check(CLI::Range(20, 100000000));
   cmd->add_option("--edge-length", o->EdgeLength, "Edge length in mm (overrides --target-faces)")

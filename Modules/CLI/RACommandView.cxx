@@ -37,6 +37,7 @@ struct ViewOptions
   std::string Shading = "phong";
   std::string Shadows = "none";
   bool Texture = false;
+  int TextureMapping = 0; ///< vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC
   bool MaximumDetail = false;
   std::vector<int> Size{ 1280, 800 };
   std::string Screenshot;
@@ -130,6 +131,7 @@ void AddViewCommand(CLI::App& app)
       "none, hard, box (uniform PCF) or jittered (rotated Poisson-disk PCF); default none")
     ->check(CLI::IsMember({ "none", "hard", "box", "jittered" }));
   cmd->add_flag("--texture", o->Texture, "Texture mapping");
+  AddTextureMappingOption(*cmd, o->TextureMapping);
   cmd->add_flag("--max-detail",
     o->MaximumDetail,
     "Maximum detail: bump shading, jittered soft shadows and texture");
@@ -149,6 +151,7 @@ void AddViewCommand(CLI::App& app)
         CheckOutputFile(o->Screenshot);
       }
       vtkNew<vtkRARealisticScene> scene;
+      scene->SetTextureMapping(o->TextureMapping);
       for (const std::string& path : o->Meshes)
       {
         vtkSmartPointer<vtkPolyData> mesh = ReadMesh(path);

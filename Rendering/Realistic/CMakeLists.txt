@@ -6,5 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 vtk_module_add_module(RapidAnatomy::RenderingRealistic
   CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene vtkRAShadowMapPass
-  vtkRAShadowMapBakerPass)
+  vtkRAShadowMapBakerPass
+  SOURCES RASurfaceCharts.cxx
+  PRIVATE_HEADERS RASurfaceCharts.h)
 vtk_module_link(RapidAnatomy::RenderingRealistic PRIVATE nlohmann_json::nlohmann_json)

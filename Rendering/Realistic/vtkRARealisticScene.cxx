@@ -104,6 +104,7 @@ struct vtkRARealisticScene::Internals
     this->Light->SetConeAngle(std::min(80.0, half * 1.15));
   }
   bool Texturing = true;
+  int TextureMapping = vtkRASurfaceTexturing::CHARTS;
   double Centre[3] = { 0, 0, 0 };
 
   void Apply()
@@ -253,6 +254,7 @@ void vtkRARealisticScene::AddOrgan(vtkPolyData* mesh, const char* organ)
   auto o = std::make_unique<Internals::Organ>();
   vtkNew<vtkRASurfaceTexturing> texturing;
   texturing->SetInputData(mesh);
+  texturing->SetMapping(d.TextureMapping);
   texturing->Update();
   o->Mesh = vtkSmartPointer<vtkPolyData>::New();
   o->Mesh->DeepCopy(texturing->GetOutput());
@@ -300,6 +302,19 @@ void vtkRARealisticScene::SetTexturing(bool on)
 bool vtkRARealisticScene::GetTexturing() const
 {
   return this->Impl->Texturing;
+}
+
+void vtkRARealisticScene::SetTextureMapping(int mapping)
+{
+  this->Impl->TextureMapping = mapping == vtkRASurfaceTexturing::ORTHOGRAPHIC
+    ? vtkRASurfaceTexturing::ORTHOGRAPHIC
+    : vtkRASurfaceTexturing::CHARTS;
+  this->Modified();
+}
+
+int vtkRARealisticScene::GetTextureMapping() const
+{
+  return this->Impl->TextureMapping;
 }
 
 void vtkRARealisticScene::SetShadows(int filter)

@@ -58,6 +58,13 @@ public:
   bool GetTexturing() const;
   ///@}
 
+  ///@{
+  /// How organs added from now on get texture coordinates: vtkRASurfaceTexturing::CHARTS
+  /// (default) or ::ORTHOGRAPHIC (the paper's single projection).
+  void SetTextureMapping(int mapping);
+  int GetTextureMapping() const;
+  ///@}
+
   enum ShadowFilter
   {
     NoShadows = -1,

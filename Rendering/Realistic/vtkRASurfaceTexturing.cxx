@@ -1,5 +1,7 @@
 #include "vtkRASurfaceTexturing.h"
 
+#include "RASurfaceCharts.h"
+
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -41,6 +43,36 @@ int vtkRASurfaceTexturing::RequestData(vtkInformation*,
   }
   this->UpdateProgress(0.3);
 
+  if (this->Mapping == CHARTS)
+  {
+    ra::ChartOptions options;
+    options.Scale = 1.0 / this->TileSize;
+    ra::ChartSummary summary;
+    output->ShallowCopy(ra::ProjectCharts(mesh, options, &summary));
+    this->Charts = summary.Charts;
+    this->SeamEdges = summary.SeamEdges;
+  }
+  else
+  {
+    this->Charts = 1;
+    this->SeamEdges = 0;
+    this->ProjectOrthographically(mesh, output);
+  }
+  if (!output->GetPointData()->GetTangents() || !output->GetPointData()->GetTCoords())
+  {
+    vtkErrorMacro("Tangents or texture coordinates could not be computed.");
+    return 0;
+  }
+  const ra::TextureStretch stretch = ra::MeasureTextureStretch(output);
+  this->AreaStretchedOver2x = stretch.AreaStretchedOver2x;
+  this->Stretch95 = stretch.Stretch95;
+  this->DensityRatio = stretch.DensityRatio;
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRASurfaceTexturing::ProjectOrthographically(vtkPolyData* mesh, vtkPolyData* output)
+{
   // The projection plane's extent in mm decides how often the texture repeats.
   double bounds[6];
   mesh->GetBounds(bounds);
@@ -53,25 +85,22 @@ int vtkRASurfaceTexturing::RequestData(vtkInformation*,
   plane->SetSRange(0, repeats);
   plane->SetTRange(0, repeats);
   plane->Update();
-  mesh->ShallowCopy(plane->GetOutput());
   this->UpdateProgress(0.6);
 
   vtkNew<vtkPolyDataTangents> tangents;
-  tangents->SetInputData(mesh);
+  tangents->SetInputConnection(plane->GetOutputPort());
   tangents->ComputePointTangentsOn();
   tangents->Update();
   output->ShallowCopy(tangents->GetOutput());
-  if (!output->GetPointData()->GetTangents() || !output->GetPointData()->GetTCoords())
-  {
-    vtkErrorMacro("Tangents or texture coordinates could not be computed.");
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtkRASurfaceTexturing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TileSize: " << this->TileSize << "\n";
+  os << indent << "Mapping: " << (this->Mapping == CHARTS ? "charts" : "orthographic") << "\n";
+  os << indent << "AreaStretchedOver2x: " << this->AreaStretchedOver2x << "\n";
+  os << indent << "Stretch95: " << this->Stretch95 << "\n";
+  os << indent << "DensityRatio: " << this->DensityRatio << "\n";
+  os << indent << "Charts: " << this->Charts << ", SeamEdges: " << this->SeamEdges << "\n";
 }

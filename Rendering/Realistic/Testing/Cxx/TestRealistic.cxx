@@ -112,7 +112,7 @@ TEST(Realistic, SurfaceTexturingGivesNormalsCoordinatesTangents)
   ASSERT_NE(pd->GetTangents(), nullptr);
   double range[2];
   pd->GetTCoords()->GetRange(range, 0);
-  EXPECT_GT(range[1] - range[0], 3.0); // 100 mm across, repeating every 25 mm
+  EXPECT_GT(range[1] - range[0], 2.5); // a chart spans over 60 mm, repeating every 25 mm
   double worst = 0;
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
@@ -132,6 +132,74 @@ TEST(Realistic, SurfaceTexturingGivesNormalsCoordinatesTangents)
   empty->SetInputData(vtkNew<vtkPolyData>());
   empty->Update();
   EXPECT_FALSE(log->Errors.empty());
+}
+
+TEST(Realistic, ChartsKeepTheTextureUnstretched)
+{
+  // A sphere turns every way: the paper's single projection streaks its sides, charts do not.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(50);
+  sphere->SetThetaResolution(60);
+  sphere->SetPhiResolution(40);
+  for (int mapping : { vtkRASurfaceTexturing::CHARTS, vtkRASurfaceTexturing::ORTHOGRAPHIC })
+  {
+    vtkNew<vtkRASurfaceTexturing> texturing;
+    texturing->SetInputConnection(sphere->GetOutputPort());
+    texturing->SetMapping(mapping);
+    texturing->Update();
+    if (mapping == vtkRASurfaceTexturing::ORTHOGRAPHIC)
+    {
+      EXPECT_GT(texturing->GetAreaStretchedOver2x(), 0.2);
+      EXPECT_GT(texturing->GetDensityRatio(), 2.0);
+      continue;
+    }
+    EXPECT_LE(texturing->GetAreaStretchedOver2x(), 0.0);
+    EXPECT_LT(texturing->GetStretch95(), 2.0);
+    EXPECT_LT(texturing->GetDensityRatio(), 2.0);
+    EXPECT_EQ(texturing->GetCharts(), 6); // one per axis direction on a sphere
+    // Every chart repeats the texture every TileSize mm across its tilt: the larger singular
+    // value of the surface-to-texture map is 1 / TileSize on every triangle.
+    const double scale = 1.0 / texturing->GetTileSize();
+    vtkPolyData* mesh = texturing->GetOutput();
+    EXPECT_EQ(mesh->GetNumberOfPolys(), sphere->GetOutput()->GetNumberOfPolys());
+    EXPECT_GT(mesh->GetNumberOfPoints(), sphere->GetOutput()->GetNumberOfPoints()); // seams split
+    // Tangent frames agree with the coordinates: t along +u, n x t along +v, on every triangle.
+    vtkPointData* pd = mesh->GetPointData();
+    int disagree = 0;
+    double shortest = 1e300;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* ids;
+      mesh->GetCellPoints(c, npts, ids);
+      double p[3][3], uv[3][2], n[3], t[3], b[3], e1[3], e2[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        mesh->GetPoint(ids[k], p[k]);
+        pd->GetTCoords()->GetTuple(ids[k], uv[k]);
+      }
+      pd->GetNormals()->GetTuple(ids[0], n);
+      pd->GetTangents()->GetTuple(ids[0], t);
+      vtkMath::Cross(n, t, b);
+      vtkMath::Subtract(p[1], p[0], e1);
+      vtkMath::Subtract(p[2], p[0], e2);
+      // The 3D directions of +u and +v over the triangle (dp = e1 * a + e2 * b for du, dv).
+      const double du1 = uv[1][0] - uv[0][0], dv1 = uv[1][1] - uv[0][1];
+      const double du2 = uv[2][0] - uv[0][0], dv2 = uv[2][1] - uv[0][1];
+      const double det = du1 * dv2 - du2 * dv1;
+      double alongU[3], alongV[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        alongU[a] = (dv2 * e1[a] - dv1 * e2[a]) / det;
+        alongV[a] = (-du2 * e1[a] + du1 * e2[a]) / det;
+      }
+      disagree += vtkMath::Dot(t, alongU) <= 0 || vtkMath::Dot(b, alongV) <= 0;
+      // One unit of u or v spans at least TileSize mm, exactly so along the chart's plane.
+      shortest = std::min({ shortest, vtkMath::Norm(alongU), vtkMath::Norm(alongV) });
+    }
+    EXPECT_EQ(disagree, 0);
+    EXPECT_NEAR(shortest * scale, 1.0, 0.02);
+  }
 }
 
 TEST(Realistic, GLBLoadsBackWithEveryAttribute)

@@ -10,6 +10,7 @@
 #include "vtkPNGWriter.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRARealisticScene.h"
+#include "vtkRASurfaceTexturing.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -73,9 +74,10 @@ private:
   }
 };
 
-vtkSmartPointer<vtkImageData> Render(const Mode& mode)
+vtkSmartPointer<vtkImageData> Render(const Mode& mode, int mapping = vtkRASurfaceTexturing::CHARTS)
 {
   vtkNew<vtkRARealisticScene> scene;
+  scene->SetTextureMapping(mapping);
   scene->AddOrgan(Organs::Get().Liver, "liver");
   scene->AddOrgan(Organs::Get().Gallbladder, "gallbladder");
   scene->SetShading(mode.Shading);
@@ -128,6 +130,19 @@ TEST(RealisticBaselines, EveryModeMatchesItsBaseline)
     std::cout << mode.Name << ": thresholded error " << error << " (threshold " << Threshold
               << ")\n";
     EXPECT_LE(error, Threshold) << mode.Name;
+  }
+}
+
+TEST(RealisticBaselines, ChartsAreToldFromTheOrthographicProjection)
+{
+  // The paper's projection streaks the bump pattern down the liver's sides: far from the
+  // charts' baselines wherever the normal map or the texture shows.
+  for (const Mode& mode : { Modes[2], Modes[6] })
+  {
+    auto image = Render(mode, vtkRASurfaceTexturing::ORTHOGRAPHIC);
+    const double error = Difference(image, Baseline(mode.Name));
+    std::cout << mode.Name << ", orthographic against charts: " << error << "\n";
+    EXPECT_GT(error, Threshold) << mode.Name;
   }
 }
 
