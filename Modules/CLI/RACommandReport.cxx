@@ -18,6 +18,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
+#include "vtkTextProperty.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVersion.h"
 #include "vtkWindowToImageFilter.h"
@@ -25,6 +26,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +114,23 @@ std::string ModelPicture(vtkPolyData* model, const std::string& organ)
   return Snapshot(scene->GetRenderer(), 480, 360);
 }
 
+/// The smallest of 1, 2, 2.5 and 5 times a power of ten at or above \a value (at least 0.01 mm):
+/// a colour scale that ends just above the largest distance, at a round number.
+double NiceCeiling(double value)
+{
+  const double floor = 0.01;
+  value = std::max(value, floor);
+  const double power = std::pow(10.0, std::floor(std::log10(value)));
+  for (double step : { 1.0, 2.0, 2.5, 5.0, 10.0 })
+  {
+    if (step * power >= value * (1 - 1e-9))
+    {
+      return step * power;
+    }
+  }
+  return 10 * power;
+}
+
 /// The model coloured by its distance (mm) to the reconstructed surface.
 std::string DistancePicture(vtkPolyData* model, vtkPolyData* reference, double& largest)
 {
@@ -132,20 +151,37 @@ std::string DistancePicture(vtkPolyData* model, vtkPolyData* reference, double& 
   vtkNew<vtkPolyData> coloured;
   coloured->ShallowCopy(model);
   coloured->GetPointData()->SetScalars(values);
+  const double top = NiceCeiling(largest);
   vtkNew<vtkLookupTable> colours;
   colours->SetHueRange(0.66, 0.0);
-  colours->SetTableRange(0, std::max(0.5, largest));
+  colours->SetTableRange(0, top);
   colours->Build();
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(coloured);
   mapper->SetLookupTable(colours);
-  mapper->SetScalarRange(0, std::max(0.5, largest));
+  mapper->SetScalarRange(0, top);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(colours);
-  bar->SetTitle("mm");
-  bar->SetNumberOfLabels(4);
+  // A horizontal bar under the organ with upright, unshadowed black text at a fixed size: VTK's
+  // defaults (white, italic, shadowed, squeezed into the bar's width) read badly on white.
+  bar->SetTitle("distance to the reconstruction (mm)");
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%.3g");
+  bar->SetOrientationToHorizontal();
+  bar->SetPosition(0.15, 0.03);
+  bar->SetWidth(0.7);
+  bar->SetHeight(0.16);
+  bar->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* text : { bar->GetTitleTextProperty(), bar->GetLabelTextProperty() })
+  {
+    text->SetColor(0.1, 0.1, 0.1);
+    text->ItalicOff();
+    text->BoldOff();
+    text->ShadowOff();
+    text->SetFontSize(14);
+  }
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->AddActor2D(bar);

@@ -405,10 +405,12 @@ void vtkRARealisticScene::ResetView()
     std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  // Near the viewer, a little to the side and above: the organs' front is lit and their shadows
-  // fall mostly behind them, as an operating light does.
+  // Above the viewer and to the left, 52 degrees up and 58 degrees off the line of sight, as an
+  // operating light stands: the organs' front is lit, and their shadows fall down and sideways
+  // onto the organs below them, where the viewer sees them (a light beside the eye hides each
+  // shadow behind the organ that casts it).
   d.Light->SetPosition(
-    d.Centre[0] + 0.6 * size, d.Centre[1] - 2.5 * size, d.Centre[2] + 1.2 * size);
+    d.Centre[0] - 1.0 * size, d.Centre[1] - 1.6 * size, d.Centre[2] + 2.4 * size);
   d.AimLight();
 }
 

@@ -4,10 +4,12 @@
 #include "RASurfaceChecks.h"
 
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageDifference.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRARealisticScene.h"
 #include "vtkRASurfaceTexturing.h"
@@ -18,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -53,7 +56,7 @@ public:
     static Organs organs;
     return organs;
   }
-  vtkSmartPointer<vtkPolyData> Liver, Gallbladder;
+  vtkSmartPointer<vtkPolyData> Liver, Gallbladder, Kidney, Aorta;
 
 private:
   Organs()
@@ -71,20 +74,34 @@ private:
     this->Gallbladder =
       ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Gallbladder))
         .Surface;
+    this->Kidney =
+      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::RightKidney))
+        .Surface;
+    this->Aorta =
+      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Aorta))
+        .Surface;
   }
 };
 
-vtkSmartPointer<vtkImageData> Render(const Mode& mode, int mapping = vtkRASurfaceTexturing::CHARTS)
+/// The baselines' picture, lit by the default light; \a patient adds the right kidney and the
+/// aorta under the liver.
+vtkSmartPointer<vtkImageData> Render(const Mode& mode,
+  int mapping = vtkRASurfaceTexturing::CHARTS,
+  bool patient = false)
 {
   vtkNew<vtkRARealisticScene> scene;
   scene->SetTextureMapping(mapping);
   scene->AddOrgan(Organs::Get().Liver, "liver");
   scene->AddOrgan(Organs::Get().Gallbladder, "gallbladder");
+  if (patient)
+  {
+    scene->AddOrgan(Organs::Get().Kidney, "right kidney");
+    scene->AddOrgan(Organs::Get().Aorta, "aorta");
+  }
   scene->SetShading(mode.Shading);
   scene->SetTexturing(mode.Texture);
   scene->SetShadows(mode.Shadows);
   scene->ResetView();
-  scene->MoveLight(-40, 0);
   auto image = ratest::Capture(scene->GetRenderer(), 320, 240);
   return image;
 }
@@ -144,6 +161,41 @@ TEST(RealisticBaselines, ChartsAreToldFromTheOrthographicProjection)
     std::cout << mode.Name << ", orthographic against charts: " << error << "\n";
     EXPECT_GT(error, Threshold) << mode.Name;
   }
+}
+
+/// Share of pixels whose grey level (mean of R, G, B) differs by more than \a by.
+double ShareDiffering(vtkImageData* a, vtkImageData* b, double by)
+{
+  vtkDataArray* pa = a->GetPointData()->GetScalars();
+  vtkDataArray* pb = b->GetPointData()->GetScalars();
+  long long differ = 0;
+  for (vtkIdType i = 0; i < pa->GetNumberOfTuples(); ++i)
+  {
+    double ga = 0, gb = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      ga += pa->GetComponent(i, c) / 3;
+      gb += pb->GetComponent(i, c) / 3;
+    }
+    differ += std::abs(ga - gb) > by;
+  }
+  return static_cast<double>(differ) / pa->GetNumberOfTuples();
+}
+
+TEST(RealisticBaselines, TheDefaultLightShowsTheShadows)
+{
+  // With the light where ResetView puts it, the liver's shadow falls on the organs under it where
+  // the viewer sees it, and the soft filters soften its edge visibly.
+  const auto none = Render(Modes[1], vtkRASurfaceTexturing::CHARTS, true);
+  const auto hard = Render(Modes[3], vtkRASurfaceTexturing::CHARTS, true);
+  const auto jittered = Render(Modes[5], vtkRASurfaceTexturing::CHARTS, true);
+  const double shadowed = ShareDiffering(none, hard, 20);
+  const double softened = ShareDiffering(hard, jittered, 8);
+  std::cout << "Default light: " << 100 * shadowed << "% of the picture in shadow, "
+            << 100 * softened << "% softened by the jittered filter\n";
+  // A light beside the eye (as before) casts 0.6% and softens 0.23%.
+  EXPECT_GT(shadowed, 0.009);
+  EXPECT_GT(softened, 0.003);
 }
 
 TEST(RealisticBaselines, ModesAreToldApart)

@@ -314,7 +314,10 @@ TEST(RealisticRendering, ConvexOrganCastsNoShadowOnItselfInAWideWindow)
                 << mode.Texture << ", " << size[0] << "x" << size[1] << ": " << darkened << " of "
                 << surface << " lit pixels darkened\n";
       ASSERT_GT(surface, 5000);
-      EXPECT_LT(darkened, 0.01 * surface)
+      // Bump normals light a sliver past the sphere's geometric terminator, which the default
+      // light (above and beside the viewer) puts in view, and the sphere rightly shadows it.
+      const double allowed = mode.Shading == vtkRARealisticScene::Bump ? 0.03 : 0.01;
+      EXPECT_LT(darkened, allowed * surface)
         << filter << " " << mode.Shading << " " << mode.Texture << " " << size[0] << "x" << size[1];
     }
   }
