@@ -31,23 +31,64 @@ namespace
 /// How far from the iso value a pixel's field is kept on its own side of the mask.
 constexpr float TopologyMargin = 0.05f;
 
-/// Writes the label's mask of one slice into the centre of a zero-padded field; returns its voxels.
-template<class T>
-size_t FillMask(const T* slice, int nx, int ny, double label, float* field, int w, int pad)
+/// The columns and rows of a slice that hold \a label, and how many voxels.
+struct SliceBox
 {
-  size_t count = 0;
+  int I0 = 0, I1 = -1, J0 = 0, J1 = -1;
+  size_t Count = 0;
+};
+
+template<typename T>
+SliceBox FindLabel(const T* slice, int nx, int ny, double label)
+{
+  SliceBox box;
+  box.I0 = nx;
+  box.J0 = ny;
   for (int j = 0; j < ny; ++j)
   {
     const T* src = slice + static_cast<size_t>(j) * nx;
-    float* dst = field + static_cast<size_t>(j + pad) * w + pad;
     for (int i = 0; i < nx; ++i)
     {
-      const bool inside = static_cast<double>(src[i]) == label;
-      dst[i] = inside ? 1.0f : 0.0f;
-      count += inside;
+      if (static_cast<double>(src[i]) == label)
+      {
+        box.I0 = std::min(box.I0, i);
+        box.I1 = std::max(box.I1, i);
+        box.J0 = std::min(box.J0, j);
+        box.J1 = std::max(box.J1, j);
+        ++box.Count;
+      }
     }
   }
-  return count;
+  return box;
+}
+
+/// The mask of \a label over the window [x0, x0 + cw) x [y0, y0 + ch) of the slice padded by
+/// \a pad (window coordinates include the padding; outside the slice is 0).
+template<typename T>
+void FillMask(const T* slice,
+  int nx,
+  int ny,
+  double label,
+  float* field,
+  int x0,
+  int y0,
+  int cw,
+  int ch,
+  int pad)
+{
+  for (int y = 0; y < ch; ++y)
+  {
+    const int j = y0 + y - pad;
+    float* dst = field + static_cast<size_t>(y) * cw;
+    for (int x = 0; x < cw; ++x)
+    {
+      const int i = x0 + x - pad;
+      dst[x] = i >= 0 && i < nx && j >= 0 && j < ny &&
+          static_cast<double>(slice[static_cast<size_t>(j) * nx + i]) == label
+        ? 1.0f
+        : 0.0f;
+    }
+  }
 }
 
 /// Separable Gaussian blur of a w x h field in place (tmp: scratch of the same size).
@@ -128,8 +169,13 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
   const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1,
             nz = extent[5] - extent[4] + 1;
   const double sigma = this->SmoothingSigma;
-  const int pad = (sigma > 0 ? static_cast<int>(std::ceil(3.0 * sigma)) : 0) + 1;
+  const int blurRadius = sigma > 0 ? static_cast<int>(std::ceil(3.0 * sigma)) : 0;
+  const int pad = blurRadius + 1;
   const int w = nx + 2 * pad, h = ny + 2 * pad;
+  // Each slice is worked on in a window around its label only. The blur leaves a border of
+  // blurRadius zeros and reaches blurRadius beyond the label: a window 2 * blurRadius + 1 wider
+  // than the label on every side gives the very values, and loops, of the whole padded slice.
+  const int margin = std::max(pad, 2 * blurRadius + 1);
   const double label = this->Label;
   const int type = scalars->GetDataType();
   const void* base = scalars->GetVoidPointer(0);
@@ -147,22 +193,31 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
       k1,
       [&](vtkIdType begin, vtkIdType end)
       {
-        std::vector<float> field(static_cast<size_t>(w) * h), tmp(field.size()), mask;
+        std::vector<float> field, tmp, mask;
         for (vtkIdType k = begin; k < end; ++k)
         {
-          std::fill(field.begin(), field.end(), 0.0f);
           const void* slice = static_cast<const char*>(base) + k * sliceVoxels * typeSize;
-          size_t count = 0;
+          SliceBox box;
           switch (type)
           {
-            vtkTemplateMacro(
-              count =
-                FillMask(static_cast<const VTK_TT*>(slice), nx, ny, label, field.data(), w, pad));
+            vtkTemplateMacro(box = FindLabel(static_cast<const VTK_TT*>(slice), nx, ny, label));
           }
-          counts[k] = count;
-          if (count == 0)
+          counts[k] = box.Count;
+          if (box.Count == 0)
           {
             continue;
+          }
+          // The window in padded coordinates, within the padded slice.
+          const int x0 = std::max(0, box.I0 + pad - margin);
+          const int y0 = std::max(0, box.J0 + pad - margin);
+          const int cw = std::min(w, box.I1 + pad + margin + 1) - x0;
+          const int ch = std::min(h, box.J1 + pad + margin + 1) - y0;
+          field.resize(static_cast<size_t>(cw) * ch);
+          tmp.resize(field.size());
+          switch (type)
+          {
+            vtkTemplateMacro(FillMask(
+              static_cast<const VTK_TT*>(slice), nx, ny, label, field.data(), x0, y0, cw, ch, pad));
           }
           if (sigma > 0)
           {
@@ -170,14 +225,14 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
             // side of the iso value at every pixel keeps the mask's topology exactly (no lost
             // one-pixel islands, no closed one-pixel gaps) while the boundary becomes sub-voxel.
             mask = field;
-            Blur(field, tmp, w, h, sigma);
+            Blur(field, tmp, cw, ch, sigma);
             for (size_t n = 0; n < field.size(); ++n)
             {
               field[n] = mask[n] > 0.5f ? std::max(field[n], 0.5f + TopologyMargin)
                                         : std::min(field[n], 0.5f - TopologyMargin);
             }
           }
-          loops[k] = vtkRAMarchingSquares::Extract(field.data(), w, h, 0.5);
+          loops[k] = vtkRAMarchingSquares::Extract(field.data(), cw, ch, 0.5, x0, y0);
         }
       });
     this->UpdateProgress(0.9 * k1 / nz);

@@ -13,7 +13,9 @@ constexpr double NodeMargin = 1e-3;
 std::vector<vtkRAMarchingSquares::Loop> vtkRAMarchingSquares::Extract(const float* f,
   int w,
   int h,
-  double iso)
+  double iso,
+  int offsetX,
+  int offsetY)
 {
   std::vector<Loop> loops;
   if (w < 2 || h < 2)
@@ -38,7 +40,7 @@ std::vector<vtkRAMarchingSquares::Loop> vtkRAMarchingSquares::Extract(const floa
     {
       const size_t k = static_cast<size_t>(j) * w + i;
       id = static_cast<int32_t>(pts.size());
-      pts.push_back({ i + crossing(f[k], f[k + 1]), static_cast<double>(j) });
+      pts.push_back({ (i + offsetX) + crossing(f[k], f[k + 1]), static_cast<double>(j + offsetY) });
       next.push_back(-1);
     }
     return id;
@@ -50,7 +52,7 @@ std::vector<vtkRAMarchingSquares::Loop> vtkRAMarchingSquares::Extract(const floa
     {
       const size_t k = static_cast<size_t>(j) * w + i;
       id = static_cast<int32_t>(pts.size());
-      pts.push_back({ static_cast<double>(i), j + crossing(f[k], f[k + w]) });
+      pts.push_back({ static_cast<double>(i + offsetX), (j + offsetY) + crossing(f[k], f[k + w]) });
       next.push_back(-1);
     }
     return id;

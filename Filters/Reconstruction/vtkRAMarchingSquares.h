@@ -24,8 +24,15 @@ class RAPIDANATOMYFILTERSRECONSTRUCTION_EXPORT vtkRAMarchingSquares
 public:
   using Loop = std::vector<std::array<double, 2>>;
 
-  /// \a field is row-major, \a width x \a height; returns loops in field coordinates (x = column).
-  static std::vector<Loop> Extract(const float* field, int width, int height, double iso);
+  /// \a field is row-major, \a width x \a height; returns loops in field coordinates (x = column)
+  /// plus (\a offsetX, \a offsetY), for a field cut out of a larger one at that corner: the
+  /// coordinates are then exactly those the larger field would give.
+  static std::vector<Loop> Extract(const float* field,
+    int width,
+    int height,
+    double iso,
+    int offsetX = 0,
+    int offsetY = 0);
 };
 
 #endif
