@@ -194,6 +194,8 @@ if (RAPIDANATOMY_HAVE_DATA)
       "GarbageGzipNrrd:garbage-gzip.nrrd:corrupt NRRD voxel data"
       "UnknownVoxelType:bad-type.nii:voxel type code 1234 is not one NIfTI defines"
       "FourD:four-d.nii:4-D image series"
+      "ControlCharacterMeta:control-char.mha:not a MetaImage header .byte 0 of the header is not text."
+      "FilePatternMeta:pattern.mhd:is a numbered file pattern, which is not read"
       "RandomBytes:random.nii.gz:not a readable image")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)

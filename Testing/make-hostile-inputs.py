@@ -50,6 +50,11 @@ open(os.path.join(out, 'garbage-gzip.nrrd'), 'wb').write(b'NRRD0004\ntype: uchar
 open(os.path.join(out, 'nan-spacing.nrrd'), 'wb').write(b'NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 4\nspacings: nan 1 1\nencoding: raw\n\n' + b'\0' * 256)
 open(os.path.join(out, 'huge-spacing.mhd'), 'w').write('ObjectType = Image\nNDims = 3\nDimSize = 8 8 4\nElementSpacing = 1e30 1 1\nElementType = MET_UCHAR\nElementDataFile = ok.raw\n')
 open(os.path.join(out, 'ok.raw'), 'wb').write(b'\0' * 256)
+# A MetaImage header with a control character (fuzzing made such headers, and ones with bytes
+# outside ASCII or very long lines, that ITK's MetaIO reads and writes past its buffers on).
+open(os.path.join(out, 'control-char.mha'), 'wb').write(b'\x03ObjectType = Image\nNDims = 3\nDimSize = 8 8 4\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n' + bytes(256))
+# A numbered MetaImage file pattern whose step is 0 (ITK's MetaIO divides by it).
+open(os.path.join(out, 'pattern.mhd'), 'w').write('ObjectType = Image\nNDims = 3\nDimSize = 8 8 4\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nElementDataFile = slice%03d.raw 1 4 0\n')
 open(os.path.join(out, 'random.nii.gz'), 'wb').write(bytes(rng.getrandbits(8) for _ in range(4000)))
 nifti('nan-spacing-qform.nii', (8, 8, 4), (float('nan'), 1.0, 1.0), qform=1)
 nifti('inf-spacing-qform.nii.gz', (8, 8, 4), (1.0, float('inf'), 1.0), qform=1, gz=True)

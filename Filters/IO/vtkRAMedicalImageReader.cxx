@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -400,6 +401,45 @@ std::vector<double> Numbers(std::string text)
   return values;
 }
 
+/// Empty when the header of a NRRD or MetaImage file is plain text, else what is not: a control
+/// character (other than tab and CR) anywhere in it, and in a MetaImage header a byte outside
+/// ASCII or a line over 255 bytes (MetaIO's buffers; ITK's MetaIO reads and writes past them on
+/// such headers before any check of ours could run). The header ends at the blank line (NRRD)
+/// or after the ElementDataFile line (MetaImage).
+std::string HeaderTextProblem(const std::string& path, bool nrrd)
+{
+  // Headers are a few hundred bytes; past this, a file without the header's end is no header.
+  constexpr std::size_t MaximumHeaderBytes = 1 << 16;
+  constexpr std::size_t MetaIOLineBytes = 255;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t offset = 0;
+  for (int number = 1; offset < MaximumHeaderBytes && std::getline(in, line); ++number)
+  {
+    for (std::size_t i = 0; i < line.size(); ++i)
+    {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f || (!nrrd && c >= 0x80))
+      {
+        return "byte " + std::to_string(offset + i) + " of the header is not text";
+      }
+    }
+    if (!nrrd && line.size() > MetaIOLineBytes)
+    {
+      return "line " + std::to_string(number) + " of the header is over " +
+        std::to_string(MetaIOLineBytes) + " bytes long";
+    }
+    offset += line.size() + 1;
+    std::string key = Lower(line.substr(0, line.find('=')));
+    key.erase(0, key.find_first_not_of(" \t"));
+    if ((nrrd && (line.empty() || line == "\r")) || (!nrrd && key.rfind("elementdatafile", 0) == 0))
+    {
+      break;
+    }
+  }
+  return "";
+}
+
 /// NRRD and MetaImage spacings as the header states them, and whether the voxel data the header
 /// claims (\a bytes) can be in the file: checked before anything is allocated for it.
 std::string TextHeaderProblem(const std::string& path, const std::string& format, uint64_t bytes)
@@ -462,7 +502,16 @@ std::string TextHeaderProblem(const std::string& path, const std::string& format
   }
   else if (data.find('%') != std::string::npos || Lower(data).rfind("list", 0) == 0)
   {
-    return ""; // one file per slice: ITK reads them slice by slice
+    // One file per slice (a LIST, or a NRRD pattern): ITK reads them slice by slice. MetaImage's
+    // numbered patterns ("slice%03d.raw 1 40 1") are refused: ITK 5.2's MetaIO reads past its
+    // buffers and divides by zero on malformed ones, before any check of ours can run.
+    if (!nrrd && data.find('%') != std::string::npos)
+    {
+      return "ElementDataFile \"" + data.substr(0, 60) + (data.size() > 60 ? "...\"" : "\"") +
+        " is a numbered file pattern, which is not read (join the slices into one .mha, or use "
+        "a LIST)";
+    }
+    return "";
   }
   else
   {
@@ -783,6 +832,15 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
       if (!problem.empty())
       {
         vtkErrorMacro(<< path << ": " << problem << ".");
+        return 0;
+      }
+    }
+    if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
+    {
+      const std::string problem = HeaderTextProblem(path, d.Format == std::string("NRRD"));
+      if (!problem.empty())
+      {
+        vtkErrorMacro(<< path << ": not a " << d.Format << " header (" << problem << ").");
         return 0;
       }
     }
