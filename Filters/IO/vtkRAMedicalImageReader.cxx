@@ -345,42 +345,63 @@ std::string NiftiHeaderProblem(const std::string& path)
   return "";
 }
 
-/// The header lines of a NRRD or MetaImage file ("key: value" or "key = value"), keys in lower
-/// case, up to the blank line (NRRD) or the data (MetaImage's ElementDataFile ends the header).
-std::map<std::string, std::string> HeaderFields(const std::string& path, char separator)
+/// "key: value" (NRRD) or "key = value" (MetaImage) split at the separator, both trimmed, the
+/// key in lower case; false for a line that is neither (a comment, the NRRD magic line).
+bool SplitField(std::string line, bool nrrd, std::string& key, std::string& value)
+{
+  if (!line.empty() && line.back() == '\r')
+  {
+    line.pop_back();
+  }
+  const auto at = line.find(nrrd ? ':' : '=');
+  if (at == std::string::npos || line[0] == '#')
+  {
+    return false;
+  }
+  key = line.substr(0, at);
+  value = line.substr(at + 1);
+  for (std::string* t : { &key, &value })
+  {
+    t->erase(0, t->find_first_not_of(" \t="));
+    t->erase(t->find_last_not_of(" \t") + 1);
+  }
+  key = Lower(key);
+  return true;
+}
+
+/// The header's lines as in the file (a CR kept), up to the blank line (NRRD) or the
+/// ElementDataFile line (MetaImage), which ends the header: the voxel data may follow.
+std::vector<std::string> HeaderLines(const std::string& path, bool nrrd)
+{
+  // Headers are a few hundred bytes; past this, a file without the header's end is no header.
+  constexpr std::size_t MaximumHeaderBytes = 1 << 16;
+  std::vector<std::string> lines;
+  std::ifstream in(path, std::ios::binary);
+  std::size_t bytes = 0;
+  for (std::string line; bytes < MaximumHeaderBytes && std::getline(in, line);)
+  {
+    bytes += line.size() + 1;
+    lines.push_back(line);
+    std::string key, value;
+    if (nrrd ? (line.empty() || line == "\r")
+             : SplitField(line, nrrd, key, value) && key == "elementdatafile")
+    {
+      break;
+    }
+  }
+  return lines;
+}
+
+/// The header's fields, keys in lower case.
+std::map<std::string, std::string> HeaderFields(const std::string& path, bool nrrd)
 {
   std::map<std::string, std::string> fields;
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int n = 0; n < 256 && std::getline(in, line); ++n)
+  for (const std::string& line : HeaderLines(path, nrrd))
   {
-    if (!line.empty() && line.back() == '\r')
+    std::string key, value;
+    if (SplitField(line, nrrd, key, value))
     {
-      line.pop_back();
-    }
-    if (line.empty() && separator == ':')
-    {
-      break;
-    }
-    const auto at = line.find(separator);
-    if (at == std::string::npos || line[0] == '#')
-    {
-      continue;
-    }
-    std::string key = line.substr(0, at), value = line.substr(at + 1);
-    auto trim = [](std::string& t)
-    {
-      t.erase(0, t.find_first_not_of(" \t="));
-      t.erase(t.find_last_not_of(" \t") + 1);
-    };
-    trim(key);
-    trim(value);
-    std::transform(
-      key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
-    fields[key] = value;
-    if (key == "elementdatafile")
-    {
-      break;
+      fields[key] = value;
     }
   }
   return fields;
@@ -404,18 +425,15 @@ std::vector<double> Numbers(std::string text)
 /// Empty when the header of a NRRD or MetaImage file is plain text, else what is not: a control
 /// character (other than tab and CR) anywhere in it, and in a MetaImage header a byte outside
 /// ASCII or a line over 255 bytes (MetaIO's buffers; ITK's MetaIO reads and writes past them on
-/// such headers before any check of ours could run). The header ends at the blank line (NRRD)
-/// or after the ElementDataFile line (MetaImage).
+/// such headers before any check of ours could run).
 std::string HeaderTextProblem(const std::string& path, bool nrrd)
 {
-  // Headers are a few hundred bytes; past this, a file without the header's end is no header.
-  constexpr std::size_t MaximumHeaderBytes = 1 << 16;
   constexpr std::size_t MetaIOLineBytes = 255;
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
   std::size_t offset = 0;
-  for (int number = 1; offset < MaximumHeaderBytes && std::getline(in, line); ++number)
+  int number = 0;
+  for (const std::string& line : HeaderLines(path, nrrd))
   {
+    ++number;
     for (std::size_t i = 0; i < line.size(); ++i)
     {
       const unsigned char c = static_cast<unsigned char>(line[i]);
@@ -430,12 +448,6 @@ std::string HeaderTextProblem(const std::string& path, bool nrrd)
         std::to_string(MetaIOLineBytes) + " bytes long";
     }
     offset += line.size() + 1;
-    std::string key = Lower(line.substr(0, line.find('=')));
-    key.erase(0, key.find_first_not_of(" \t"));
-    if ((nrrd && (line.empty() || line == "\r")) || (!nrrd && key.rfind("elementdatafile", 0) == 0))
-    {
-      break;
-    }
   }
   return "";
 }
@@ -445,7 +457,7 @@ std::string HeaderTextProblem(const std::string& path, bool nrrd)
 std::string TextHeaderProblem(const std::string& path, const std::string& format, uint64_t bytes)
 {
   const bool nrrd = format == "NRRD";
-  const auto fields = HeaderFields(path, nrrd ? ':' : '=');
+  const auto fields = HeaderFields(path, nrrd);
   auto field = [&](std::initializer_list<const char*> keys) -> std::string
   {
     for (const char* key : keys)

@@ -214,23 +214,31 @@ double LabelDice(vtkImageData* first, int a, vtkImageData* second, int b);
 /// --texture-mapping charts|orthographic, into \a mapping (vtkRASurfaceTexturing's values).
 void AddTextureMappingOption(CLI::App& cmd, int& mapping);
 
-/// Adds \a mesh to \a exporter with texture coordinates (by \a mapping), tangents and the
-/// procedural textures and roughness of the look its \a name names
-/// (Resources/organ-looks.json); a \a labelValue of 0 or more goes into the glTF node's extras.
-/// Returns how the texture lies (mapping, charts, seams, stretch, density) for the report.
-nlohmann::json AddTexturedOrgan(vtkRAModelExporter* exporter,
-  vtkPolyData* mesh,
+/// An organ's model with texture coordinates and tangents, and how its texture lies.
+struct TexturedModel
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  nlohmann::json Texture; ///< mapping, charts, seam edges, stretch and texel density
+  double Seconds = 0;     ///< the texturing's time
+};
+
+/// \a model textured by \a mapping (vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC).
+TexturedModel TextureModel(vtkPolyData* model, const std::string& name, int mapping);
+
+/// Adds \a model to \a exporter with the procedural textures and roughness of the look its
+/// \a name names (Resources/organ-looks.json); a \a labelValue of 0 or more goes into the glTF
+/// node's extras.
+void AddTexturedOrgan(vtkRAModelExporter* exporter,
+  const TexturedModel& model,
   const std::string& name,
-  int labelValue = -1,
-  int mapping = 0);
+  int labelValue = -1);
 
 /// Writes DIR/model.glb and DIR/model.obj (+ .mtl, textures) of one organ, and with \a page
 /// DIR/index.html, the page that shows it in a browser or a headset; returns the stage.
-nlohmann::json ExportModel(vtkPolyData* model,
+nlohmann::json ExportModel(const TexturedModel& model,
   const std::string& name,
   const std::string& dir,
-  bool page = true,
-  int mapping = 0);
+  bool page = true);
 
 /// Writes \a html, the page that shows the scene \a glb (embedded) under \a title.
 void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title);
@@ -244,16 +252,16 @@ struct BuiltModel
 {
   nlohmann::json Report;
   vtkSmartPointer<vtkPolyData> Model, Reconstruction;
-  int TextureMapping = 0; ///< of the exports, as BuildInput's
+  TexturedModel Textured; ///< the model as exported (WriteModel makes it)
 };
 
 /// BuildModel up to the model: every stage but the model files and the export (which a scene
 /// writes once its organs are apart).
 BuiltModel BuildSurfaces(const BuildInput& input, const std::string& dir);
 
-/// The rest of BuildModel: model.{vtp,stl,ply}, the textured export (with \a page, its
-/// index.html) and report.json.
-void WriteModel(BuiltModel& built, const std::string& dir, bool page = true);
+/// The rest of BuildModel: model.{vtp,stl,ply}, the export textured by \a mapping (with \a page,
+/// its index.html) and report.json.
+void WriteModel(BuiltModel& built, const std::string& dir, int mapping, bool page = true);
 
 /// Subcommand registration, one per file.
 void AddInfoCommand(CLI::App& app);

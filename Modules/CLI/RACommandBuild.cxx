@@ -110,7 +110,6 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
   stage.update(DescribeMesh(model, surface));
   stages.push_back(stage);
   BuiltModel built;
-  built.TextureMapping = in.TextureMapping;
   built.Report = {
     { "coordinate_system", "LPS" }, { "input", source }, { "organ", in.Name }, { "stages", stages }
   };
@@ -119,21 +118,22 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
   return built;
 }
 
-void WriteModel(BuiltModel& built, const std::string& dir, bool page)
+void WriteModel(BuiltModel& built, const std::string& dir, int mapping, bool page)
 {
   for (const char* ext : { ".vtp", ".stl", ".ply" })
   {
     WriteMesh(built.Model, dir + "/model" + ext);
   }
-  built.Report["stages"].push_back(ExportModel(
-    built.Model, built.Report["organ"].get<std::string>(), dir, page, built.TextureMapping));
+  const std::string organ = built.Report["organ"].get<std::string>();
+  built.Textured = TextureModel(built.Model, organ, mapping);
+  built.Report["stages"].push_back(ExportModel(built.Textured, organ, dir, page));
   WriteJSON(built.Report, dir + "/report.json");
 }
 
 nlohmann::json BuildModel(const BuildInput& in, const std::string& dir)
 {
   BuiltModel built = BuildSurfaces(in, dir);
-  WriteModel(built, dir);
+  WriteModel(built, dir, in.TextureMapping);
   return built.Report;
 }
 

@@ -59,35 +59,43 @@ void AddTextureMappingOption(CLI::App& cmd, int& mapping)
     ->transform(CLI::CheckedTransformer(mappings, CLI::ignore_case));
 }
 
-nlohmann::json AddTexturedOrgan(vtkRAModelExporter* exporter,
-  vtkPolyData* mesh,
-  const std::string& name,
-  int labelValue,
-  int mapping)
+TexturedModel TextureModel(vtkPolyData* model, const std::string& name, int mapping)
 {
+  const auto t0 = std::chrono::steady_clock::now();
   vtkNew<vtkRASurfaceTexturing> texturing;
-  texturing->SetInputData(mesh);
+  texturing->SetInputData(model);
   texturing->SetMapping(mapping);
   Execute(texturing, "texture coordinates", name);
-  const std::string look = vtkRAOrganTextureSource::GetLookName(name.c_str());
-  double color[3];
-  vtkRAOrganTextureSource::GetOrganColor(look.c_str(), color);
-  const auto [colorTexture, normalTexture] = LookTextures(look);
-  auto textured = vtkSmartPointer<vtkPolyData>::New();
-  textured->DeepCopy(texturing->GetOutput());
-  exporter->AddOrgan(name.c_str(),
-    textured,
-    color,
-    colorTexture,
-    normalTexture,
-    vtkRAOrganTextureSource::GetOrganRoughness(look.c_str()),
-    labelValue);
-  return { { "mapping", mapping == vtkRASurfaceTexturing::CHARTS ? "charts" : "orthographic" },
+  TexturedModel textured;
+  textured.Mesh = vtkSmartPointer<vtkPolyData>::New();
+  textured.Mesh->DeepCopy(texturing->GetOutput());
+  textured.Texture = { { "mapping",
+                         mapping == vtkRASurfaceTexturing::CHARTS ? "charts" : "orthographic" },
     { "charts", texturing->GetCharts() },
     { "seam_edges", texturing->GetSeamEdges() },
     { "area_stretched_over_2x", texturing->GetAreaStretchedOver2x() },
     { "stretch_p95", texturing->GetStretch95() },
     { "texel_density_ratio", texturing->GetDensityRatio() } };
+  textured.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return textured;
+}
+
+void AddTexturedOrgan(vtkRAModelExporter* exporter,
+  const TexturedModel& model,
+  const std::string& name,
+  int labelValue)
+{
+  const std::string look = vtkRAOrganTextureSource::GetLookName(name.c_str());
+  double color[3];
+  vtkRAOrganTextureSource::GetOrganColor(look.c_str(), color);
+  const auto [colorTexture, normalTexture] = LookTextures(look);
+  exporter->AddOrgan(name.c_str(),
+    model.Mesh,
+    color,
+    colorTexture,
+    normalTexture,
+    vtkRAOrganTextureSource::GetOrganRoughness(look.c_str()),
+    labelValue);
 }
 
 void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title)
@@ -102,15 +110,14 @@ void WriteScenePage(const std::string& glb, const std::string& html, const std::
   }
 }
 
-nlohmann::json ExportModel(vtkPolyData* model,
+nlohmann::json ExportModel(const TexturedModel& model,
   const std::string& name,
   const std::string& dir,
-  bool page,
-  int mapping)
+  bool page)
 {
   const auto t0 = std::chrono::steady_clock::now();
   vtkNew<vtkRAModelExporter> exporter;
-  const nlohmann::json texture = AddTexturedOrgan(exporter, model, name, -1, mapping);
+  AddTexturedOrgan(exporter, model, name);
   for (const std::string path : { dir + "/model.glb", dir + "/model.obj" })
   {
     CheckOutputFile(path);
@@ -129,8 +136,10 @@ nlohmann::json ExportModel(vtkPolyData* model,
     files.push_back("index.html");
   }
   return { { "name", "export" },
-    { "seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() },
+    { "seconds",
+      model.Seconds +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() },
     { "files", files },
-    { "texture", texture } };
+    { "texture", model.Texture } };
 }
 }

@@ -15,6 +15,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkRAAtomicFile.h"
 #include "vtkRARealisticScene.h"
+#include "vtkRAScenePageWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
@@ -40,30 +41,10 @@ namespace ra
 {
 namespace
 {
+/// Text for the page: markup characters, both quotes included (attributes are single-quoted).
 std::string Escape(const std::string& text)
 {
-  std::string out;
-  for (char c : text)
-  {
-    switch (c)
-    {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return vtkRAScenePageWriter::EscapeHTML(text);
 }
 
 std::string Number(const nlohmann::json& value, int precision)

@@ -629,17 +629,15 @@ int BuildScene(const SceneOptions& o)
       job.Built.Report["stages"].push_back(stage);
       job.Built.Report["label"] = job.Label;
       WriteMesh(job.Remeshed, o.Output + "/" + job.Folder + "/surface_remeshed.vtp");
-      WriteModel(job.Built, o.Output + "/" + job.Folder, false);
+      WriteModel(job.Built, o.Output + "/" + job.Folder, job.Input.TextureMapping, false);
     });
 
   vtkNew<vtkRAModelExporter> exporter;
   for (std::size_t i : built)
   {
-    AddTexturedOrgan(exporter,
-      jobs[i].Built.Model,
-      jobs[i].Name,
-      fromLabels ? jobs[i].Label : -1,
-      jobs[i].Input.TextureMapping);
+    // Each organ as its own export textured it (texturing is the export's costly part).
+    AddTexturedOrgan(
+      exporter, jobs[i].Built.Textured, jobs[i].Name, fromLabels ? jobs[i].Label : -1);
   }
   if (!built.empty())
   {

@@ -1,5 +1,6 @@
 #include "vtkRAScenePageWriter.h"
 
+#include "vtkBase64Utilities.h"
 #include "vtkObjectFactory.h"
 #include "vtkRAAtomicFile.h"
 #include "vtkRAScenePageTemplate.h"
@@ -21,25 +22,15 @@ constexpr std::size_t Base64LineLength = 76;
 
 void WriteBase64(std::ostream& out, const std::vector<unsigned char>& bytes)
 {
-  static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string line;
-  line.reserve(Base64LineLength + 1);
-  for (std::size_t i = 0; i < bytes.size(); i += 3)
+  std::vector<unsigned char> text(4 * (bytes.size() / 3 + 1));
+  const unsigned long length =
+    vtkBase64Utilities::Encode(bytes.data(), static_cast<unsigned long>(bytes.size()), text.data());
+  for (unsigned long at = 0; at < length; at += Base64LineLength)
   {
-    const std::size_t left = bytes.size() - i;
-    const unsigned v =
-      (bytes[i] << 16) | (left > 1 ? bytes[i + 1] << 8 : 0) | (left > 2 ? bytes[i + 2] : 0);
-    line += alphabet[(v >> 18) & 63];
-    line += alphabet[(v >> 12) & 63];
-    line += left > 1 ? alphabet[(v >> 6) & 63] : '=';
-    line += left > 2 ? alphabet[v & 63] : '=';
-    if (line.size() >= Base64LineLength)
-    {
-      out << line << '\n';
-      line.clear();
-    }
+    out.write(reinterpret_cast<const char*>(text.data() + at),
+      static_cast<std::streamsize>(std::min<unsigned long>(Base64LineLength, length - at)));
+    out << '\n';
   }
-  out << line;
 }
 
 std::string ReplaceAll(std::string text, const std::string& from, const std::string& to)

@@ -116,13 +116,13 @@ async function start() {
   };
   resetView();
 
-  const clipPlane = new THREE.Plane();
-  const clipLocal = { plane: null };
+  const clipPlane = new THREE.Plane(); // in world coordinates, following the model
+  let clipLocal = null; // in the model's frame, or null when nothing is cut
   let presenting = false;
   let pending = false;
   const render = () => {
-    if (clipLocal.plane) {
-      clipPlane.copy(clipLocal.plane).applyMatrix4(root.matrixWorld);
+    if (clipLocal) {
+      clipPlane.copy(clipLocal).applyMatrix4(root.matrixWorld);
     }
     renderer.render(scene, camera);
   };
@@ -150,7 +150,7 @@ async function start() {
     const meshes = organs.filter((o) => o.mesh.visible && o.opacity > 0).map((o) => o.mesh);
     const hit = ray
       .intersectObjects(meshes, false)
-      .find((h) => !clipLocal.plane || clipPlane.distanceToPoint(h.point) >= 0);
+      .find((h) => !clipLocal || clipPlane.distanceToPoint(h.point) >= 0);
     return hit ? { organ: organs.find((o) => o.mesh === hit.object), point: hit.point, distance: hit.distance } : null;
   };
 
@@ -204,19 +204,16 @@ async function start() {
       requestRender();
     },
     setClip(axis, fraction, flipped) {
-      const normals = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
-      if (!normals[axis]) {
-        clipLocal.plane = null;
-        renderer.clippingPlanes = [];
-      } else {
-        const normal = new THREE.Vector3(...normals[axis]).multiplyScalar(flipped ? -1 : 1);
-        const at = THREE.MathUtils.lerp(bounds.min[axis], bounds.max[axis], fraction);
-        // Keeps the side the normal points to: x > at (or x < at flipped).
-        clipLocal.plane = new THREE.Plane(normal, -normal.getComponent(['x', 'y', 'z'].indexOf(axis)) * at);
-        renderer.clippingPlanes = [clipPlane];
+      clipLocal = null;
+      if (['x', 'y', 'z'].includes(axis)) {
+        // Keeps the side the normal points to: beyond the cut (before it, flipped).
+        const normal = new THREE.Vector3().setComponent('xyz'.indexOf(axis), flipped ? -1 : 1);
+        const at = bounds.min.clone().lerp(bounds.max, fraction);
+        clipLocal = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, at);
       }
+      renderer.clippingPlanes = clipLocal ? [clipPlane] : [];
       organs.forEach((o) => {
-        o.mesh.material.side = clipLocal.plane ? THREE.DoubleSide : THREE.FrontSide;
+        o.mesh.material.side = clipLocal ? THREE.DoubleSide : THREE.FrontSide;
         o.mesh.material.needsUpdate = true;
       });
       requestRender();

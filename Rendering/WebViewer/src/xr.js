@@ -223,16 +223,19 @@ export function setUpXR(viewer) {
     scene.add(renderer.xr.getHand(i));
   }
 
+  /** Enters or leaves the VR layout: the model in \p pose, the table and the list shown or not. */
+  const present = (on, pose) => {
+    root.position.copy(pose.position);
+    root.quaternion.copy(pose.quaternion);
+    table.visible = on;
+    menu.mesh.visible = on;
+    state.presenting = on;
+    viewer.onPresentingChange(on);
+  };
   renderer.xr.addEventListener('sessionstart', () => {
     desktopPose.position.copy(root.position);
     desktopPose.quaternion.copy(root.quaternion);
-    const pose = tablePose(organs);
-    root.position.copy(pose.position);
-    root.quaternion.copy(pose.quaternion);
-    table.visible = true;
-    menu.mesh.visible = true;
-    state.presenting = true;
-    viewer.onPresentingChange(true);
+    present(true, tablePose(organs));
     renderer.setAnimationLoop(() => {
       state.views = renderer.xr.getCamera().cameras.length;
       viewer.render();
@@ -242,12 +245,7 @@ export function setUpXR(viewer) {
     renderer.setAnimationLoop(null);
     scene.attach(root);
     state.grabbedBy = null;
-    root.position.copy(desktopPose.position);
-    root.quaternion.copy(desktopPose.quaternion);
-    table.visible = false;
-    menu.mesh.visible = false;
-    state.presenting = false;
-    viewer.onPresentingChange(false);
+    present(false, desktopPose);
   });
 
   const button = VRButton.createButton(renderer, { optionalFeatures: ['hand-tracking'] });

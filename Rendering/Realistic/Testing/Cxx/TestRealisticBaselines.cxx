@@ -68,18 +68,12 @@ private:
     phantom->SetNumberOfSlices(40);
     phantom->Update();
     auto* labels = vtkImageData::SafeDownCast(phantom->GetOutputDataObject(1));
-    this->Liver =
-      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Liver))
-        .Surface;
-    this->Gallbladder =
-      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Gallbladder))
-        .Surface;
-    this->Kidney =
-      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::RightKidney))
-        .Surface;
-    this->Aorta =
-      ratest::Reconstruct(ratest::LabelContours(labels, vtkRAAbdominalPhantomSource::Aorta))
-        .Surface;
+    auto organ = [&](int label)
+    { return ratest::Reconstruct(ratest::LabelContours(labels, label)).Surface; };
+    this->Liver = organ(vtkRAAbdominalPhantomSource::Liver);
+    this->Gallbladder = organ(vtkRAAbdominalPhantomSource::Gallbladder);
+    this->Kidney = organ(vtkRAAbdominalPhantomSource::RightKidney);
+    this->Aorta = organ(vtkRAAbdominalPhantomSource::Aorta);
   }
 };
 
