@@ -99,12 +99,12 @@ std::string ModelPicture(vtkPolyData* model, const std::string& organ)
 /// a colour scale that ends just above the largest distance, at a round number.
 double NiceCeiling(double value)
 {
-  const double floor = 0.01;
-  value = std::max(value, floor);
+  const double smallest = 0.01; // mm: below, the scale's labels would read 0
+  value = std::max(value, smallest);
   const double power = std::pow(10.0, std::floor(std::log10(value)));
-  for (double step : { 1.0, 2.0, 2.5, 5.0, 10.0 })
+  for (double step : { 1.0, 2.0, 2.5, 5.0 })
   {
-    if (step * power >= value * (1 - 1e-9))
+    if (step * power >= value * (1 - 1e-9)) // a largest distance of 0.2 keeps 0.2, not 0.25
     {
       return step * power;
     }

@@ -201,7 +201,8 @@ vtkSmartPointer<vtkPolyData> ProjectCharts(vtkPolyData* mesh,
 
   // Charts too small to show texture are merged into a neighbouring chart the angle allows.
   std::vector<int> chart = Components(direction, neighbours);
-  for (bool merged = true; merged;)
+  bool merged = true;
+  for (int pass = 0; merged && pass < options.MergePasses; ++pass)
   {
     merged = false;
     const int charts = 1 + *std::max_element(chart.begin(), chart.end());

@@ -21,6 +21,9 @@ struct ChartOptions
   /// Charts with fewer faces are merged into a neighbour where the angle allows: specks of
   /// texture at a seam would read as a flaw.
   int MinChartFaces = 30;
+  /// Merging passes at most: each pass moves faces only into larger charts, and a few suffice;
+  /// the bound keeps an odd mesh from cycling.
+  int MergePasses = 32;
   /// Texture repeats per mm (1 / tile size).
   double Scale = 1.0 / 60.0;
 };
