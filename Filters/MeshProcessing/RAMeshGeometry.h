@@ -12,6 +12,10 @@
 
 namespace ra
 {
+constexpr double Pi = 3.14159265358979323846;
+constexpr double TwoPi = 2 * Pi;
+constexpr double Degrees = 180.0 / Pi; ///< degrees per radian
+
 struct Vec3
 {
   double X = 0, Y = 0, Z = 0;

@@ -1,0 +1,170 @@
+#include "RAMeshImprover.h"
+
+#include "vtkSMPTools.h"
+
+namespace ra
+{
+std::vector<std::pair<int, int>> MeshImprover::Intersections() const
+{
+  return IntersectingPairs(Mesh.X, Mesh.T, Options.EdgeLength, &Mesh.Dead);
+}
+
+int MeshImprover::CountIntersections()
+{
+  if (Untangled)
+  {
+    return 0;
+  }
+  const int n = static_cast<int>(Intersections().size());
+  Untangled = n == 0;
+  return n;
+}
+
+int MeshImprover::Edge(const std::array<int, 3>& f, bool longest) const
+{
+  int k = 0;
+  for (int e = 1; e < 3; ++e)
+  {
+    const double here = Norm2(Mesh.X[f[e]] - Mesh.X[f[(e + 1) % 3]]);
+    const double best = Norm2(Mesh.X[f[k]] - Mesh.X[f[(k + 1) % 3]]);
+    if (longest ? here > best : here < best)
+    {
+      k = e;
+    }
+  }
+  return k;
+}
+
+Vec3 MeshImprover::TangentialCentroid(int v, std::vector<int>& nb) const
+{
+  Mesh.Neighbours(v, nb);
+  Vec3 c;
+  for (int u : nb)
+  {
+    c += Mesh.X[u];
+  }
+  c = c / static_cast<double>(std::max<size_t>(nb.size(), 1));
+  const Vec3 d = c - Mesh.X[v];
+  const Vec3& n = Mesh.Normal[v];
+  return Mesh.X[v] + d - n * Dot(d, n);
+}
+
+double MeshImprover::MeanEdge(int v, std::vector<int>& nb) const
+{
+  Mesh.Neighbours(v, nb);
+  double length = 0;
+  for (int u : nb)
+  {
+    length += Distance(Mesh.X[u], Mesh.X[v]);
+  }
+  return length / static_cast<double>(std::max<size_t>(nb.size(), 1));
+}
+
+unsigned char MeshImprover::Classify(int t) const
+{
+  if (Mesh.Dead[t])
+  {
+    return 0;
+  }
+  const auto& f = Mesh.T[t];
+  const Vec3 &a = Mesh.X[f[0]], &b = Mesh.X[f[1]], &c = Mesh.X[f[2]];
+  return (Score(t) < 1.0 ? Poor : 0) |
+    (OutsideAngles(a, b, c, CosDegenerate[0], CosDegenerate[1]) ? Degenerate : 0) |
+    (OutsideAngles(a, b, c, CosBounds[0], CosBounds[1]) ? Outside : 0);
+}
+
+void MeshImprover::Track()
+{
+  if (Mesh.EditedAll)
+  {
+    Flags.assign(Mesh.T.size(), 0);
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(Mesh.T.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          Flags[t] = Classify(static_cast<int>(t));
+        }
+      });
+    Count = {};
+    Listed.clear();
+    for (size_t t = 0; t < Flags.size(); ++t)
+    {
+      if (Flags[t])
+      {
+        Listed.push_back(static_cast<int>(t));
+        for (int k = 0; k < 3; ++k)
+        {
+          Count[k] += (Flags[t] >> k) & 1;
+        }
+      }
+    }
+    Mesh.EditedAll = false;
+    Mesh.Edited.clear();
+    return;
+  }
+  if (Flags.size() > Mesh.T.size())
+  {
+    // Cut back to a copy with fewer triangles: those past its end go, and their bits.
+    for (size_t t = Mesh.T.size(); t < Flags.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        Count[k] -= (Flags[t] >> k) & 1;
+      }
+    }
+    const int end = static_cast<int>(Mesh.T.size());
+    Listed.erase(std::remove_if(Listed.begin(), Listed.end(), [end](int t) { return t >= end; }),
+      Listed.end());
+  }
+  Flags.resize(Mesh.T.size(), 0);
+  for (int t : Mesh.Edited)
+  {
+    if (static_cast<size_t>(t) >= Mesh.T.size())
+    {
+      continue;
+    }
+    const unsigned char now = Classify(t), was = Flags[t];
+    if (now == was)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      Count[k] += ((now >> k) & 1) - ((was >> k) & 1);
+    }
+    if (!was)
+    {
+      Listed.push_back(t); // one that went clear stays listed until PoorTriangles drops it
+    }
+    Flags[t] = now;
+  }
+  Mesh.Edited.clear();
+}
+
+std::vector<int> MeshImprover::PoorTriangles()
+{
+  Track();
+  std::sort(Listed.begin(), Listed.end());
+  Listed.erase(std::unique(Listed.begin(), Listed.end()), Listed.end());
+  Listed.erase(
+    std::remove_if(Listed.begin(), Listed.end(), [&](int t) { return !Flags[t]; }), Listed.end());
+  std::vector<int> poor;
+  std::copy_if(
+    Listed.begin(), Listed.end(), std::back_inserter(poor), [&](int t) { return Flags[t] & Poor; });
+  return poor;
+}
+
+int MeshImprover::CountDegenerate()
+{
+  Track();
+  return Count[1];
+}
+
+int MeshImprover::CountOutside()
+{
+  Track();
+  return Count[2];
+}
+}

@@ -1,0 +1,296 @@
+#include "RAMeshImprover.h"
+
+namespace ra
+{
+double MeshImprover::NearestOther(const Vec3& p,
+  int u,
+  const std::vector<std::array<int, 3>>& ids,
+  const std::vector<std::array<Vec3, 3>>& corners)
+{
+  double nearest2 = HUGE_VAL;
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    if (ids[i][0] != u && ids[i][1] != u && ids[i][2] != u)
+    {
+      double a, b, c;
+      nearest2 = std::min(
+        nearest2, ClosestPointOnTriangle(p, corners[i][0], corners[i][1], corners[i][2], a, b, c));
+    }
+  }
+  return std::sqrt(nearest2);
+}
+
+bool MeshImprover::KeepsApart(int v,
+  int w,
+  const Vec3& x,
+  const std::vector<std::array<int, 3>>& oldIds,
+  const std::vector<std::array<Vec3, 3>>& oldCorners,
+  const std::vector<std::array<int, 3>>& newIds,
+  const std::vector<std::array<Vec3, 3>>& newCorners) const
+{
+  const double gap = 0.05 * Options.EdgeLength;
+  const double after = Mesh.Clearance(v, x, gap, w);
+  if (after < gap)
+  {
+    double before = Mesh.Clearance(v, Mesh.X[v], gap, w);
+    if (w >= 0)
+    {
+      before = std::min(before, Mesh.Clearance(w, Mesh.X[w], gap, v));
+    }
+    if (after < before)
+    {
+      return false;
+    }
+  }
+  for (const auto& f : newIds)
+  {
+    for (int u : f)
+    {
+      if (u == v)
+      {
+        continue;
+      }
+      const double now = NearestOther(Mesh.X[u], u, newIds, newCorners);
+      if (now < gap && now < NearestOther(Mesh.X[u], u, oldIds, oldCorners))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool MeshImprover::MoveKeepsApart(int v, const Vec3& x) const
+{
+  std::vector<std::array<int, 3>> ids;
+  std::vector<std::array<Vec3, 3>> before, after;
+  for (int t : Mesh.Star[v])
+  {
+    const auto& f = Mesh.T[t];
+    ids.push_back(f);
+    before.push_back({ Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]] });
+    after.push_back(before.back());
+    for (int k = 0; k < 3; ++k)
+    {
+      after.back()[k] = f[k] == v ? x : after.back()[k];
+    }
+  }
+  return KeepsApart(v, -1, x, ids, before, ids, after);
+}
+
+bool MeshImprover::CollapseKeepsApart(int a, int b, int t1, int t2, const Vec3& x) const
+{
+  std::vector<std::array<int, 3>> oldIds, newIds;
+  std::vector<std::array<Vec3, 3>> before, after;
+  for (int end : { a, b })
+  {
+    for (int t : Mesh.Star[end])
+    {
+      const auto& f = Mesh.T[t];
+      if (end == b && (t == t1 || t == t2))
+      {
+        continue; // listed with a's star
+      }
+      oldIds.push_back(f);
+      before.push_back({ Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]] });
+      if (t == t1 || t == t2)
+      {
+        continue;
+      }
+      std::array<int, 3> g = f;
+      std::array<Vec3, 3> c = before.back();
+      for (int k = 0; k < 3; ++k)
+      {
+        if (g[k] == a || g[k] == b)
+        {
+          g[k] = a;
+          c[k] = x;
+        }
+      }
+      newIds.push_back(g);
+      after.push_back(c);
+    }
+  }
+  return KeepsApart(a, b, x, oldIds, before, newIds, after);
+}
+
+bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
+{
+  const double length = MeanEdge(v, nb);
+  Vec3 centroid;
+  for (int u : nb)
+  {
+    centroid += Mesh.X[u];
+  }
+  centroid = centroid / static_cast<double>(std::max<size_t>(nb.size(), 1));
+  const double current = StarScore(v, Mesh.X[v]);
+  std::vector<std::pair<double, Vec3>> better;
+  Vec3 best = Mesh.X[v];
+  double bestScore = current;
+  auto consider = [&](const Vec3& x)
+  {
+    const double s = StarScore(v, x);
+    if (s > current + 1e-6)
+    {
+      better.push_back({ s, x });
+    }
+    if (s > bestScore)
+    {
+      bestScore = s;
+      best = x;
+    }
+  };
+  for (double step : { 1.0, 0.5, 0.25 })
+  {
+    consider(Mesh.X[v] + (centroid - Mesh.X[v]) * step);
+  }
+  // Half the offsets around the vertex, half around the best point found so far.
+  uint64_t h = (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ salt;
+  for (int s = 0; s < 64; ++s)
+  {
+    h ^= h >> 29;
+    h *= 0x94D049BB133111EBull;
+    h ^= h >> 32;
+    const double z = static_cast<double>(h & 0xFFFF) / 65535.0 * 2 - 1;
+    const double angle = static_cast<double>((h >> 16) & 0xFFFF) / 65535.0 * 6.283185307179586;
+    const double r = std::sqrt(std::max(0.0, 1 - z * z));
+    const Vec3 direction(r * std::cos(angle), r * std::sin(angle), z);
+    constexpr double scales[] = { 0.03, 0.08, 0.15, 0.3 };
+    consider((s < 32 ? Mesh.X[v] : best) + direction * (scales[s % 4] * length));
+  }
+  std::sort(better.begin(),
+    better.end(),
+    [](const std::pair<double, Vec3>& p, const std::pair<double, Vec3>& q)
+    { return p.first > q.first; });
+  const double cosTurn = std::cos(OffSurfaceTurn / Degrees);
+  for (size_t i = 0; i < better.size() && i < 12; ++i)
+  {
+    const Vec3& x = better[i].second;
+    if (Mesh.OffSurface(v, x) <= Options.OffSurfaceReach * length && MoveKeepsApart(v, x) &&
+      Mesh.Displace(v, x, cosTurn))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool MeshImprover::CollapseOffSurface(int t)
+{
+  const auto f = Mesh.T[t];
+  const int k = Edge(f, false);
+  const int a = f[k], b = f[(k + 1) % 3];
+  int t1, c, t2, d;
+  if (!Mesh.EdgeTriangles(a, b, t1, c, t2, d))
+  {
+    return false;
+  }
+  const double before = std::min(StarScore(a, Mesh.X[a]), StarScore(b, Mesh.X[b]));
+  Vec3 best;
+  double bestScore = before;
+  for (const Vec3& x : { (Mesh.X[a] + Mesh.X[b]) * 0.5, Mesh.X[a], Mesh.X[b] })
+  {
+    double worst = HUGE_VAL;
+    for (int end : { a, b })
+    {
+      for (int s : Mesh.Star[end])
+      {
+        if (s == t1 || s == t2)
+        {
+          continue;
+        }
+        Vec3 p[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          p[i] = Mesh.T[s][i] == a || Mesh.T[s][i] == b ? x : Mesh.X[Mesh.T[s][i]];
+        }
+        worst = std::min(worst, Score(p[0], p[1], p[2]));
+      }
+    }
+    if (worst > bestScore + 1e-6)
+    {
+      bestScore = worst;
+      best = x;
+    }
+  }
+  return bestScore > before + 1e-6 && CollapseKeepsApart(a, b, t1, t2, best) &&
+    Mesh.Collapse(a, b, best, std::cos(OffSurfaceTurn / Degrees), false);
+}
+
+int MeshImprover::RepairOffSurface(int rounds, unsigned seed)
+{
+  std::vector<int> nb;
+  int edits = 0;
+  for (int round = 0; round < rounds; ++round)
+  {
+    const uint64_t salt = (static_cast<uint64_t>(round) + 1000 * static_cast<uint64_t>(seed) + 7) *
+      0xBF58476D1CE4E5B9ull;
+    int done = 0;
+    for (int t : PoorTriangles())
+    {
+      if (Mesh.Dead[t] || Score(t) >= 1.0)
+      {
+        continue;
+      }
+      const auto f = Mesh.T[t];
+      bool flipped = false;
+      for (int k = 0; k < 3 && !flipped; ++k)
+      {
+        const int a = f[k], b = f[(k + 1) % 3];
+        int t1, c, t2, d;
+        if (Mesh.EdgeTriangles(a, b, t1, c, t2, d))
+        {
+          const double old = std::min(Score(t1), Score(t2));
+          const double now = std::min(
+            Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+          flipped = now > old + 1e-6 && Mesh.Flip(a, b, Turn(75.0), true);
+        }
+      }
+      if (flipped)
+      {
+        ++done;
+        continue;
+      }
+      for (int v : f)
+      {
+        done += MoveOffSurface(v, salt, nb);
+      }
+      if (!Mesh.Dead[t] && Score(t) < 1.0)
+      {
+        done += CollapseOffSurface(t);
+      }
+    }
+    edits += done;
+    if (done == 0)
+    {
+      break;
+    }
+  }
+  return edits;
+}
+
+void MeshImprover::SearchOffSurfaceMove(int v,
+  double u,
+  double z,
+  double w,
+  double allowance,
+  std::vector<int>& nb)
+{
+  const double length = MeanEdge(v, nb);
+  const double angle = u * 6.283185307179586;
+  const double zz = 2 * z - 1, r = std::sqrt(std::max(0.0, 1 - zz * zz));
+  const Vec3 x =
+    Mesh.X[v] + Vec3(r * std::cos(angle), r * std::sin(angle), zz) * (0.4 * w * length);
+  if (Mesh.OffSurface(v, x) > Options.OffSurfaceReach * length || !MoveKeepsApart(v, x))
+  {
+    return;
+  }
+  const double before = StarPenalty(v);
+  const Vec3 old = Mesh.X[v];
+  if (Mesh.Displace(v, x, std::cos(OffSurfaceTurn / Degrees)) &&
+    StarPenalty(v) > before + allowance)
+  {
+    Mesh.Restore(v, old, Mesh.Normal[v], Mesh.Hint[v]);
+  }
+}
+}

@@ -1,0 +1,305 @@
+#include "RAMeshImprover.h"
+
+#include "vtkSMPTools.h"
+
+#include <numeric>
+
+namespace ra
+{
+size_t MeshImprover::PullTowardInput(int passes, bool split, bool anyEdge)
+{
+  if (!Options.Input || Options.Tolerance <= 0)
+  {
+    return 0;
+  }
+  std::vector<int> far(Options.Input->size());
+  std::iota(far.begin(), far.end(), 0);
+  for (int pass = 0; pass < passes && !far.empty(); ++pass)
+  {
+    far = PullOnce(far, split, anyEdge);
+    if (pass == 0)
+    {
+      EverFar.insert(EverFar.end(), far.begin(), far.end());
+    }
+  }
+  return far.size();
+}
+
+std::vector<int> MeshImprover::OffInput()
+{
+  std::sort(EverFar.begin(), EverFar.end());
+  EverFar.erase(std::unique(EverFar.begin(), EverFar.end()), EverFar.end());
+  std::vector<int> off;
+  for (int i : EverFar)
+  {
+    if (!Mesh.HasTriangleWithin((*Options.Input)[i], Options.Tolerance))
+    {
+      off.push_back(i);
+    }
+  }
+  return off;
+}
+
+std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
+  bool split,
+  bool anyEdge)
+{
+  std::vector<int> far;
+  const double tolerance2 = Options.Tolerance * Options.Tolerance;
+  // Most vertices have the mesh within the tolerance: a search that small says so cheaply, for
+  // all of them at once on every core. A pull moves the mesh toward the input, so a vertex
+  // found near here is still near when its turn comes.
+  std::vector<char> near(candidates.size());
+  vtkSMPTools::For(0,
+    static_cast<vtkIdType>(candidates.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType n = begin; n < end; ++n)
+      {
+        const int i = candidates[n];
+        Witness[i] = Mesh.TriangleWithin((*Options.Input)[i], Options.Tolerance, Witness[i]);
+        near[n] = Witness[i] >= 0;
+      }
+    });
+  for (size_t n = 0; n < candidates.size(); ++n)
+  {
+    const int i = candidates[n];
+    const Vec3& r = (*Options.Input)[i];
+    if (near[n] || Mesh.HasTriangleWithin(r, Options.Tolerance))
+    {
+      continue;
+    }
+    Vec3 closest;
+    const int t = Mesh.Nearest(r, 2.0 * Options.EdgeLength, closest);
+    if (t < 0 || Norm2(closest - r) <= tolerance2)
+    {
+      continue;
+    }
+    far.push_back(i);
+    int v = Mesh.T[t][0];
+    for (int k = 1; k < 3; ++k)
+    {
+      if (Norm2(Mesh.X[Mesh.T[t][k]] - r) < Norm2(Mesh.X[v] - r))
+      {
+        v = Mesh.T[t][k];
+      }
+    }
+    const double bound = std::min(StarScore(v, Mesh.X[v]), 1.0);
+    const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
+    const int oldHint = Mesh.Hint[v];
+    bool moved = false;
+    for (double step : { 1.0, 0.5, 0.25 })
+    {
+      const Vec3 x = old + (r - old) * step;
+      if (StarScore(v, x) >= bound && Mesh.Move(v, x, Turn(45.0)))
+      {
+        if (StarScore(v, Mesh.X[v]) >= bound)
+        {
+          moved = true;
+          break;
+        }
+        Mesh.Restore(v, old, oldNormal, oldHint); // the projection made it worse
+      }
+    }
+    if (!moved && split && !Mesh.Dead[t])
+    {
+      const auto f = Mesh.T[t];
+      const int k = Edge(f, true);
+      int w = -1;
+      for (int e = 0; e < (anyEdge ? 3 : 1) && w < 0; ++e)
+      {
+        w = Mesh.Split(f[(k + e) % 3], f[(k + e + 1) % 3]);
+        RefusedLongestSplits += e == 0 && w < 0;
+      }
+      if (w >= 0)
+      {
+        const Vec3 start = Mesh.X[w], startNormal = Mesh.Normal[w];
+        const int startHint = Mesh.Hint[w];
+        for (double step : { 1.0, 0.5, 0.25 })
+        {
+          if (Mesh.Move(w, start + (r - start) * step, Turn(45.0)) &&
+            StarScore(w, Mesh.X[w]) >= 1.0)
+          {
+            break;
+          }
+          Mesh.Restore(w, start, startNormal, startHint);
+        }
+      }
+    }
+  }
+  return far;
+}
+
+int MeshImprover::Repair()
+{
+  const std::vector<int> bad = PoorTriangles();
+  std::vector<int> nb;
+  for (int t : bad)
+  {
+    if (Mesh.Dead[t] || Score(t) >= 1.0)
+    {
+      continue;
+    }
+    const auto f = Mesh.T[t];
+    const auto angle = Angles(Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]]);
+    const int big = static_cast<int>(std::max_element(angle.begin(), angle.end()) - angle.begin());
+    const int small =
+      static_cast<int>(std::min_element(angle.begin(), angle.end()) - angle.begin());
+    // 1. Flip an edge (the one opposite the largest angle first) if that improves the pair.
+    bool flipped = false;
+    for (int e = 0; e < 3 && !flipped; ++e)
+    {
+      const int k = (big + e) % 3;
+      const int a = f[(k + 1) % 3], b = f[(k + 2) % 3];
+      int t1, c, t2, d;
+      if (Mesh.EdgeTriangles(a, b, t1, c, t2, d))
+      {
+        const double old = std::min(Score(t1), Score(t2));
+        const double now =
+          std::min(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+        flipped = now > old && Mesh.Flip(a, b, Turn(25.0));
+      }
+    }
+    if (flipped)
+    {
+      continue;
+    }
+    // 2. Move a corner to where its star is best.
+    bool moved = false;
+    for (int k = 0; k < 3 && !moved; ++k)
+    {
+      const int v = f[k];
+      const double current = StarScore(v, Mesh.X[v]);
+      // Targets: the neighbours' centroid, and the apex that would make this triangle
+      // equilateral over its opposite edge.
+      const Vec3 centroid = TangentialCentroid(v, nb);
+      const Vec3 &p = Mesh.X[f[(k + 1) % 3]], &q = Mesh.X[f[(k + 2) % 3]];
+      const Vec3 mid = (p + q) * 0.5;
+      const Vec3 n = Mesh.Normal[v];
+      const Vec3 across = Normalized(Cross(n, q - p));
+      const Vec3 apex = mid + across * (Distance(p, q) * std::sqrt(3.0) / 2.0);
+      const std::pair<Vec3, double> tries[] = { { centroid, 1.0 },
+        { centroid, 0.5 },
+        { centroid, 0.25 },
+        { apex, 0.5 },
+        { apex, 0.25 },
+        { apex, 0.1 } };
+      for (const auto& attempt : tries)
+      {
+        const Vec3 x = Mesh.X[v] + (attempt.first - Mesh.X[v]) * attempt.second;
+        if (StarScore(v, x) > current + 1e-6)
+        {
+          const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
+          const int oldHint = Mesh.Hint[v];
+          if (Mesh.Move(v, x, Turn(45.0)) && StarScore(v, Mesh.X[v]) > current + 1e-6)
+          {
+            moved = true;
+            break;
+          }
+          // Projection made it worse: undo exactly.
+          Mesh.Restore(v, old, oldNormal, oldHint);
+        }
+      }
+    }
+    if (moved || Mesh.Dead[t])
+    {
+      continue;
+    }
+    // 2b. Take out a corner and fill its star's hole, when the fill is better than the star
+    // (a triangle turned over, or a low-valence corner on a crease where no move is allowed).
+    {
+      bool removed = false;
+      for (int k = 0; k < 3 && !removed; ++k)
+      {
+        const double before = StarScore(f[k], Mesh.X[f[k]]);
+        removed = Mesh.RemoveVertex(f[k],
+          Turn(35.0),
+          false,
+          [&](const std::vector<std::array<Vec3, 3>>& fill)
+          {
+            double worst = HUGE_VAL;
+            for (const auto& c : fill)
+            {
+              worst = std::min(worst, Score(c[0], c[1], c[2]));
+            }
+            return worst > before + 1e-6;
+          });
+      }
+      if (removed)
+      {
+        continue;
+      }
+    }
+    // 2c. The obtuse corner has only three triangles (on a ridge, their angles there sum to
+    // far more than 180 degrees): no move gives all three good angles, and a split of the
+    // opposite edge, settled, spreads the corner over four.
+    if (angle[big] * Degrees > 90.0 && Mesh.Star[f[big]].size() == 3)
+    {
+      const int v = Mesh.Split(f[(big + 1) % 3], f[(big + 2) % 3]);
+      if (v >= 0)
+      {
+        Mesh.Move(v, TangentialCentroid(v, nb), Turn(45.0));
+        continue;
+      }
+    }
+    // 3. A needle: collapse its shortest edge when that leaves a better neighbourhood.
+    {
+      const int a = f[(small + 1) % 3], b = f[(small + 2) % 3];
+      const Vec3 mid = (Mesh.X[a] + Mesh.X[b]) * 0.5;
+      const double shortest = Distance(Mesh.X[a], Mesh.X[b]);
+      const double longest = Distance(Mesh.X[f[(big + 1) % 3]], Mesh.X[f[(big + 2) % 3]]);
+      if (shortest < 0.8 * longest && Mesh.Collapse(a, b, mid, Turn(35.0)))
+      {
+        continue;
+      }
+    }
+    // 4. A cap: split the edge opposite the largest angle.
+    if (angle[big] * Degrees > Options.MaximumAngle)
+    {
+      const int a = f[(big + 1) % 3], b = f[(big + 2) % 3];
+      const int v = Mesh.Split(a, b);
+      if (v >= 0)
+      {
+        // Settle the new vertex among its neighbours.
+        Mesh.Move(v, TangentialCentroid(v, nb), Turn(45.0));
+      }
+    }
+  }
+  return static_cast<int>(bad.size());
+}
+
+void MeshImprover::Shake(double step, unsigned seed)
+{
+  std::vector<int> around, nb;
+  for (int t : PoorTriangles())
+  {
+    for (int v : Mesh.T[t])
+    {
+      around.push_back(v);
+      Mesh.Neighbours(v, nb);
+      around.insert(around.end(), nb.begin(), nb.end());
+    }
+  }
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  for (int v : around)
+  {
+    // A direction from a hash of the vertex and the seed (the same on every run).
+    uint64_t h =
+      (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ (seed * 0xBF58476D1CE4E5B9ull);
+    h ^= h >> 31;
+    const double angle = static_cast<double>(h % 3600) / 3600.0 * 6.283185307179586;
+    const Vec3& n = Mesh.Normal[v];
+    const Vec3 u = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 w = Cross(n, u);
+    const double before = StarScore(v, Mesh.X[v]);
+    const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
+    const int oldHint = Mesh.Hint[v];
+    if (Mesh.Move(v, Mesh.X[v] + (u * std::cos(angle) + w * std::sin(angle)) * step, Turn(45.0)) &&
+      StarScore(v, Mesh.X[v]) < std::min(before, 1.0) - 0.05)
+    {
+      Mesh.Restore(v, old, oldNormal, oldHint);
+    }
+  }
+}
+}
