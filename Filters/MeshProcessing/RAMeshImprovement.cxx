@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 namespace ra
@@ -144,283 +145,397 @@ int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maxi
   return bad;
 }
 
-ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
+namespace
 {
-  MeshImprover improver(mesh, options);
-  for (int i = 0; i < options.Iterations; ++i)
+/// The budgets of ImproveMesh's stages. Which mesh comes out is sensitive to the local
+/// searches, so a larger budget is not better on every surface: these are the smallest that
+/// leave no triangle outside the bounds on the shared cases, checked by the remeshing tests.
+struct ImprovementPlan
+{
+  /// Untangling rounds after the refinement; each that finds nothing to untangle ends them.
+  static constexpr int UntangleRounds = 12;
+  /// Refinement rounds that bring regions filled anew (long chords) to size.
+  static constexpr int RefineAfterFill = 2;
+  static constexpr int RefineAfterRefill = 3;
+  /// Passes of PullTowardInput: a pulled vertex can leave a neighbour the nearest to another.
+  static constexpr int PullPasses = 3;
+  /// Repair rounds without a gain before the repairs stop, and before each widening of the
+  /// turn limits (by RelaxStep, up to RelaxLimit: creases hold vertices back).
+  static constexpr int StaleRounds = 8;
+  static constexpr int StaleBeforeRelax = 3;
+  static constexpr double RelaxStep = 15;  ///< degrees
+  static constexpr double RelaxLimit = 45; ///< degrees
+  /// Shakes after the repairs stall: small ones first, then larger ones that move vertices out
+  /// of reach of the spot the repairs keep coming back to; repair rounds after each.
+  static constexpr int Shakes = 24;
+  static constexpr int SmallShakes = 8;
+  static constexpr double SmallShake = 0.15; ///< of the edge length
+  static constexpr double LargeShake = 0.3;  ///< of the edge length
+  static constexpr int RoundsAfterShake = 6;
+  /// Rounds of crumple fills, and how many rings round a cluster a fill may take in.
+  static constexpr int RefillRounds = 4;
+  static constexpr int RefillRings = 6;
+  /// Rounds of fin-tip pulls: each round's new corners give the next nearer ones to pull.
+  static constexpr int FinRounds = 4;
+  /// The randomised search: edits per bad triangle, within bounds, and how many seeds.
+  static constexpr int SearchEditsPerBad = 2000;
+  static constexpr int SearchEditsFewest = 10000;
+  static constexpr int SearchEditsMost = 40000;
+  static constexpr unsigned SearchSeeds = 3;
+  /// Off-surface passes (each RepairOffSurface, repairs, RepairOffSurface again) and the
+  /// passes in a row without a gain that end them; then off-surface searches from other seeds.
+  static constexpr unsigned OffSurfacePasses = 16;
+  static constexpr unsigned OffSurfaceStale = 3;
+  static constexpr int OffSurfaceRounds = 20;
+  static constexpr int RepairsBetweenOffSurface = 4;
+  static constexpr unsigned OffSurfaceSeeds[] = { 11, 12, 13 };
+};
+
+/// How many edits the randomised search gets for \a bad triangles outside the bounds.
+int SearchBudget(int bad)
+{
+  return std::min(
+    std::max(ImprovementPlan::SearchEditsPerBad * bad, ImprovementPlan::SearchEditsFewest),
+    ImprovementPlan::SearchEditsMost);
+}
+
+/// A mesh to come back to: the best one a stage has met, by an order of measures. Stages
+/// record what they reach (Record), or keep it only when it is better and else go back
+/// (KeepOrGoBack); the copy follows the mesh by its edits (EditableMesh::CopyStateFrom).
+class Checkpoint
+{
+public:
+  Checkpoint(EditableMesh& mesh, const ImprovementResult& measure)
+    : Mesh(mesh)
+    , Copy(mesh)
+    , Measure(measure)
   {
-    improver.Refine();
   }
-  // Each round that finds nothing to untangle ends them (the flag makes later calls free).
-  for (int round = 0; round < 12; ++round)
+
+  /// The mesh as it is, measured \a now, becomes the checkpoint.
+  void Take(const ImprovementResult& now)
   {
-    improver.ResolveIntersections();
+    Measure = now;
+    Copy.CopyStateFrom(Mesh);
   }
-  if (improver.Refilled)
+  /// Takes the mesh when it measures better than the checkpoint; whether it did.
+  bool Record(const ImprovementResult& now)
   {
-    // Filled folds have the outline's long chords: brought to size like the rest.
-    for (int i = 0; i < 2; ++i)
-    {
-      improver.Refine();
-    }
-    improver.ResolveIntersections();
-  }
-  improver.PullTowardInput(3);
-  // Repairs are local and greedy, and on a hard surface a round can leave more bad triangles
-  // than it mended: the best mesh seen (fewest intersecting, then degenerate, then bad
-  // triangles) is kept and is what the improvement returns.
-  auto measure = [&]()
-  {
-    ImprovementResult r;
-    r.Intersections = improver.CountIntersections();
-    r.Degenerate = improver.CountDegenerate();
-    r.BadTriangles = improver.CountOutside();
-    return r;
-  };
-  ImprovementResult best = measure();
-  EditableMesh kept(mesh);
-  // One round of repairs; whether it beat the best mesh (then kept).
-  auto repairRound = [&]()
-  {
-    improver.Repair();
-    improver.ResolveIntersections();
-    const ImprovementResult now = measure();
-    if (!(now < best))
+    if (!(now < Measure))
     {
       return false;
     }
-    best = now;
-    kept.CopyStateFrom(mesh);
+    Take(now);
     return true;
-  };
-  // Repairs until they stall, then a few shakes of the neighbourhoods of the triangles still
-  // outside the bounds, from the best mesh, each followed by repairs; ends on the best mesh.
-  // Eight shakes of 0.15 edge, then up to sixteen of 0.3: where the small ones stall, the larger
-  // ones move the vertices out of reach of the spot the repairs keep coming back to (the largest
-  // parts of frog organs 3 and 10 kept one triangle at 29.3 and 28.1 degrees after the small
-  // shakes, none after four large ones; the breast case's lung needed more). Which mesh comes out
-  // is sensitive to the search, so a larger budget is not better on every case: with 24 large
-  // shakes frog organ 10 kept a triangle at 29.9 degrees.
-  auto repairAll = [&]()
+  }
+  /// Back to the checkpoint's mesh.
+  void GoBack() { Mesh.CopyStateFrom(Copy); }
+  /// Back to the checkpoint's mesh when the mesh, measured \a now, is worse.
+  void GoBackIfWorse(const ImprovementResult& now)
+  {
+    if (Measure < now)
+    {
+      GoBack();
+    }
+  }
+
+  EditableMesh& Mesh;
+  EditableMesh Copy;
+  ImprovementResult Measure;
+};
+
+/// One run of ImproveMesh: the improver, the best mesh met, and the stages, in their order.
+class ImprovementRun
+{
+public:
+  ImprovementRun(EditableMesh& mesh, const ImprovementOptions& options)
+    : Mesh(mesh)
+    , Options(options)
+    , Improver(mesh, options)
+  {
+  }
+
+  /// Intersecting, degenerate and bad triangles as the mesh is now.
+  ImprovementResult Measure()
+  {
+    ImprovementResult r;
+    r.Intersections = Improver.CountIntersections();
+    r.Degenerate = Improver.CountDegenerate();
+    r.BadTriangles = Improver.CountOutside();
+    return r;
+  }
+
+  /// Edge lengths toward the target, valences toward six, tangential smoothing (the pmp and
+  /// CGAL isotropic remeshing loop), then the triangles where the fronts met untangled.
+  void RefineAndUntangle()
+  {
+    for (int i = 0; i < Options.Iterations; ++i)
+    {
+      Improver.Refine();
+    }
+    for (int round = 0; round < ImprovementPlan::UntangleRounds; ++round)
+    {
+      Improver.ResolveIntersections();
+    }
+    if (Improver.Refilled)
+    {
+      for (int i = 0; i < ImprovementPlan::RefineAfterFill; ++i)
+      {
+        Improver.Refine();
+      }
+      Improver.ResolveIntersections();
+    }
+    Improver.PullTowardInput(ImprovementPlan::PullPasses);
+    Best.emplace(Mesh, Measure());
+  }
+
+  /// Repairs are local and greedy, and on a hard surface a round can leave more bad triangles
+  /// than it mended: rounds until they stall (widening the turn limits on the way), then shakes
+  /// of the bad triangles' neighbourhoods from the best mesh, each followed by repairs. Ends on
+  /// the best mesh met.
+  void RepairUntilStalled()
   {
     int stale = 0;
-    for (int round = 0; round < options.RepairRounds && best.BadTriangles > 0 && stale < 8; ++round)
+    for (int round = 0; round < Options.RepairRounds && Best->Measure.BadTriangles > 0 &&
+         stale < ImprovementPlan::StaleRounds;
+         ++round)
     {
-      stale = repairRound() ? 0 : stale + 1;
-      if (stale == 3 && improver.Relax < 45)
+      stale = RepairRound() ? 0 : stale + 1;
+      if (stale == ImprovementPlan::StaleBeforeRelax &&
+        Improver.Relax < ImprovementPlan::RelaxLimit)
       {
-        improver.Relax += 15;
+        Improver.Relax += ImprovementPlan::RelaxStep;
         stale = 0;
       }
     }
-    for (int shake = 1; shake <= 24 && best.BadTriangles > 0; ++shake)
+    for (int shake = 1; shake <= ImprovementPlan::Shakes && Best->Measure.BadTriangles > 0; ++shake)
     {
-      if (best < measure())
+      Best->GoBackIfWorse(Measure());
+      const double step = shake <= ImprovementPlan::SmallShakes ? ImprovementPlan::SmallShake
+                                                                : ImprovementPlan::LargeShake;
+      Improver.Shake(step * Options.EdgeLength, static_cast<unsigned>(shake));
+      for (int round = 0;
+           round < ImprovementPlan::RoundsAfterShake && Best->Measure.BadTriangles > 0;
+           ++round)
       {
-        mesh.CopyStateFrom(kept);
-      }
-      improver.Shake((shake <= 8 ? 0.15 : 0.3) * options.EdgeLength, static_cast<unsigned>(shake));
-      for (int round = 0; round < 6 && best.BadTriangles > 0; ++round)
-      {
-        repairRound();
+        RepairRound();
       }
     }
-    if (best < measure())
-    {
-      mesh.CopyStateFrom(kept);
-    }
-  };
-  repairAll();
-  // Crumples the repairs could not get out of (see RefillBadClusters): filled anew, the fills
-  // brought to size, then repaired; kept when that leaves a better mesh. Rounds go on while they
-  // do better, up to four: a fill that meets a crumple's edge leaves the rest of it to the next
-  // round. Frog organ 13's largest part at half its edge length: 319 bad triangles after the
-  // repairs, 230 and 116 after two rounds, 44 after the search; 5 at the end, against 116
-  // without the fills. (The same rounds after the search filled nothing there.)
-  bool refilled = false;
-  auto refillRounds = [&](bool bands)
-  {
-    for (int round = 0; round < 4 && best.BadTriangles > 0; ++round)
-    {
-      const ImprovementResult before = best;
-      EditableMesh saved(mesh);
-      if (improver.RefillBadClusters(6, bands) == 0)
-      {
-        return;
-      }
-      for (int i = 0; i < 3; ++i)
-      {
-        improver.Refine();
-      }
-      improver.Active.clear();
-      improver.ResolveIntersections();
-      best = measure();
-      kept.CopyStateFrom(mesh);
-      repairAll();
-      if (!(best < before))
-      {
-        mesh.CopyStateFrom(saved);
-        best = before;
-        kept.CopyStateFrom(mesh);
-        return;
-      }
-      refilled = true;
-    }
-  };
-  if (options.RefillCrumples)
-  {
-    refillRounds(false);
+    Best->GoBackIfWorse(Measure());
   }
-  // Once more with the repairs' widest turn limits: creases held some vertices back before.
-  improver.Relax = 45;
-  // A fin thinner than an edge whose tip no corner reaches without spoiling its star (where a
-  // lobe of the fine liver meets the body, 2.8 mm off): the longest edge of the triangle nearest
-  // the tip is split and the new vertex pulled, then repaired as before; kept when that leaves
-  // no more bad triangles. Rounds go on while they leave fewer vertices far: a round's new
-  // corners give the next one nearer corners to pull (the liver at 3 mm edges: 9 far, then 2,
-  // then none; after one round it stayed 1.8 mm off). A round that gets no further is tried
-  // again from where it started with the other edges of the nearest triangle allowed too (at a
-  // spike thinner than an edge the longest edge's split makes a needle and is refused: the
-  // benchmark's fine liver kept a spike 1.63 mm off), and kept only if that gets further.
-  size_t far = improver.PullTowardInput(3);
-  for (int round = 0; round < 4 && far > 0; ++round)
+
+  /// Crumples the repairs could not get out of (MeshImprover::RefillBadClusters): filled anew,
+  /// brought to size and repaired, kept when that leaves a better mesh. Rounds go on while they
+  /// do better: a fill that meets a crumple's edge leaves the rest of it to the next. With
+  /// \a bands, bands round tubes thinner than an edge are stitched anew too.
+  void RefillCrumples(bool bands)
   {
-    const ImprovementResult pulled = measure();
-    EditableMesh saved(mesh);
-    // One try of the round; whether it got further (fewer far, no worse a mesh).
-    size_t left = far;
-    auto tryRound = [&](bool anyEdge)
+    for (int round = 0; round < ImprovementPlan::RefillRounds && Best->Measure.BadTriangles > 0;
+         ++round)
     {
-      improver.RefusedLongestSplits = 0;
-      improver.PullTowardInput(3, true, anyEdge);
-      best = measure();
-      kept.CopyStateFrom(mesh);
-      repairAll();
-      left = improver.PullTowardInput(3);
-      return !(pulled < measure()) && left < far;
-    };
-    if (tryRound(false))
+      const ImprovementResult before = Best->Measure;
+      Checkpoint start(Mesh, before);
+      if (Improver.RefillBadClusters(ImprovementPlan::RefillRings, bands) == 0)
+      {
+        return;
+      }
+      for (int i = 0; i < ImprovementPlan::RefineAfterRefill; ++i)
+      {
+        Improver.Refine();
+      }
+      Improver.Active.clear();
+      Improver.ResolveIntersections();
+      Best->Take(Measure());
+      RepairUntilStalled();
+      if (!(Best->Measure < before))
+      {
+        start.GoBack();
+        Best->Take(before);
+        return;
+      }
+      Refilled = true;
+    }
+  }
+
+  /// The repairs' widest turn limits from here on: creases held some vertices back before.
+  void RelaxTurnLimits() { Improver.Relax = ImprovementPlan::RelaxLimit; }
+
+  /// A fin thinner than an edge whose tip no corner reaches without spoiling its star: the
+  /// longest edge of the triangle nearest the tip is split and the new vertex pulled, then
+  /// repaired; kept when that leaves no worse a mesh and fewer vertices far. Rounds go on while
+  /// they get further. A round that does not is tried again from its start with the nearest
+  /// triangle's other edges allowed too (where the longest edge's split would make a needle
+  /// and is refused), and kept only if that gets further.
+  void PullFinTips()
+  {
+    size_t far = Improver.PullTowardInput(ImprovementPlan::PullPasses);
+    for (int round = 0; round < ImprovementPlan::FinRounds && far > 0; ++round)
     {
+      const ImprovementResult pulled = Measure();
+      Checkpoint start(Mesh, pulled);
+      size_t left = far;
+      if (FinRound(false, pulled, far, left))
+      {
+        far = left;
+        continue;
+      }
+      start.GoBackIfWorse(Measure());
+      // The other edges change the round only where a longest edge's split was refused.
+      if (Improver.RefusedLongestSplits == 0)
+      {
+        break;
+      }
+      Checkpoint stalled(Mesh, pulled);
+      start.GoBack();
+      if (!FinRound(true, pulled, far, left))
+      {
+        stalled.GoBack();
+        break;
+      }
       far = left;
-      continue;
-    }
-    // As the round without the other edges ends it: back to where it started if the mesh got
-    // worse, else as it is.
-    if (pulled < measure())
-    {
-      mesh.CopyStateFrom(saved);
-    }
-    // The other edges make a difference only where a longest edge's split was refused: without
-    // one, the retry would repeat the round step for step.
-    if (improver.RefusedLongestSplits == 0)
-    {
-      break;
-    }
-    EditableMesh stalled(mesh);
-    mesh.CopyStateFrom(saved);
-    if (!tryRound(true))
-    {
-      mesh.CopyStateFrom(stalled);
-      break;
-    }
-    far = left;
-  }
-  // Where bad triangles are left, the randomised search (see Search): two thousand edits for
-  // each, and no fewer than ten thousand (frog organ 15's largest part took ten thousand for its
-  // last nine, frog organ 1's part 56 under two thousand for its last five; with four thousand at
-  // least, frog organ 15 kept one), kept when it does better. Which edits win is chaotic, so a
-  // search that stalls is followed by up to two more from its best mesh, drawn from other seeds.
-  for (unsigned seed = 1; seed <= 3; ++seed)
-  {
-    const ImprovementResult start = measure();
-    if (start.BadTriangles == 0)
-    {
-      break;
-    }
-    EditableMesh saved(mesh);
-    improver.Search(std::min(std::max(2000 * start.BadTriangles, 10000), 40000), seed);
-    if (start < measure())
-    {
-      mesh.CopyStateFrom(saved);
     }
   }
-  // Off the surface, where bad triangles are still left (see RepairOffSurface): passes of those
-  // repairs with the surface's between them, each kept when it does better, until three in a
-  // row do not; then the search again with off-surface moves among its edits. Frog organ 13
-  // (189 parts, genus 181) kept 286 triangles outside the bounds before these repairs, 116 after
-  // (both before the crumples' fills above).
-  bool offSurface = false;
-  auto repairOffSurface = [&]()
+
+  /// Where bad triangles are left, the randomised search (MeshImprover::Search), kept when it
+  /// does no worse. Which edits win is chaotic, so a search that stalls is followed by more
+  /// from its best mesh, drawn from other seeds.
+  void SearchRandomly()
   {
-    if (options.OffSurfaceReach <= 0 || measure().BadTriangles == 0)
+    for (unsigned seed = 1; seed <= ImprovementPlan::SearchSeeds; ++seed)
+    {
+      const ImprovementResult start = Measure();
+      if (start.BadTriangles == 0)
+      {
+        break;
+      }
+      Checkpoint saved(Mesh, start);
+      Improver.Search(SearchBudget(start.BadTriangles), seed);
+      saved.GoBackIfWorse(Measure());
+    }
+  }
+
+  /// Off the surface, where bad triangles are still left (MeshImprover::RepairOffSurface):
+  /// passes of those repairs with the surface's between them, each kept when it does better,
+  /// until a few in a row do not; then the search again with off-surface moves among its edits.
+  void RepairOffSurface()
+  {
+    if (Options.OffSurfaceReach <= 0 || Measure().BadTriangles == 0)
     {
       return;
     }
-    EditableMesh saved(mesh);
-    ImprovementResult fewest = measure();
-    const ImprovementResult start = fewest;
-    // Fewer intersecting, then bad triangles, then degenerate ones, and no more degenerate than
-    // at the start: a pass that mends hundreds of bad triangles and leaves one degenerate (bad
-    // too) is a step on, but a triangle of no area could make a tetrahedral mesher give up.
+    const ImprovementResult start = Measure();
+    Checkpoint fewest(Mesh, start);
+    // Fewer intersecting, then bad triangles, then degenerate ones, and no more degenerate
+    // than at the start: a triangle of no area could make a tetrahedral mesher give up.
     auto fewer = [&start](const ImprovementResult& a, const ImprovementResult& b)
     {
       return a.Degenerate <= start.Degenerate &&
         std::tie(a.Intersections, a.BadTriangles, a.Degenerate) <
         std::tie(b.Intersections, b.BadTriangles, b.Degenerate);
     };
-    // The mesh is kept when it has fewer than the fewest so far, else it goes back to that mesh.
-    auto keepIfFewer = [&]()
+    auto keepOrGoBack = [&]()
     {
-      const ImprovementResult now = measure();
-      const bool gained = fewer(now, fewest);
-      if (gained)
+      const ImprovementResult now = Measure();
+      if (fewer(now, fewest.Measure))
       {
-        fewest = now;
-        saved.CopyStateFrom(mesh);
+        fewest.Take(now);
+        return true;
       }
-      else
-      {
-        mesh.CopyStateFrom(saved);
-      }
-      return gained;
+      fewest.GoBack();
+      return false;
     };
-    for (unsigned pass = 0, stale = 0; pass < 16 && stale < 3 && fewest.BadTriangles > 0; ++pass)
+    for (unsigned pass = 0, stale = 0; pass < ImprovementPlan::OffSurfacePasses &&
+         stale < ImprovementPlan::OffSurfaceStale && fewest.Measure.BadTriangles > 0;
+         ++pass)
     {
-      improver.RepairOffSurface(20, pass);
-      for (int round = 0; round < 4; ++round)
+      Improver.RepairOffSurface(ImprovementPlan::OffSurfaceRounds, pass);
+      for (int round = 0; round < ImprovementPlan::RepairsBetweenOffSurface; ++round)
       {
-        improver.Repair();
+        Improver.Repair();
       }
-      improver.RepairOffSurface(20, pass);
-      stale = keepIfFewer() ? 0 : stale + 1;
+      Improver.RepairOffSurface(ImprovementPlan::OffSurfaceRounds, pass);
+      stale = keepOrGoBack() ? 0 : stale + 1;
     }
-    improver.SearchOffSurface = true;
-    for (unsigned seed = 11; seed <= 13 && fewest.BadTriangles > 0; ++seed)
+    Improver.SearchOffSurface = true;
+    for (unsigned seed : ImprovementPlan::OffSurfaceSeeds)
     {
-      improver.Search(std::min(std::max(2000 * fewest.BadTriangles, 10000), 40000), seed);
-      keepIfFewer();
+      if (fewest.Measure.BadTriangles == 0)
+      {
+        break;
+      }
+      Improver.Search(SearchBudget(fewest.Measure.BadTriangles), seed);
+      keepOrGoBack();
     }
-    improver.SearchOffSurface = false;
-    offSurface = offSurface || fewer(fewest, start);
-  };
-  repairOffSurface();
-  // The fills once more at the end, bands too, and the off-surface repairs after them (each
-  // kept only when it does better). A band round a tube thinner than an edge (frog organ 13's
-  // last bad triangles sat round one under 1.5 mm across) filled earlier sent the search and the
-  // off-surface repairs elsewhere: its largest part ended with 19 bad triangles then, against 5
-  // without bands. Filled here it kept 3, all round the tube, and the off-surface repairs after
-  // the fill mended them.
-  if (options.RefillCrumples && measure().BadTriangles > 0)
-  {
-    best = measure();
-    kept.CopyStateFrom(mesh);
-    refillRounds(true);
-    repairOffSurface();
+    Improver.SearchOffSurface = false;
+    OffSurface = OffSurface || fewer(fewest.Measure, start);
   }
-  ImprovementResult result = measure();
-  result.OffInput = improver.OffInput();
-  result.OffSurface = offSurface;
-  result.Refilled = refilled;
-  return result;
+
+  /// The fills once more at the end, bands too, and the off-surface repairs after them: a band
+  /// round a thin tube filled early sends the later stages elsewhere.
+  void RefillAtTheEnd()
+  {
+    if (!Options.RefillCrumples || Measure().BadTriangles == 0)
+    {
+      return;
+    }
+    Best->Take(Measure());
+    RefillCrumples(true);
+    RepairOffSurface();
+  }
+
+  ImprovementResult Result()
+  {
+    ImprovementResult result = Measure();
+    result.OffInput = Improver.OffInput();
+    result.OffSurface = OffSurface;
+    result.Refilled = Refilled;
+    return result;
+  }
+
+private:
+  /// One round of repairs; whether it beat the best mesh (then recorded).
+  bool RepairRound()
+  {
+    Improver.Repair();
+    Improver.ResolveIntersections();
+    return Best->Record(Measure());
+  }
+
+  /// One try of a fin-tip round; whether it got further than \a far (\a left vertices far
+  /// after it) with a mesh no worse than \a pulled.
+  bool FinRound(bool anyEdge, const ImprovementResult& pulled, size_t far, size_t& left)
+  {
+    Improver.RefusedLongestSplits = 0;
+    Improver.PullTowardInput(ImprovementPlan::PullPasses, true, anyEdge);
+    Best->Take(Measure());
+    RepairUntilStalled();
+    left = Improver.PullTowardInput(ImprovementPlan::PullPasses);
+    return !(pulled < Measure()) && left < far;
+  }
+
+  EditableMesh& Mesh;
+  const ImprovementOptions& Options;
+  MeshImprover Improver;
+  std::optional<Checkpoint> Best;
+  bool Refilled = false;   ///< RefillCrumples kept a fill
+  bool OffSurface = false; ///< RepairOffSurface kept an edit
+};
+}
+
+ImprovementResult ImproveMesh(EditableMesh& mesh, const ImprovementOptions& options)
+{
+  ImprovementRun run(mesh, options);
+  run.RefineAndUntangle();
+  run.RepairUntilStalled();
+  if (options.RefillCrumples)
+  {
+    run.RefillCrumples(false);
+  }
+  run.RelaxTurnLimits();
+  run.PullFinTips();
+  run.SearchRandomly();
+  run.RepairOffSurface();
+  run.RefillAtTheEnd();
+  return run.Result();
 }
 }
