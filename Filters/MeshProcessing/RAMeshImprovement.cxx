@@ -10,6 +10,23 @@
 
 namespace ra
 {
+namespace
+{
+/// MatchVolume's rules.
+struct VolumeTuning
+{
+  static constexpr int Passes = 8;
+  /// The share of the volume it stops within.
+  static constexpr double Tolerance = 1e-4;
+  /// The largest offset a pass makes, as a share of the edge length: small enough for the
+  /// first-order step to stay a good guess.
+  static constexpr double Step = 0.05;
+  /// Edges whose triangles' normals meet at a cosine below this (a turn of more than 120
+  /// degrees) hold their corners.
+  static constexpr double FoldCosine = -0.5;
+};
+}
+
 double EnclosedVolume(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles)
 {
@@ -27,9 +44,8 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
   auto enclosed = [&]() { return EnclosedVolume(mesh.X, mesh.LiveTriangles()); };
   const size_t n = mesh.X.size();
   std::vector<char> held(n, 0);
-  // Knife edges and folds stay as they are: across an edge whose triangles turn by more than
-  // 120 degrees, offsets along the bisector brought facets so near each other that tetgen gave
-  // up on frog organ 13's model ("two facets nearly overlap").
+  // Knife edges and folds stay as they are: offsets along the bisector of an edge whose
+  // triangles turn by more than 120 degrees bring its facets near each other.
   for (size_t t = 0; t < mesh.T.size(); ++t)
   {
     if (mesh.Dead[t])
@@ -45,7 +61,8 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
       {
         const int other = t1 == static_cast<int>(t) ? t2 : t1;
         const auto& g = mesh.T[other];
-        if (Dot(nt, Normalized(AreaVector(mesh.X[g[0]], mesh.X[g[1]], mesh.X[g[2]]))) < -0.5)
+        if (Dot(nt, Normalized(AreaVector(mesh.X[g[0]], mesh.X[g[1]], mesh.X[g[2]]))) <
+          VolumeTuning::FoldCosine)
         {
           held[f[0]] = held[f[1]] = held[f[2]] = held[c] = held[d] = 1;
         }
@@ -54,7 +71,9 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
   }
   std::vector<Vec3> gradient(n);
   double now = enclosed();
-  for (int pass = 0; pass < 8 && std::abs(volume - now) > 1e-4 * std::abs(volume); ++pass)
+  for (int pass = 0; pass < VolumeTuning::Passes &&
+       std::abs(volume - now) > VolumeTuning::Tolerance * std::abs(volume);
+       ++pass)
   {
     // The volume's gradient at a vertex is a sixth of its star's area vectors (the terms of the
     // vertex itself cancel round the fan): moving v by d along it changes the volume by
@@ -78,8 +97,7 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
     {
       break;
     }
-    // A twentieth of an edge at most in a pass: the first-order step stays a good guess.
-    const double limit = 0.05 * options.EdgeLength;
+    const double limit = VolumeTuning::Step * options.EdgeLength;
     const double offset = std::max(-limit, std::min(limit, (volume - now) / rate));
     // On every core (EditableMesh::ForEachVertexInBlocks); a vertex whose edit is put off there
     // is held only when it is refused on its second visit.
@@ -108,10 +126,9 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
             improver.Score(c[0], c[1], c[2]) >=
               std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
         }
-        // Nor may it bring the mesh near itself elsewhere (tetgen aborted on frog organ 13's model
-        // where the offset had closed gaps): closer than a twentieth of an edge to a triangle it
-        // is no corner of, unless it was closer still before.
-        const double clearance = 0.05 * options.EdgeLength;
+        // Nor may it bring the mesh near itself elsewhere (a tetrahedral mesher gives up where
+        // facets nearly touch), unless it was nearer still before.
+        const double clearance = ImprovementTuning::Clearance * options.EdgeLength;
         if (keeps)
         {
           const double after = mesh.Clearance(iv, x, clearance);
@@ -121,7 +138,8 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
             return;
           }
         }
-        if ((!keeps || !mesh.Displace(iv, x, improver.Turn(45.0))) && !EditableMesh::Deferred())
+        if ((!keeps || !mesh.Displace(iv, x, improver.Turn(ImprovementTuning::MoveTurn))) &&
+          !EditableMesh::Deferred())
         {
           held[v] = 1;
         }

@@ -68,6 +68,46 @@ inline bool OutsideAngles(const Vec3& a,
     cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
 }
 
+/// The rules of the improvement's edits, each named once. Turn limits bound how far from the
+/// surface an edit may turn a triangle (degrees): least for the refinement, which edits
+/// everywhere; more for the repairs, which edit only round bad triangles; most for untangling,
+/// since a triangle cutting through another is worse than one turned.
+struct ImprovementTuning
+{
+  /// Edge lengths kept within [CollapseBelow, SplitAbove] of the one asked for (CGAL's
+  /// isotropic remeshing: low = 4/5 target, high = 4/3 target).
+  static constexpr double SplitAbove = 4.0 / 3.0;
+  static constexpr double CollapseBelow = 0.8;
+  /// The valence a flip works toward: six triangles round a vertex of a regular mesh.
+  static constexpr int RegularValence = 6;
+  static constexpr double RefineCollapseTurn = 30;
+  static constexpr double RefineFlipTurn = 20;
+  /// Smoothing, pulls, the repairs' and the search's moves.
+  static constexpr double MoveTurn = 45;
+  /// The repairs' and the search's flips, and their collapses and vertex removals.
+  static constexpr double FlipTurn = 25;
+  static constexpr double CollapseTurn = 35;
+  /// Untangling and region fills.
+  static constexpr double UntangleTurn = 60;
+  /// The off-surface repairs' flips; no relaxation (ImprovementTuning::Turn) goes further.
+  static constexpr double MostTurn = 75;
+  /// A score gain smaller than this is rounding, not a better triangle.
+  static constexpr double Gain = 1e-6;
+  /// Shares of a move tried, the whole way first: a shorter one may pass where it does not.
+  static constexpr double MoveSteps[] = { 1.0, 0.5, 0.25 };
+  /// Triangles with an angle outside [DegenerateBelow, DegenerateAbove] degrees are
+  /// degenerate: a tetrahedral mesher may give up on them.
+  static constexpr double DegenerateBelow = 1;
+  static constexpr double DegenerateAbove = 179;
+  /// What a bad triangle costs the search: more than all the good ones an edit touches.
+  static constexpr double BadPenalty = 101;
+  /// The clearance off-surface edits and the volume offsets keep from triangles a vertex is
+  /// no corner of, as a share of the edge length.
+  static constexpr double Clearance = 0.05;
+  /// How far a search move may take a vertex, as a share of its mean edge.
+  static constexpr double SearchReach = 0.4;
+};
+
 class MeshImprover
 {
 public:
@@ -186,14 +226,12 @@ public:
   void ResolveIntersections();
 
   /// Crumples: where fronts closed over a fold of their own, a patch of tiny triangles turned
-  /// every way (on frog organ 13's largest part, 135 triangles with 0.01 to 0.8 mm edges in a
-  /// 2.4 mm mesh, a third of them facing against the surface), and no edit of one or two
-  /// triangles gets out of it. Each cluster of triangles outside the bounds (joined at corners),
-  /// grown by one to \a rings rings of neighbours until it fills, is filled anew flat across the
-  /// surface (EditableMesh::RetriangulateRegion), or with \a bands, where it is a band round a
-  /// tube, by stitching its two outlines. The vertices left round the fills, and their
-  /// neighbours, become the Active ones for the refinement that brings the fill's long edges to
-  /// size. Returns how many clusters were filled.
+  /// every way, which no edit of one or two triangles gets out of. Each cluster of triangles
+  /// outside the bounds (joined at corners), grown by one to \a rings rings of neighbours until it
+  /// fills, is filled anew flat across the surface (EditableMesh::RetriangulateRegion), or with \a
+  /// bands, where it is a band round a tube, by stitching its two outlines. The vertices left round
+  /// the fills, and their neighbours, become the Active ones for the refinement that brings the
+  /// fill's long edges to size. Returns how many clusters were filled.
   int RefillBadClusters(int rings, bool bands);
 
   /// One round of the size, valence and smoothing edits that follow the front.
@@ -214,7 +252,6 @@ public:
   /// The input vertices the mesh is now farther than the tolerance from, of those any pull
   /// found far (the meshes a round gave up on included).
   std::vector<int> OffInput();
-  std::vector<int> EverFar; ///< input vertices a first pull pass found far, with repeats
 
   /// One pass of PullTowardInput over the input vertices \a candidates (thin features the target
   /// length cuts across): the nearest corner of the nearest triangle moves onto the vertex, or
@@ -245,7 +282,10 @@ public:
   /// falls short, so that an edit (which touches far fewer than a hundred triangles) is never
   /// kept for making more bad triangles. The angles alone: every edit the search makes keeps
   /// triangles from turning away from the surface, and some on a crease start so.
-  static double Penalty(double score) { return score >= 1.0 ? 0.0 : 101.0 - score; }
+  static double Penalty(double score)
+  {
+    return score >= 1.0 ? 0.0 : ImprovementTuning::BadPenalty - score;
+  }
   double Penalty(int t) const
   {
     const auto& f = Mesh.T[t];
@@ -288,10 +328,9 @@ public:
   /// Off-surface repairs (after the search, where triangles outside the bounds are left): the
   /// corners of the triangles outside the bounds may leave the virtual geometry by up to
   /// OffSurfaceReach of their edges' mean length. At a knife-edge or a fin thinner than an edge
-  /// (frog organ 13: folds of 140-177 degrees with edges of 0.05-2 mm in a 4 mm mesh) every
-  /// position on the surface leaves some triangle of a star badly shaped, while one a little off
-  /// it, inside the fin, does not. Each edit is checked as Displace's are (turn, clash), the turn
-  /// up to OffSurfaceTurn, and by KeepsApart.
+  /// every position on the surface leaves some triangle of a star badly shaped, while one a little
+  /// off it, inside the fin, does not. Each edit is checked as Displace's are (turn, clash), the
+  /// turn up to OffSurfaceTurn, and by KeepsApart.
   static constexpr double OffSurfaceTurn = 85.0;
 
   /// The distance from \a p to the nearest of the triangles \a ids at \a corners that \a u is no
@@ -301,14 +340,13 @@ public:
     const std::vector<std::array<int, 3>>& ids,
     const std::vector<std::array<Vec3, 3>>& corners);
 
-  /// Off-surface edits may not bring the mesh near itself: where they folded a fin flat, tetgen
-  /// gave up on frog organ 13's model ("two facets nearly overlap"). Vertex v (with w merged
+  /// Off-surface edits may not bring the mesh near itself (a tetrahedral mesher gives up where
+  /// two facets nearly overlap, as a fin folded flat makes them). Vertex v (with w merged
   /// into it, for a collapse) at x must stay a twentieth of an edge from every triangle it is no
   /// corner of, and the corners of its new triangles \a newIds (at \a newCorners, replacing
   /// \a oldIds at \a oldCorners) as far from those of them they are no corner of, unless they
-  /// were nearer before (the rule MatchVolume's offsets keep). A twentieth of the triangles' own
-  /// mean edge let more edits through (frog organ 13: 47 bad triangles left instead of 116), but
-  /// tetgen then failed an assertion on the model.
+  /// were nearer before (the rule MatchVolume's offsets keep). The gap is a share of the target
+  /// edge, not of the triangles' own: tiny triangles would let facets come too near.
   bool KeepsApart(int v,
     int w,
     const Vec3& x,
@@ -357,7 +395,10 @@ public:
   /// The largest turn from the surface a repair may give a triangle, as the edits want it.
   /// Relax widens it for the triangles left on sharp creases, whose neighbours turn that much
   /// already.
-  double Turn(double degrees) const { return std::cos(std::min(degrees + Relax, 75.0) / Degrees); }
+  double Turn(double degrees) const
+  {
+    return std::cos(std::min(degrees + Relax, ImprovementTuning::MostTurn) / Degrees);
+  }
 
 private:
   /// What the repairs and the measures of a round ask of a triangle, as bits.
@@ -370,35 +411,39 @@ private:
   unsigned char Classify(int t) const;
 
   /// Brings Flags, Count and Listed up to date with the mesh's log of edited triangles. A round
-  /// of repairs edits a few dozen triangles of tens of thousands: scanning them all for each
-  /// round's work list and measures was nearly all the repairs' time on the benchmark's fine
-  /// liver. A whole scan is left for where the mesh was copied back (EditedAll).
+  /// of repairs edits a few dozen triangles of tens of thousands, so the work lists and measures
+  /// follow the edits rather than scan. A whole scan is left for where the mesh was copied back
+  /// (EditedAll).
   void Track();
 
 public:
+  // What the stages set and read between edits.
+  bool Refilled = false; ///< regions were filled anew, with long edges
+  /// Where the refinement may edit (IsActive); empty: everywhere.
+  std::vector<unsigned char> Active;
+  /// Splits of a triangle's longest edge that PullOnce was refused (the only place where
+  /// \a anyEdge changes what it does).
+  size_t RefusedLongestSplits = 0;
+  double Relax = 0; ///< degrees the turn limits are widened by (Turn)
+
+private:
   EditableMesh& Mesh;
   const ImprovementOptions& Options;
-  const double CosDegenerate[2] = { std::cos(1.0 / Degrees), std::cos(179.0 / Degrees) };
+  const double CosDegenerate[2] = { std::cos(ImprovementTuning::DegenerateBelow / Degrees),
+    std::cos(ImprovementTuning::DegenerateAbove / Degrees) };
   const double CosBounds[2] = { std::cos(Options.MinimumAngle / Degrees),
     std::cos(Options.MaximumAngle / Degrees) };
   std::vector<unsigned char> Flags; ///< Classify's bits for each triangle, as Track last saw it
   std::array<int, 3> Count{};       ///< live triangles with each bit
   std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
-  bool Untangled = false;
-  bool Refilled = false; ///< regions were filled anew, with long edges
-  /// Where the refinement may edit (IsActive); empty: everywhere.
-  std::vector<unsigned char> Active;
+  bool Untangled = false;           ///< a scan found no intersections (edits keep it so)
   /// For each input vertex, the triangle the last pull pass found within the tolerance of it
-  /// (or -1): tested first the next time, it spares most vertices the search (the searches were
-  /// a quarter of the fine liver's remeshing instructions).
+  /// (or -1): tested first the next time, it spares most vertices the search.
   std::vector<int> Witness;
-  /// Splits of a triangle's longest edge that PullOnce was refused (the only place where
-  /// \a anyEdge changes what it does).
-  size_t RefusedLongestSplits = 0;
-  double Relax = 0; ///< degrees
+  std::vector<int> EverFar; ///< input vertices a first pull pass found far, with repeats
   /// Search's starting temperature, in the units of Penalty's shortfall (a score of 1 minus
   /// the triangle's).
-  double SearchTemperature = 0.05;
+  static constexpr double SearchTemperature = 0.05;
 };
 }
 

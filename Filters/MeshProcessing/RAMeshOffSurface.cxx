@@ -2,6 +2,17 @@
 
 namespace ra
 {
+namespace
+{
+using Tuning = ImprovementTuning;
+/// Random offsets MoveOffSurface tries round the vertex, and as many round the best point met,
+/// at these shares of its mean edge.
+constexpr int OffsetsAround = 32;
+constexpr double OffsetScales[] = { 0.03, 0.08, 0.15, 0.3 };
+/// The better points MoveOffSurface checks, best first, before it gives up.
+constexpr size_t CandidatesTried = 12;
+}
+
 double MeshImprover::NearestOther(const Vec3& p,
   int u,
   const std::vector<std::array<int, 3>>& ids,
@@ -28,7 +39,7 @@ bool MeshImprover::KeepsApart(int v,
   const std::vector<std::array<int, 3>>& newIds,
   const std::vector<std::array<Vec3, 3>>& newCorners) const
 {
-  const double gap = 0.05 * Options.EdgeLength;
+  const double gap = Tuning::Clearance * Options.EdgeLength;
   const double after = Mesh.Clearance(v, x, gap, w);
   if (after < gap)
   {
@@ -130,7 +141,7 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
   auto consider = [&](const Vec3& x)
   {
     const double s = StarScore(v, x);
-    if (s > current + 1e-6)
+    if (s > current + Tuning::Gain)
     {
       better.push_back({ s, x });
     }
@@ -140,30 +151,29 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
       best = x;
     }
   };
-  for (double step : { 1.0, 0.5, 0.25 })
+  for (double step : Tuning::MoveSteps)
   {
     consider(Mesh.X[v] + (centroid - Mesh.X[v]) * step);
   }
   // Half the offsets around the vertex, half around the best point found so far.
   uint64_t h = (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ salt;
-  for (int s = 0; s < 64; ++s)
+  for (int s = 0; s < 2 * OffsetsAround; ++s)
   {
     h ^= h >> 29;
     h *= 0x94D049BB133111EBull;
     h ^= h >> 32;
     const double z = static_cast<double>(h & 0xFFFF) / 65535.0 * 2 - 1;
-    const double angle = static_cast<double>((h >> 16) & 0xFFFF) / 65535.0 * 6.283185307179586;
+    const double angle = static_cast<double>((h >> 16) & 0xFFFF) / 65535.0 * TwoPi;
     const double r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 direction(r * std::cos(angle), r * std::sin(angle), z);
-    constexpr double scales[] = { 0.03, 0.08, 0.15, 0.3 };
-    consider((s < 32 ? Mesh.X[v] : best) + direction * (scales[s % 4] * length));
+    consider((s < OffsetsAround ? Mesh.X[v] : best) + direction * (OffsetScales[s % 4] * length));
   }
   std::sort(better.begin(),
     better.end(),
     [](const std::pair<double, Vec3>& p, const std::pair<double, Vec3>& q)
     { return p.first > q.first; });
   const double cosTurn = std::cos(OffSurfaceTurn / Degrees);
-  for (size_t i = 0; i < better.size() && i < 12; ++i)
+  for (size_t i = 0; i < better.size() && i < CandidatesTried; ++i)
   {
     const Vec3& x = better[i].second;
     if (Mesh.OffSurface(v, x) <= Options.OffSurfaceReach * length && MoveKeepsApart(v, x) &&
@@ -207,13 +217,13 @@ bool MeshImprover::CollapseOffSurface(int t)
         worst = std::min(worst, Score(p[0], p[1], p[2]));
       }
     }
-    if (worst > bestScore + 1e-6)
+    if (worst > bestScore + Tuning::Gain)
     {
       bestScore = worst;
       best = x;
     }
   }
-  return bestScore > before + 1e-6 && CollapseKeepsApart(a, b, t1, t2, best) &&
+  return bestScore > before + Tuning::Gain && CollapseKeepsApart(a, b, t1, t2, best) &&
     Mesh.Collapse(a, b, best, std::cos(OffSurfaceTurn / Degrees), false);
 }
 
@@ -243,7 +253,7 @@ int MeshImprover::RepairOffSurface(int rounds, unsigned seed)
           const double old = std::min(Score(t1), Score(t2));
           const double now = std::min(
             Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
-          flipped = now > old + 1e-6 && Mesh.Flip(a, b, Turn(75.0), true);
+          flipped = now > old + Tuning::Gain && Mesh.Flip(a, b, Turn(Tuning::MostTurn), true);
         }
       }
       if (flipped)
@@ -277,10 +287,10 @@ void MeshImprover::SearchOffSurfaceMove(int v,
   std::vector<int>& nb)
 {
   const double length = MeanEdge(v, nb);
-  const double angle = u * 6.283185307179586;
+  const double angle = u * TwoPi;
   const double zz = 2 * z - 1, r = std::sqrt(std::max(0.0, 1 - zz * zz));
-  const Vec3 x =
-    Mesh.X[v] + Vec3(r * std::cos(angle), r * std::sin(angle), zz) * (0.4 * w * length);
+  const Vec3 x = Mesh.X[v] +
+    Vec3(r * std::cos(angle), r * std::sin(angle), zz) * (Tuning::SearchReach * w * length);
   if (Mesh.OffSurface(v, x) > Options.OffSurfaceReach * length || !MoveKeepsApart(v, x))
   {
     return;

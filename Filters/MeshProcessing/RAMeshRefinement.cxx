@@ -7,10 +7,20 @@
 
 namespace ra
 {
+namespace
+{
+using Tuning = ImprovementTuning;
+/// Shares of the way to the neighbours' centroid an untangling move tries: toward it, then
+/// away, which separates a pair the centroid lies between.
+constexpr double UntangleSteps[] = { 1.0, 0.5, 0.25, -0.5 };
+/// Rings round a tangled triangle a fill may take in (a fold wider than one star).
+constexpr int UntangleRings = 3;
+}
+
 void MeshImprover::SplitLong()
 {
   auto tooLong = [&](int a, int b)
-  { return Norm2(Mesh.X[a] - Mesh.X[b]) > std::pow(4.0 / 3.0 * Size(a, b), 2); };
+  { return Norm2(Mesh.X[a] - Mesh.X[b]) > std::pow(Tuning::SplitAbove * Size(a, b), 2); };
   std::vector<std::pair<int, int>> edges;
   ForEachEdge(
     [&](int a, int b)
@@ -32,7 +42,7 @@ void MeshImprover::SplitLong()
 void MeshImprover::CollapseShort()
 {
   auto tooShort = [&](int a, int b)
-  { return Norm2(Mesh.X[a] - Mesh.X[b]) < std::pow(0.8 * Size(a, b), 2); };
+  { return Norm2(Mesh.X[a] - Mesh.X[b]) < std::pow(Tuning::CollapseBelow * Size(a, b), 2); };
   std::vector<std::pair<int, int>> edges;
   ForEachEdge(
     [&](int a, int b)
@@ -57,12 +67,12 @@ void MeshImprover::CollapseShort()
       Mesh.Neighbours(v, nb);
       for (int u : nb)
       {
-        tooLong = tooLong || Norm2(Mesh.X[u] - mid) > std::pow(4.0 / 3.0 * Size(u, v), 2);
+        tooLong = tooLong || Norm2(Mesh.X[u] - mid) > std::pow(Tuning::SplitAbove * Size(u, v), 2);
       }
     }
     if (!tooLong)
     {
-      Mesh.Collapse(a, b, mid, std::cos(30.0 / Degrees));
+      Mesh.Collapse(a, b, mid, std::cos(Tuning::RefineCollapseTurn / Degrees));
     }
   }
 }
@@ -79,7 +89,7 @@ void MeshImprover::FlipForValence()
     {
       continue;
     }
-    auto dev = [](int v) { return std::abs(v - 6); };
+    auto dev = [](int v) { return std::abs(v - Tuning::RegularValence); };
     const int before = dev(Valence(a)) + dev(Valence(b)) + dev(Valence(c)) + dev(Valence(d));
     const int after =
       dev(Valence(a) - 1) + dev(Valence(b) - 1) + dev(Valence(c) + 1) + dev(Valence(d) + 1);
@@ -92,7 +102,7 @@ void MeshImprover::FlipForValence()
       std::min(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
     if (now >= std::min(old, 1.0))
     {
-      Mesh.Flip(a, b, std::cos(20.0 / Degrees));
+      Mesh.Flip(a, b, std::cos(Tuning::RefineFlipTurn / Degrees));
     }
   }
 }
@@ -107,7 +117,7 @@ void MeshImprover::Smooth()
         return;
       }
       thread_local std::vector<int> nb;
-      Mesh.Move(v, TangentialCentroid(v, nb), std::cos(45.0 / Degrees));
+      Mesh.Move(v, TangentialCentroid(v, nb), std::cos(Tuning::MoveTurn / Degrees));
     });
 }
 
@@ -138,9 +148,12 @@ void MeshImprover::ResolveIntersections()
       {
         const int v = Mesh.T[t][k];
         const Vec3 target = TangentialCentroid(v, nb);
-        for (double step : { 1.0, 0.5, 0.25, -0.5 })
+        for (double step : UntangleSteps)
         {
-          if (Mesh.Move(v, Mesh.X[v] + (target - Mesh.X[v]) * step, std::cos(60.0 / Degrees), true))
+          if (Mesh.Move(v,
+                Mesh.X[v] + (target - Mesh.X[v]) * step,
+                std::cos(Tuning::UntangleTurn / Degrees),
+                true))
           {
             done = true;
             break;
@@ -157,14 +170,15 @@ void MeshImprover::ResolveIntersections()
       const auto f = Mesh.T[t];
       const int k = Edge(f, false);
       const int a = f[k], b = f[(k + 1) % 3];
-      done = Mesh.Collapse(a, b, (Mesh.X[a] + Mesh.X[b]) * 0.5, std::cos(60.0 / Degrees));
+      done = Mesh.Collapse(
+        a, b, (Mesh.X[a] + Mesh.X[b]) * 0.5, std::cos(Tuning::UntangleTurn / Degrees));
     }
     // A fold where fronts were forced shut: take out a corner and fill its star's hole flat.
     for (int t : { pair.first, pair.second })
     {
       for (int k = 0; k < 3 && !done && !Mesh.Dead[t]; ++k)
       {
-        done = Mesh.RemoveVertex(Mesh.T[t][k], std::cos(60.0 / Degrees), true);
+        done = Mesh.RemoveVertex(Mesh.T[t][k], std::cos(Tuning::UntangleTurn / Degrees), true);
       }
     }
     // Where two sheets of the surface come closer than the triangles' sagitta, no move along
@@ -184,10 +198,10 @@ void MeshImprover::ResolveIntersections()
     for (int t : { pair.first, pair.second })
     {
       std::vector<int> region = { t };
-      for (int ring = 0; ring < 3 && !done && !Mesh.Dead[t]; ++ring)
+      for (int ring = 0; ring < UntangleRings && !done && !Mesh.Dead[t]; ++ring)
       {
         region = Mesh.Grown(region);
-        done = Mesh.RetriangulateRegion(region, std::cos(60.0 / Degrees), true);
+        done = Mesh.RetriangulateRegion(region, std::cos(Tuning::UntangleTurn / Degrees), true);
         Refilled = Refilled || done;
       }
     }
@@ -255,13 +269,12 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
         {
           corners.insert(corners.end(), Mesh.T[t].begin(), Mesh.T[t].end());
         }
-        return Mesh.RetriangulateRegion(what, std::cos(60.0 / Degrees), false, MaxFill, bands);
+        return Mesh.RetriangulateRegion(
+          what, std::cos(Tuning::UntangleTurn / Degrees), false, MaxFill, bands);
       };
-      // A region that touches itself is no disk to fill; with its pinches taken in it may be
-      // one (frog organ 13 at 3 mm slices kept 19 triangles in a crumple on a wafer 0.4 mm
-      // thick, whose grown regions' outlines all passed a vertex twice; none with this). Only
-      // where the region as grown is refused: taken in everywhere, the pinches changed which
-      // fills the 1.5 mm frog organ 13 got, and its model kept 11 bad triangles, against none.
+      // A region that touches itself (its outline passes a vertex twice) is no disk to fill;
+      // with its pinches taken in it may be one. Only where the region as grown is refused:
+      // taking them in everywhere changes fills that work.
       bool filled = fill(region);
       if (!filled)
       {

@@ -6,6 +6,21 @@
 
 namespace ra
 {
+namespace
+{
+using Tuning = ImprovementTuning;
+/// How near (in edge lengths) the mesh must come to a far input vertex for a pull to reach it.
+constexpr double PullReach = 2.0;
+/// An obtuse corner with this many triangles sits on a ridge: split, not moved.
+constexpr size_t RidgeValence = 3;
+/// A needle: its shortest edge under this share of its longest.
+constexpr double NeedleRatio = 0.8;
+/// How much worse a shaken vertex's star may get (in score) and still be kept.
+constexpr double ShakeLoss = 0.05;
+/// Directions a shake draws from, round the normal.
+constexpr uint64_t ShakeDirections = 3600;
+}
+
 size_t MeshImprover::PullTowardInput(int passes, bool split, bool anyEdge)
 {
   if (!Options.Input || Options.Tolerance <= 0)
@@ -70,7 +85,7 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
       continue;
     }
     Vec3 closest;
-    const int t = Mesh.Nearest(r, 2.0 * Options.EdgeLength, closest);
+    const int t = Mesh.Nearest(r, PullReach * Options.EdgeLength, closest);
     if (t < 0 || Norm2(closest - r) <= tolerance2)
     {
       continue;
@@ -88,10 +103,10 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
     const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
     const int oldHint = Mesh.Hint[v];
     bool moved = false;
-    for (double step : { 1.0, 0.5, 0.25 })
+    for (double step : Tuning::MoveSteps)
     {
       const Vec3 x = old + (r - old) * step;
-      if (StarScore(v, x) >= bound && Mesh.Move(v, x, Turn(45.0)))
+      if (StarScore(v, x) >= bound && Mesh.Move(v, x, Turn(Tuning::MoveTurn)))
       {
         if (StarScore(v, Mesh.X[v]) >= bound)
         {
@@ -115,9 +130,9 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
       {
         const Vec3 start = Mesh.X[w], startNormal = Mesh.Normal[w];
         const int startHint = Mesh.Hint[w];
-        for (double step : { 1.0, 0.5, 0.25 })
+        for (double step : Tuning::MoveSteps)
         {
-          if (Mesh.Move(w, start + (r - start) * step, Turn(45.0)) &&
+          if (Mesh.Move(w, start + (r - start) * step, Turn(Tuning::MoveTurn)) &&
             StarScore(w, Mesh.X[w]) >= 1.0)
           {
             break;
@@ -157,7 +172,7 @@ int MeshImprover::Repair()
         const double old = std::min(Score(t1), Score(t2));
         const double now =
           std::min(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
-        flipped = now > old && Mesh.Flip(a, b, Turn(25.0));
+        flipped = now > old && Mesh.Flip(a, b, Turn(Tuning::FlipTurn));
       }
     }
     if (flipped)
@@ -187,11 +202,12 @@ int MeshImprover::Repair()
       for (const auto& attempt : tries)
       {
         const Vec3 x = Mesh.X[v] + (attempt.first - Mesh.X[v]) * attempt.second;
-        if (StarScore(v, x) > current + 1e-6)
+        if (StarScore(v, x) > current + Tuning::Gain)
         {
           const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
           const int oldHint = Mesh.Hint[v];
-          if (Mesh.Move(v, x, Turn(45.0)) && StarScore(v, Mesh.X[v]) > current + 1e-6)
+          if (Mesh.Move(v, x, Turn(Tuning::MoveTurn)) &&
+            StarScore(v, Mesh.X[v]) > current + Tuning::Gain)
           {
             moved = true;
             break;
@@ -213,7 +229,7 @@ int MeshImprover::Repair()
       {
         const double before = StarScore(f[k], Mesh.X[f[k]]);
         removed = Mesh.RemoveVertex(f[k],
-          Turn(35.0),
+          Turn(Tuning::CollapseTurn),
           false,
           [&](const std::vector<std::array<Vec3, 3>>& fill)
           {
@@ -222,7 +238,7 @@ int MeshImprover::Repair()
             {
               worst = std::min(worst, Score(c[0], c[1], c[2]));
             }
-            return worst > before + 1e-6;
+            return worst > before + Tuning::Gain;
           });
       }
       if (removed)
@@ -233,12 +249,12 @@ int MeshImprover::Repair()
     // 2c. The obtuse corner has only three triangles (on a ridge, their angles there sum to
     // far more than 180 degrees): no move gives all three good angles, and a split of the
     // opposite edge, settled, spreads the corner over four.
-    if (angle[big] * Degrees > 90.0 && Mesh.Star[f[big]].size() == 3)
+    if (angle[big] * Degrees > 90.0 && Mesh.Star[f[big]].size() == RidgeValence)
     {
       const int v = Mesh.Split(f[(big + 1) % 3], f[(big + 2) % 3]);
       if (v >= 0)
       {
-        Mesh.Move(v, TangentialCentroid(v, nb), Turn(45.0));
+        Mesh.Move(v, TangentialCentroid(v, nb), Turn(Tuning::MoveTurn));
         continue;
       }
     }
@@ -248,7 +264,7 @@ int MeshImprover::Repair()
       const Vec3 mid = (Mesh.X[a] + Mesh.X[b]) * 0.5;
       const double shortest = Distance(Mesh.X[a], Mesh.X[b]);
       const double longest = Distance(Mesh.X[f[(big + 1) % 3]], Mesh.X[f[(big + 2) % 3]]);
-      if (shortest < 0.8 * longest && Mesh.Collapse(a, b, mid, Turn(35.0)))
+      if (shortest < NeedleRatio * longest && Mesh.Collapse(a, b, mid, Turn(Tuning::CollapseTurn)))
       {
         continue;
       }
@@ -261,7 +277,7 @@ int MeshImprover::Repair()
       if (v >= 0)
       {
         // Settle the new vertex among its neighbours.
-        Mesh.Move(v, TangentialCentroid(v, nb), Turn(45.0));
+        Mesh.Move(v, TangentialCentroid(v, nb), Turn(Tuning::MoveTurn));
       }
     }
   }
@@ -288,15 +304,17 @@ void MeshImprover::Shake(double step, unsigned seed)
     uint64_t h =
       (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ (seed * 0xBF58476D1CE4E5B9ull);
     h ^= h >> 31;
-    const double angle = static_cast<double>(h % 3600) / 3600.0 * 6.283185307179586;
+    const double angle = static_cast<double>(h % ShakeDirections) / ShakeDirections * TwoPi;
     const Vec3& n = Mesh.Normal[v];
     const Vec3 u = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
     const Vec3 w = Cross(n, u);
     const double before = StarScore(v, Mesh.X[v]);
     const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
     const int oldHint = Mesh.Hint[v];
-    if (Mesh.Move(v, Mesh.X[v] + (u * std::cos(angle) + w * std::sin(angle)) * step, Turn(45.0)) &&
-      StarScore(v, Mesh.X[v]) < std::min(before, 1.0) - 0.05)
+    if (Mesh.Move(v,
+          Mesh.X[v] + (u * std::cos(angle) + w * std::sin(angle)) * step,
+          Turn(Tuning::MoveTurn)) &&
+      StarScore(v, Mesh.X[v]) < std::min(before, 1.0) - ShakeLoss)
     {
       Mesh.Restore(v, old, oldNormal, oldHint);
     }

@@ -4,10 +4,28 @@
 
 namespace ra
 {
+namespace
+{
+using Tuning = ImprovementTuning;
+/// Rings of neighbours round the bad triangles' corners the search edits in, and how many
+/// edits before that region is drawn anew (splits and collapses change its vertices).
+constexpr int SearchRings = 2;
+constexpr int EditsPerRegion = 400;
+/// The kinds of edit, by a uniform draw: moves below MovesBelow (OffSurfaceMoves of them off
+/// the surface when that is allowed), flips below FlipsBelow, splits below SplitsBelow, and
+/// collapses above.
+constexpr double MovesBelow = 0.6;
+constexpr double OffSurfaceMoves = 0.5;
+constexpr double FlipsBelow = 0.85;
+constexpr double SplitsBelow = 0.93;
+/// A uniform draw in [0, 1) from the generator's top 27 bits.
+constexpr double TwoTo27 = 134217728.0;
+}
+
 void MeshImprover::Search(int tries, unsigned seed)
 {
   std::mt19937 random(seed);
-  auto uniform = [&]() { return static_cast<double>(random() >> 5) / 134217728.0; };
+  auto uniform = [&]() { return static_cast<double>(random() >> 5) / TwoTo27; };
   EditableMesh best(Mesh);
   int fewest = CountOutside();
   std::vector<int> region, nb;
@@ -23,7 +41,7 @@ void MeshImprover::Search(int tries, unsigned seed)
         region.insert(region.end(), Mesh.T[t].begin(), Mesh.T[t].end());
       }
     }
-    for (int ring = 0; ring < 2 && !region.empty(); ++ring)
+    for (int ring = 0; ring < SearchRings && !region.empty(); ++ring)
     {
       const size_t n = region.size();
       for (size_t i = 0; i < n; ++i)
@@ -38,7 +56,7 @@ void MeshImprover::Search(int tries, unsigned seed)
     {
       break;
     }
-    for (int i = 0; i < 400 && done < tries; ++i, ++done)
+    for (int i = 0; i < EditsPerRegion && done < tries; ++i, ++done)
     {
       const int v = region[random() % region.size()];
       if (Mesh.VertexDead[v] || Mesh.Star[v].empty())
@@ -49,9 +67,9 @@ void MeshImprover::Search(int tries, unsigned seed)
       // A Metropolis draw: a rise of d is let through with probability exp(-d / temperature).
       const double allowance = -temperature * std::log(std::max(uniform(), 1e-300));
       const double kind = uniform();
-      if (kind < 0.6)
+      if (kind < MovesBelow)
       {
-        if (SearchOffSurface && uniform() < 0.5)
+        if (SearchOffSurface && uniform() < OffSurfaceMoves)
         {
           SearchOffSurfaceMove(v, uniform(), uniform(), uniform(), allowance, nb);
         }
@@ -60,14 +78,14 @@ void MeshImprover::Search(int tries, unsigned seed)
           SearchMove(v, uniform(), uniform(), allowance, nb);
         }
       }
-      else if (kind < 0.85)
+      else if (kind < FlipsBelow)
       {
         Mesh.Neighbours(v, nb);
         SearchFlip(v, nb[random() % nb.size()], allowance);
       }
       else
       {
-        SearchSplitOrCollapse(v, kind < 0.93);
+        SearchSplitOrCollapse(v, kind < SplitsBelow);
       }
       const int now = CountOutside();
       if (now < fewest)
@@ -89,12 +107,13 @@ void MeshImprover::SearchMove(int v, double u, double w, double allowance, std::
   const Vec3& n = Mesh.Normal[v];
   const Vec3 e1 = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
   const Vec3 e2 = Cross(n, e1);
-  const double angle = u * 6.283185307179586;
-  const Vec3 x = Mesh.X[v] + (e1 * std::cos(angle) + e2 * std::sin(angle)) * (0.4 * w * length);
+  const double angle = u * TwoPi;
+  const Vec3 x =
+    Mesh.X[v] + (e1 * std::cos(angle) + e2 * std::sin(angle)) * (Tuning::SearchReach * w * length);
   const double before = StarPenalty(v);
   const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
   const int oldHint = Mesh.Hint[v];
-  if (Mesh.Move(v, x, Turn(45.0), false, true) && StarPenalty(v) > before + allowance)
+  if (Mesh.Move(v, x, Turn(Tuning::MoveTurn), false, true) && StarPenalty(v) > before + allowance)
   {
     Mesh.Restore(v, old, oldNormal, oldHint);
   }
@@ -112,7 +131,7 @@ void MeshImprover::SearchFlip(int a, int b, double allowance)
     Penalty(Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
   if (after <= before + allowance)
   {
-    Mesh.Flip(a, b, Turn(25.0), true);
+    Mesh.Flip(a, b, Turn(Tuning::FlipTurn), true);
   }
 }
 
@@ -182,7 +201,7 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
   }
   if (after < before)
   {
-    Mesh.Collapse(a, b, mid, Turn(35.0));
+    Mesh.Collapse(a, b, mid, Turn(Tuning::CollapseTurn));
   }
 }
 }
