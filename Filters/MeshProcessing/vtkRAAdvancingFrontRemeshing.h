@@ -117,33 +117,55 @@ public:
   vtkGetMacro(ImprovementIterations, int);
   ///@}
 
+  /// What the last update did.
+  struct Report
+  {
+    /// Every part's mesh comes from its fronts (false: local operations replaced them
+    /// somewhere, and a warning says so).
+    bool AdvancingFrontCompleted = false;
+    double EffectiveEdgeLength = 0; ///< mm
+    /// Seeds tried (1 when the first front was clean), and the triangles and
+    /// self-intersections of the front kept, before the improvement (0 and 0 when none was).
+    int AdvancingFrontAttempts = 0;
+    vtkIdType FrontTriangles = 0;
+    vtkIdType FrontSelfIntersections = 0;
+    vtkIdType RemainingBadTriangles = 0;
+    /// Pairs of triangles that cut through each other in the output: 0 unless the input had
+    /// some.
+    vtkIdType RemainingSelfIntersections = 0;
+    /// With GradeByCurvature: the parts (connected pieces) remeshed with uniform edges after
+    /// all, because the graded ones fell short and the uniform ones did better.
+    int UniformParts = 0;
+    /// Parts whose mesh comes from a try at an edge length 3% off the target: at the target
+    /// they kept triangles outside the bounds (where fronts meet changes with the length).
+    int RetriedParts = 0;
+    /// Parts whose uniform mesh left input vertices more than 0.6 edge off (a tip or fin
+    /// thinner than an edge): their mesh comes from a try with shorter edges around those
+    /// vertices, which was clean too and came closer.
+    int TipRefinedParts = 0;
+    /// Parts whose fronts failed and whose local remesh kept triangles outside the bounds:
+    /// their mesh comes from a try at half the edge length, which did better, and has more
+    /// faces than asked.
+    int FinerParts = 0;
+  };
+  const Report& GetReport() const { return this->LastReport; }
+
   ///@{
-  /// Summary of the last update.
-  vtkGetMacro(AdvancingFrontCompleted, bool);
-  vtkGetMacro(EffectiveEdgeLength, double);
-  vtkGetMacro(FrontTriangles, vtkIdType);
-  /// Seeds tried (1 when the first front was clean), and the triangles and self-intersections
-  /// of the front kept, before the improvement (0 and 0 when none was).
-  vtkGetMacro(AdvancingFrontAttempts, int);
-  vtkGetMacro(FrontSelfIntersections, vtkIdType);
-  vtkGetMacro(RemainingBadTriangles, vtkIdType);
-  /// Pairs of triangles that cut through each other in the output: 0 unless the input had some.
-  vtkGetMacro(RemainingSelfIntersections, vtkIdType);
-  /// With GradeByCurvature: the parts (connected pieces) remeshed with uniform edges after all,
-  /// because the graded ones fell short (fronts that failed, or triangles left outside the
-  /// bounds) and the uniform ones did better.
-  vtkGetMacro(UniformParts, int);
-  /// Parts whose mesh comes from a try at an edge length 3% off the target: at the target
-  /// they kept triangles outside the bounds (where fronts meet changes with the length).
-  vtkGetMacro(RetriedParts, int);
-  /// Parts whose uniform mesh left input vertices more than 0.6 edge off (a tip or fin thinner
-  /// than an edge, which the pulls onto the input did not reach): their mesh comes from a try
-  /// with shorter edges around those vertices, which was clean too and came closer.
-  vtkGetMacro(TipRefinedParts, int);
-  /// Parts whose fronts failed (handles narrower than an edge, which fronts close) and whose
-  /// local remesh kept triangles outside the bounds: their mesh comes from a try at half the
-  /// edge length, which did better, and has more faces than asked.
-  vtkGetMacro(FinerParts, int);
+  /// The report's fields one by one, for Python and ParaView.
+  bool GetAdvancingFrontCompleted() const { return this->LastReport.AdvancingFrontCompleted; }
+  double GetEffectiveEdgeLength() const { return this->LastReport.EffectiveEdgeLength; }
+  vtkIdType GetFrontTriangles() const { return this->LastReport.FrontTriangles; }
+  int GetAdvancingFrontAttempts() const { return this->LastReport.AdvancingFrontAttempts; }
+  vtkIdType GetFrontSelfIntersections() const { return this->LastReport.FrontSelfIntersections; }
+  vtkIdType GetRemainingBadTriangles() const { return this->LastReport.RemainingBadTriangles; }
+  vtkIdType GetRemainingSelfIntersections() const
+  {
+    return this->LastReport.RemainingSelfIntersections;
+  }
+  int GetUniformParts() const { return this->LastReport.UniformParts; }
+  int GetRetriedParts() const { return this->LastReport.RetriedParts; }
+  int GetTipRefinedParts() const { return this->LastReport.TipRefinedParts; }
+  int GetFinerParts() const { return this->LastReport.FinerParts; }
   ///@}
 
 protected:
@@ -161,17 +183,7 @@ protected:
   double MaximumEdgeTurn = 45.0;
   double MinimumEdgeLengthRatio = 0.5;
 
-  bool AdvancingFrontCompleted = false;
-  double EffectiveEdgeLength = 0.0;
-  vtkIdType FrontTriangles = 0;
-  int AdvancingFrontAttempts = 0;
-  vtkIdType FrontSelfIntersections = 0;
-  vtkIdType RemainingBadTriangles = 0;
-  vtkIdType RemainingSelfIntersections = 0;
-  int UniformParts = 0;
-  int RetriedParts = 0;
-  int TipRefinedParts = 0;
-  int FinerParts = 0;
+  Report LastReport;
 
 private:
   vtkRAAdvancingFrontRemeshing(const vtkRAAdvancingFrontRemeshing&) = delete;
