@@ -1,5 +1,6 @@
 #include "vtkRARTStructReader.h"
 
+#include "vtkRAContourSchema.h"
 #include "vtkRADicomText.h"
 
 #include "vtkCellArray.h"
@@ -382,12 +383,10 @@ int vtkRARTStructReader::RequestData(vtkInformation*,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  vtkNew<vtkDoubleArray> position;
-  position->SetName("SlicePosition");
-  vtkNew<vtkIntArray> sliceIndex;
-  sliceIndex->SetName("SliceIndex");
+  const auto position = vtkRAContourSchema::NewSlicePositionArray();
+  const auto sliceIndex = vtkRAContourSchema::NewSliceIndexArray();
   vtkNew<vtkStringArray> roiName;
-  roiName->SetName("ROIName");
+  roiName->SetName(vtkRAContourSchema::ROIName);
   for (const Contour& c : roi.Contours)
   {
     const vtkIdType first = points->GetNumberOfPoints();
@@ -408,13 +407,13 @@ int vtkRARTStructReader::RequestData(vtkInformation*,
   output->GetCellData()->AddArray(roiName);
 
   vtkNew<vtkStringArray> fieldName;
-  fieldName->SetName("ROIName");
+  fieldName->SetName(vtkRAContourSchema::ROIName);
   fieldName->InsertNextValue(roi.Name);
   vtkNew<vtkIntArray> fieldNumber;
-  fieldNumber->SetName("ROINumber");
+  fieldNumber->SetName(vtkRAContourSchema::ROINumber);
   fieldNumber->InsertNextValue(roi.Number);
   vtkNew<vtkDoubleArray> normal;
-  normal->SetName("SliceNormal");
+  normal->SetName(vtkRAContourSchema::SliceNormal);
   normal->SetNumberOfComponents(3);
   normal->InsertNextTuple(roi.Normal.data());
   output->GetFieldData()->AddArray(fieldName);

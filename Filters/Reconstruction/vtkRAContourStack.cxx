@@ -2,6 +2,7 @@
 
 #include "RAContourRepair.h"
 
+#include "vtkRAContourSchema.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -392,7 +393,7 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
     return false;
   }
 
-  vtkDataArray* normalArray = contours->GetFieldData()->GetArray("SliceNormal");
+  vtkDataArray* normalArray = contours->GetFieldData()->GetArray(vtkRAContourSchema::SliceNormal);
   if (normalArray && normalArray->GetNumberOfComponents() == 3 &&
     normalArray->GetNumberOfTuples() > 0)
   {

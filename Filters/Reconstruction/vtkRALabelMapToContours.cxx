@@ -1,5 +1,6 @@
 #include "vtkRALabelMapToContours.h"
 
+#include "vtkRAContourSchema.h"
 #include "vtkRAMarchingSquares.h"
 
 #include "vtkCellArray.h"
@@ -288,10 +289,8 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> sliceIndex;
-  sliceIndex->SetName("SliceIndex");
-  vtkNew<vtkDoubleArray> slicePosition;
-  slicePosition->SetName("SlicePosition");
+  const auto sliceIndex = vtkRAContourSchema::NewSliceIndexArray();
+  const auto slicePosition = vtkRAContourSchema::NewSlicePositionArray();
   for (int k = 0; k < nz; ++k)
   {
     for (const auto& loop : loops[k])
@@ -321,15 +320,8 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
   output->SetLines(lines);
   output->GetCellData()->AddArray(sliceIndex);
   output->GetCellData()->AddArray(slicePosition);
-  vtkNew<vtkDoubleArray> normalArray;
-  normalArray->SetName("SliceNormal");
-  normalArray->SetNumberOfComponents(3);
-  normalArray->InsertNextTuple(normal);
-  output->GetFieldData()->AddArray(normalArray);
-  vtkNew<vtkIntArray> labelArray;
-  labelArray->SetName("Label");
-  labelArray->InsertNextValue(this->Label);
-  output->GetFieldData()->AddArray(labelArray);
+  vtkRAContourSchema::AddSliceNormal(output->GetFieldData(), normal);
+  vtkRAContourSchema::AddLabel(output->GetFieldData(), this->Label);
   this->UpdateProgress(1.0);
   return 1;
 }

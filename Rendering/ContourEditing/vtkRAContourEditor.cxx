@@ -1,5 +1,6 @@
 #include "vtkRAContourEditor.h"
 
+#include "vtkRAContourSchema.h"
 #include "vtkRAContoursToLabelMap.h"
 #include "vtkRALabelMapToContours.h"
 
@@ -350,7 +351,7 @@ bool vtkRAContourEditor::Initialize(vtkRenderWindowInteractor* interactor, int s
   contours->SetLabel(this->Label);
   contours->Update();
   vtkPolyData* loops = contours->GetOutput();
-  vtkDataArray* sliceIndex = loops->GetCellData()->GetArray("SliceIndex");
+  vtkDataArray* sliceIndex = loops->GetCellData()->GetArray(vtkRAContourSchema::SliceIndex);
   d.Original.clear();
   d.Edited.clear();
   std::map<int, std::size_t> area;
@@ -478,10 +479,8 @@ vtkSmartPointer<vtkPolyData> vtkRAContourEditor::GetEditedContours()
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> sliceIndex;
-  sliceIndex->SetName("SliceIndex");
-  vtkNew<vtkDoubleArray> slicePosition;
-  slicePosition->SetName("SlicePosition");
+  const auto sliceIndex = vtkRAContourSchema::NewSliceIndexArray();
+  const auto slicePosition = vtkRAContourSchema::NewSlicePositionArray();
   double normal[3];
   const double k0[3] = { d.Origin[0], d.Origin[1], d.Origin[2] };
   const double k1[3] = { d.Origin[0], d.Origin[1], d.Origin[2] + 1 };
@@ -518,15 +517,8 @@ vtkSmartPointer<vtkPolyData> vtkRAContourEditor::GetEditedContours()
   out->SetLines(lines);
   out->GetCellData()->AddArray(sliceIndex);
   out->GetCellData()->AddArray(slicePosition);
-  vtkNew<vtkDoubleArray> normalArray;
-  normalArray->SetName("SliceNormal");
-  normalArray->SetNumberOfComponents(3);
-  normalArray->InsertNextTuple(normal);
-  out->GetFieldData()->AddArray(normalArray);
-  vtkNew<vtkIntArray> labelArray;
-  labelArray->SetName("Label");
-  labelArray->InsertNextValue(this->Label);
-  out->GetFieldData()->AddArray(labelArray);
+  vtkRAContourSchema::AddSliceNormal(out->GetFieldData(), normal);
+  vtkRAContourSchema::AddLabel(out->GetFieldData(), this->Label);
   // Slices whose every contour was deleted: the organ is not there.
   vtkNew<vtkIntArray> cleared;
   cleared->SetName("ClearedSlices");

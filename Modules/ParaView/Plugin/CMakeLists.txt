@@ -2,12 +2,14 @@
 # the render pass of RenderingRealistic are left out: ParaView brings its own views, and its
 # render-pass hooks are not VTK's.
 set(rapidanatomy_plugin_modules
+  RapidAnatomy::FiltersCore
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersReconstruction
   RapidAnatomy::FiltersMeshProcessing
   RapidAnatomy::FiltersSegmentation)
 set(rapidanatomy_plugin_module_files
+  "${RAPIDANATOMY_SOURCE_DIR}/Filters/Core/vtk.module"
   "${RAPIDANATOMY_SOURCE_DIR}/Filters/IO/vtk.module"
   "${RAPIDANATOMY_SOURCE_DIR}/Filters/Phantom/vtk.module"
   "${RAPIDANATOMY_SOURCE_DIR}/Filters/Reconstruction/vtk.module"
