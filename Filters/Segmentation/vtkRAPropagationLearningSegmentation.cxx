@@ -20,7 +20,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkRAPropagationLearningSegmentation);
 
@@ -192,6 +195,341 @@ SampleSet SamplesOf(const cv::Mat& features, const cv::Mat& inside, const cv::Ma
   Sample(features, band, limit, 0, set.Samples, set.Labels);
   return set;
 }
+
+/// The settings of a propagation, as the filter has them.
+struct PropagationSettings
+{
+  double SmoothingSigma, LowerIntensity, UpperIntensity;
+  double MaximumBoundaryShift, MaximumWallTilt, MinimumSliceArea;
+  int MaximumSamplesPerClass;
+  double SVMC, SVMGamma, MinimumSeedAgreement;
+};
+
+/// The region of the start on the seed's slice \a k0 (or the user's drawing there): the
+/// start's part that holds the seed, or the part nearest it.
+cv::Mat SeedSliceRegion(const Mask& start, const Index3& seed, const std::map<int, cv::Mat>& edited)
+{
+  const Grid& g = start.G;
+  const int k0 = seed[2];
+  if (edited.count(k0))
+  {
+    return edited.at(k0);
+  }
+  cv::Mat slice = SliceOf(start, k0);
+  cv::Mat labels;
+  cv::connectedComponents(slice, labels, 8, CV_32S);
+  int label = labels.at<int>(seed[1], seed[0]);
+  if (label == 0)
+  {
+    // The seed fell just outside the start: its nearest part.
+    double best = 1e300;
+    for (int j = 0; j < slice.rows; ++j)
+      for (int i = 0; i < slice.cols; ++i)
+      {
+        const double d = std::hypot((i - seed[0]) * g.Spacing[0], (j - seed[1]) * g.Spacing[1]);
+        if (labels.at<int>(j, i) > 0 && d < best)
+        {
+          best = d;
+          label = labels.at<int>(j, i);
+        }
+      }
+  }
+  return label > 0 ? cv::Mat((labels == label) / 255) : cv::Mat::zeros(slice.size(), CV_8U);
+}
+
+/// The SVM's verdict on the pixels of \a zone.
+cv::Mat Predict(const cv::ml::SVM& svm, const cv::Mat& features, const cv::Mat& zone)
+{
+  cv::Mat out = cv::Mat::zeros(zone.size(), CV_8U);
+  std::vector<cv::Point> where;
+  cv::findNonZero(zone, where);
+  if (where.empty())
+  {
+    return out;
+  }
+  cv::Mat rows(static_cast<int>(where.size()), NumberOfFeatures, CV_32F);
+  for (std::size_t n = 0; n < where.size(); ++n)
+  {
+    std::copy_n(features.ptr<float>(where[n].y) + NumberOfFeatures * where[n].x,
+      NumberOfFeatures,
+      rows.ptr<float>(static_cast<int>(n)));
+  }
+  cv::Mat predicted;
+  svm.predict(rows, predicted);
+  for (std::size_t n = 0; n < where.size(); ++n)
+  {
+    out.at<std::uint8_t>(where[n]) = predicted.at<float>(static_cast<int>(n)) > 0.5f ? 1 : 0;
+  }
+  return out;
+}
+
+/// Slice-by-slice propagation learning (paper §3): from the seed slice outward both ways, each
+/// slice classified by an SVM trained on the slice before and on this slice's likely inside
+/// and outside, as the previous region predicts them.
+class Propagation
+{
+public:
+  Propagation(vtkImageData* ct, const PropagationSettings& settings, std::map<int, cv::Mat> edited)
+    : Settings(settings)
+    , Smoothed(ra::seg::FromImage(ct))
+    , G(Smoothed.G)
+    , Result(G, 0)
+    , Edited(std::move(edited))
+    , IsSmoothed(G.Dims[2], 0)
+    , Shift(settings.MaximumBoundaryShift > 0
+          ? settings.MaximumBoundaryShift
+          : G.Spacing[2] * std::tan(vtkMath::RadiansFromDegrees(settings.MaximumWallTilt)))
+    , Band(std::max(2.0 * std::max(G.Spacing[0], G.Spacing[1]), 5.0))
+    , Pixel(std::max(G.Spacing[0], G.Spacing[1]))
+    , PixelArea(G.Spacing[0] * G.Spacing[1])
+  {
+  }
+
+  /// The organ's intensity statistics on the seed slice \a k0, in \a region0, which scale every
+  /// feature.
+  void MeasureOrgan(int k0, const cv::Mat& region0)
+  {
+    SmoothSlice(k0);
+    cv::Mat intensity(G.Dims[1], G.Dims[0], CV_32F, Smoothed.V.data() + G.SliceSize() * k0);
+    cv::Scalar m, s;
+    cv::meanStdDev(intensity, m, s, region0);
+    Mean = m[0];
+    Spread = std::max(10.0, s[0]);
+  }
+
+  /// The seed slice: trained on the start's region and a band around it. The start may miss
+  /// the organ's rim where it is darker: negatives are taken beyond a gap as wide as the
+  /// boundary may shift between slices (at most a pixel and a band), and the gap is classified,
+  /// not assumed outside.
+  void SeedSlice(int k0, const cv::Mat& region0)
+  {
+    Features0 = SliceFeatures(Smoothed, k0, Mean, Spread);
+    SeedRegion = region0;
+    if (!Edited.count(k0))
+    {
+      const double gap = std::max(Pixel, std::min(Shift, Pixel + Band));
+      const cv::Mat inner = Shrink(region0, Pixel, G);
+      const cv::Mat grown = Grow(region0, gap, G);
+      const cv::Mat ring = Grow(region0, gap + Band, G) & ~grown;
+      SampleSet training = SamplesOf(Features0,
+        cv::countNonZero(inner) >= 10 ? inner : region0,
+        ring,
+        Settings.MaximumSamplesPerClass);
+      SeedModel = Train(training);
+      cv::Mat classified = Classify(SeedModel, Features0, grown) & Windowed(k0);
+      cv::Mat cleaned = CleanUp(classified, Shrink(region0, Pixel, G) | (region0 & classified));
+      if (cv::countNonZero(cleaned) * PixelArea >= Settings.MinimumSliceArea)
+      {
+        SeedRegion = cleaned;
+      }
+      ++ClassifiedSlices;
+    }
+    else
+    {
+      ++EditedSlices;
+    }
+    Store(k0, SeedRegion);
+    FirstSlice = LastSlice = k0;
+  }
+
+  /// Outward from the seed slice \a k0 in \a direction, until a region is too small.
+  void Propagate(int k0, int direction, const std::function<void()>& sliceDone)
+  {
+    cv::Mat previous = SeedRegion;
+    cv::Mat previousFeatures = Features0;
+    for (int k = k0 + direction; k >= 0 && k < G.Dims[2]; k += direction)
+    {
+      cv::Mat region;
+      SmoothSlice(k);
+      cv::Mat features = SliceFeatures(Smoothed, k, Mean, Spread);
+      auto edit = Edited.find(k);
+      if (edit != Edited.end())
+      {
+        region = edit->second;
+        ++EditedSlices;
+      }
+      else
+      {
+        region = ClassifySlice(k, features, previous, previousFeatures);
+        ++ClassifiedSlices;
+      }
+      if (cv::countNonZero(region) * PixelArea < Settings.MinimumSliceArea)
+      {
+        break;
+      }
+      Store(k, region);
+      FirstSlice = std::min(FirstSlice, k);
+      LastSlice = std::max(LastSlice, k);
+      previous = region;
+      previousFeatures = features;
+      sliceDone();
+    }
+  }
+
+  /// Edited slices beyond where propagation stopped still count: they are the user's word.
+  void KeepEditsBeyond()
+  {
+    for (const auto& edit : Edited)
+    {
+      if (edit.first < FirstSlice || edit.first > LastSlice)
+      {
+        Store(edit.first, edit.second);
+        ++EditedSlices;
+        FirstSlice = std::min(FirstSlice, edit.first);
+        LastSlice = std::max(LastSlice, edit.first);
+      }
+    }
+  }
+
+  /// The edited slices as the user drew them, over whatever the clean-up made of them.
+  void RestoreEdits()
+  {
+    for (const auto& edit : Edited)
+    {
+      Store(edit.first, edit.second);
+    }
+  }
+
+  const PropagationSettings& Settings;
+  Scalar Smoothed;
+  const Grid& G;
+  Mask Result;
+  int FirstSlice = -1, LastSlice = -1, ClassifiedSlices = 0, EditedSlices = 0;
+
+private:
+  /// In-plane smoothing only, of the slices propagation reaches, when it reaches them.
+  void SmoothSlice(int k)
+  {
+    if (IsSmoothed[k])
+    {
+      return;
+    }
+    IsSmoothed[k] = 1;
+    Grid planar = Smoothed.G;
+    planar.Dims[2] = 1;
+    Scalar one(planar);
+    const auto first = Smoothed.V.begin() + Smoothed.G.SliceSize() * k;
+    std::copy(first, first + Smoothed.G.SliceSize(), one.V.begin());
+    one = ra::seg::Smooth(one, Settings.SmoothingSigma);
+    std::copy(one.V.begin(), one.V.end(), first);
+  }
+
+  void Store(int k, const cv::Mat& region)
+  {
+    std::copy(region.datastart, region.dataend, Result.V.begin() + G.SliceSize() * k);
+  }
+
+  /// The pixels of slice \a k within the organ's intensity window.
+  cv::Mat Windowed(int k)
+  {
+    cv::Mat intensity(G.Dims[1], G.Dims[0], CV_32F, Smoothed.V.data() + G.SliceSize() * k);
+    cv::Mat inside =
+      (intensity >= Settings.LowerIntensity) & (intensity <= Settings.UpperIntensity);
+    return inside / 255;
+  }
+
+  /// An SVM on \a training, or null when it has too few positives or no negatives.
+  cv::Ptr<cv::ml::SVM> Train(const SampleSet& training) const
+  {
+    const int positives =
+      static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
+    if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
+    {
+      return nullptr;
+    }
+    auto svm = cv::ml::SVM::create();
+    svm->setType(cv::ml::SVM::C_SVC);
+    svm->setKernel(cv::ml::SVM::RBF);
+    svm->setC(Settings.SVMC);
+    svm->setGamma(Settings.SVMGamma);
+    svm->setTermCriteria(
+      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
+    svm->train(cv::ml::TrainData::create(
+      training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
+    return svm;
+  }
+
+  static cv::Mat Classify(const cv::Ptr<cv::ml::SVM>& svm,
+    const cv::Mat& features,
+    const cv::Mat& zone)
+  {
+    return svm ? Predict(*svm, features, zone) : cv::Mat(cv::Mat::zeros(zone.size(), CV_8U));
+  }
+
+  /// Drops the parts of a slice's region that the seed slice's classifier mostly calls
+  /// background: propagation has drifted there into a neighbour that looks like the organ's
+  /// edge (a wall muscle, a vessel leaving it), which each slice's own classifier, trained on
+  /// the slice before, has learnt to accept.
+  cv::Mat AgreeingWithSeed(const cv::Mat& region, const cv::Mat& features) const
+  {
+    if (!SeedModel || Settings.MinimumSeedAgreement <= 0 || cv::countNonZero(region) == 0)
+    {
+      return region;
+    }
+    return PartsWhere(region,
+      Predict(*SeedModel, features, region),
+      [&](int size, int agreeing) { return agreeing >= Settings.MinimumSeedAgreement * size; });
+  }
+
+  /// Opened (where that keeps some of \a reference), the parts overlapping \a reference,
+  /// closed, and its holes filled.
+  cv::Mat CleanUp(cv::Mat region, const cv::Mat& reference) const
+  {
+    if (cv::countNonZero(region) == 0)
+    {
+      return region;
+    }
+    cv::Mat opened;
+    cv::morphologyEx(region, opened, cv::MORPH_OPEN, Ball(Pixel, G));
+    if (cv::countNonZero(opened & reference) > 0)
+    {
+      region = opened;
+    }
+    region = PartsOverlapping(region, reference);
+    cv::morphologyEx(region, region, cv::MORPH_CLOSE, Ball(Pixel, G));
+    FillSliceHoles(region);
+    return region;
+  }
+
+  /// Slice \a k classified from the \a previous slice's region: this slice's samples (the
+  /// projection's likely inside and outside) and the previous slice's, whose labels are its
+  /// result. The previous slice's negatives lie as far out as this slice's: right at its
+  /// boundary they would teach its errors to every slice after.
+  cv::Mat ClassifySlice(int k,
+    const cv::Mat& features,
+    const cv::Mat& previous,
+    const cv::Mat& previousFeatures)
+  {
+    const int limit = Settings.MaximumSamplesPerClass;
+    const cv::Mat grown = Grow(previous, Shift, G);
+    const cv::Mat inner = Shrink(previous, Shift, G);
+    const cv::Mat ring = Grow(previous, Shift + Band, G) & ~grown;
+    SampleSet training = SamplesOf(features, inner, ring, limit / 2);
+    const cv::Mat previousRing = Grow(previous, Shift + Band, G) & ~Grow(previous, Shift, G);
+    SampleSet earlier = SamplesOf(previousFeatures, previous, previousRing, limit / 2);
+    if (!earlier.Samples.empty())
+    {
+      training.Samples.push_back(earlier.Samples);
+      training.Labels.insert(training.Labels.end(), earlier.Labels.begin(), earlier.Labels.end());
+    }
+    const cv::Ptr<cv::ml::SVM> svm = Train(training);
+    if (!SeedModel)
+    {
+      SeedModel = svm;
+    }
+    return AgreeingWithSeed(
+      CleanUp(Classify(svm, features, grown) & Windowed(k), previous), features);
+  }
+
+  std::map<int, cv::Mat> Edited;
+  std::vector<char> IsSmoothed;
+  const double Shift, Band, Pixel, PixelArea;
+  double Mean = 0, Spread = 0;
+  /// The seed slice's classifier: the organ as the start showed it, before any drift. (When
+  /// the user drew the seed slice, the first classifier trained from the drawing.)
+  cv::Ptr<cv::ml::SVM> SeedModel;
+  cv::Mat Features0, SeedRegion;
+};
 } // namespace
 
 vtkRAPropagationLearningSegmentation::vtkRAPropagationLearningSegmentation()
@@ -290,33 +628,16 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
                                                       << ") is not the CT's.");
     return 0;
   }
-  // In-plane smoothing only, of the slices propagation reaches, when it reaches them.
-  Scalar smoothed = FromImage(ct);
-  std::vector<char> isSmoothed(dims[2], 0);
-  auto smoothSlice = [&](int k)
-  {
-    if (isSmoothed[k])
-    {
-      return;
-    }
-    isSmoothed[k] = 1;
-    Grid planar = smoothed.G;
-    planar.Dims[2] = 1;
-    Scalar one(planar);
-    const auto first = smoothed.V.begin() + smoothed.G.SliceSize() * k;
-    std::copy(first, first + smoothed.G.SliceSize(), one.V.begin());
-    one = Smooth(one, this->SmoothingSigma);
-    std::copy(one.V.begin(), one.V.end(), first);
-  };
-  const Grid& g = smoothed.G;
-  Mask start(g, 0);
-  {
-    const Scalar values = FromImage(initial);
-    for (std::size_t n = 0; n < start.V.size(); ++n)
-    {
-      start.V[n] = values.V[n] != 0 ? 1 : 0;
-    }
-  }
+  const PropagationSettings settings{ this->SmoothingSigma,
+    this->LowerIntensity,
+    this->UpperIntensity,
+    this->MaximumBoundaryShift,
+    this->MaximumWallTilt,
+    this->MinimumSliceArea,
+    this->MaximumSamplesPerClass,
+    this->SVMC,
+    this->SVMGamma,
+    this->MinimumSeedAgreement };
 
   // Edited slices: the contours' interiors, per slice.
   std::map<int, cv::Mat> edited;
@@ -331,40 +652,22 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
     }
     for (auto& slice : slices)
     {
-      edited[slice.first] = cv::Mat(g.Dims[1], g.Dims[0], CV_8U, slice.second.data()).clone();
+      edited[slice.first] = cv::Mat(dims[1], dims[0], CV_8U, slice.second.data()).clone();
+    }
+  }
+  Propagation propagation(ct, settings, edited);
+  const Grid& g = propagation.G;
+  Mask start(g, 0);
+  {
+    const Scalar values = FromImage(initial);
+    for (std::size_t n = 0; n < start.V.size(); ++n)
+    {
+      start.V[n] = values.V[n] != 0 ? 1 : 0;
     }
   }
 
-  // The seed slice's region: the initial segmentation's part that holds the seed.
   const int k0 = seed[2];
-  cv::Mat region0;
-  if (edited.count(k0))
-  {
-    region0 = edited[k0];
-  }
-  else
-  {
-    cv::Mat slice = SliceOf(start, k0);
-    cv::Mat labels;
-    cv::connectedComponents(slice, labels, 8, CV_32S);
-    int label = labels.at<int>(seed[1], seed[0]);
-    if (label == 0)
-    {
-      // The seed fell just outside the start: its nearest part.
-      double best = 1e300;
-      for (int j = 0; j < slice.rows; ++j)
-        for (int i = 0; i < slice.cols; ++i)
-        {
-          const double d = std::hypot((i - seed[0]) * g.Spacing[0], (j - seed[1]) * g.Spacing[1]);
-          if (labels.at<int>(j, i) > 0 && d < best)
-          {
-            best = d;
-            label = labels.at<int>(j, i);
-          }
-        }
-    }
-    region0 = label > 0 ? (labels == label) / 255 : cv::Mat::zeros(slice.size(), CV_8U);
-  }
+  const cv::Mat region0 = SeedSliceRegion(start, seed, edited);
   const double pixelArea = g.Spacing[0] * g.Spacing[1];
   if (cv::countNonZero(region0) * pixelArea < this->MinimumSliceArea)
   {
@@ -373,211 +676,18 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
       << " (at least " << this->MinimumSliceArea << " needed): is the seed inside the organ?");
     return 0;
   }
-
-  // The organ's intensity statistics on the seed slice scale every feature.
-  double mean = 0, spread = 0;
-  {
-    smoothSlice(k0);
-    cv::Mat intensity(g.Dims[1], g.Dims[0], CV_32F, smoothed.V.data() + g.SliceSize() * k0);
-    cv::Scalar m, s;
-    cv::meanStdDev(intensity, m, s, region0);
-    mean = m[0];
-    spread = std::max(10.0, s[0]);
-  }
-  const double shift = this->MaximumBoundaryShift > 0
-    ? this->MaximumBoundaryShift
-    : g.Spacing[2] * std::tan(vtkMath::RadiansFromDegrees(this->MaximumWallTilt));
-  const double band = std::max(2.0 * std::max(g.Spacing[0], g.Spacing[1]), 5.0);
-  const double pixel = std::max(g.Spacing[0], g.Spacing[1]);
-  const int limit = this->MaximumSamplesPerClass;
-
-  Mask result(g, 0);
-  auto store = [&](int k, const cv::Mat& region)
-  { std::copy(region.datastart, region.dataend, result.V.begin() + g.SliceSize() * k); };
-  auto windowed = [&](int k)
-  {
-    cv::Mat intensity(g.Dims[1], g.Dims[0], CV_32F, smoothed.V.data() + g.SliceSize() * k);
-    cv::Mat inside = (intensity >= this->LowerIntensity) & (intensity <= this->UpperIntensity);
-    return inside / 255;
-  };
-  auto predict = [](const cv::ml::SVM& svm, const cv::Mat& features, const cv::Mat& zone)
-  {
-    cv::Mat out = cv::Mat::zeros(zone.size(), CV_8U);
-    std::vector<cv::Point> where;
-    cv::findNonZero(zone, where);
-    if (where.empty())
-    {
-      return out;
-    }
-    cv::Mat rows(static_cast<int>(where.size()), NumberOfFeatures, CV_32F);
-    for (std::size_t n = 0; n < where.size(); ++n)
-    {
-      std::copy_n(features.ptr<float>(where[n].y) + NumberOfFeatures * where[n].x,
-        NumberOfFeatures,
-        rows.ptr<float>(static_cast<int>(n)));
-    }
-    cv::Mat predicted;
-    svm.predict(rows, predicted);
-    for (std::size_t n = 0; n < where.size(); ++n)
-    {
-      out.at<std::uint8_t>(where[n]) = predicted.at<float>(static_cast<int>(n)) > 0.5f ? 1 : 0;
-    }
-    return out;
-  };
-  // An SVM on \a training, or null when it has too few positives or no negatives.
-  auto train = [&](const SampleSet& training) -> cv::Ptr<cv::ml::SVM>
-  {
-    const int positives =
-      static_cast<int>(std::count(training.Labels.begin(), training.Labels.end(), 1));
-    if (positives < 3 || positives == static_cast<int>(training.Labels.size()))
-    {
-      return nullptr;
-    }
-    auto svm = cv::ml::SVM::create();
-    svm->setType(cv::ml::SVM::C_SVC);
-    svm->setKernel(cv::ml::SVM::RBF);
-    svm->setC(this->SVMC);
-    svm->setGamma(this->SVMGamma);
-    svm->setTermCriteria(
-      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-4));
-    svm->train(cv::ml::TrainData::create(
-      training.Samples, cv::ml::ROW_SAMPLE, cv::Mat(training.Labels, true)));
-    return svm;
-  };
-  auto classify = [&](const cv::Ptr<cv::ml::SVM>& svm, const cv::Mat& features, const cv::Mat& zone)
-  { return svm ? predict(*svm, features, zone) : cv::Mat(cv::Mat::zeros(zone.size(), CV_8U)); };
-  // The seed slice's classifier: the organ as the start showed it, before any drift. (When the
-  // user drew the seed slice, the first classifier trained from the drawing.)
-  cv::Ptr<cv::ml::SVM> seedModel;
-  // Drops the parts of a slice's region that the seed slice's classifier mostly calls
-  // background: propagation has drifted there into a neighbour that looks like the organ's edge
-  // (a wall muscle, a vessel leaving it), which each slice's own classifier, trained on the
-  // slice before, has learnt to accept.
-  auto agreeingWithSeed = [&](const cv::Mat& region, const cv::Mat& features)
-  {
-    if (!seedModel || this->MinimumSeedAgreement <= 0 || cv::countNonZero(region) == 0)
-    {
-      return region;
-    }
-    return PartsWhere(region,
-      predict(*seedModel, features, region),
-      [&](int size, int agreeing) { return agreeing >= this->MinimumSeedAgreement * size; });
-  };
-  auto cleanUp = [&](cv::Mat region, const cv::Mat& reference)
-  {
-    if (cv::countNonZero(region) == 0)
-    {
-      return region;
-    }
-    cv::Mat opened;
-    cv::morphologyEx(region, opened, cv::MORPH_OPEN, Ball(pixel, g));
-    if (cv::countNonZero(opened & reference) > 0)
-    {
-      region = opened;
-    }
-    region = PartsOverlapping(region, reference);
-    cv::morphologyEx(region, region, cv::MORPH_CLOSE, Ball(pixel, g));
-    FillSliceHoles(region);
-    return region;
-  };
-
-  // The seed slice: trained on the start's region and a band around it. The start may miss the
-  // organ's rim where it is darker (on the TotalSegmentator CT the liver's posterior part, 15 to
-  // 25 HU below the rest): negatives are taken beyond a gap as wide as the boundary may shift
-  // between slices (at most a pixel and a band), and the gap is classified, not assumed outside.
-  cv::Mat features0 = SliceFeatures(smoothed, k0, mean, spread);
-  cv::Mat seedRegion = region0;
-  if (!edited.count(k0))
-  {
-    const double gap = std::max(pixel, std::min(shift, pixel + band));
-    const cv::Mat inner = Shrink(region0, pixel, g);
-    const cv::Mat grown = Grow(region0, gap, g);
-    const cv::Mat ring = Grow(region0, gap + band, g) & ~grown;
-    SampleSet training =
-      SamplesOf(features0, cv::countNonZero(inner) >= 10 ? inner : region0, ring, limit);
-    seedModel = train(training);
-    cv::Mat classified = classify(seedModel, features0, grown) & windowed(k0);
-    cv::Mat cleaned = cleanUp(classified, Shrink(region0, pixel, g) | (region0 & classified));
-    if (cv::countNonZero(cleaned) * pixelArea >= this->MinimumSliceArea)
-    {
-      seedRegion = cleaned;
-    }
-    ++this->ClassifiedSlices;
-  }
-  else
-  {
-    ++this->EditedSlices;
-  }
-  store(k0, seedRegion);
-  this->FirstSlice = this->LastSlice = k0;
-
-  // Outward from the seed, both ways.
+  propagation.MeasureOrgan(k0, region0);
+  propagation.SeedSlice(k0, region0);
   int done = 1;
   for (int direction : { +1, -1 })
   {
-    cv::Mat previous = seedRegion;
-    cv::Mat previousFeatures = features0;
-    for (int k = k0 + direction; k >= 0 && k < dims[2]; k += direction)
-    {
-      cv::Mat region;
-      smoothSlice(k);
-      cv::Mat features = SliceFeatures(smoothed, k, mean, spread);
-      auto edit = edited.find(k);
-      if (edit != edited.end())
-      {
-        region = edit->second;
-        ++this->EditedSlices;
-      }
-      else
-      {
-        const cv::Mat grown = Grow(previous, shift, g);
-        const cv::Mat inner = Shrink(previous, shift, g);
-        const cv::Mat ring = Grow(previous, shift + band, g) & ~grown;
-        // This slice's samples (the projection's likely inside and outside) and the previous
-        // slice's, whose labels are its result. The previous slice's negatives lie as far out as
-        // this slice's: right at its boundary they would teach its errors to every slice after.
-        SampleSet training = SamplesOf(features, inner, ring, limit / 2);
-        const cv::Mat previousRing = Grow(previous, shift + band, g) & ~Grow(previous, shift, g);
-        SampleSet earlier = SamplesOf(previousFeatures, previous, previousRing, limit / 2);
-        if (!earlier.Samples.empty())
-        {
-          training.Samples.push_back(earlier.Samples);
-          training.Labels.insert(
-            training.Labels.end(), earlier.Labels.begin(), earlier.Labels.end());
-        }
-        const cv::Ptr<cv::ml::SVM> svm = train(training);
-        if (!seedModel)
-        {
-          seedModel = svm;
-        }
-        region = agreeingWithSeed(
-          cleanUp(classify(svm, features, grown) & windowed(k), previous), features);
-        ++this->ClassifiedSlices;
-      }
-      if (cv::countNonZero(region) * pixelArea < this->MinimumSliceArea)
-      {
-        break;
-      }
-      store(k, region);
-      this->FirstSlice = std::min(this->FirstSlice, k);
-      this->LastSlice = std::max(this->LastSlice, k);
-      previous = region;
-      previousFeatures = features;
-      this->UpdateProgress(std::min(0.95, ++done / static_cast<double>(dims[2])));
-    }
+    propagation.Propagate(k0,
+      direction,
+      [&]() { this->UpdateProgress(std::min(0.95, ++done / static_cast<double>(dims[2]))); });
   }
-  // Edited slices beyond where propagation stopped still count: they are the user's word.
-  for (const auto& edit : edited)
-  {
-    if (edit.first < this->FirstSlice || edit.first > this->LastSlice)
-    {
-      store(edit.first, edit.second);
-      ++this->EditedSlices;
-      this->FirstSlice = std::min(this->FirstSlice, edit.first);
-      this->LastSlice = std::max(this->LastSlice, edit.first);
-    }
-  }
+  propagation.KeepEditsBeyond();
 
+  Mask& result = propagation.Result;
   // The classified regions, cleaned up in the smoothed slices, leave out the voxels the organ
   // half fills at its edge; edited slices stay as the user drew them.
   AddPartialVolumeBoundary(
@@ -588,10 +698,11 @@ int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   {
     result = SmoothByOneVoxel(result);
   }
-  for (const auto& edit : edited)
-  {
-    store(edit.first, edit.second);
-  }
+  propagation.RestoreEdits();
+  this->FirstSlice = propagation.FirstSlice;
+  this->LastSlice = propagation.LastSlice;
+  this->ClassifiedSlices = propagation.ClassifiedSlices;
+  this->EditedSlices = propagation.EditedSlices;
   this->SegmentedVolume = Count(result) * g.VoxelVolume() / 1000.0;
   ToImage(result, ct, output);
 
