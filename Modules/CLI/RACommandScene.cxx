@@ -386,60 +386,158 @@ std::string ContactsTable(const nlohmann::json& contacts)
   return html.str();
 }
 
-int BuildScene(const SceneOptions& o)
+/// The contacts' rows of the report.
+nlohmann::json ContactRows(const std::vector<vtkRAOrganContacts::Contact>& contacts)
 {
-  const auto start = Clock::now();
-  const bool fromLabels = !o.Labels.empty();
-  if (fromLabels == !o.RTStruct.empty())
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& c : contacts)
   {
-    throw CommandError("give either --labels FILE or --rtstruct FILE");
+    rows.push_back({ { "organ_a", c.OrganA },
+      { "organ_b", c.OrganB },
+      { "before",
+        { { "crossing_pairs", c.CrossingBefore },
+          { "vertices_inside", c.AInsideBBefore + c.BInsideABefore },
+          { "a_inside_b", c.AInsideBBefore },
+          { "b_inside_a", c.BInsideABefore },
+          { "depth_mm", c.DepthBefore } } },
+      { "after",
+        { { "crossing_pairs", c.CrossingAfter },
+          { "vertices_inside", c.AInsideBAfter + c.BInsideAAfter },
+          { "a_inside_b", c.AInsideBAfter },
+          { "b_inside_a", c.BInsideAAfter },
+          { "depth_mm", c.DepthAfter } } },
+      { "shared_boundary_points", c.SharedPoints },
+      { "gap_mean_mm", c.GapMean },
+      { "gap_p95_mm", c.GapP95 },
+      { "gap_max_mm", c.GapMaximum },
+      { "largest_move_a_mm", c.MoveA },
+      { "largest_move_b_mm", c.MoveB } });
   }
-  if (fromLabels && !o.ROIs.empty())
-  {
-    throw CommandError("--rois is for --rtstruct; choose labels with --organs");
-  }
-  if (!fromLabels && !o.Organs.empty())
-  {
-    throw CommandError("--organs is for --labels; choose ROIs with --rois");
-  }
-  const std::string source = fromLabels ? o.Labels : o.RTStruct;
+  return rows;
+}
 
-  // Everything is read and checked before anything is written.
-  nlohmann::json failures = nlohmann::json::array();
-  nlohmann::json islands = nlohmann::json::array();
-  vtkSmartPointer<vtkImageData> labels;
-  std::vector<OrganJob> jobs;
-  if (fromLabels)
+/// The report's row of one organ: its stages and the last mesh stage's measures.
+nlohmann::json OrganRow(const OrganJob& job)
+{
+  nlohmann::json row = { { "name", job.Name }, { "label", job.Label } };
+  if (!job.Error.empty())
   {
-    const std::map<int, std::string> names = LoadNames(o.Names, o.Labels);
-    labels = ReadImage(o.Labels);
-    if (labels->GetPointData()->GetScalars()->GetNumberOfComponents() != 1)
+    row["status"] = "failed";
+    row["error"] = job.Error;
+    return row;
+  }
+  const nlohmann::json& stages = job.Built.Report["stages"];
+  const nlohmann::json& last =
+    stages.back().value("name", "") == "export" ? stages[stages.size() - 2] : stages.back();
+  row["status"] = "built";
+  row["folder"] = job.Folder;
+  row["stages"] = stages;
+  for (const char* key : { "faces",
+         "min_angle",
+         "max_angle",
+         "volume_ml",
+         "components",
+         "genus",
+         "watertight",
+         "self_intersections" })
+  {
+    row[key] = last.value(key, nlohmann::json());
+  }
+  return row;
+}
+
+/// One run of `scene`, in its stages: read and check everything, build the organs side by
+/// side, separate them where they touch, write each organ's folder and the scene, report.
+class SceneBuild
+{
+public:
+  explicit SceneBuild(const SceneOptions& options)
+    : O(options)
+    , FromLabels(!options.Labels.empty())
+    , Source(FromLabels ? options.Labels : options.RTStruct)
+  {
+  }
+
+  int Run()
+  {
+    CheckOptions();
+    // Everything is read and checked before anything is written.
+    ReadOrgans();
+    PrepareOutput();
+    BuildOrgans();
+    SeparateOrgans();
+    WriteOrgansAndScene();
+    return WriteReport();
+  }
+
+private:
+  void CheckOptions() const
+  {
+    if (FromLabels == !O.RTStruct.empty())
     {
-      throw CommandError(o.Labels + ": not a label map (more than one value per voxel)");
+      throw CommandError("give either --labels FILE or --rtstruct FILE");
     }
-    if (!o.CT.empty())
+    if (FromLabels && !O.ROIs.empty())
     {
-      vtkSmartPointer<vtkImageData> ct = ReadImage(o.CT);
+      throw CommandError("--rois is for --rtstruct; choose labels with --organs");
+    }
+    if (!FromLabels && !O.Organs.empty())
+    {
+      throw CommandError("--organs is for --labels; choose ROIs with --rois");
+    }
+  }
+
+  void ReadOrgans()
+  {
+    if (FromLabels)
+    {
+      ReadLabelMap();
+    }
+    else
+    {
+      Jobs = ChooseROIs(O.RTStruct, O.ROIs, Failures);
+    }
+    if (Jobs.empty())
+    {
+      throw CommandError(Source + ": none of the organs asked for is there" +
+        (Failures.empty() ? ""
+                          : " (" + Failures[0]["organ"].get<std::string>() + ": " +
+              Failures[0]["error"].get<std::string>() + ")"));
+    }
+  }
+
+  /// The label map (its islands dropped, unless kept), checked against the CT, and its organs.
+  void ReadLabelMap()
+  {
+    const std::map<int, std::string> names = LoadNames(O.Names, O.Labels);
+    Labels = ReadImage(O.Labels);
+    if (Labels->GetPointData()->GetScalars()->GetNumberOfComponents() != 1)
+    {
+      throw CommandError(O.Labels + ": not a label map (more than one value per voxel)");
+    }
+    if (!O.CT.empty())
+    {
+      vtkSmartPointer<vtkImageData> ct = ReadImage(O.CT);
       int a[3], b[3];
       ct->GetDimensions(a);
-      labels->GetDimensions(b);
+      Labels->GetDimensions(b);
       if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2])
       {
-        throw CommandError(o.CT + ": the CT's grid (" + std::to_string(a[0]) + " x " +
+        throw CommandError(O.CT + ": the CT's grid (" + std::to_string(a[0]) + " x " +
           std::to_string(a[1]) + " x " + std::to_string(a[2]) + ") is not the label map's");
       }
     }
-    if (!o.KeepIslands)
+    if (!O.KeepIslands)
     {
       vtkNew<vtkRALabelMapIslands> clean;
-      clean->SetInputData(labels);
-      clean->SetMinimumIslandVolume(o.MinIslandMl);
-      Execute(clean, "dropping islands", o.Labels);
-      labels = clean->GetOutput();
+      clean->SetInputData(Labels);
+      clean->SetMinimumIslandVolume(O.MinIslandMl);
+      Execute(clean, "dropping islands", O.Labels);
+      Labels = clean->GetOutput();
       for (const auto& island : clean->GetIslands())
       {
         const auto name = names.find(island.Label);
-        islands.push_back({ { "label", island.Label },
+        Islands.push_back({ { "label", island.Label },
           { "organ",
             island.Label == 0
               ? "background"
@@ -450,287 +548,268 @@ int BuildScene(const SceneOptions& o)
           { "became_label", island.BecameLabel } });
       }
     }
-    const std::map<int, long long> present = LabelsPresent(labels);
+    const std::map<int, long long> present = LabelsPresent(Labels);
     if (present.empty())
     {
-      throw CommandError(o.Labels + ": the label map holds no organ (every voxel is 0)");
+      throw CommandError(O.Labels + ": the label map holds no organ (every voxel is 0)");
     }
-    jobs = ChooseLabels(present, names, o.Organs, failures);
-  }
-  else
-  {
-    jobs = ChooseROIs(o.RTStruct, o.ROIs, failures);
-  }
-  if (jobs.empty())
-  {
-    throw CommandError(source + ": none of the organs asked for is there" +
-      (failures.empty() ? ""
-                        : " (" + failures[0]["organ"].get<std::string>() + ": " +
-            failures[0]["error"].get<std::string>() + ")"));
+    Jobs = ChooseLabels(present, names, O.Organs, Failures);
   }
 
-  MakeDirectory(o.Output);
-  for (const char* file :
-    { "/report.json", "/scene.glb", "/scene.obj", "/report.html", "/index.html" })
+  /// The output folder, its files checked writable, and each organ's folder and input.
+  void PrepareOutput()
   {
-    CheckOutputFile(o.Output + file);
-  }
-  std::set<std::string> folders;
-  for (OrganJob& job : jobs)
-  {
-    std::string folder = FolderName(job.Name);
-    for (int k = 2; folders.count(folder); ++k)
+    MakeDirectory(O.Output);
+    for (const char* file :
+      { "/report.json", "/scene.glb", "/scene.obj", "/report.html", "/index.html" })
     {
-      folder = FolderName(job.Name) + "_" + std::to_string(k);
+      CheckOutputFile(O.Output + file);
     }
-    folders.insert(folder);
-    job.Folder = folder;
-    BuildInput& in = job.Input;
-    in.Name = job.Name;
-    in.Reconstruction = o.Reconstruction;
-    in.TargetFaces = o.TargetFaces;
-    in.EdgeLength = o.EdgeLength;
-    in.GradeByCurvature = o.GradeByCurvature;
-    in.TextureMapping = o.TextureMapping;
-    if (fromLabels)
+    std::set<std::string> folders;
+    for (OrganJob& job : Jobs)
     {
-      in.LabelMap = labels;
-      in.Label = job.Label;
-      in.LabelSource = o.Labels;
-    }
-    else
-    {
-      in.RTStruct = o.RTStruct;
-      in.ROI = job.Name;
-    }
-  }
-
-  // Largest organs first, so that the last to finish are small ones.
-  std::vector<std::size_t> order(jobs.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(),
-    order.end(),
-    [&](std::size_t a, std::size_t b) { return jobs[a].Voxels > jobs[b].Voxels; });
-  const int threads = std::max(1,
-    std::min<int>(o.Jobs > 0 ? o.Jobs : static_cast<int>(std::thread::hardware_concurrency()),
-      static_cast<int>(jobs.size())));
-  std::mutex log;
-  auto t0 = Clock::now();
-  RunInParallel(order,
-    threads,
-    [&](std::size_t i)
-    {
-      OrganJob& job = jobs[i];
-      const ScopedOrganContext context(job.Name);
-      const std::string dir = o.Output + "/" + job.Folder;
-      try
+      std::string folder = FolderName(job.Name);
+      for (int k = 2; folders.count(folder); ++k)
       {
-        job.Built = BuildSurfaces(job.Input, dir);
+        folder = FolderName(job.Name) + "_" + std::to_string(k);
       }
-      catch (const std::exception& e)
+      folders.insert(folder);
+      job.Folder = folder;
+      BuildInput& in = job.Input;
+      in.Name = job.Name;
+      in.Reconstruction = O.Reconstruction;
+      in.TargetFaces = O.TargetFaces;
+      in.EdgeLength = O.EdgeLength;
+      in.GradeByCurvature = O.GradeByCurvature;
+      in.TextureMapping = O.TextureMapping;
+      if (FromLabels)
       {
-        job.Error = e.what();
-        std::error_code ec;
-        std::filesystem::remove_all(dir, ec); // nothing half-written
-        std::lock_guard<std::mutex> lock(log);
-        std::cerr << "rapid-anatomy: error: " << job.Name << ": " << job.Error << "\n";
+        in.LabelMap = Labels;
+        in.Label = job.Label;
+        in.LabelSource = O.Labels;
       }
-    });
-  const double buildSeconds = Since(t0);
-
-  // Contacts: label maps are disjoint, so their organs are moved apart; RT structures overlap
-  // on purpose (a PTV holds its GTV), so their overlaps are only reported.
-  t0 = Clock::now();
-  vtkNew<vtkMultiBlockDataSet> blocks;
-  std::vector<std::size_t> built;
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-  {
-    if (!jobs[i].Error.empty())
-    {
-      failures.push_back(
-        { { "organ", jobs[i].Name }, { "label", jobs[i].Label }, { "error", jobs[i].Error } });
-      continue;
+      else
+      {
+        in.RTStruct = O.RTStruct;
+        in.ROI = job.Name;
+      }
     }
-    vtkNew<vtkPolyData> model;
-    model->ShallowCopy(jobs[i].Built.Model);
-    vtkNew<vtkFieldData> field;
-    field->ShallowCopy(jobs[i].Built.Model->GetFieldData());
-    vtkNew<vtkIntArray> label;
-    label->SetName("Label");
-    label->InsertNextValue(jobs[i].Label);
-    field->AddArray(label);
-    model->SetFieldData(field);
-    const unsigned int b = blocks->GetNumberOfBlocks();
-    blocks->SetBlock(b, model);
-    blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), jobs[i].Name.c_str());
-    built.push_back(i);
   }
-  nlohmann::json contacts = nlohmann::json::array();
-  bool separated = true;
-  if (!built.empty())
+
+  /// The organs on every core, largest first, so that the last to finish are small ones. A
+  /// failed organ leaves no folder behind.
+  void BuildOrgans()
   {
-    vtkNew<vtkRAOrganContacts> separation;
-    separation->SetInputData(0, blocks);
-    if (fromLabels)
+    std::vector<std::size_t> order(Jobs.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(),
+      order.end(),
+      [&](std::size_t a, std::size_t b) { return Jobs[a].Voxels > Jobs[b].Voxels; });
+    Threads = std::max(1,
+      std::min<int>(O.Jobs > 0 ? O.Jobs : static_cast<int>(std::thread::hardware_concurrency()),
+        static_cast<int>(Jobs.size())));
+    std::mutex log;
+    const auto t0 = Clock::now();
+    RunInParallel(order,
+      Threads,
+      [&](std::size_t i)
+      {
+        OrganJob& job = Jobs[i];
+        const ScopedOrganContext context(job.Name);
+        const std::string dir = O.Output + "/" + job.Folder;
+        try
+        {
+          job.Built = BuildSurfaces(job.Input, dir);
+        }
+        catch (const std::exception& e)
+        {
+          job.Error = e.what();
+          std::error_code ec;
+          std::filesystem::remove_all(dir, ec); // nothing half-written
+          std::lock_guard<std::mutex> lock(log);
+          std::cerr << "rapid-anatomy: error: " << job.Name << ": " << job.Error << "\n";
+        }
+      });
+    BuildSeconds = Since(t0);
+  }
+
+  /// Contacts: label maps are disjoint, so their organs are moved apart; RT structures overlap
+  /// on purpose (a PTV holds its GTV), so their overlaps are only reported.
+  void SeparateOrgans()
+  {
+    const auto t0 = Clock::now();
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    for (std::size_t i = 0; i < Jobs.size(); ++i)
     {
-      separation->SetInputData(1, labels);
-    }
-    separation->SetSeparate(fromLabels);
-    Execute(separation, "separating organs", source);
-    separated = separation->GetSeparated();
-    vtkMultiBlockDataSet* out = vtkMultiBlockDataSet::SafeDownCast(separation->GetOutput());
-    for (std::size_t b = 0; b < built.size(); ++b)
-    {
-      OrganJob& job = jobs[built[b]];
+      if (!Jobs[i].Error.empty())
+      {
+        Failures.push_back(
+          { { "organ", Jobs[i].Name }, { "label", Jobs[i].Label }, { "error", Jobs[i].Error } });
+        continue;
+      }
       vtkNew<vtkPolyData> model;
-      model->ShallowCopy(vtkPolyData::SafeDownCast(out->GetBlock(static_cast<unsigned int>(b))));
-      model->GetFieldData()->RemoveArray("Label");
-      job.Remeshed = job.Built.Model;
-      job.Built.Model = model;
+      model->ShallowCopy(Jobs[i].Built.Model);
+      vtkNew<vtkFieldData> field;
+      field->ShallowCopy(Jobs[i].Built.Model->GetFieldData());
+      vtkNew<vtkIntArray> label;
+      label->SetName("Label");
+      label->InsertNextValue(Jobs[i].Label);
+      field->AddArray(label);
+      model->SetFieldData(field);
+      const unsigned int b = blocks->GetNumberOfBlocks();
+      blocks->SetBlock(b, model);
+      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), Jobs[i].Name.c_str());
+      Built.push_back(i);
     }
-    for (const auto& c : separation->GetContacts())
+    if (!Built.empty())
     {
-      contacts.push_back({ { "organ_a", c.OrganA },
-        { "organ_b", c.OrganB },
-        { "before",
-          { { "crossing_pairs", c.CrossingBefore },
-            { "vertices_inside", c.AInsideBBefore + c.BInsideABefore },
-            { "a_inside_b", c.AInsideBBefore },
-            { "b_inside_a", c.BInsideABefore },
-            { "depth_mm", c.DepthBefore } } },
-        { "after",
-          { { "crossing_pairs", c.CrossingAfter },
-            { "vertices_inside", c.AInsideBAfter + c.BInsideAAfter },
-            { "a_inside_b", c.AInsideBAfter },
-            { "b_inside_a", c.BInsideAAfter },
-            { "depth_mm", c.DepthAfter } } },
-        { "shared_boundary_points", c.SharedPoints },
-        { "gap_mean_mm", c.GapMean },
-        { "gap_p95_mm", c.GapP95 },
-        { "gap_max_mm", c.GapMaximum },
-        { "largest_move_a_mm", c.MoveA },
-        { "largest_move_b_mm", c.MoveB } });
-    }
-  }
-  const double contactSeconds = Since(t0);
-
-  // Each organ's folder as `build` writes it, with the separated model and its measures.
-  t0 = Clock::now();
-  RunInParallel(built,
-    threads,
-    [&](std::size_t i)
-    {
-      OrganJob& job = jobs[i];
-      const ScopedOrganContext context(job.Name);
-      nlohmann::json stage = {
-        { "name", "contacts" }, { "seconds", contactSeconds }, { "separated", fromLabels }
-      };
-      stage.update(DescribeMesh(job.Built.Model, job.Built.Reconstruction));
-      job.Built.Report["stages"].push_back(stage);
-      job.Built.Report["label"] = job.Label;
-      WriteMesh(job.Remeshed, o.Output + "/" + job.Folder + "/surface_remeshed.vtp");
-      WriteModel(job.Built, o.Output + "/" + job.Folder, job.Input.TextureMapping, false);
-    });
-
-  vtkNew<vtkRAModelExporter> exporter;
-  for (std::size_t i : built)
-  {
-    // Each organ as its own export textured it (texturing is the export's costly part).
-    AddTexturedOrgan(
-      exporter, jobs[i].Built.Textured, jobs[i].Name, fromLabels ? jobs[i].Label : -1);
-  }
-  if (!built.empty())
-  {
-    if (!exporter->WriteGLB((o.Output + "/scene.glb").c_str()) ||
-      !exporter->WriteOBJ((o.Output + "/scene.obj").c_str()))
-    {
-      throw CommandError(o.Output + ": cannot write the scene's glTF or OBJ");
-    }
-    WriteScenePage(o.Output + "/scene.glb", o.Output + "/index.html", SceneTitle(source));
-  }
-  const double exportSeconds = Since(t0);
-
-  nlohmann::json organs = nlohmann::json::array();
-  for (const OrganJob& job : jobs)
-  {
-    nlohmann::json row = { { "name", job.Name }, { "label", job.Label } };
-    if (!job.Error.empty())
-    {
-      row["status"] = "failed";
-      row["error"] = job.Error;
-    }
-    else
-    {
-      const nlohmann::json& last = job.Built.Report["stages"].back().value("name", "") == "export"
-        ? job.Built.Report["stages"][job.Built.Report["stages"].size() - 2]
-        : job.Built.Report["stages"].back();
-      row["status"] = "built";
-      row["folder"] = job.Folder;
-      row["stages"] = job.Built.Report["stages"];
-      for (const char* key : { "faces",
-             "min_angle",
-             "max_angle",
-             "volume_ml",
-             "components",
-             "genus",
-             "watertight",
-             "self_intersections" })
+      vtkNew<vtkRAOrganContacts> separation;
+      separation->SetInputData(0, blocks);
+      if (FromLabels)
       {
-        row[key] = last.value(key, nlohmann::json());
+        separation->SetInputData(1, Labels);
       }
+      separation->SetSeparate(FromLabels);
+      Execute(separation, "separating organs", Source);
+      Separated = separation->GetSeparated();
+      vtkMultiBlockDataSet* out = vtkMultiBlockDataSet::SafeDownCast(separation->GetOutput());
+      for (std::size_t b = 0; b < Built.size(); ++b)
+      {
+        OrganJob& job = Jobs[Built[b]];
+        vtkNew<vtkPolyData> model;
+        model->ShallowCopy(vtkPolyData::SafeDownCast(out->GetBlock(static_cast<unsigned int>(b))));
+        model->GetFieldData()->RemoveArray("Label");
+        job.Remeshed = job.Built.Model;
+        job.Built.Model = model;
+      }
+      Contacts = ContactRows(separation->GetContacts());
     }
-    organs.push_back(row);
-  }
-  const int status = failures.empty() ? 0 : PartialResult::ExitStatus;
-  nlohmann::json report = { { "coordinate_system", "LPS" },
-    { "input", source },
-    { "kind", fromLabels ? "labels" : "rtstruct" },
-    { "organs", organs },
-    { "contacts", contacts },
-    { "separated", separated },
-    { "islands_dropped", islands },
-    { "min_island_ml", o.KeepIslands ? 0.0 : o.MinIslandMl },
-    { "failures", failures },
-    { "threads", threads },
-    { "seconds",
-      { { "organs", buildSeconds },
-        { "contacts", contactSeconds },
-        { "export", exportSeconds },
-        { "total", Since(start) } } },
-    { "exit_status", status } };
-  if (!o.CT.empty())
-  {
-    report["ct"] = o.CT;
+    ContactSeconds = Since(t0);
   }
 
-  std::vector<std::string> dirs;
-  std::vector<std::pair<vtkPolyData*, std::string>> pictured;
-  for (std::size_t i : built)
+  /// Each organ's folder as `build` writes it, with the separated model and its measures; the
+  /// scene's glTF, OBJ and page.
+  void WriteOrgansAndScene()
   {
-    dirs.push_back(o.Output + "/" + jobs[i].Folder);
-    pictured.emplace_back(jobs[i].Built.Model, jobs[i].Name);
+    const auto t0 = Clock::now();
+    RunInParallel(Built,
+      Threads,
+      [&](std::size_t i)
+      {
+        OrganJob& job = Jobs[i];
+        const ScopedOrganContext context(job.Name);
+        nlohmann::json stage = {
+          { "name", "contacts" }, { "seconds", ContactSeconds }, { "separated", FromLabels }
+        };
+        stage.update(DescribeMesh(job.Built.Model, job.Built.Reconstruction));
+        job.Built.Report["stages"].push_back(stage);
+        job.Built.Report["label"] = job.Label;
+        WriteMesh(job.Remeshed, O.Output + "/" + job.Folder + "/surface_remeshed.vtp");
+        WriteModel(job.Built, O.Output + "/" + job.Folder, job.Input.TextureMapping, false);
+      });
+
+    vtkNew<vtkRAModelExporter> exporter;
+    for (std::size_t i : Built)
+    {
+      // Each organ as its own export textured it (texturing is the export's costly part).
+      AddTexturedOrgan(
+        exporter, Jobs[i].Built.Textured, Jobs[i].Name, FromLabels ? Jobs[i].Label : -1);
+    }
+    if (!Built.empty())
+    {
+      if (!exporter->WriteGLB((O.Output + "/scene.glb").c_str()) ||
+        !exporter->WriteOBJ((O.Output + "/scene.obj").c_str()))
+      {
+        throw CommandError(O.Output + ": cannot write the scene's glTF or OBJ");
+      }
+      WriteScenePage(O.Output + "/scene.glb", O.Output + "/index.html", SceneTitle(Source));
+    }
+    ExportSeconds = Since(t0);
   }
-  std::ostringstream preface;
-  preface << "<h2>Scene</h2><p>" << built.size() << " organs from " << source;
-  if (!failures.empty())
+
+  /// report.json (also printed) and report.html; returns the exit status.
+  int WriteReport()
   {
-    preface << "; " << failures.size() << " could not be built (see report.json)";
+    nlohmann::json organs = nlohmann::json::array();
+    for (const OrganJob& job : Jobs)
+    {
+      organs.push_back(OrganRow(job));
+    }
+    const int status = Failures.empty() ? 0 : PartialResult::ExitStatus;
+    nlohmann::json report = { { "coordinate_system", "LPS" },
+      { "input", Source },
+      { "kind", FromLabels ? "labels" : "rtstruct" },
+      { "organs", organs },
+      { "contacts", Contacts },
+      { "separated", Separated },
+      { "islands_dropped", Islands },
+      { "min_island_ml", O.KeepIslands ? 0.0 : O.MinIslandMl },
+      { "failures", Failures },
+      { "threads", Threads },
+      { "seconds",
+        { { "organs", BuildSeconds },
+          { "contacts", ContactSeconds },
+          { "export", ExportSeconds },
+          { "total", Since(Start) } } },
+      { "exit_status", status } };
+    if (!O.CT.empty())
+    {
+      report["ct"] = O.CT;
+    }
+    WriteReportHtml();
+    report["seconds"]["total"] = Since(Start);
+    WriteJSON(report, O.Output + "/report.json");
+    std::cout << report.dump(2) << std::endl;
+    return status;
   }
-  preface << ".</p>";
-  if (HasDisplay() && !pictured.empty())
+
+  /// report.html: the scene's picture and contacts table before each organ's section.
+  void WriteReportHtml() const
   {
-    preface << "<figure><img alt='scene' src='" << ScenePicture(pictured)
-            << "'><figcaption>the whole scene</figcaption></figure>";
+    std::vector<std::string> dirs;
+    std::vector<std::pair<vtkPolyData*, std::string>> pictured;
+    for (std::size_t i : Built)
+    {
+      dirs.push_back(O.Output + "/" + Jobs[i].Folder);
+      pictured.emplace_back(Jobs[i].Built.Model, Jobs[i].Name);
+    }
+    std::ostringstream preface;
+    preface << "<h2>Scene</h2><p>" << Built.size() << " organs from " << Source;
+    if (!Failures.empty())
+    {
+      preface << "; " << Failures.size() << " could not be built (see report.json)";
+    }
+    preface << ".</p>";
+    if (HasDisplay() && !pictured.empty())
+    {
+      preface << "<figure><img alt='scene' src='" << ScenePicture(pictured)
+              << "'><figcaption>the whole scene</figcaption></figure>";
+    }
+    preface << ContactsTable(Contacts);
+    if (!dirs.empty())
+    {
+      WriteReportPage(dirs, O.Output + "/report.html", preface.str());
+    }
   }
-  preface << ContactsTable(contacts);
-  if (!dirs.empty())
-  {
-    WriteReportPage(dirs, o.Output + "/report.html", preface.str());
-  }
-  report["seconds"]["total"] = Since(start);
-  WriteJSON(report, o.Output + "/report.json");
-  std::cout << report.dump(2) << std::endl;
-  return status;
+
+  const SceneOptions& O;
+  const Clock::time_point Start = Clock::now();
+  const bool FromLabels;
+  const std::string Source;
+  vtkSmartPointer<vtkImageData> Labels;
+  std::vector<OrganJob> Jobs;
+  std::vector<std::size_t> Built; ///< the jobs that were built, in job order
+  nlohmann::json Failures = nlohmann::json::array();
+  nlohmann::json Islands = nlohmann::json::array();
+  nlohmann::json Contacts = nlohmann::json::array();
+  bool Separated = true;
+  int Threads = 1;
+  double BuildSeconds = 0, ContactSeconds = 0, ExportSeconds = 0;
+};
+
+int BuildScene(const SceneOptions& o)
+{
+  return SceneBuild(o).Run();
 }
 } // namespace
 
