@@ -623,6 +623,301 @@ const char* vtkRAMedicalImageReader::GetSelectedSeriesUID() const
   return this->Impl->Selected >= 0 ? this->Impl->Series[this->Impl->Selected].UID.c_str() : "";
 }
 
+/// A DICOM folder: its image series (the largest, or the one asked for), slices sorted along
+/// the normal, the grid from the first slice's header.
+bool vtkRAMedicalImageReader::ReadSeriesInformation()
+{
+  Internals& d = *this->Impl;
+  const std::string& path = this->FileName;
+  d.Kind = "dicom-series";
+  d.Format = "DICOM";
+  gdcm::Directory dir;
+  dir.Load(path, /*recursive=*/true);
+  const gdcm::Tag tagSeries(0x0020, 0x000e), tagPosition(0x0020, 0x0032),
+    tagOrientation(0x0020, 0x0037);
+  gdcm::Scanner scanner;
+  scanner.AddTag(tagSeries);
+  scanner.AddTag(tagPosition);
+  scanner.AddTag(tagOrientation);
+  if (dir.GetFilenames().empty() || !scanner.Scan(dir.GetFilenames()))
+  {
+    vtkErrorMacro(<< path << ": the folder holds no DICOM files.");
+    return false;
+  }
+  std::map<std::string, DicomSeries> byUID;
+  for (const auto& file : dir.GetFilenames())
+  {
+    // Non-DICOM files, and DICOM objects without a slice position (RTSTRUCT, DICOMDIR,
+    // reports), are not slices of an image series.
+    if (!scanner.IsKey(file.c_str()))
+    {
+      continue;
+    }
+    const auto position = ParseDecimals(ScannerValue(scanner, file, tagPosition));
+    const auto orientation = ParseDecimals(ScannerValue(scanner, file, tagOrientation));
+    if (position.size() != 3 || orientation.size() != 6)
+    {
+      continue;
+    }
+    // Anonymisers may blank the Series Instance UID; such slices form one unnamed series.
+    const char* uid = scanner.GetValue(file.c_str(), tagSeries);
+    std::string key(uid ? uid : "");
+    key.erase(key.find_last_not_of(std::string(" \0", 2)) + 1);
+    DicomSeries& series = byUID[key];
+    series.UID = key;
+    if (series.Orientation.empty())
+    {
+      series.Orientation = orientation;
+    }
+    series.Slices.push_back({ file, { position[0], position[1], position[2] }, 0.0 });
+  }
+  if (byUID.empty())
+  {
+    vtkErrorMacro(<< path << ": the folder holds no DICOM image slices.");
+    return false;
+  }
+  for (auto& kv : byUID)
+  {
+    d.Series.push_back(std::move(kv.second));
+  }
+  std::stable_sort(d.Series.begin(),
+    d.Series.end(),
+    [](const DicomSeries& a, const DicomSeries& b) { return a.Slices.size() > b.Slices.size(); });
+  if (!this->SeriesInstanceUID.empty())
+  {
+    for (size_t i = 0; i < d.Series.size(); ++i)
+    {
+      if (d.Series[i].UID == this->SeriesInstanceUID)
+      {
+        d.Selected = static_cast<int>(i);
+      }
+    }
+    if (d.Selected < 0)
+    {
+      vtkErrorMacro(<< path << ": no series with UID " << this->SeriesInstanceUID << " (found "
+                    << d.Series.size() << " series).");
+      return false;
+    }
+  }
+  else
+  {
+    d.Selected = 0;
+    if (d.Series.size() > 1)
+    {
+      vtkWarningMacro(<< path << ": " << d.Series.size() << " series found; reading the largest, "
+                      << (d.Series[0].UID.empty() ? "(no UID)" : d.Series[0].UID) << " ("
+                      << d.Series[0].Slices.size()
+                      << " slices). Choose another by its series UID.");
+    }
+  }
+  DicomSeries& series = d.Series[d.Selected];
+  if (series.Slices.size() < 2)
+  {
+    vtkErrorMacro(<< path << ": series " << series.UID
+                  << " has only one slice; a volume needs at least two.");
+    return false;
+  }
+  const Vec3 row{ series.Orientation[0], series.Orientation[1], series.Orientation[2] };
+  const Vec3 col{ series.Orientation[3], series.Orientation[4], series.Orientation[5] };
+  Vec3 normal = Cross(row, col);
+  const double nlen = std::sqrt(Dot(normal, normal));
+  if (nlen < 1e-6)
+  {
+    vtkErrorMacro(<< path << ": Image Orientation Patient is degenerate.");
+    return false;
+  }
+  for (auto& c : normal)
+  {
+    c /= nlen;
+  }
+  for (auto& s : series.Slices)
+  {
+    s.Distance = Dot(s.Position, normal);
+  }
+  std::sort(series.Slices.begin(),
+    series.Slices.end(),
+    [](const DicomSlice& a, const DicomSlice& b) { return a.Distance < b.Distance; });
+  const size_t n = series.Slices.size();
+  double minGap = 1e300, maxGap = 0;
+  for (size_t i = 1; i < n; ++i)
+  {
+    const double gap = series.Slices[i].Distance - series.Slices[i - 1].Distance;
+    minGap = std::min(minGap, gap);
+    maxGap = std::max(maxGap, gap);
+  }
+  if (minGap < 1e-3)
+  {
+    vtkErrorMacro(<< path << ": two slices of series " << series.UID
+                  << " share one position (mixed acquisitions?); select the series to read.");
+    return false;
+  }
+  const double step = (series.Slices.back().Distance - series.Slices.front().Distance) / (n - 1);
+  if (maxGap - minGap > 0.05 * step)
+  {
+    vtkWarningMacro(<< path << ": uneven slice gaps (" << minGap << " to " << maxGap
+                    << " mm); the volume uses their mean, " << step << " mm.");
+  }
+
+  itk::GDCMImageIO::Pointer io = itk::GDCMImageIO::New();
+  io->SetFileName(series.Slices.front().File);
+  try
+  {
+    io->ReadImageInformation();
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    vtkErrorMacro(<< series.Slices.front().File << ": unreadable DICOM slice ("
+                  << FirstLine(e.GetDescription()) << ").");
+    return false;
+  }
+  d.Dims[0] = static_cast<int>(io->GetDimensions(0));
+  d.Dims[1] = static_cast<int>(io->GetDimensions(1));
+  d.Dims[2] = static_cast<int>(n);
+  d.Spacing[0] = io->GetSpacing(0);
+  d.Spacing[1] = io->GetSpacing(1);
+  d.Spacing[2] = step;
+  for (int r = 0; r < 3; ++r)
+  {
+    d.Origin[r] = series.Slices.front().Position[r];
+    d.Direction[3 * r + 0] = row[r];
+    d.Direction[3 * r + 1] = col[r];
+    d.Direction[3 * r + 2] = normal[r];
+  }
+  d.ScalarType = ToVTKType(io->GetComponentType());
+  if (io->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro(<< path << ": series " << series.UID << " has " << io->GetNumberOfComponents()
+                  << " components per pixel (colour?); a CT or MR volume has one.");
+    return false;
+  }
+  return true;
+}
+
+/// A volume file (NIfTI, NRRD, MetaImage, one DICOM file): its header, screened before ITK
+/// reads it, and the grid it gives.
+bool vtkRAMedicalImageReader::ReadVolumeInformation()
+{
+  Internals& d = *this->Impl;
+  const std::string& path = this->FileName;
+  d.Kind = "volume";
+  std::vector<std::pair<itk::ImageIOBase::Pointer, const char*>> candidates = {
+    { itk::NiftiImageIO::New().GetPointer(), "NIfTI" },
+    { itk::NrrdImageIO::New().GetPointer(), "NRRD" },
+    { itk::MetaImageIO::New().GetPointer(), "MetaImage" },
+    { itk::GDCMImageIO::New().GetPointer(), "DICOM" },
+  };
+  for (auto& c : candidates)
+  {
+    try
+    {
+      if (c.first->CanReadFile(path.c_str()))
+      {
+        d.VolumeIO = c.first;
+        d.Format = c.second;
+        break;
+      }
+    }
+    catch (const itk::ExceptionObject&)
+    {
+      // A reader that throws on probing simply cannot read the file.
+    }
+  }
+  if (!d.VolumeIO)
+  {
+    vtkErrorMacro(<< path << ": not a readable image (not NIfTI, NRRD, MetaImage or DICOM).");
+    return false;
+  }
+  itk::ImageIOBase* io = d.VolumeIO;
+  io->SetFileName(path);
+  if (d.Format == std::string("NIfTI"))
+  {
+    const std::string problem = NiftiHeaderProblem(path);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< path << ": " << problem << ".");
+      return false;
+    }
+  }
+  if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
+  {
+    const std::string problem = HeaderTextProblem(path, d.Format == std::string("NRRD"));
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< path << ": not a " << d.Format << " header (" << problem << ").");
+      return false;
+    }
+  }
+  try
+  {
+    io->ReadImageInformation();
+  }
+  catch (const itk::ExceptionObject& e)
+  {
+    vtkErrorMacro(<< path << ": corrupt " << d.Format << " header ("
+                  << FirstLine(e.GetDescription()) << ").");
+    return false;
+  }
+  const unsigned nd = io->GetNumberOfDimensions();
+  if (nd < 3)
+  {
+    vtkErrorMacro(<< path << ": a " << nd << "-D image (one slice); a volume needs at least two.");
+    return false;
+  }
+  for (unsigned a = 3; a < nd; ++a)
+  {
+    if (io->GetDimensions(a) > 1)
+    {
+      vtkErrorMacro(<< path << ": a " << nd << "-D image series (" << io->GetDimensions(a)
+                    << " volumes); give one 3-D volume.");
+      return false;
+    }
+  }
+  if (io->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro(<< path << ": " << io->GetNumberOfComponents()
+                  << " components per voxel; expected a scalar image.");
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    d.Dims[a] = static_cast<int>(io->GetDimensions(a));
+    d.Spacing[a] = io->GetSpacing(a);
+    d.Origin[a] = io->GetOrigin(a);
+    const auto axis = io->GetDirection(a);
+    for (int r = 0; r < 3; ++r)
+    {
+      d.Direction[3 * r + a] = axis[r];
+    }
+  }
+  d.ScalarType = ToVTKType(io->GetComponentType());
+  // The voxel type first: ITK throws on the size of an image of unknown voxels.
+  if (d.ScalarType == VTK_VOID)
+  {
+    vtkErrorMacro(<< path << ": unsupported voxel type.");
+    return false;
+  }
+  if (d.Format == std::string("NIfTI") && !IsCompleteNifti(path, io->GetImageSizeInBytes()))
+  {
+    vtkErrorMacro(<< path << ": truncated NIfTI file (the voxel data is incomplete).");
+    return false;
+  }
+  if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
+  {
+    const std::string problem = TextHeaderProblem(path, d.Format, io->GetImageSizeInBytes());
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< path << ": " << problem << ".");
+      return false;
+    }
+  }
+  if (d.Dims[2] < 2)
+  {
+    vtkErrorMacro(<< path << ": the volume has one slice; a volume needs at least two.");
+    return false;
+  }
+  return true;
+}
+
 int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
@@ -642,289 +937,9 @@ int vtkRAMedicalImageReader::RequestInformation(vtkInformation*,
     return 0;
   }
 
-  if (fs::is_directory(path, ec))
+  if (!(fs::is_directory(path, ec) ? this->ReadSeriesInformation() : this->ReadVolumeInformation()))
   {
-    d.Kind = "dicom-series";
-    d.Format = "DICOM";
-    gdcm::Directory dir;
-    dir.Load(path, /*recursive=*/true);
-    const gdcm::Tag tagSeries(0x0020, 0x000e), tagPosition(0x0020, 0x0032),
-      tagOrientation(0x0020, 0x0037);
-    gdcm::Scanner scanner;
-    scanner.AddTag(tagSeries);
-    scanner.AddTag(tagPosition);
-    scanner.AddTag(tagOrientation);
-    if (dir.GetFilenames().empty() || !scanner.Scan(dir.GetFilenames()))
-    {
-      vtkErrorMacro(<< path << ": the folder holds no DICOM files.");
-      return 0;
-    }
-    std::map<std::string, DicomSeries> byUID;
-    for (const auto& file : dir.GetFilenames())
-    {
-      // Non-DICOM files, and DICOM objects without a slice position (RTSTRUCT, DICOMDIR,
-      // reports), are not slices of an image series.
-      if (!scanner.IsKey(file.c_str()))
-      {
-        continue;
-      }
-      const auto position = ParseDecimals(ScannerValue(scanner, file, tagPosition));
-      const auto orientation = ParseDecimals(ScannerValue(scanner, file, tagOrientation));
-      if (position.size() != 3 || orientation.size() != 6)
-      {
-        continue;
-      }
-      // Anonymisers may blank the Series Instance UID; such slices form one unnamed series.
-      const char* uid = scanner.GetValue(file.c_str(), tagSeries);
-      std::string key(uid ? uid : "");
-      key.erase(key.find_last_not_of(std::string(" \0", 2)) + 1);
-      DicomSeries& series = byUID[key];
-      series.UID = key;
-      if (series.Orientation.empty())
-      {
-        series.Orientation = orientation;
-      }
-      series.Slices.push_back({ file, { position[0], position[1], position[2] }, 0.0 });
-    }
-    if (byUID.empty())
-    {
-      vtkErrorMacro(<< path << ": the folder holds no DICOM image slices.");
-      return 0;
-    }
-    for (auto& kv : byUID)
-    {
-      d.Series.push_back(std::move(kv.second));
-    }
-    std::stable_sort(d.Series.begin(),
-      d.Series.end(),
-      [](const DicomSeries& a, const DicomSeries& b) { return a.Slices.size() > b.Slices.size(); });
-    if (!this->SeriesInstanceUID.empty())
-    {
-      for (size_t i = 0; i < d.Series.size(); ++i)
-      {
-        if (d.Series[i].UID == this->SeriesInstanceUID)
-        {
-          d.Selected = static_cast<int>(i);
-        }
-      }
-      if (d.Selected < 0)
-      {
-        vtkErrorMacro(<< path << ": no series with UID " << this->SeriesInstanceUID << " (found "
-                      << d.Series.size() << " series).");
-        return 0;
-      }
-    }
-    else
-    {
-      d.Selected = 0;
-      if (d.Series.size() > 1)
-      {
-        vtkWarningMacro(<< path << ": " << d.Series.size() << " series found; reading the largest, "
-                        << (d.Series[0].UID.empty() ? "(no UID)" : d.Series[0].UID) << " ("
-                        << d.Series[0].Slices.size()
-                        << " slices). Choose another by its series UID.");
-      }
-    }
-    DicomSeries& series = d.Series[d.Selected];
-    if (series.Slices.size() < 2)
-    {
-      vtkErrorMacro(<< path << ": series " << series.UID
-                    << " has only one slice; a volume needs at least two.");
-      return 0;
-    }
-    const Vec3 row{ series.Orientation[0], series.Orientation[1], series.Orientation[2] };
-    const Vec3 col{ series.Orientation[3], series.Orientation[4], series.Orientation[5] };
-    Vec3 normal = Cross(row, col);
-    const double nlen = std::sqrt(Dot(normal, normal));
-    if (nlen < 1e-6)
-    {
-      vtkErrorMacro(<< path << ": Image Orientation Patient is degenerate.");
-      return 0;
-    }
-    for (auto& c : normal)
-    {
-      c /= nlen;
-    }
-    for (auto& s : series.Slices)
-    {
-      s.Distance = Dot(s.Position, normal);
-    }
-    std::sort(series.Slices.begin(),
-      series.Slices.end(),
-      [](const DicomSlice& a, const DicomSlice& b) { return a.Distance < b.Distance; });
-    const size_t n = series.Slices.size();
-    double minGap = 1e300, maxGap = 0;
-    for (size_t i = 1; i < n; ++i)
-    {
-      const double gap = series.Slices[i].Distance - series.Slices[i - 1].Distance;
-      minGap = std::min(minGap, gap);
-      maxGap = std::max(maxGap, gap);
-    }
-    if (minGap < 1e-3)
-    {
-      vtkErrorMacro(<< path << ": two slices of series " << series.UID
-                    << " share one position (mixed acquisitions?); select the series to read.");
-      return 0;
-    }
-    const double step = (series.Slices.back().Distance - series.Slices.front().Distance) / (n - 1);
-    if (maxGap - minGap > 0.05 * step)
-    {
-      vtkWarningMacro(<< path << ": uneven slice gaps (" << minGap << " to " << maxGap
-                      << " mm); the volume uses their mean, " << step << " mm.");
-    }
-
-    itk::GDCMImageIO::Pointer io = itk::GDCMImageIO::New();
-    io->SetFileName(series.Slices.front().File);
-    try
-    {
-      io->ReadImageInformation();
-    }
-    catch (const itk::ExceptionObject& e)
-    {
-      vtkErrorMacro(<< series.Slices.front().File << ": unreadable DICOM slice ("
-                    << FirstLine(e.GetDescription()) << ").");
-      return 0;
-    }
-    d.Dims[0] = static_cast<int>(io->GetDimensions(0));
-    d.Dims[1] = static_cast<int>(io->GetDimensions(1));
-    d.Dims[2] = static_cast<int>(n);
-    d.Spacing[0] = io->GetSpacing(0);
-    d.Spacing[1] = io->GetSpacing(1);
-    d.Spacing[2] = step;
-    for (int r = 0; r < 3; ++r)
-    {
-      d.Origin[r] = series.Slices.front().Position[r];
-      d.Direction[3 * r + 0] = row[r];
-      d.Direction[3 * r + 1] = col[r];
-      d.Direction[3 * r + 2] = normal[r];
-    }
-    d.ScalarType = ToVTKType(io->GetComponentType());
-    if (io->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro(<< path << ": series " << series.UID << " has " << io->GetNumberOfComponents()
-                    << " components per pixel (colour?); a CT or MR volume has one.");
-      return 0;
-    }
-  }
-  else
-  {
-    d.Kind = "volume";
-    std::vector<std::pair<itk::ImageIOBase::Pointer, const char*>> candidates = {
-      { itk::NiftiImageIO::New().GetPointer(), "NIfTI" },
-      { itk::NrrdImageIO::New().GetPointer(), "NRRD" },
-      { itk::MetaImageIO::New().GetPointer(), "MetaImage" },
-      { itk::GDCMImageIO::New().GetPointer(), "DICOM" },
-    };
-    for (auto& c : candidates)
-    {
-      try
-      {
-        if (c.first->CanReadFile(path.c_str()))
-        {
-          d.VolumeIO = c.first;
-          d.Format = c.second;
-          break;
-        }
-      }
-      catch (const itk::ExceptionObject&)
-      {
-        // A reader that throws on probing simply cannot read the file.
-      }
-    }
-    if (!d.VolumeIO)
-    {
-      vtkErrorMacro(<< path << ": not a readable image (not NIfTI, NRRD, MetaImage or DICOM).");
-      return 0;
-    }
-    itk::ImageIOBase* io = d.VolumeIO;
-    io->SetFileName(path);
-    if (d.Format == std::string("NIfTI"))
-    {
-      const std::string problem = NiftiHeaderProblem(path);
-      if (!problem.empty())
-      {
-        vtkErrorMacro(<< path << ": " << problem << ".");
-        return 0;
-      }
-    }
-    if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
-    {
-      const std::string problem = HeaderTextProblem(path, d.Format == std::string("NRRD"));
-      if (!problem.empty())
-      {
-        vtkErrorMacro(<< path << ": not a " << d.Format << " header (" << problem << ").");
-        return 0;
-      }
-    }
-    try
-    {
-      io->ReadImageInformation();
-    }
-    catch (const itk::ExceptionObject& e)
-    {
-      vtkErrorMacro(<< path << ": corrupt " << d.Format << " header ("
-                    << FirstLine(e.GetDescription()) << ").");
-      return 0;
-    }
-    const unsigned nd = io->GetNumberOfDimensions();
-    if (nd < 3)
-    {
-      vtkErrorMacro(<< path << ": a " << nd
-                    << "-D image (one slice); a volume needs at least two.");
-      return 0;
-    }
-    for (unsigned a = 3; a < nd; ++a)
-    {
-      if (io->GetDimensions(a) > 1)
-      {
-        vtkErrorMacro(<< path << ": a " << nd << "-D image series (" << io->GetDimensions(a)
-                      << " volumes); give one 3-D volume.");
-        return 0;
-      }
-    }
-    if (io->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro(<< path << ": " << io->GetNumberOfComponents()
-                    << " components per voxel; expected a scalar image.");
-      return 0;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      d.Dims[a] = static_cast<int>(io->GetDimensions(a));
-      d.Spacing[a] = io->GetSpacing(a);
-      d.Origin[a] = io->GetOrigin(a);
-      const auto axis = io->GetDirection(a);
-      for (int r = 0; r < 3; ++r)
-      {
-        d.Direction[3 * r + a] = axis[r];
-      }
-    }
-    d.ScalarType = ToVTKType(io->GetComponentType());
-    // The voxel type first: ITK throws on the size of an image of unknown voxels.
-    if (d.ScalarType == VTK_VOID)
-    {
-      vtkErrorMacro(<< path << ": unsupported voxel type.");
-      return 0;
-    }
-    if (d.Format == std::string("NIfTI") && !IsCompleteNifti(path, io->GetImageSizeInBytes()))
-    {
-      vtkErrorMacro(<< path << ": truncated NIfTI file (the voxel data is incomplete).");
-      return 0;
-    }
-    if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
-    {
-      const std::string problem = TextHeaderProblem(path, d.Format, io->GetImageSizeInBytes());
-      if (!problem.empty())
-      {
-        vtkErrorMacro(<< path << ": " << problem << ".");
-        return 0;
-      }
-    }
-    if (d.Dims[2] < 2)
-    {
-      vtkErrorMacro(<< path << ": the volume has one slice; a volume needs at least two.");
-      return 0;
-    }
+    return 0;
   }
 
   const std::string spacingProblem = SpacingProblem(d.Spacing);

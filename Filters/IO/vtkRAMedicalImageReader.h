@@ -76,6 +76,8 @@ protected:
   std::string SeriesInstanceUID;
 
 private:
+  bool ReadSeriesInformation();
+  bool ReadVolumeInformation();
   vtkRAMedicalImageReader(const vtkRAMedicalImageReader&) = delete;
   void operator=(const vtkRAMedicalImageReader&) = delete;
 
