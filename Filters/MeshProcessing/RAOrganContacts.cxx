@@ -774,50 +774,97 @@ GapMeasure MeasureGap(const SurfaceMesh& a, const SurfaceMesh& b, const std::vec
   return g;
 }
 
-bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
-  const std::vector<SharedBoundary>& shared,
-  const SeparationTuning& tuning,
-  const std::function<void(double)>& progress)
+namespace
 {
-  const size_t n = organs.size();
-  std::vector<double> cell(n), longest(n);
-  std::vector<std::vector<std::vector<int>>> rings(n);
-  for (size_t i = 0; i < n; ++i)
+/// SeparateOrgans' state: the organs, what is known of each (edge lengths, rings, volume,
+/// neighbours, signed distance) and the stages that move them.
+class Separation
+{
+public:
+  Separation(std::vector<SurfaceMesh>& organs,
+    const std::vector<SharedBoundary>& shared,
+    const SeparationTuning& tuning)
+    : Organs(organs)
+    , Shared(shared)
+    , Tuning(tuning)
+    , N(organs.size())
+    , Cell(N)
+    , Longest(N)
+    , Rings(N)
+    , Volumes(N)
+    , Partners(N)
+    , Distances(N)
+    , Stale(N, 1)
   {
-    cell[i] = CellsPerEdge * MeanEdge(organs[i]);
-    longest[i] = MaxEdge(organs[i]);
-    rings[i] = Neighbours(organs[i]);
-  }
-  // Where two organs meet, each moves in proportion to its volume: a millimetre costs a large
-  // organ a smaller share of its volume and fidelity than a small one (a vessel on the liver).
-  std::vector<double> volume(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    volume[i] = Volume(organs[i]);
-  }
-  auto share = [&](size_t x, size_t y)
-  {
-    const double total = volume[x] + volume[y];
-    return total > 0 ? volume[x] / total : 0.5;
-  };
-
-  // Organs whose boxes, grown by the clearance, overlap.
-  std::vector<std::vector<size_t>> partners(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    for (size_t j = i + 1; j < n; ++j)
+    for (size_t i = 0; i < N; ++i)
     {
-      if (Grown(BoxOf(organs[i]), tuning.Clearance).Overlaps(BoxOf(organs[j])))
+      Cell[i] = CellsPerEdge * MeanEdge(Organs[i]);
+      Longest[i] = MaxEdge(Organs[i]);
+      Rings[i] = Neighbours(Organs[i]);
+    }
+    for (size_t i = 0; i < N; ++i)
+    {
+      Volumes[i] = Volume(Organs[i]);
+    }
+    // Organs whose boxes, grown by the clearance, overlap.
+    for (size_t i = 0; i < N; ++i)
+    {
+      for (size_t j = i + 1; j < N; ++j)
       {
-        partners[i].push_back(j);
-        partners[j].push_back(i);
+        if (Grown(BoxOf(Organs[i]), Tuning.Clearance).Overlaps(BoxOf(Organs[j])))
+        {
+          Partners[i].push_back(j);
+          Partners[j].push_back(i);
+        }
       }
     }
   }
 
-  // A push of vertex v by d moves its neighbours k rings away by d / 2^k (mean of the ring
-  // before), so a contact patch shifts as one piece.
-  auto fade = [&](size_t organ, std::vector<Vec3>& push, std::vector<char>& pushed)
+  bool Run(const std::function<void(double)>& progress)
+  {
+    bool separated = PushApart(true);
+    if (!Shared.empty())
+    {
+      CloseGaps();
+      separated = PushApart(false);
+    }
+    for (int pass = 0; pass < Tuning.RelaxPasses; ++pass)
+    {
+      if (progress)
+      {
+        progress((pass + 1.0) / (Tuning.RelaxPasses + 1.0));
+      }
+      size_t relaxed = 0;
+      for (size_t x = 0; x < N; ++x)
+      {
+        if (!Partners[x].empty())
+        {
+          const size_t moves = RelaxAngles(Organs[x], Rings[x], Tuning);
+          Stale[x] = Stale[x] || moves > 0;
+          relaxed += moves;
+        }
+      }
+      if (relaxed == 0)
+      {
+        break;
+      }
+      separated = PushApart(false);
+    }
+    return separated;
+  }
+
+private:
+  /// Where two organs meet, each moves in proportion to its volume: a millimetre costs a large
+  /// organ a smaller share of its volume and fidelity than a small one (a vessel on the liver).
+  double Share(size_t x, size_t y) const
+  {
+    const double total = Volumes[x] + Volumes[y];
+    return total > 0 ? Volumes[x] / total : 0.5;
+  }
+
+  /// A push of vertex v by d moves its neighbours k rings away by d / 2^k (mean of the ring
+  /// before), so a contact patch shifts as one piece.
+  void Fade(size_t organ, std::vector<Vec3>& push, std::vector<char>& pushed) const
   {
     std::vector<int> front;
     for (size_t v = 0; v < pushed.size(); ++v)
@@ -827,12 +874,12 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
         front.push_back(static_cast<int>(v));
       }
     }
-    for (int ring = 0; ring < tuning.FadeRings && !front.empty(); ++ring)
+    for (int ring = 0; ring < Tuning.FadeRings && !front.empty(); ++ring)
     {
       std::unordered_map<int, std::pair<Vec3, int>> next;
       for (int v : front)
       {
-        for (int u : rings[organ][v])
+        for (int u : Rings[organ][v])
         {
           if (!pushed[u])
           {
@@ -850,141 +897,75 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
         front.push_back(u);
       }
     }
-  };
+  }
 
-  // Each organ's signed distance, rebuilt only after the organ moved.
-  std::vector<std::unique_ptr<SignedDistance>> distances(n);
-  std::vector<char> stale(n, 1);
-  auto distanceTo = [&](size_t y) -> const SignedDistance&
+  /// Moves organ \a x by \a push, faded round the pushed vertices.
+  void Move(size_t x, std::vector<Vec3>& push, std::vector<char>& pushed)
   {
-    if (stale[y])
+    Fade(x, push, pushed);
+    for (size_t v = 0; v < push.size(); ++v)
     {
-      distances[y] = std::make_unique<SignedDistance>(organs[y], cell[y]);
-      stale[y] = 0;
+      Organs[x].Points[v] += push[v];
     }
-    return *distances[y];
-  };
+    Stale[x] = 1;
+  }
 
-  // The vertices of x that can meet y during the separation: those within a margin of it at the
-  // start, wider than any distance the separation moves a vertex (an overlap's depth, a voxel of
-  // gap drawn shut, and an edge). Later rounds query only these.
-  const double margin =
-    2.0 * tuning.GapReach + 2.0 * *std::max_element(longest.begin(), longest.end());
-  std::map<std::pair<size_t, size_t>, std::vector<int>> candidates;
-  auto candidatesOf = [&](size_t x, size_t y) -> const std::vector<int>&
+  /// Each organ's signed distance, rebuilt only after the organ moved.
+  const SignedDistance& DistanceTo(size_t y)
+  {
+    if (Stale[y])
+    {
+      Distances[y] = std::make_unique<SignedDistance>(Organs[y], Cell[y]);
+      Stale[y] = 0;
+    }
+    return *Distances[y];
+  }
+
+  /// The vertices of x that can meet y during the separation: those within a margin of it at
+  /// the start, wider than any distance the separation moves a vertex (an overlap's depth, a
+  /// voxel of gap drawn shut, and an edge). Later rounds query only these.
+  const std::vector<int>& CandidatesOf(size_t x, size_t y)
   {
     const auto key = std::make_pair(x, y);
-    auto it = candidates.find(key);
-    if (it == candidates.end())
+    auto it = Candidates.find(key);
+    if (it == Candidates.end())
     {
-      const SignedDistance& distance = distanceTo(y);
-      const double margin = 2.0 * tuning.GapReach + 2.0 * longest[x];
+      const SignedDistance& distance = DistanceTo(y);
+      const double margin = 2.0 * Tuning.GapReach + 2.0 * Longest[x];
       std::vector<int> near;
-      for (size_t v = 0; v < organs[x].Points.size(); ++v)
+      for (size_t v = 0; v < Organs[x].Points.size(); ++v)
       {
-        if (distance.MaybeWithin(organs[x].Points[v], margin))
+        if (distance.MaybeWithin(Organs[x].Points[v], margin))
         {
           near.push_back(static_cast<int>(v));
         }
       }
-      it = candidates.emplace(key, std::move(near)).first;
+      it = Candidates.emplace(key, std::move(near)).first;
     }
     return it->second;
-  };
+  }
 
-  // Rounds of pushes (and crossing repairs) until nothing moves; \a meeting: the first, where
-  // touching organs each go their share.
-  auto pushApart = [&](bool meeting)
+  /// Rounds of pushes (and crossing repairs) until nothing moves; \a meeting: the first, where
+  /// touching organs each go their share. Whether they settled.
+  bool PushApart(bool meeting)
   {
-    for (int round = 0; round < tuning.MaximumRounds; ++round)
+    for (int round = 0; round < Tuning.MaximumRounds; ++round)
     {
       bool settled = true;
-      for (size_t x = 0; x < n; ++x)
+      for (size_t x = 0; x < N; ++x)
       {
-        for (size_t y : partners[x])
+        for (size_t y : Partners[x])
         {
-          const SignedDistance& distance = distanceTo(y);
-          const Box reach = Grown(distance.Bounds(), tuning.Clearance);
-          std::vector<Vec3> push(organs[x].Points.size());
-          std::vector<char> pushed(organs[x].Points.size(), 0);
           // On the first meeting the earlier organ goes its share of the way and the later one
           // the rest, so the two meet between their surfaces, near the labels' shared boundary.
-          const bool first = meeting && round == 0 && x < y;
-          for (int v : candidatesOf(x, y))
-          {
-            const Vec3& p = organs[x].Points[v];
-            if (BoxDistance2(p, reach) > 0)
-            {
-              continue;
-            }
-            const SignedDistance::Result r = distance.Query(p);
-            // Pushed to the clearance, but only once nearer than half of it, so that two organs
-            // at the clearance leave each other alone.
-            if (!r.Exact || r.Distance >= 0.5 * tuning.Clearance)
-            {
-              continue;
-            }
-            const Vec3 target = first ? p + r.Outward * (share(x, y) * std::max(0.0, -r.Distance))
-                                      : r.Closest + r.Outward * tuning.Clearance;
-            push[v] = target - p;
-            pushed[v] = 1;
-          }
-          if (std::find(pushed.begin(), pushed.end(), 1) == pushed.end())
-          {
-            continue;
-          }
-          settled = false;
-          fade(x, push, pushed);
-          for (size_t v = 0; v < push.size(); ++v)
-          {
-            organs[x].Points[v] += push[v];
-          }
-          stale[x] = 1;
+          settled = !PushOut(x, y, meeting && round == 0 && x < y) && settled;
         }
       }
-      // Triangles can still cross where neither has a vertex inside the other (an edge through a
-      // triangle): both step into their own organs by the clearance.
-      for (size_t x = 0; x < n; ++x)
+      for (size_t x = 0; x < N; ++x)
       {
-        for (size_t y : partners[x])
+        for (size_t y : Partners[x])
         {
-          if (y < x)
-          {
-            continue;
-          }
-          const auto crossing = CrossingPairs(organs[x],
-            longest[x],
-            candidatesOf(x, y),
-            distanceTo(x),
-            organs[y],
-            longest[y],
-            candidatesOf(y, x),
-            distanceTo(y));
-          if (crossing.empty())
-          {
-            continue;
-          }
-          settled = false;
-          for (size_t organ : { x, y })
-          {
-            const std::vector<Vec3> normals = VertexNormals(organs[organ]);
-            std::vector<char> step(organs[organ].Points.size(), 0);
-            for (const auto& [tx, ty] : crossing)
-            {
-              for (int v : organs[organ].Triangles[organ == x ? tx : ty])
-              {
-                step[v] = 1;
-              }
-            }
-            for (size_t v = 0; v < step.size(); ++v)
-            {
-              if (step[v])
-              {
-                organs[organ].Points[v] -= normals[v] * tuning.Clearance;
-              }
-            }
-            stale[organ] = 1;
-          }
+          settled = (y < x || !StepBackFromCrossings(x, y)) && settled;
         }
       }
       if (settled)
@@ -993,93 +974,160 @@ bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
       }
     }
     return false;
-  };
+  }
 
-  // Where the labels touch, the surfaces are drawn together across their gap, each by its share
-  // of what it sees (so a small organ never fills a gap alone): smoothing pulls each surface
-  // off the shared boundary.
-  auto closeGaps = [&]()
+  /// The vertices of x inside y, or nearer than half the clearance, pushed out to the
+  /// clearance (\a first: by x's share of the overlap); whether any moved.
+  bool PushOut(size_t x, size_t y, bool first)
   {
-    for (const SharedBoundary& boundary : shared)
+    const SignedDistance& distance = DistanceTo(y);
+    const Box reach = Grown(distance.Bounds(), Tuning.Clearance);
+    std::vector<Vec3> push(Organs[x].Points.size());
+    std::vector<char> pushed(Organs[x].Points.size(), 0);
+    for (int v : CandidatesOf(x, y))
     {
-      if (boundary.Points.empty() || boundary.A >= n || boundary.B >= n)
+      const Vec3& p = Organs[x].Points[v];
+      if (BoxDistance2(p, reach) > 0)
       {
         continue;
       }
-      const PointGrid near(boundary.Points, tuning.GapReach);
+      const SignedDistance::Result r = distance.Query(p);
+      // Pushed to the clearance, but only once nearer than half of it, so that two organs at
+      // the clearance leave each other alone.
+      if (!r.Exact || r.Distance >= 0.5 * Tuning.Clearance)
+      {
+        continue;
+      }
+      const Vec3 target = first ? p + r.Outward * (Share(x, y) * std::max(0.0, -r.Distance))
+                                : r.Closest + r.Outward * Tuning.Clearance;
+      push[v] = target - p;
+      pushed[v] = 1;
+    }
+    if (std::find(pushed.begin(), pushed.end(), 1) == pushed.end())
+    {
+      return false;
+    }
+    Move(x, push, pushed);
+    return true;
+  }
+
+  /// Triangles can still cross where neither has a vertex inside the other (an edge through a
+  /// triangle): both step into their own organs by the clearance. Whether any crossed.
+  bool StepBackFromCrossings(size_t x, size_t y)
+  {
+    const auto crossing = CrossingPairs(Organs[x],
+      Longest[x],
+      CandidatesOf(x, y),
+      DistanceTo(x),
+      Organs[y],
+      Longest[y],
+      CandidatesOf(y, x),
+      DistanceTo(y));
+    if (crossing.empty())
+    {
+      return false;
+    }
+    for (size_t organ : { x, y })
+    {
+      const std::vector<Vec3> normals = VertexNormals(Organs[organ]);
+      std::vector<char> step(Organs[organ].Points.size(), 0);
+      for (const auto& [tx, ty] : crossing)
+      {
+        for (int v : Organs[organ].Triangles[organ == x ? tx : ty])
+        {
+          step[v] = 1;
+        }
+      }
+      for (size_t v = 0; v < step.size(); ++v)
+      {
+        if (step[v])
+        {
+          Organs[organ].Points[v] -= normals[v] * Tuning.Clearance;
+        }
+      }
+      Stale[organ] = 1;
+    }
+    return true;
+  }
+
+  /// Where the labels touch, the surfaces are drawn together across their gap, each by its
+  /// share of what it sees (so a small organ never fills a gap alone): smoothing pulls each
+  /// surface off the shared boundary.
+  void CloseGaps()
+  {
+    for (const SharedBoundary& boundary : Shared)
+    {
+      if (boundary.Points.empty() || boundary.A >= N || boundary.B >= N)
+      {
+        continue;
+      }
+      const PointGrid near(boundary.Points, Tuning.GapReach);
       for (const auto& [x, y] :
         { std::pair(boundary.A, boundary.B), std::pair(boundary.B, boundary.A) })
       {
-        const SignedDistance& distance = distanceTo(y);
-        const std::vector<Vec3> normals = VertexNormals(organs[x]);
-        std::vector<Vec3> push(organs[x].Points.size());
-        std::vector<char> pushed(organs[x].Points.size(), 0);
-        bool any = false;
-        for (size_t v = 0; v < organs[x].Points.size(); ++v)
-        {
-          const Vec3& p = organs[x].Points[v];
-          if (!near.Within(p, tuning.GapReach))
-          {
-            continue;
-          }
-          const SignedDistance::Result r = distance.Query(p);
-          if (!r.Exact || r.Distance <= tuning.GapLeft || r.Distance > tuning.GapReach)
-          {
-            continue;
-          }
-          // Only a side that faces the other organ is drawn to it (not the far side of a thin
-          // organ, which is as near).
-          const Vec3 towards = Normalized(r.Closest - p);
-          if (Dot(normals[v], towards) < tuning.GapFacing)
-          {
-            continue;
-          }
-          const double along = (r.Distance - tuning.GapLeft) * share(x, y);
-          push[v] = towards * along;
-          pushed[v] = 1;
-          any = true;
-        }
-        if (any)
-        {
-          fade(x, push, pushed);
-          for (size_t v = 0; v < push.size(); ++v)
-          {
-            organs[x].Points[v] += push[v];
-          }
-          stale[x] = 1;
-        }
+        DrawAcrossGap(x, y, near);
       }
     }
-  };
+  }
 
-  bool separated = pushApart(true);
-  if (!shared.empty())
+  /// Organ x's vertices near the shared boundary \a near that face y across a gap, drawn
+  /// toward it by x's share.
+  void DrawAcrossGap(size_t x, size_t y, const PointGrid& near)
   {
-    closeGaps();
-    separated = pushApart(false);
-  }
-  for (int pass = 0; pass < tuning.RelaxPasses; ++pass)
-  {
-    if (progress)
+    const SignedDistance& distance = DistanceTo(y);
+    const std::vector<Vec3> normals = VertexNormals(Organs[x]);
+    std::vector<Vec3> push(Organs[x].Points.size());
+    std::vector<char> pushed(Organs[x].Points.size(), 0);
+    bool any = false;
+    for (size_t v = 0; v < Organs[x].Points.size(); ++v)
     {
-      progress((pass + 1.0) / (tuning.RelaxPasses + 1.0));
-    }
-    size_t relaxed = 0;
-    for (size_t x = 0; x < n; ++x)
-    {
-      if (!partners[x].empty())
+      const Vec3& p = Organs[x].Points[v];
+      if (!near.Within(p, Tuning.GapReach))
       {
-        const size_t moves = RelaxAngles(organs[x], rings[x], tuning);
-        stale[x] = stale[x] || moves > 0;
-        relaxed += moves;
+        continue;
       }
+      const SignedDistance::Result r = distance.Query(p);
+      if (!r.Exact || r.Distance <= Tuning.GapLeft || r.Distance > Tuning.GapReach)
+      {
+        continue;
+      }
+      // Only a side that faces the other organ is drawn to it (not the far side of a thin
+      // organ, which is as near).
+      const Vec3 towards = Normalized(r.Closest - p);
+      if (Dot(normals[v], towards) < Tuning.GapFacing)
+      {
+        continue;
+      }
+      const double along = (r.Distance - Tuning.GapLeft) * Share(x, y);
+      push[v] = towards * along;
+      pushed[v] = 1;
+      any = true;
     }
-    if (relaxed == 0)
+    if (any)
     {
-      break;
+      Move(x, push, pushed);
     }
-    separated = pushApart(false);
   }
-  return separated;
+
+  std::vector<SurfaceMesh>& Organs;
+  const std::vector<SharedBoundary>& Shared;
+  const SeparationTuning& Tuning;
+  const size_t N;
+  std::vector<double> Cell, Longest;
+  std::vector<std::vector<std::vector<int>>> Rings;
+  std::vector<double> Volumes;
+  std::vector<std::vector<size_t>> Partners;
+  std::vector<std::unique_ptr<SignedDistance>> Distances;
+  std::vector<char> Stale;
+  std::map<std::pair<size_t, size_t>, std::vector<int>> Candidates;
+};
+}
+
+bool SeparateOrgans(std::vector<SurfaceMesh>& organs,
+  const std::vector<SharedBoundary>& shared,
+  const SeparationTuning& tuning,
+  const std::function<void(double)>& progress)
+{
+  return Separation(organs, shared, tuning).Run(progress);
 }
 }
