@@ -50,50 +50,15 @@ void CanonicalOrder(vtkRASlicePairTriangulator::Result& r)
   }
   std::sort(r.Triangles.begin(), r.Triangles.end());
 }
-}
 
-vtkStandardNewMacro(vtkRAPlanarContoursToSurface);
-
-int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+/// Meeting points of adjacent slices become vertices of both contours. Inserting them moves
+/// edges by rounding errors, which can create new contacts with the other neighbour: repeated
+/// until none is left. All vertices lie on a lattice of pitch \a tolerance (see
+/// vtkRAContourStack::Prepare), so distinct points are at least this far apart and
+/// near-degenerate contacts become exact ones. Whether the contacts settled.
+bool SettleContacts(std::vector<vtkRAContourStack::Slice>& slices, double tolerance)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-
-  vtkRAContourStack stack;
-  std::string error;
-  std::vector<std::string> warnings;
-  if (!stack.Build(input, this->SliceTolerance, error, warnings))
-  {
-    vtkErrorMacro("Cannot reconstruct: " << error << ".");
-    return 0;
-  }
-  vtkRAContourStack::Options options;
-  options.Spacing = this->PointSpacing > 0 ? this->PointSpacing : stack.GetMedianEdgeLength();
-  options.SpikeAngle = this->SpikeAngle;
-  options.MinimumArea = this->MinimumContourArea;
-  options.Quantum = 1e-5 * options.Spacing;
-  this->EffectivePointSpacing = options.Spacing;
-  if (!stack.Prepare(options, error, warnings))
-  {
-    vtkErrorMacro("Cannot reconstruct: " << error << ".");
-    return 0;
-  }
-  for (const std::string& w : warnings)
-  {
-    vtkWarningMacro(<< w << ".");
-  }
-  this->UpdateProgress(0.1);
-
-  auto& slices = stack.Slices;
   const int n = static_cast<int>(slices.size());
-  // Meeting points of adjacent slices become vertices of both contours. Inserting them moves
-  // edges by rounding errors, which can create new contacts with the other neighbour: repeat until
-  // none is left.
-  // All vertices lie on a lattice of this pitch (see Prepare), so distinct points are at least
-  // this far apart and near-degenerate contacts become exact ones.
-  const double tolerance = options.Quantum;
   // A contact inserted into one slice can lie on an edge of its other neighbour (contours drawn on
   // one pixel grid share lines across many slices), so contacts propagate along the stack.
   // Alternating upward and downward sweeps, each applying what it finds at once, carry them
@@ -202,7 +167,109 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
     }
     settled = std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
   }
-  if (!settled)
+  return settled;
+}
+
+/// The meshes between each pair of neighbouring slices (pair p joins slice p-1 below and slice
+/// p; pairs 0 and n are the caps, a single slice's \a single thick), on every core. False with
+/// where and why a pair failed.
+bool TriangulatePairs(const std::vector<vtkRAContourStack::Slice>& slices,
+  double spacing,
+  double single,
+  const vtkRASlicePairTriangulator::Matching& matching,
+  std::vector<vtkRASlicePairTriangulator::Result>& results,
+  std::string& where,
+  std::string& error)
+{
+  const int n = static_cast<int>(slices.size());
+  auto gapBelow = [&](int i)
+  {
+    return i > 0 ? slices[i].Height - slices[i - 1].Height
+                 : (n > 1 ? slices[1].Height - slices[0].Height : single);
+  };
+  auto gapAbove = [&](int i)
+  {
+    return i + 1 < n ? slices[i + 1].Height - slices[i].Height
+                     : (n > 1 ? slices[n - 1].Height - slices[n - 2].Height : single);
+  };
+  const std::vector<vtkRAContourStack::Loop> none;
+  results.assign(n + 1, vtkRASlicePairTriangulator::Result());
+  std::vector<std::string> errors(n + 1);
+  std::vector<char> ok(n + 1, 1);
+  vtkSMPTools::For(0,
+    n + 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        const auto& lower = p > 0 ? slices[p - 1].Loops : none;
+        const auto& upper = p < n ? slices[p].Loops : none;
+        const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - gapBelow(0);
+        const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + gapAbove(n - 1);
+        ok[p] = vtkRASlicePairTriangulator::Triangulate(
+          lower, zLower, upper, zUpper, spacing, matching, results[p], errors[p]);
+      }
+    });
+  for (int p = 0; p <= n; ++p)
+  {
+    if (!ok[p])
+    {
+      std::ostringstream at;
+      if (p > 0 && p < n)
+      {
+        at << "between the slices at " << slices[p - 1].Height << " and " << slices[p].Height
+           << " mm";
+      }
+      else
+      {
+        at << "at the cap of the slice at " << slices[p > 0 ? n - 1 : 0].Height << " mm";
+      }
+      where = at.str();
+      error = errors[p];
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+vtkStandardNewMacro(vtkRAPlanarContoursToSurface);
+
+int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  vtkRAContourStack stack;
+  std::string error;
+  std::vector<std::string> warnings;
+  if (!stack.Build(input, this->SliceTolerance, error, warnings))
+  {
+    vtkErrorMacro("Cannot reconstruct: " << error << ".");
+    return 0;
+  }
+  vtkRAContourStack::Options options;
+  options.Spacing = this->PointSpacing > 0 ? this->PointSpacing : stack.GetMedianEdgeLength();
+  options.SpikeAngle = this->SpikeAngle;
+  options.MinimumArea = this->MinimumContourArea;
+  options.Quantum = 1e-5 * options.Spacing;
+  this->EffectivePointSpacing = options.Spacing;
+  if (!stack.Prepare(options, error, warnings))
+  {
+    vtkErrorMacro("Cannot reconstruct: " << error << ".");
+    return 0;
+  }
+  for (const std::string& w : warnings)
+  {
+    vtkWarningMacro(<< w << ".");
+  }
+  this->UpdateProgress(0.1);
+
+  auto& slices = stack.Slices;
+  const int n = static_cast<int>(slices.size());
+  if (!SettleContacts(slices, options.Quantum))
   {
     vtkErrorMacro("Cannot reconstruct: contact points between adjacent slices do not settle.");
     return 0;
@@ -224,60 +291,20 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
   }
   this->UpdateProgress(0.2);
 
-  // Pair p joins slice p-1 (below) and slice p; pairs 0 and n are the caps.
-  const double single =
-    this->SingleSliceThickness > 0 ? this->SingleSliceThickness : 2.0 * options.Spacing;
-  auto gapBelow = [&](int i)
-  {
-    return i > 0 ? slices[i].Height - slices[i - 1].Height
-                 : (n > 1 ? slices[1].Height - slices[0].Height : single);
-  };
-  auto gapAbove = [&](int i)
-  {
-    return i + 1 < n ? slices[i + 1].Height - slices[i].Height
-                     : (n > 1 ? slices[n - 1].Height - slices[n - 2].Height : single);
-  };
-  const std::vector<vtkRAContourStack::Loop> none;
   vtkRASlicePairTriangulator::Matching matching;
   matching.Enabled = this->AdvancingRule;
   matching.DistanceThreshold = this->MatchDistanceFactor * options.Spacing;
   matching.AngleThreshold = this->MatchAngle;
   matching.MinimumVotes = this->MinimumVotes;
   matching.MinimumScore = this->MinimumScore;
-  std::vector<vtkRASlicePairTriangulator::Result> results(n + 1);
-  std::vector<std::string> errors(n + 1);
-  std::vector<char> ok(n + 1, 1);
-  vtkSMPTools::For(0,
-    n + 1,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType p = begin; p < end; ++p)
-      {
-        const auto& lower = p > 0 ? slices[p - 1].Loops : none;
-        const auto& upper = p < n ? slices[p].Loops : none;
-        const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - gapBelow(0);
-        const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + gapAbove(n - 1);
-        ok[p] = vtkRASlicePairTriangulator::Triangulate(
-          lower, zLower, upper, zUpper, options.Spacing, matching, results[p], errors[p]);
-      }
-    });
-  for (int p = 0; p <= n; ++p)
+  const double single =
+    this->SingleSliceThickness > 0 ? this->SingleSliceThickness : 2.0 * options.Spacing;
+  std::vector<vtkRASlicePairTriangulator::Result> results;
+  std::string where;
+  if (!TriangulatePairs(slices, options.Spacing, single, matching, results, where, error))
   {
-    if (!ok[p])
-    {
-      std::ostringstream where;
-      if (p > 0 && p < n)
-      {
-        where << "between the slices at " << slices[p - 1].Height << " and " << slices[p].Height
-              << " mm";
-      }
-      else
-      {
-        where << "at the cap of the slice at " << slices[p > 0 ? n - 1 : 0].Height << " mm";
-      }
-      vtkErrorMacro("Cannot reconstruct " << where.str() << ": " << errors[p] << ".");
-      return 0;
-    }
+    vtkErrorMacro("Cannot reconstruct " << where << ": " << error << ".");
+    return 0;
   }
   this->UpdateProgress(0.9);
 
