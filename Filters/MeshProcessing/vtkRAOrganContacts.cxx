@@ -128,6 +128,155 @@ double LargestMove(const std::vector<ra::Vec3>& before, const std::vector<ra::Ve
   }
   return move;
 }
+
+/// The organs of \a input (names from the block metadata, labels from a "Label" field array);
+/// the empty string, or what is wrong with one.
+std::string ImportOrgans(vtkMultiBlockDataSet* input, std::vector<Organ>& organs)
+{
+  for (unsigned int b = 0; b < input->GetNumberOfBlocks(); ++b)
+  {
+    vtkPolyData* block = vtkPolyData::SafeDownCast(input->GetBlock(b));
+    std::string name = "block " + std::to_string(b);
+    if (input->HasMetaData(b) && input->GetMetaData(b)->Has(vtkCompositeDataSet::NAME()))
+    {
+      name = input->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+    }
+    if (!block)
+    {
+      return "organ " + name + " is not a surface (vtkPolyData)";
+    }
+    Organ organ;
+    organ.Name = name;
+    organ.Input = block;
+    if (vtkDataArray* label = block->GetFieldData()->GetArray("Label"))
+    {
+      organ.Label = static_cast<int>(label->GetTuple1(0));
+    }
+    const std::string problem = ImportTriangles(block, organ.Mesh);
+    if (!problem.empty())
+    {
+      return "organ " + name + " " + problem;
+    }
+    organs.push_back(std::move(organ));
+  }
+  return std::string();
+}
+
+/// One signed distance per organ serves all its pairs.
+std::vector<std::unique_ptr<ra::SignedDistance>> Distances(const std::vector<ra::SurfaceMesh>& of)
+{
+  std::vector<std::unique_ptr<ra::SignedDistance>> d;
+  for (const ra::SurfaceMesh& mesh : of)
+  {
+    d.push_back(std::make_unique<ra::SignedDistance>(mesh, ra::DistanceCell(mesh)));
+  }
+  return d;
+}
+
+/// The pairs of organs whose boxes overlap, and how they meet.
+std::vector<std::pair<size_t, size_t>> TouchingPairs(const std::vector<ra::SurfaceMesh>& meshes,
+  const std::vector<std::unique_ptr<ra::SignedDistance>>& distances,
+  std::vector<ra::ContactMeasure>& measures)
+{
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = 0; i < meshes.size(); ++i)
+  {
+    for (size_t j = i + 1; j < meshes.size(); ++j)
+    {
+      ra::Box a, b;
+      for (const ra::Vec3& p : meshes[i].Points)
+      {
+        a.Add(p);
+      }
+      for (const ra::Vec3& p : meshes[j].Points)
+      {
+        b.Add(p);
+      }
+      if (a.Overlaps(b))
+      {
+        pairs.emplace_back(i, j);
+        measures.push_back(ra::MeasureContact(meshes[i], *distances[i], meshes[j], *distances[j]));
+      }
+    }
+  }
+  return pairs;
+}
+
+/// The organ's input with its points moved to \a mesh's (normals dropped: they no longer fit).
+vtkSmartPointer<vtkPolyData> MovedOrgan(const Organ& organ, const ra::SurfaceMesh& mesh)
+{
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->ShallowCopy(organ.Input);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(organ.Input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  {
+    const ra::Vec3& p = mesh.Points[v];
+    points->SetPoint(static_cast<vtkIdType>(v), p.X, p.Y, p.Z);
+  }
+  moved->SetPoints(points);
+  vtkNew<vtkPointData> pointData;
+  pointData->ShallowCopy(organ.Input->GetPointData());
+  pointData->RemoveArray("Normals");
+  pointData->SetNormals(nullptr);
+  moved->GetPointData()->ShallowCopy(pointData);
+  return moved;
+}
+
+/// The contacts as a table, a row each.
+void FillContactsTable(const std::vector<vtkRAOrganContacts::Contact>& contacts, vtkTable* table)
+{
+  vtkNew<vtkStringArray> organA, organB;
+  organA->SetName("OrganA");
+  organB->SetName("OrganB");
+  table->AddColumn(organA);
+  table->AddColumn(organB);
+  const char* counts[] = { "CrossingBefore",
+    "AInsideBBefore",
+    "BInsideABefore",
+    "CrossingAfter",
+    "AInsideBAfter",
+    "BInsideAAfter",
+    "SharedPoints" };
+  const char* lengths[] = {
+    "DepthBefore", "DepthAfter", "GapMean", "GapP95", "GapMaximum", "MoveA", "MoveB"
+  };
+  for (const char* name : counts)
+  {
+    vtkNew<vtkTypeInt64Array> a;
+    a->SetName(name);
+    table->AddColumn(a);
+  }
+  for (const char* name : lengths)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    table->AddColumn(a);
+  }
+  table->SetNumberOfRows(static_cast<vtkIdType>(contacts.size()));
+  for (vtkIdType r = 0; r < static_cast<vtkIdType>(contacts.size()); ++r)
+  {
+    const vtkRAOrganContacts::Contact& c = contacts[r];
+    organA->SetValue(r, c.OrganA);
+    organB->SetValue(r, c.OrganB);
+    const long long countValues[] = { c.CrossingBefore,
+      c.AInsideBBefore,
+      c.BInsideABefore,
+      c.CrossingAfter,
+      c.AInsideBAfter,
+      c.BInsideAAfter,
+      c.SharedPoints };
+    const double lengthValues[] = {
+      c.DepthBefore, c.DepthAfter, c.GapMean, c.GapP95, c.GapMaximum, c.MoveA, c.MoveB
+    };
+    for (int k = 0; k < 7; ++k)
+    {
+      table->GetColumnByName(counts[k])->SetVariantValue(r, vtkVariant(countValues[k]));
+      table->GetColumnByName(lengths[k])->SetVariantValue(r, vtkVariant(lengthValues[k]));
+    }
+  }
+}
 } // namespace
 
 vtkRAOrganContacts::vtkRAOrganContacts()
@@ -188,33 +337,11 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   }
 
   std::vector<Organ> organs;
-  for (unsigned int b = 0; b < input->GetNumberOfBlocks(); ++b)
+  const std::string problem = ImportOrgans(input, organs);
+  if (!problem.empty())
   {
-    vtkPolyData* block = vtkPolyData::SafeDownCast(input->GetBlock(b));
-    std::string name = "block " + std::to_string(b);
-    if (input->HasMetaData(b) && input->GetMetaData(b)->Has(vtkCompositeDataSet::NAME()))
-    {
-      name = input->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
-    }
-    if (!block)
-    {
-      vtkErrorMacro(<< "organ " << name << " is not a surface (vtkPolyData)");
-      return 0;
-    }
-    Organ organ;
-    organ.Name = name;
-    organ.Input = block;
-    if (vtkDataArray* label = block->GetFieldData()->GetArray("Label"))
-    {
-      organ.Label = static_cast<int>(label->GetTuple1(0));
-    }
-    const std::string problem = ImportTriangles(block, organ.Mesh);
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< "organ " << name << " " << problem);
-      return 0;
-    }
-    organs.push_back(std::move(organ));
+    vtkErrorMacro(<< problem);
+    return 0;
   }
 
   std::vector<ra::SurfaceMesh> meshes;
@@ -222,40 +349,10 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   {
     meshes.push_back(organ.Mesh);
   }
-  // One signed distance per organ serves all its pairs.
-  auto distances = [](const std::vector<ra::SurfaceMesh>& of)
-  {
-    std::vector<std::unique_ptr<ra::SignedDistance>> d;
-    for (const ra::SurfaceMesh& mesh : of)
-    {
-      d.push_back(std::make_unique<ra::SignedDistance>(mesh, ra::DistanceCell(mesh)));
-    }
-    return d;
-  };
-  const auto distanceBefore = distances(meshes);
-  std::vector<std::pair<size_t, size_t>> pairs;
+  const auto distanceBefore = Distances(meshes);
   std::vector<ra::ContactMeasure> before;
-  for (size_t i = 0; i < organs.size(); ++i)
-  {
-    for (size_t j = i + 1; j < organs.size(); ++j)
-    {
-      ra::Box a, b;
-      for (const ra::Vec3& p : meshes[i].Points)
-      {
-        a.Add(p);
-      }
-      for (const ra::Vec3& p : meshes[j].Points)
-      {
-        b.Add(p);
-      }
-      if (a.Overlaps(b))
-      {
-        pairs.emplace_back(i, j);
-        before.push_back(
-          ra::MeasureContact(meshes[i], *distanceBefore[i], meshes[j], *distanceBefore[j]));
-      }
-    }
-  }
+  const std::vector<std::pair<size_t, size_t>> pairs =
+    TouchingPairs(meshes, distanceBefore, before);
   this->UpdateProgress(0.1);
 
   const auto shared = SharedFaces(labels);
@@ -294,7 +391,8 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
       meshes, boundaries, tuning, [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); });
   }
 
-  const auto distanceAfter = this->Separate ? distances(meshes) : decltype(distances(meshes))();
+  const auto distanceAfter =
+    this->Separate ? Distances(meshes) : std::vector<std::unique_ptr<ra::SignedDistance>>();
   for (size_t p = 0; p < pairs.size(); ++p)
   {
     const auto [i, j] = pairs[p];
@@ -340,76 +438,11 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   output->SetNumberOfBlocks(static_cast<unsigned int>(organs.size()));
   for (size_t i = 0; i < organs.size(); ++i)
   {
-    vtkNew<vtkPolyData> moved;
-    moved->ShallowCopy(organs[i].Input);
-    vtkNew<vtkPoints> points;
-    points->SetDataType(organs[i].Input->GetPoints()->GetDataType());
-    points->SetNumberOfPoints(static_cast<vtkIdType>(meshes[i].Points.size()));
-    for (size_t v = 0; v < meshes[i].Points.size(); ++v)
-    {
-      const ra::Vec3& p = meshes[i].Points[v];
-      points->SetPoint(static_cast<vtkIdType>(v), p.X, p.Y, p.Z);
-    }
-    moved->SetPoints(points);
-    vtkNew<vtkPointData> pointData;
-    pointData->ShallowCopy(organs[i].Input->GetPointData());
-    pointData->RemoveArray("Normals");
-    pointData->SetNormals(nullptr);
-    moved->GetPointData()->ShallowCopy(pointData);
-    output->SetBlock(static_cast<unsigned int>(i), moved);
+    output->SetBlock(static_cast<unsigned int>(i), MovedOrgan(organs[i], meshes[i]));
     output->GetMetaData(static_cast<unsigned int>(i))
       ->Set(vtkCompositeDataSet::NAME(), organs[i].Name.c_str());
   }
-
-  vtkNew<vtkStringArray> organA, organB;
-  organA->SetName("OrganA");
-  organB->SetName("OrganB");
-  table->AddColumn(organA);
-  table->AddColumn(organB);
-  const char* counts[] = { "CrossingBefore",
-    "AInsideBBefore",
-    "BInsideABefore",
-    "CrossingAfter",
-    "AInsideBAfter",
-    "BInsideAAfter",
-    "SharedPoints" };
-  const char* lengths[] = {
-    "DepthBefore", "DepthAfter", "GapMean", "GapP95", "GapMaximum", "MoveA", "MoveB"
-  };
-  for (const char* name : counts)
-  {
-    vtkNew<vtkTypeInt64Array> a;
-    a->SetName(name);
-    table->AddColumn(a);
-  }
-  for (const char* name : lengths)
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    table->AddColumn(a);
-  }
-  table->SetNumberOfRows(static_cast<vtkIdType>(this->Contacts.size()));
-  for (vtkIdType r = 0; r < static_cast<vtkIdType>(this->Contacts.size()); ++r)
-  {
-    const Contact& c = this->Contacts[r];
-    organA->SetValue(r, c.OrganA);
-    organB->SetValue(r, c.OrganB);
-    const long long countValues[] = { c.CrossingBefore,
-      c.AInsideBBefore,
-      c.BInsideABefore,
-      c.CrossingAfter,
-      c.AInsideBAfter,
-      c.BInsideAAfter,
-      c.SharedPoints };
-    const double lengthValues[] = {
-      c.DepthBefore, c.DepthAfter, c.GapMean, c.GapP95, c.GapMaximum, c.MoveA, c.MoveB
-    };
-    for (int k = 0; k < 7; ++k)
-    {
-      table->GetColumnByName(counts[k])->SetVariantValue(r, vtkVariant(countValues[k]));
-      table->GetColumnByName(lengths[k])->SetVariantValue(r, vtkVariant(lengthValues[k]));
-    }
-  }
+  FillContactsTable(this->Contacts, table);
   this->UpdateProgress(1.0);
   return 1;
 }
