@@ -2,7 +2,6 @@
 
 #include "RAContourRepair.h"
 
-#include "vtkRAContourSchema.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -11,6 +10,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRAContourSchema.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -512,58 +512,182 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
   return true;
 }
 
+namespace
+{
+using Slice = vtkRAContourStack::Slice;
+
+/// What the repairs of a Prepare did: slices and repairs counted, the first slices' notes.
+struct RepairLog
+{
+  int Slices = 0;
+  int Repairs = 0;
+  std::vector<std::string> Notes;
+};
+
+/// Duplicate points removed, keyholes split into loops, spikes pruned.
+void TidyLoops(Slice& slice, double spikeAngle)
+{
+  std::vector<std::vector<P2>> raw;
+  for (Loop& loop : slice.Loops)
+  {
+    RemoveDuplicates(loop.Points, 0.0);
+    raw.push_back(std::move(loop.Points));
+  }
+  SplitKeyholes(raw);
+  slice.Loops.clear();
+  for (auto& points : raw)
+  {
+    Loop loop;
+    loop.Points = std::move(points);
+    slice.Loops.push_back(std::move(loop));
+  }
+  for (Loop& loop : slice.Loops)
+  {
+    double size = 0.0;
+    for (const P2& p : loop.Points)
+    {
+      size = std::max(size, std::max(std::fabs(p[0]), std::fabs(p[1])));
+    }
+    RemoveDuplicates(loop.Points, 1e-9 * std::max(1.0, size));
+    PruneSpikes(loop.Points, spikeAngle);
+  }
+}
+
+/// The loops with three points and \a minArea at least; the others counted in \a noise.
+std::vector<Loop> DropNoise(std::vector<Loop>& loops, double minArea, int& noise)
+{
+  std::vector<Loop> kept;
+  for (Loop& loop : loops)
+  {
+    if (loop.Points.size() < 3 ||
+      0.5 * std::fabs(vtkRAContourStack::SignedArea2(loop.Points)) < minArea)
+    {
+      ++noise;
+      continue;
+    }
+    kept.push_back(std::move(loop));
+  }
+  return kept;
+}
+
+/// Rewrites \a loopsIn as simple disjoint loops (ra::RepairContours) and notes what was done;
+/// false with \a error when they cannot be.
+bool RepairLoops(const std::vector<Loop>& loopsIn,
+  double height,
+  double spacing,
+  RepairLog& log,
+  std::vector<Loop>& out,
+  std::string& error)
+{
+  std::vector<std::vector<ra::ContourPoint>> loops;
+  for (const Loop& loop : loopsIn)
+  {
+    loops.push_back(loop.Points);
+  }
+  ra::ContourRepairs repairs;
+  std::string problem;
+  if (!ra::RepairContours(loops, TouchGap * spacing, repairs, problem))
+  {
+    error = problem;
+    return false;
+  }
+  ++log.Slices;
+  log.Repairs += repairs.Total();
+  if (log.Slices <= 3)
+  {
+    std::ostringstream r;
+    r << "at " << height << " mm:";
+    const std::pair<int, const char*> kinds[] = { { repairs.SelfCrossing, "crossing itself" },
+      { repairs.Duplicates, "drawn twice" },
+      { repairs.Overlapping, "overlapping pairs" },
+      { repairs.Touching, "touching" },
+      { repairs.Dropped, "without area" } };
+    for (const auto& [count, what] : kinds)
+    {
+      if (count)
+      {
+        r << " " << count << " " << what;
+      }
+    }
+    log.Notes.push_back(r.str());
+  }
+  std::vector<Loop> repaired;
+  for (auto& points : loops)
+  {
+    Loop loop;
+    loop.Points = std::move(points);
+    RemoveDuplicates(loop.Points, 0.0);
+    repaired.push_back(std::move(loop));
+  }
+  out = std::move(repaired);
+  return true;
+}
+
+/// The loops resampled at the spacing, made finer (a half, a quarter) where contours run closer
+/// than it; false when even the finest crosses (\a cleaned is then left for the caller).
+bool Respace(const std::vector<Loop>& cleaned,
+  const vtkRAContourStack::Options& o,
+  std::vector<Loop>& out,
+  bool& finer)
+{
+  for (double factor : { 1.0, 0.5, 0.25 })
+  {
+    std::vector<Loop> resampled = cleaned;
+    for (size_t i = 0; i < resampled.size(); ++i)
+    {
+      resampled[i].Points = Resample(cleaned[i].Points, o.Spacing * factor);
+      for (P2& p : resampled[i].Points)
+      {
+        p = vtkRAContourStack::Quantize(p, o.Quantum);
+      }
+      RemoveDuplicates(resampled[i].Points, 0.0);
+      if (vtkRAContourStack::SignedArea2(resampled[i].Points) *
+          vtkRAContourStack::SignedArea2(cleaned[i].Points) <=
+        0)
+      {
+        resampled[i].Points.clear(); // too small to keep its shape at this spacing
+      }
+    }
+    const bool valid =
+      std::all_of(
+        resampled.begin(), resampled.end(), [](const Loop& l) { return l.Points.size() >= 3; }) &&
+      vtkRAContourStack::CountIntersections(resampled) == 0;
+    if (valid)
+    {
+      out = std::move(resampled);
+      finer = factor < 1.0;
+      return true;
+    }
+  }
+  return false;
+}
+
+void QuantizeLoops(std::vector<Loop>& loops, double quantum)
+{
+  for (Loop& loop : loops)
+  {
+    for (P2& p : loop.Points)
+    {
+      p = vtkRAContourStack::Quantize(p, quantum);
+    }
+    RemoveDuplicates(loop.Points, 0.0);
+  }
+}
+}
+
 bool vtkRAContourStack::Prepare(const Options& o,
   std::string& error,
   std::vector<std::string>& warnings)
 {
   const double minArea = o.MinimumArea > 0 ? o.MinimumArea : 0.25 * o.Spacing * o.Spacing;
   int noise = 0, refined = 0;
-  this->RepairedSlices = 0;
-  this->Repairs = 0;
-  std::vector<std::string> repairNotes;
+  RepairLog log;
   for (size_t s = 0; s < this->Slices.size(); ++s)
   {
     Slice& slice = this->Slices[s];
-    std::vector<std::vector<P2>> raw;
-    for (Loop& loop : slice.Loops)
-    {
-      RemoveDuplicates(loop.Points, 0.0);
-      raw.push_back(std::move(loop.Points));
-    }
-    SplitKeyholes(raw);
-    slice.Loops.clear();
-    for (auto& points : raw)
-    {
-      Loop loop;
-      loop.Points = std::move(points);
-      slice.Loops.push_back(std::move(loop));
-    }
-    for (Loop& loop : slice.Loops)
-    {
-      double size = 0.0;
-      for (const P2& p : loop.Points)
-      {
-        size = std::max(size, std::max(std::fabs(p[0]), std::fabs(p[1])));
-      }
-      RemoveDuplicates(loop.Points, 1e-9 * std::max(1.0, size));
-      PruneSpikes(loop.Points, o.SpikeAngle);
-    }
-    auto dropNoise = [&](std::vector<Loop>& loops)
-    {
-      std::vector<Loop> kept;
-      for (Loop& loop : loops)
-      {
-        if (loop.Points.size() < 3 || 0.5 * std::fabs(SignedArea2(loop.Points)) < minArea)
-        {
-          ++noise;
-          continue;
-        }
-        kept.push_back(std::move(loop));
-      }
-      return kept;
-    };
-    // Loops that cross themselves, or one another once noise is gone, are repaired (the slice's
-    // loops as a whole); valid slices are left exactly as they are.
+    TidyLoops(slice, o.SpikeAngle);
+    // Loops that cross themselves, or one another once noise is gone, are repaired (the
+    // slice's loops as a whole); valid slices are left exactly as they are.
     const bool selfCrossing = std::any_of(slice.Loops.begin(),
       slice.Loops.end(),
       [](const Loop& l) { return l.Points.size() >= 4 && CountIntersections({ l }) > 0; });
@@ -573,67 +697,23 @@ bool vtkRAContourStack::Prepare(const Options& o,
     {
       std::vector<Loop> loops = slice.Loops;
       const int before = noise;
-      cleaned = dropNoise(loops);
+      cleaned = DropNoise(loops, minArea, noise);
       crossing = CountIntersections(cleaned) > 0;
       if (crossing)
       {
         noise = before; // counted again after the repair
       }
     }
-    // Rewrites \a loops as simple disjoint loops (RepairContours) and notes what was done.
-    auto repair = [&](const std::vector<Loop>& loopsIn, std::vector<Loop>& out) -> bool
-    {
-      std::vector<std::vector<ra::ContourPoint>> loops;
-      for (const Loop& loop : loopsIn)
-      {
-        loops.push_back(loop.Points);
-      }
-      ra::ContourRepairs repairs;
-      std::string problem;
-      if (!ra::RepairContours(loops, TouchGap * o.Spacing, repairs, problem))
-      {
-        error = problem;
-        return false;
-      }
-      ++this->RepairedSlices;
-      this->Repairs += repairs.Total();
-      if (this->RepairedSlices <= 3)
-      {
-        std::ostringstream r;
-        r << "at " << slice.Height << " mm:";
-        const std::pair<int, const char*> kinds[] = { { repairs.SelfCrossing, "crossing itself" },
-          { repairs.Duplicates, "drawn twice" },
-          { repairs.Overlapping, "overlapping pairs" },
-          { repairs.Touching, "touching" },
-          { repairs.Dropped, "without area" } };
-        for (const auto& [count, what] : kinds)
-        {
-          if (count)
-          {
-            r << " " << count << " " << what;
-          }
-        }
-        repairNotes.push_back(r.str());
-      }
-      std::vector<Loop> repaired;
-      for (auto& points : loops)
-      {
-        Loop loop;
-        loop.Points = std::move(points);
-        RemoveDuplicates(loop.Points, 0.0);
-        repaired.push_back(std::move(loop));
-      }
-      out = std::move(repaired);
-      return true;
-    };
     if (crossing)
     {
       std::vector<Loop> repaired;
-      if (!repair(slice.Loops, repaired))
+      if (!RepairLoops(slice.Loops, slice.Height, o.Spacing, log, repaired, error))
       {
+        this->RepairedSlices = log.Slices;
+        this->Repairs = log.Repairs;
         return false;
       }
-      cleaned = dropNoise(repaired);
+      cleaned = DropNoise(repaired, minArea, noise);
     }
     if (cleaned.empty())
     {
@@ -646,73 +726,41 @@ bool vtkRAContourStack::Prepare(const Options& o,
       e << "the contours of the slice at " << slice.Height
         << " mm cross or touch each other or themselves, even after repair";
       error = e.str();
+      this->RepairedSlices = log.Slices;
+      this->Repairs = log.Repairs;
       return false;
     }
     OrientByDepth(cleaned);
-    // Re-spacing, made finer where contours run closer than the spacing.
-    bool done = false;
-    for (double factor : { 1.0, 0.5, 0.25 })
+    bool finer = false;
+    if (Respace(cleaned, o, slice.Loops, finer))
     {
-      std::vector<Loop> resampled = cleaned;
-      for (size_t i = 0; i < resampled.size(); ++i)
-      {
-        resampled[i].Points = Resample(cleaned[i].Points, o.Spacing * factor);
-        for (P2& p : resampled[i].Points)
-        {
-          p = Quantize(p, o.Quantum);
-        }
-        RemoveDuplicates(resampled[i].Points, 0.0);
-        if (SignedArea2(resampled[i].Points) * SignedArea2(cleaned[i].Points) <= 0)
-        {
-          resampled[i].Points.clear(); // too small to keep its shape at this spacing
-        }
-      }
-      bool valid =
-        std::all_of(
-          resampled.begin(), resampled.end(), [](const Loop& l) { return l.Points.size() >= 3; }) &&
-        CountIntersections(resampled) == 0;
-      if (valid)
-      {
-        slice.Loops = std::move(resampled);
-        done = true;
-        refined += factor < 1.0;
-        break;
-      }
+      refined += finer;
+      continue;
     }
-    if (!done)
+    QuantizeLoops(cleaned, o.Quantum);
+    if (CountIntersections(cleaned) > 0)
     {
-      auto quantize = [&](std::vector<Loop>& loops)
+      // Loops closer than the lattice pitch met once rounded to it: pulled apart.
+      std::vector<Loop> repaired;
+      if (!RepairLoops(cleaned, slice.Height, o.Spacing, log, repaired, error))
       {
-        for (Loop& loop : loops)
-        {
-          for (P2& p : loop.Points)
-          {
-            p = Quantize(p, o.Quantum);
-          }
-          RemoveDuplicates(loop.Points, 0.0);
-        }
-      };
-      quantize(cleaned);
-      if (CountIntersections(cleaned) > 0)
-      {
-        // Loops closer than the lattice pitch met once rounded to it: pulled apart.
-        std::vector<Loop> repaired;
-        if (!repair(cleaned, repaired))
-        {
-          return false;
-        }
-        cleaned = dropNoise(repaired);
-        OrientByDepth(cleaned);
-        quantize(cleaned);
+        this->RepairedSlices = log.Slices;
+        this->Repairs = log.Repairs;
+        return false;
       }
-      slice.Loops = std::move(cleaned);
-      ++refined;
+      cleaned = DropNoise(repaired, minArea, noise);
+      OrientByDepth(cleaned);
+      QuantizeLoops(cleaned, o.Quantum);
     }
+    slice.Loops = std::move(cleaned);
+    ++refined;
   }
+  this->RepairedSlices = log.Slices;
+  this->Repairs = log.Repairs;
   if (this->RepairedSlices)
   {
     std::string notes;
-    for (const std::string& note : repairNotes)
+    for (const std::string& note : log.Notes)
     {
       notes += (notes.empty() ? " (" : "; ") + note;
     }
