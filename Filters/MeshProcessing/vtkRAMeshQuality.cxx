@@ -87,6 +87,92 @@ std::pair<double, double> VertexDistances(vtkPolyData* from, vtkPolyData* to)
   }
   return { from->GetNumberOfPoints() ? sum / from->GetNumberOfPoints() : 0.0, worst };
 }
+
+/// How a triangle mesh's edges are used and how its vertices connect.
+struct Topology
+{
+  vtkIdType BoundaryEdges = 0, NonManifoldEdges = 0, InconsistentEdges = 0;
+  size_t Edges = 0;
+  int Components = 0;
+};
+
+/// Each undirected edge should be used exactly twice, once in each direction.
+Topology MeasureTopology(const std::vector<std::array<vtkIdType, 3>>& tris,
+  const std::vector<char>& used)
+{
+  Topology t;
+  std::unordered_map<uint64_t, std::pair<int, int>> edges; // (forward uses, backward uses)
+  edges.reserve(tris.size() * 2);
+  DisjointSets components(static_cast<vtkIdType>(used.size()));
+  for (const auto& f : tris)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = f[k], b = f[(k + 1) % 3];
+      const uint64_t key =
+        a < b ? (static_cast<uint64_t>(a) << 32 | b) : (static_cast<uint64_t>(b) << 32 | a);
+      auto& use = edges[key];
+      (a < b ? use.first : use.second)++;
+      components.Join(a, b);
+    }
+  }
+  for (const auto& kv : edges)
+  {
+    const int total = kv.second.first + kv.second.second;
+    t.BoundaryEdges += total == 1;
+    t.NonManifoldEdges += total > 2;
+    t.InconsistentEdges += total == 2 && kv.second.first != 1;
+  }
+  t.Edges = edges.size();
+  std::vector<char> root(used.size(), 0);
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(used.size()); ++v)
+  {
+    if (used[v] && !root[components.Find(v)])
+    {
+      root[components.Find(v)] = 1;
+      ++t.Components;
+    }
+  }
+  return t;
+}
+
+/// CGAL's self-intersecting pairs of a closed, oriented mesh (-1 when CGAL cannot take it),
+/// and which triangles take part (faces are added in cell order), for callers that repair.
+vtkIdType FindSelfIntersections(vtkPoints* points,
+  const std::vector<std::array<vtkIdType, 3>>& tris,
+  vtkPolyData* output)
+{
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vi(points->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    points->GetPoint(v, x);
+    vi[v] = mesh.add_vertex(K::Point_3(x[0], x[1], x[2]));
+  }
+  bool valid = true;
+  for (const auto& t : tris)
+  {
+    valid = valid && mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) != Mesh::null_face();
+  }
+  if (!valid)
+  {
+    return -1;
+  }
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
+  vtkNew<vtkUnsignedCharArray> intersecting;
+  intersecting->SetName("SelfIntersecting");
+  intersecting->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  intersecting->FillValue(0);
+  for (const auto& pair : pairs)
+  {
+    intersecting->SetValue(static_cast<vtkIdType>(pair.first.idx()), 1);
+    intersecting->SetValue(static_cast<vtkIdType>(pair.second.idx()), 1);
+  }
+  output->GetCellData()->AddArray(intersecting);
+  return static_cast<vtkIdType>(pairs.size());
+}
 } // namespace
 
 int vtkRAMeshQuality::RequestData(vtkInformation*,
@@ -186,78 +272,20 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
   }
   this->NumberOfVertices = std::count(used.begin(), used.end(), 1);
 
-  // Edge use: each undirected edge should be used exactly twice, once in each direction.
-  std::unordered_map<uint64_t, std::pair<int, int>> edges; // (forward uses, backward uses)
-  edges.reserve(tris.size() * 2);
-  DisjointSets components(points->GetNumberOfPoints());
-  for (const auto& t : tris)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = t[k], b = t[(k + 1) % 3];
-      const uint64_t key =
-        a < b ? (static_cast<uint64_t>(a) << 32 | b) : (static_cast<uint64_t>(b) << 32 | a);
-      auto& use = edges[key];
-      (a < b ? use.first : use.second)++;
-      components.Join(a, b);
-    }
-  }
-  this->BoundaryEdges = this->NonManifoldEdges = this->InconsistentEdges = 0;
-  for (const auto& kv : edges)
-  {
-    const int total = kv.second.first + kv.second.second;
-    this->BoundaryEdges += total == 1;
-    this->NonManifoldEdges += total > 2;
-    this->InconsistentEdges += total == 2 && kv.second.first != 1;
-  }
-  std::vector<char> root(points->GetNumberOfPoints(), 0);
-  this->NumberOfComponents = 0;
-  for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
-  {
-    if (used[v] && !root[components.Find(v)])
-    {
-      root[components.Find(v)] = 1;
-      ++this->NumberOfComponents;
-    }
-  }
+  const Topology topology = MeasureTopology(tris, used);
+  this->BoundaryEdges = topology.BoundaryEdges;
+  this->NonManifoldEdges = topology.NonManifoldEdges;
+  this->InconsistentEdges = topology.InconsistentEdges;
+  this->NumberOfComponents = topology.Components;
   // Euler characteristic of closed orientable surfaces: V - E + F = 2 (C - g).
-  const long chi = static_cast<long>(this->NumberOfVertices) - static_cast<long>(edges.size()) +
+  const long chi = static_cast<long>(this->NumberOfVertices) - static_cast<long>(topology.Edges) +
     static_cast<long>(tris.size());
   this->Genus = static_cast<int>((2L * this->NumberOfComponents - chi) / 2);
 
   this->SelfIntersections = -1;
   if (this->ComputeSelfIntersections && this->GetWatertight() && this->GetConsistentlyOriented())
   {
-    Mesh mesh;
-    std::vector<Mesh::Vertex_index> vi(points->GetNumberOfPoints());
-    for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
-    {
-      double x[3];
-      points->GetPoint(v, x);
-      vi[v] = mesh.add_vertex(K::Point_3(x[0], x[1], x[2]));
-    }
-    bool valid = true;
-    for (const auto& t : tris)
-    {
-      valid = valid && mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) != Mesh::null_face();
-    }
-    if (valid)
-    {
-      std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
-      CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
-      this->SelfIntersections = static_cast<vtkIdType>(pairs.size());
-      // Which triangles take part (faces were added in cell order), for callers that repair.
-      vtkNew<vtkUnsignedCharArray> intersecting;
-      intersecting->SetName("SelfIntersecting");
-      intersecting->SetNumberOfTuples(this->NumberOfTriangles);
-      intersecting->FillValue(0);
-      for (const auto& pair : pairs)
-      {
-        intersecting->SetValue(static_cast<vtkIdType>(pair.first.idx()), 1);
-        intersecting->SetValue(static_cast<vtkIdType>(pair.second.idx()), 1);
-      }
-      output->GetCellData()->AddArray(intersecting);
-    }
+    this->SelfIntersections = FindSelfIntersections(points, tris, output);
   }
 
   this->MeanDistance = this->HausdorffDistance = -1.0;
