@@ -372,9 +372,19 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
       2 * GridPadding + 1;
   }
   this->Bounds_ = { origin, origin + Vec3(this->Dims[0], this->Dims[1], this->Dims[2]) * cell };
-  const size_t cells = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
 
-  // Each triangle is listed in every cell its box meets: two passes, counting then filling.
+  this->ListTriangles(origin);
+  this->MarkOutside();
+  this->MeasureGaps();
+  this->ComputeNormals();
+}
+
+/// Each triangle is listed in every cell its box meets: two passes, counting then filling.
+void SignedDistance::ListTriangles(const Vec3& origin)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const double cell = this->Cell;
+  const size_t cells = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
   auto range = [&](const std::array<int, 3>& t, std::array<int, 3>& lo, std::array<int, 3>& hi)
   {
     const Box b = TriangleBox({ mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]] });
@@ -419,9 +429,13 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
           }
     }
   }
+}
 
-  // Empty cells reached from the padding without crossing a listed cell are outside; no surface
-  // passes between two face-adjacent empty cells, so the rest are inside.
+/// Empty cells reached from the padding without crossing a listed cell are outside; no surface
+/// passes between two face-adjacent empty cells, so the rest are inside.
+void SignedDistance::MarkOutside()
+{
+  const size_t cells = this->Start.size() - 1;
   this->Side.assign(cells, -1);
   for (size_t c = 0; c < cells; ++c)
   {
@@ -458,9 +472,13 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
       }
     }
   }
+}
 
-  // Each cell's Chebyshev distance in cells to the nearest cell holding triangles (capped), by a
-  // forward and a backward sweep: a query skips the rings it cannot find a triangle in.
+/// Each cell's Chebyshev distance in cells to the nearest cell holding triangles (capped), by a
+/// forward and a backward sweep: a query skips the rings it cannot find a triangle in.
+void SignedDistance::MeasureGaps()
+{
+  const size_t cells = this->Side.size();
   this->Gap.assign(cells, 255);
   for (size_t c = 0; c < cells; ++c)
   {
@@ -522,8 +540,12 @@ SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
         gap[i] = static_cast<unsigned char>(g);
       }
     }
+}
 
-  // Pseudonormals: faces, edges (the two faces' sum), vertices (angle-weighted).
+/// Pseudonormals: faces, edges (the two faces' sum), vertices (angle-weighted).
+void SignedDistance::ComputeNormals()
+{
+  const SurfaceMesh& mesh = this->Mesh;
   const size_t nt = mesh.Triangles.size();
   this->FaceNormal.resize(nt);
   this->VertexNormal.assign(mesh.Points.size(), Vec3());

@@ -50,6 +50,11 @@ public:
   const Box& Bounds() const { return this->Bounds_; }
 
 private:
+  void ListTriangles(const Vec3& origin);
+  void MarkOutside();
+  void MeasureGaps();
+  void ComputeNormals();
+
   const SurfaceMesh& Mesh;
   double Cell;
   Box Bounds_;
