@@ -135,6 +135,49 @@ void Blur(std::vector<float>& field, std::vector<float>& tmp, int w, int h, doub
     }
   }
 }
+
+/// Why a label map gives no contour of \a label: it is empty, or which labels it holds.
+std::string NoLabelMessage(vtkDataArray* scalars, int label)
+{
+  std::set<double> present;
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  for (vtkIdType v = 0; v < n && present.size() < 16; ++v)
+  {
+    const double value = scalars->GetComponent(v, 0);
+    if (value != 0)
+    {
+      present.insert(value);
+    }
+  }
+  if (present.empty())
+  {
+    return "The label map is empty: every voxel is 0.";
+  }
+  std::ostringstream message;
+  message << "Label " << label << " is absent from the label map (labels present: ";
+  for (double v : present)
+  {
+    message << (v == *present.begin() ? "" : ", ") << v;
+  }
+  message << (present.size() >= 16 ? ", ..." : "") << ").";
+  return message.str();
+}
+
+/// The unit normal of the image's slices (the third column of its direction, from the cross
+/// product of the first two).
+void SliceNormal(vtkImageData* image, double normal[3])
+{
+  const double* d = image->GetDirectionMatrix()->GetData();
+  normal[0] = d[3] * d[7] - d[6] * d[4];
+  normal[1] = d[6] * d[1] - d[0] * d[7];
+  normal[2] = d[0] * d[4] - d[3] * d[1];
+  const double len =
+    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  for (int a = 0; a < 3; ++a)
+  {
+    normal[a] /= len;
+  }
+}
 } // namespace
 
 vtkStandardNewMacro(vtkRALabelMapToContours);
@@ -246,45 +289,14 @@ int vtkRALabelMapToContours::RequestData(vtkInformation*,
   }
   if (total == 0)
   {
-    std::set<double> present;
-    const vtkIdType n = scalars->GetNumberOfTuples();
-    for (vtkIdType v = 0; v < n && present.size() < 16; ++v)
-    {
-      const double value = scalars->GetComponent(v, 0);
-      if (value != 0)
-      {
-        present.insert(value);
-      }
-    }
-    if (present.empty())
-    {
-      vtkErrorMacro("The label map is empty: every voxel is 0.");
-    }
-    else
-    {
-      std::ostringstream list;
-      for (double v : present)
-      {
-        list << (v == *present.begin() ? "" : ", ") << v;
-      }
-      vtkErrorMacro("Label " << this->Label << " is absent from the label map (labels present: "
-                             << list.str() << (present.size() >= 16 ? ", ..." : "") << ").");
-    }
+    vtkErrorMacro(<< NoLabelMessage(scalars, this->Label));
     return 0;
   }
 
   double m[16];
   vtkMatrix4x4::DeepCopy(m, image->GetIndexToPhysicalMatrix());
-  const double* d = image->GetDirectionMatrix()->GetData();
-  double normal[3] = {
-    d[3] * d[7] - d[6] * d[4], d[6] * d[1] - d[0] * d[7], d[0] * d[4] - d[3] * d[1]
-  };
-  const double len =
-    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-  for (double& c : normal)
-  {
-    c /= len;
-  }
+  double normal[3];
+  SliceNormal(image, normal);
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
