@@ -623,6 +623,55 @@ const char* vtkRAMedicalImageReader::GetSelectedSeriesUID() const
   return this->Impl->Selected >= 0 ? this->Impl->Series[this->Impl->Selected].UID.c_str() : "";
 }
 
+namespace
+{
+/// The series' slices sorted along the normal of their orientation (\a row x \a col), with the
+/// mean step and the smallest and largest gap; the empty string, or what is wrong.
+std::string SortSlices(DicomSeries& series,
+  const Vec3& row,
+  const Vec3& col,
+  Vec3& normal,
+  double& step,
+  double& minGap,
+  double& maxGap)
+{
+  normal = Cross(row, col);
+  const double nlen = std::sqrt(Dot(normal, normal));
+  if (nlen < 1e-6)
+  {
+    return "Image Orientation Patient is degenerate.";
+  }
+  for (auto& c : normal)
+  {
+    c /= nlen;
+  }
+  for (auto& s : series.Slices)
+  {
+    s.Distance = Dot(s.Position, normal);
+  }
+  std::sort(series.Slices.begin(),
+    series.Slices.end(),
+    [](const DicomSlice& a, const DicomSlice& b) { return a.Distance < b.Distance; });
+  const size_t n = series.Slices.size();
+  minGap = 1e300;
+  maxGap = 0;
+  for (size_t i = 1; i < n; ++i)
+  {
+    const double gap = series.Slices[i].Distance - series.Slices[i - 1].Distance;
+    minGap = std::min(minGap, gap);
+    maxGap = std::max(maxGap, gap);
+  }
+  if (minGap < 1e-3)
+  {
+    return "two slices of series " + series.UID +
+      " share one position (mixed acquisitions?); select the series to read.";
+  }
+  step = (series.Slices.back().Distance - series.Slices.front().Distance) / (n - 1);
+  return std::string();
+}
+
+}
+
 /// A DICOM folder: its image series (the largest, or the one asked for), slices sorted along
 /// the normal, the grid from the first slice's header.
 bool vtkRAMedicalImageReader::ReadSeriesInformation()
@@ -719,44 +768,20 @@ bool vtkRAMedicalImageReader::ReadSeriesInformation()
   }
   const Vec3 row{ series.Orientation[0], series.Orientation[1], series.Orientation[2] };
   const Vec3 col{ series.Orientation[3], series.Orientation[4], series.Orientation[5] };
-  Vec3 normal = Cross(row, col);
-  const double nlen = std::sqrt(Dot(normal, normal));
-  if (nlen < 1e-6)
+  Vec3 normal;
+  double step = 0, minGap = 0, maxGap = 0;
+  const std::string problem = SortSlices(series, row, col, normal, step, minGap, maxGap);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< path << ": Image Orientation Patient is degenerate.");
+    vtkErrorMacro(<< path << ": " << problem);
     return false;
   }
-  for (auto& c : normal)
-  {
-    c /= nlen;
-  }
-  for (auto& s : series.Slices)
-  {
-    s.Distance = Dot(s.Position, normal);
-  }
-  std::sort(series.Slices.begin(),
-    series.Slices.end(),
-    [](const DicomSlice& a, const DicomSlice& b) { return a.Distance < b.Distance; });
-  const size_t n = series.Slices.size();
-  double minGap = 1e300, maxGap = 0;
-  for (size_t i = 1; i < n; ++i)
-  {
-    const double gap = series.Slices[i].Distance - series.Slices[i - 1].Distance;
-    minGap = std::min(minGap, gap);
-    maxGap = std::max(maxGap, gap);
-  }
-  if (minGap < 1e-3)
-  {
-    vtkErrorMacro(<< path << ": two slices of series " << series.UID
-                  << " share one position (mixed acquisitions?); select the series to read.");
-    return false;
-  }
-  const double step = (series.Slices.back().Distance - series.Slices.front().Distance) / (n - 1);
   if (maxGap - minGap > 0.05 * step)
   {
     vtkWarningMacro(<< path << ": uneven slice gaps (" << minGap << " to " << maxGap
                     << " mm); the volume uses their mean, " << step << " mm.");
   }
+  const size_t n = series.Slices.size();
 
   itk::GDCMImageIO::Pointer io = itk::GDCMImageIO::New();
   io->SetFileName(series.Slices.front().File);

@@ -161,6 +161,136 @@ bool vtkRARTStructReader::IsRTStructFile(const char* path)
     GetString(ds, gdcm::Tag(0x0008, 0x0060)) == "RTSTRUCT";
 }
 
+namespace
+{
+/// The closed planar contours of the ROI Contour Sequence, each to its ROI (by number);
+/// others, and contours of fewer than three points, counted as skipped.
+void ReadContours(const gdcm::DataSet& ds,
+  const std::map<int, size_t>& byNumber,
+  std::vector<ROI>& rois)
+{
+  auto contourSequence = GetSequence(ds, gdcm::Tag(0x3006, 0x0039));
+  for (size_t i = 1; contourSequence && i <= contourSequence->GetNumberOfItems(); ++i)
+  {
+    const gdcm::DataSet& item = contourSequence->GetItem(i).GetNestedDataSet();
+    const int number = std::atoi(GetString(item, gdcm::Tag(0x3006, 0x0084)).c_str());
+    auto it = byNumber.find(number);
+    auto contours = GetSequence(item, gdcm::Tag(0x3006, 0x0040));
+    if (it == byNumber.end() || !contours)
+    {
+      continue;
+    }
+    ROI& roi = rois[it->second];
+    for (size_t c = 1; c <= contours->GetNumberOfItems(); ++c)
+    {
+      const gdcm::DataSet& cds = contours->GetItem(c).GetNestedDataSet();
+      const std::string type = GetString(cds, gdcm::Tag(0x3006, 0x0042));
+      const std::vector<double> xyz = ParseDecimals(GetString(cds, gdcm::Tag(0x3006, 0x0050)));
+      if (type != "CLOSED_PLANAR" || xyz.size() < 9 || xyz.size() % 3 != 0)
+      {
+        ++roi.Skipped;
+        continue;
+      }
+      Contour contour;
+      for (size_t p = 0; p + 2 < xyz.size(); p += 3)
+      {
+        const std::array<double, 3> pt{ xyz[p], xyz[p + 1], xyz[p + 2] };
+        // Some planning systems repeat the first point at the end; the polyline closes itself.
+        if (p + 3 == xyz.size() && !contour.Points.empty() && contour.Points.front() == pt)
+        {
+          continue;
+        }
+        contour.Points.push_back(pt);
+      }
+      if (contour.Points.size() < 3)
+      {
+        ++roi.Skipped;
+        continue;
+      }
+      roi.Contours.push_back(std::move(contour));
+    }
+  }
+}
+
+/// One slice normal per ROI: the sum of the contours' Newell normals, each turned to agree with
+/// the first, so oblique (non-axial) structure sets keep their true slice direction; then each
+/// contour's position along it and the rank of its slice.
+void PlaceOnSlices(ROI& roi)
+{
+  std::array<double, 3> sum{ 0, 0, 0 }, ref{ 0, 0, 0 };
+  for (const Contour& c : roi.Contours)
+  {
+    const auto n = NewellNormal(c.Points);
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (len < 1e-12)
+    {
+      continue;
+    }
+    if (ref == std::array<double, 3>{ 0, 0, 0 })
+    {
+      ref = n;
+    }
+    const double sign = (n[0] * ref[0] + n[1] * ref[1] + n[2] * ref[2]) < 0 ? -1.0 : 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[k] += sign * n[k] / len;
+    }
+  }
+  const double len = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  if (len > 1e-12)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      roi.Normal[k] = sum[k] / len;
+    }
+    // Point the normal along the slice axis direction closest to +x/+y/+z (axial: +z, superior).
+    int major = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      if (std::fabs(roi.Normal[k]) > std::fabs(roi.Normal[major]))
+      {
+        major = k;
+      }
+    }
+    if (roi.Normal[major] < 0)
+    {
+      for (auto& v : roi.Normal)
+      {
+        v = -v;
+      }
+    }
+  }
+  std::vector<double> positions;
+  for (Contour& c : roi.Contours)
+  {
+    double mean = 0.0;
+    for (const auto& p : c.Points)
+    {
+      mean += p[0] * roi.Normal[0] + p[1] * roi.Normal[1] + p[2] * roi.Normal[2];
+    }
+    c.Position = mean / c.Points.size();
+    positions.push_back(c.Position);
+  }
+  std::sort(positions.begin(), positions.end());
+  // Contours of one slice share its position to within rounding of the decimal strings.
+  const double tolerance = 0.01;
+  std::vector<double> slices;
+  for (double p : positions)
+  {
+    if (slices.empty() || p - slices.back() > tolerance)
+    {
+      slices.push_back(p);
+    }
+  }
+  roi.SliceCount = static_cast<int>(slices.size());
+  for (Contour& c : roi.Contours)
+  {
+    const auto it = std::lower_bound(slices.begin(), slices.end(), c.Position - tolerance);
+    c.SliceIndex = static_cast<int>(it - slices.begin());
+  }
+}
+}
+
 int vtkRARTStructReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector*)
@@ -204,123 +334,11 @@ int vtkRARTStructReader::RequestInformation(vtkInformation*,
     d.ROIs.push_back(roi);
   }
 
-  auto contourSequence = GetSequence(ds, gdcm::Tag(0x3006, 0x0039));
-  for (size_t i = 1; contourSequence && i <= contourSequence->GetNumberOfItems(); ++i)
-  {
-    const gdcm::DataSet& item = contourSequence->GetItem(i).GetNestedDataSet();
-    const int number = std::atoi(GetString(item, gdcm::Tag(0x3006, 0x0084)).c_str());
-    auto it = byNumber.find(number);
-    auto contours = GetSequence(item, gdcm::Tag(0x3006, 0x0040));
-    if (it == byNumber.end() || !contours)
-    {
-      continue;
-    }
-    ROI& roi = d.ROIs[it->second];
-    for (size_t c = 1; c <= contours->GetNumberOfItems(); ++c)
-    {
-      const gdcm::DataSet& cds = contours->GetItem(c).GetNestedDataSet();
-      const std::string type = GetString(cds, gdcm::Tag(0x3006, 0x0042));
-      const std::vector<double> xyz = ParseDecimals(GetString(cds, gdcm::Tag(0x3006, 0x0050)));
-      if (type != "CLOSED_PLANAR" || xyz.size() < 9 || xyz.size() % 3 != 0)
-      {
-        ++roi.Skipped;
-        continue;
-      }
-      Contour contour;
-      for (size_t p = 0; p + 2 < xyz.size(); p += 3)
-      {
-        const std::array<double, 3> pt{ xyz[p], xyz[p + 1], xyz[p + 2] };
-        // Some planning systems repeat the first point at the end; the polyline closes itself.
-        if (p + 3 == xyz.size() && !contour.Points.empty() && contour.Points.front() == pt)
-        {
-          continue;
-        }
-        contour.Points.push_back(pt);
-      }
-      if (contour.Points.size() < 3)
-      {
-        ++roi.Skipped;
-        continue;
-      }
-      roi.Contours.push_back(std::move(contour));
-    }
-  }
+  ReadContours(ds, byNumber, d.ROIs);
 
-  // One slice normal per ROI: the sum of the contours' Newell normals, each turned to agree with
-  // the first, so oblique (non-axial) structure sets keep their true slice direction.
   for (ROI& roi : d.ROIs)
   {
-    std::array<double, 3> sum{ 0, 0, 0 }, ref{ 0, 0, 0 };
-    for (const Contour& c : roi.Contours)
-    {
-      const auto n = NewellNormal(c.Points);
-      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      if (len < 1e-12)
-      {
-        continue;
-      }
-      if (ref == std::array<double, 3>{ 0, 0, 0 })
-      {
-        ref = n;
-      }
-      const double sign = (n[0] * ref[0] + n[1] * ref[1] + n[2] * ref[2]) < 0 ? -1.0 : 1.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        sum[k] += sign * n[k] / len;
-      }
-    }
-    const double len = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-    if (len > 1e-12)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        roi.Normal[k] = sum[k] / len;
-      }
-      // Point the normal along the slice axis direction closest to +x/+y/+z (axial: +z, superior).
-      int major = 0;
-      for (int k = 1; k < 3; ++k)
-      {
-        if (std::fabs(roi.Normal[k]) > std::fabs(roi.Normal[major]))
-        {
-          major = k;
-        }
-      }
-      if (roi.Normal[major] < 0)
-      {
-        for (auto& v : roi.Normal)
-        {
-          v = -v;
-        }
-      }
-    }
-    std::vector<double> positions;
-    for (Contour& c : roi.Contours)
-    {
-      double mean = 0.0;
-      for (const auto& p : c.Points)
-      {
-        mean += p[0] * roi.Normal[0] + p[1] * roi.Normal[1] + p[2] * roi.Normal[2];
-      }
-      c.Position = mean / c.Points.size();
-      positions.push_back(c.Position);
-    }
-    std::sort(positions.begin(), positions.end());
-    // Contours of one slice share its position to within rounding of the decimal strings.
-    const double tolerance = 0.01;
-    std::vector<double> slices;
-    for (double p : positions)
-    {
-      if (slices.empty() || p - slices.back() > tolerance)
-      {
-        slices.push_back(p);
-      }
-    }
-    roi.SliceCount = static_cast<int>(slices.size());
-    for (Contour& c : roi.Contours)
-    {
-      const auto it = std::lower_bound(slices.begin(), slices.end(), c.Position - tolerance);
-      c.SliceIndex = static_cast<int>(it - slices.begin());
-    }
+    PlaceOnSlices(roi);
   }
 
   // Resolve the selection now so a bad ROI fails before any data is requested.

@@ -88,6 +88,50 @@ std::pair<double, double> VertexDistances(vtkPolyData* from, vtkPolyData* to)
   return { from->GetNumberOfPoints() ? sum / from->GetNumberOfPoints() : 0.0, worst };
 }
 
+/// A triangle's area, its share of the enclosed volume, its angles and aspect ratio.
+struct TriangleShape
+{
+  double Area = 0, SignedVolume = 0;
+  bool Degenerate = false; ///< no area to speak of: angles 0 and 180, aspect ratio unbounded
+  double Angles[3] = { 0, 0, 0 };
+  double MinimumAngle = 0, MaximumAngle = 180, AspectRatio = VTK_DOUBLE_MAX;
+};
+
+TriangleShape MeasureTriangle(double p[3][3])
+{
+  TriangleShape shape;
+  double len[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    len[k] = std::sqrt(vtkMath::Distance2BetweenPoints(p[(k + 1) % 3], p[(k + 2) % 3]));
+  }
+  double e1[3], e2[3], n[3];
+  vtkMath::Subtract(p[1], p[0], e1);
+  vtkMath::Subtract(p[2], p[0], e2);
+  vtkMath::Cross(e1, e2, n);
+  const double area = 0.5 * vtkMath::Norm(n);
+  shape.Area = area;
+  shape.SignedVolume = vtkMath::Dot(p[0], n) / 6.0;
+  if (area <= 1e-14 * (len[0] * len[0] + len[1] * len[1] + len[2] * len[2]))
+  {
+    shape.Degenerate = true;
+    return shape;
+  }
+  double* angle = shape.Angles;
+  for (int k = 0; k < 3; ++k)
+  {
+    // Angle at vertex k, opposite edge k (law of cosines, clamped).
+    const double a = len[(k + 1) % 3], b = len[(k + 2) % 3];
+    const double cosA = (a * a + b * b - len[k] * len[k]) / (2 * a * b);
+    angle[k] = vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, cosA))));
+  }
+  shape.MinimumAngle = std::min({ angle[0], angle[1], angle[2] });
+  shape.MaximumAngle = std::max({ angle[0], angle[1], angle[2] });
+  const double longest = std::max({ len[0], len[1], len[2] });
+  shape.AspectRatio = longest * (len[0] + len[1] + len[2]) / (4.0 * std::sqrt(3.0) * area);
+  return shape;
+}
+
 /// How a triangle mesh's edges are used and how its vertices connect.
 struct Topology
 {
@@ -226,49 +270,27 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
       points->GetPoint(ids[k], p[k]);
       used[ids[k]] = 1;
     }
-    double len[3], angle[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      len[k] = std::sqrt(vtkMath::Distance2BetweenPoints(p[(k + 1) % 3], p[(k + 2) % 3]));
-    }
-    double e1[3], e2[3], n[3];
-    vtkMath::Subtract(p[1], p[0], e1);
-    vtkMath::Subtract(p[2], p[0], e2);
-    vtkMath::Cross(e1, e2, n);
-    const double area = 0.5 * vtkMath::Norm(n);
-    this->Area += area;
-    this->Volume += vtkMath::Dot(p[0], n) / 6.0;
-    if (area <= 1e-14 * (len[0] * len[0] + len[1] * len[1] + len[2] * len[2]))
+    const TriangleShape shape = MeasureTriangle(p);
+    this->Area += shape.Area;
+    this->Volume += shape.SignedVolume;
+    minAngle->SetValue(c, shape.MinimumAngle);
+    maxAngle->SetValue(c, shape.MaximumAngle);
+    aspect->SetValue(c, shape.AspectRatio);
+    if (shape.Degenerate)
     {
       ++this->DegenerateTriangles;
-      minAngle->SetValue(c, 0.0);
-      maxAngle->SetValue(c, 180.0);
-      aspect->SetValue(c, VTK_DOUBLE_MAX);
       this->AngleHistogram[0] += 2;
       this->AngleHistogram[17] += 1;
       this->MinimumAngle = 0.0;
       this->MaximumAngle = 180.0;
       continue;
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      // Angle at vertex k, opposite edge k (law of cosines, clamped).
-      const double a = len[(k + 1) % 3], b = len[(k + 2) % 3];
-      const double cosA = (a * a + b * b - len[k] * len[k]) / (2 * a * b);
-      angle[k] = vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, cosA))));
-    }
-    for (double a : angle)
+    for (double a : shape.Angles)
     {
       ++this->AngleHistogram[std::min(17, static_cast<int>(a / 10.0))];
     }
-    const double lo = std::min({ angle[0], angle[1], angle[2] });
-    const double hi = std::max({ angle[0], angle[1], angle[2] });
-    minAngle->SetValue(c, lo);
-    maxAngle->SetValue(c, hi);
-    const double longest = std::max({ len[0], len[1], len[2] });
-    aspect->SetValue(c, longest * (len[0] + len[1] + len[2]) / (4.0 * std::sqrt(3.0) * area));
-    this->MinimumAngle = std::min(this->MinimumAngle, lo);
-    this->MaximumAngle = std::max(this->MaximumAngle, hi);
+    this->MinimumAngle = std::min(this->MinimumAngle, shape.MinimumAngle);
+    this->MaximumAngle = std::max(this->MaximumAngle, shape.MaximumAngle);
   }
   this->NumberOfVertices = std::count(used.begin(), used.end(), 1);
 

@@ -332,23 +332,18 @@ void vtkRAContourStack::ToWorld(double x, double y, double h, double out[3]) con
   }
 }
 
-bool vtkRAContourStack::Build(vtkPolyData* contours,
-  double sliceTolerance,
-  std::string& error,
-  std::vector<std::string>& warnings)
+namespace
 {
-  this->Slices.clear();
-  if (!contours || contours->GetNumberOfLines() == 0)
-  {
-    error = "no contours in the input (it needs closed polylines)";
-    return false;
-  }
-  // Gather the loops in 3-D first; the normal may have to be estimated from them.
+/// The closed polylines of \a contours as loops of 3-D points (a repeated last point dropped);
+/// counts those given open (closed implicitly) and those with fewer than three points (skipped).
+std::vector<std::vector<std::array<double, 3>>> ReadLoops(vtkPolyData* contours,
+  int& open,
+  int& tooSmall)
+{
   std::vector<std::vector<std::array<double, 3>>> loops3;
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = contours->GetLines();
   lines->InitTraversal();
-  int open = 0, tooSmall = 0;
   while (lines->GetNextCell(ids))
   {
     vtkIdType n = ids->GetNumberOfIds();
@@ -378,6 +373,54 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
     }
     loops3.push_back(std::move(loop));
   }
+  return loops3;
+}
+
+/// The loops' Newell normals summed, each turned to agree with the first (holes run the other
+/// way round): the slices' normal when the contours do not say it.
+void NewellNormal(const std::vector<std::vector<std::array<double, 3>>>& loops3, double normal[3])
+{
+  double sum[3] = { 0, 0, 0 }, ref[3] = { 0, 0, 0 };
+  for (const auto& l : loops3)
+  {
+    double n[3] = { 0, 0, 0 };
+    for (size_t i = 0; i < l.size(); ++i)
+    {
+      const auto& a = l[i];
+      const auto& b = l[(i + 1) % l.size()];
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    if (ref[0] == 0 && ref[1] == 0 && ref[2] == 0)
+    {
+      std::copy(n, n + 3, ref);
+    }
+    const double sign = vtkMath::Dot(n, ref) < 0 ? -1.0 : 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[k] += sign * n[k];
+    }
+  }
+  std::copy(sum, sum + 3, normal);
+}
+}
+
+bool vtkRAContourStack::Build(vtkPolyData* contours,
+  double sliceTolerance,
+  std::string& error,
+  std::vector<std::string>& warnings)
+{
+  this->Slices.clear();
+  if (!contours || contours->GetNumberOfLines() == 0)
+  {
+    error = "no contours in the input (it needs closed polylines)";
+    return false;
+  }
+  // Gather the loops in 3-D first; the normal may have to be estimated from them.
+  int open = 0, tooSmall = 0;
+  const std::vector<std::vector<std::array<double, 3>>> loops3 =
+    ReadLoops(contours, open, tooSmall);
   if (tooSmall)
   {
     warnings.push_back(std::to_string(tooSmall) + " contours with fewer than 3 points skipped");
@@ -401,29 +444,7 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
   }
   else
   {
-    double sum[3] = { 0, 0, 0 }, ref[3] = { 0, 0, 0 };
-    for (const auto& l : loops3)
-    {
-      double n[3] = { 0, 0, 0 };
-      for (size_t i = 0; i < l.size(); ++i)
-      {
-        const auto& a = l[i];
-        const auto& b = l[(i + 1) % l.size()];
-        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-      }
-      if (ref[0] == 0 && ref[1] == 0 && ref[2] == 0)
-      {
-        std::copy(n, n + 3, ref);
-      }
-      const double sign = vtkMath::Dot(n, ref) < 0 ? -1.0 : 1.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        sum[k] += sign * n[k];
-      }
-    }
-    std::copy(sum, sum + 3, this->N);
+    NewellNormal(loops3, this->N);
   }
   if (vtkMath::Norm(this->N) < 1e-12)
   {
