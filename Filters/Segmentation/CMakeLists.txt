@@ -5,7 +5,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/../../Resources/organ-presets.json")
 
 vtk_module_add_module(RapidAnatomy::FiltersSegmentation
-  CLASSES vtkRAOrganPreset vtkRAMixtureOfGaussiansSegmentation vtkRAPropagationLearningSegmentation
+  CLASSES vtkRAOrganPreset vtkRAOrganSegmentation vtkRAMixtureOfGaussiansSegmentation
+    vtkRAPropagationLearningSegmentation
     vtkRAFlippingFreeDeformationSegmentation vtkRAContoursToLabelMap
   SOURCES RAVolume.cxx RAIntensityMixture.cxx RASeedCheck.cxx RASliceRaster.cxx
   PRIVATE_HEADERS RAVolume.h RAIntensityMixture.h RASeedCheck.h RASliceRaster.h)

@@ -636,6 +636,7 @@ ra::seg::Mask Interior(vtkImageData* ct,
 
 vtkRAFlippingFreeDeformationSegmentation::vtkRAFlippingFreeDeformationSegmentation()
 {
+  this->SmoothingSigma = 2.0;
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
 }
@@ -656,17 +657,6 @@ vtkPolyData* vtkRAFlippingFreeDeformationSegmentation::GetSurfaceOutput()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-void vtkRAFlippingFreeDeformationSegmentation::SetPreset(vtkRAOrganPreset* preset)
-{
-  if (!preset)
-  {
-    return;
-  }
-  this->SetSmoothingSigma(preset->GetSmoothingSigma());
-  this->SetLowerIntensity(preset->GetLowerIntensity());
-  this->SetUpperIntensity(preset->GetUpperIntensity());
-}
-
 int vtkRAFlippingFreeDeformationSegmentation::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
@@ -677,15 +667,6 @@ int vtkRAFlippingFreeDeformationSegmentation::FillOutputPortInformation(int port
   vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
-  return 1;
-}
-
-int vtkRAFlippingFreeDeformationSegmentation::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
   return 1;
 }
 
@@ -804,18 +785,14 @@ int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
 void vtkRAFlippingFreeDeformationSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SearchDistance: " << this->SearchDistance << "\n";
   os << indent << "IntensityTolerance: " << this->IntensityTolerance << "\n";
   os << indent << "Stiffness: " << this->Stiffness << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
-  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
-  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "AvoidedFlips: " << this->AvoidedFlips << "\n";
   os << indent << "AvoidedIntersections: " << this->AvoidedIntersections << "\n";
   os << indent << "OrganMean: " << this->OrganMean << "\n";
   os << indent << "OrganStandardDeviation: " << this->OrganStandardDeviation << "\n";
-  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
 }

@@ -31,18 +31,19 @@
 #define vtkRAFlippingFreeDeformationSegmentation_h
 
 #include "RapidAnatomyFiltersSegmentationModule.h"
-#include "vtkImageAlgorithm.h"
+#include "vtkRAOrganSegmentation.h"
 
 class vtkPolyData;
 class vtkRAOrganPreset;
 
 class RAPIDANATOMYFILTERSSEGMENTATION_EXPORT vtkRAFlippingFreeDeformationSegmentation
-  : public vtkImageAlgorithm
+  : public vtkRAOrganSegmentation
 {
 public:
   static vtkRAFlippingFreeDeformationSegmentation* New();
-  vtkTypeMacro(vtkRAFlippingFreeDeformationSegmentation, vtkImageAlgorithm);
+  vtkTypeMacro(vtkRAFlippingFreeDeformationSegmentation, vtkRAOrganSegmentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  // SmoothingSigma (vtkRAOrganSegmentation): Gaussian smoothing of the CT; default 2 mm here.
 
   /// The initial segmentation (input 1) whose surface is deformed.
   void SetInitialSegmentationConnection(vtkAlgorithmOutput* output);
@@ -50,12 +51,6 @@ public:
 
   /// The deformed surface (output 1).
   vtkPolyData* GetSurfaceOutput();
-
-  ///@{
-  /// Gaussian smoothing of the CT, mm. Default 2.
-  vtkSetClampMacro(SmoothingSigma, double, 0.0, 20.0);
-  vtkGetMacro(SmoothingSigma, double);
-  ///@}
 
   ///@{
   /// Mean edge length of the deformed surface, mm; 0 (default): twice the largest voxel size.
@@ -94,17 +89,6 @@ public:
   ///@}
 
   ///@{
-  /// The organ's intensity window, HU (bounds the organ-like band). Defaults -60, 250.
-  vtkSetMacro(LowerIntensity, double);
-  vtkGetMacro(LowerIntensity, double);
-  vtkSetMacro(UpperIntensity, double);
-  vtkGetMacro(UpperIntensity, double);
-  ///@}
-
-  /// Copies the smoothing and intensity window of \a preset.
-  void SetPreset(vtkRAOrganPreset* preset);
-
-  ///@{
   /// After an update: iterations run, vertex moves held back to avoid a flip, steps halved to
   /// avoid a self-intersection, the organ's intensity model (HU) and the segmented volume (ml).
   vtkGetMacro(Iterations, int);
@@ -112,7 +96,6 @@ public:
   vtkGetMacro(AvoidedIntersections, int);
   vtkGetMacro(OrganMean, double);
   vtkGetMacro(OrganStandardDeviation, double);
-  vtkGetMacro(SegmentedVolume, double);
   ///@}
 
 protected:
@@ -121,24 +104,19 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double SmoothingSigma = 2.0;
   double TargetEdgeLength = 0;
   double SearchDistance = 0;
   double IntensityTolerance = 3.5;
   double Stiffness = 64.0;
   int MaximumIterations = 60;
-  double LowerIntensity = -60;
-  double UpperIntensity = 250;
 
   int Iterations = 0;
   vtkIdType AvoidedFlips = 0;
   int AvoidedIntersections = 0;
   double OrganMean = 0;
   double OrganStandardDeviation = 0;
-  double SegmentedVolume = 0;
 
 private:
   vtkRAFlippingFreeDeformationSegmentation(

@@ -267,30 +267,22 @@ private:
 };
 }
 
-vtkRAMixtureOfGaussiansSegmentation::vtkRAMixtureOfGaussiansSegmentation() = default;
+vtkRAMixtureOfGaussiansSegmentation::vtkRAMixtureOfGaussiansSegmentation()
+{
+  this->SmoothingSigma = 1.5;
+}
 
 void vtkRAMixtureOfGaussiansSegmentation::SetPreset(vtkRAOrganPreset* preset)
 {
+  this->Superclass::SetPreset(preset);
   if (!preset)
   {
     return;
   }
-  this->SetLowerIntensity(preset->GetLowerIntensity());
-  this->SetUpperIntensity(preset->GetUpperIntensity());
-  this->SetSmoothingSigma(preset->GetSmoothingSigma());
   this->SetSamplingRadius(preset->GetSamplingRadius());
   this->SetOpeningRadius(preset->GetOpeningRadius());
   this->SetClosingRadius(preset->GetClosingRadius());
   this->SetMaximumVolume(preset->GetMaximumVolume());
-}
-
-int vtkRAMixtureOfGaussiansSegmentation::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
-  return 1;
 }
 
 int vtkRAMixtureOfGaussiansSegmentation::RequestData(vtkInformation*,
@@ -429,9 +421,6 @@ void vtkRAMixtureOfGaussiansSegmentation::PrintSelf(ostream& os, vtkIndent inden
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
      << this->SeedPoint[2] << "\n";
-  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
-  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
   os << indent << "SamplingRadius: " << this->SamplingRadius << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "MinimumPosterior: " << this->MinimumPosterior << "\n";
@@ -441,5 +430,4 @@ void vtkRAMixtureOfGaussiansSegmentation::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "UsedOpeningRadius: " << this->UsedOpeningRadius << "\n";
   os << indent << "OrganMean: " << this->OrganMean << "\n";
   os << indent << "OrganStandardDeviation: " << this->OrganStandardDeviation << "\n";
-  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
 }

@@ -29,36 +29,24 @@
 #define vtkRAMixtureOfGaussiansSegmentation_h
 
 #include "RapidAnatomyFiltersSegmentationModule.h"
-#include "vtkImageAlgorithm.h"
+#include "vtkRAOrganSegmentation.h"
 
 class vtkRAOrganPreset;
 
 class RAPIDANATOMYFILTERSSEGMENTATION_EXPORT vtkRAMixtureOfGaussiansSegmentation
-  : public vtkImageAlgorithm
+  : public vtkRAOrganSegmentation
 {
 public:
   static vtkRAMixtureOfGaussiansSegmentation* New();
-  vtkTypeMacro(vtkRAMixtureOfGaussiansSegmentation, vtkImageAlgorithm);
+  vtkTypeMacro(vtkRAMixtureOfGaussiansSegmentation, vtkRAOrganSegmentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  // SmoothingSigma (vtkRAOrganSegmentation): Gaussian smoothing of the CT before anything else;
+  // default 1.5 mm here.
 
   ///@{
   /// A point inside the organ, patient LPS mm.
   vtkSetVector3Macro(SeedPoint, double);
   vtkGetVector3Macro(SeedPoint, double);
-  ///@}
-
-  ///@{
-  /// The organ's intensity window, HU. Defaults: a soft-tissue window, -60 to 250.
-  vtkSetMacro(LowerIntensity, double);
-  vtkGetMacro(LowerIntensity, double);
-  vtkSetMacro(UpperIntensity, double);
-  vtkGetMacro(UpperIntensity, double);
-  ///@}
-
-  ///@{
-  /// Gaussian smoothing of the CT before anything else, mm. Default 1.5.
-  vtkSetClampMacro(SmoothingSigma, double, 0.0, 20.0);
-  vtkGetMacro(SmoothingSigma, double);
   ///@}
 
   ///@{
@@ -96,8 +84,7 @@ public:
   vtkGetMacro(MaximumVolume, double);
   ///@}
 
-  /// Copies the intensity window, smoothing and radii of \a preset.
-  void SetPreset(vtkRAOrganPreset* preset);
+  void SetPreset(vtkRAOrganPreset* preset) override;
 
   ///@{
   /// After an update: the organ component's mean and standard deviation (HU), the seed's
@@ -105,7 +92,6 @@ public:
   vtkGetMacro(OrganMean, double);
   vtkGetMacro(OrganStandardDeviation, double);
   vtkGetMacro(SeedIntensity, double);
-  vtkGetMacro(SegmentedVolume, double);
   vtkGetMacro(UsedOpeningRadius, double);
   ///@}
 
@@ -113,13 +99,9 @@ protected:
   vtkRAMixtureOfGaussiansSegmentation();
   ~vtkRAMixtureOfGaussiansSegmentation() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SeedPoint[3] = { 0, 0, 0 };
-  double LowerIntensity = -60;
-  double UpperIntensity = 250;
-  double SmoothingSigma = 1.5;
   double SamplingRadius = 50;
   int NumberOfComponents = 3;
   double MinimumPosterior = 0.5;
@@ -130,7 +112,6 @@ protected:
   double OrganMean = 0;
   double OrganStandardDeviation = 0;
   double SeedIntensity = 0;
-  double SegmentedVolume = 0;
   double UsedOpeningRadius = 0;
 
 private:

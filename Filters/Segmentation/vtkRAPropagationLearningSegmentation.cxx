@@ -534,6 +534,7 @@ private:
 
 vtkRAPropagationLearningSegmentation::vtkRAPropagationLearningSegmentation()
 {
+  this->SmoothingSigma = 1.0;
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
 }
@@ -560,13 +561,11 @@ void vtkRAPropagationLearningSegmentation::SetEditedContoursData(vtkPolyData* co
 
 void vtkRAPropagationLearningSegmentation::SetPreset(vtkRAOrganPreset* preset)
 {
+  this->Superclass::SetPreset(preset);
   if (!preset)
   {
     return;
   }
-  this->SetLowerIntensity(preset->GetLowerIntensity());
-  this->SetUpperIntensity(preset->GetUpperIntensity());
-  this->SetSmoothingSigma(preset->GetSmoothingSigma());
   this->SetMaximumWallTilt(preset->GetMaximumWallTilt());
 }
 
@@ -585,15 +584,6 @@ int vtkRAPropagationLearningSegmentation::FillInputPortInformation(int port, vtk
 int vtkRAPropagationLearningSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
-  return 1;
-}
-
-int vtkRAPropagationLearningSegmentation::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
   return 1;
 }
 
@@ -720,9 +710,6 @@ void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent inde
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
      << this->SeedPoint[2] << "\n";
-  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
-  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
   os << indent << "MaximumBoundaryShift: " << this->MaximumBoundaryShift << "\n";
   os << indent << "MaximumWallTilt: " << this->MaximumWallTilt << "\n";
   os << indent << "MinimumSliceArea: " << this->MinimumSliceArea << "\n";
@@ -735,5 +722,4 @@ void vtkRAPropagationLearningSegmentation::PrintSelf(ostream& os, vtkIndent inde
   os << indent << "LastSlice: " << this->LastSlice << "\n";
   os << indent << "ClassifiedSlices: " << this->ClassifiedSlices << "\n";
   os << indent << "EditedSlices: " << this->EditedSlices << "\n";
-  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
 }

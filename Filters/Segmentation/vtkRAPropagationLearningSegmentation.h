@@ -36,18 +36,20 @@
 #define vtkRAPropagationLearningSegmentation_h
 
 #include "RapidAnatomyFiltersSegmentationModule.h"
-#include "vtkImageAlgorithm.h"
+#include "vtkRAOrganSegmentation.h"
 
 class vtkPolyData;
 class vtkRAOrganPreset;
 
 class RAPIDANATOMYFILTERSSEGMENTATION_EXPORT vtkRAPropagationLearningSegmentation
-  : public vtkImageAlgorithm
+  : public vtkRAOrganSegmentation
 {
 public:
   static vtkRAPropagationLearningSegmentation* New();
-  vtkTypeMacro(vtkRAPropagationLearningSegmentation, vtkImageAlgorithm);
+  vtkTypeMacro(vtkRAPropagationLearningSegmentation, vtkRAOrganSegmentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  // SmoothingSigma (vtkRAOrganSegmentation): In-plane smoothing before the features are computed;
+  // default 1 mm here.
 
   /// The initial segmentation (input 1), whose seed slice starts the propagation.
   void SetInitialSegmentationConnection(vtkAlgorithmOutput* output);
@@ -60,20 +62,6 @@ public:
   /// A point inside the organ, patient LPS mm: its slice starts the propagation.
   vtkSetVector3Macro(SeedPoint, double);
   vtkGetVector3Macro(SeedPoint, double);
-  ///@}
-
-  ///@{
-  /// The organ's intensity window, HU: voxels outside it are never organ. Defaults -60, 250.
-  vtkSetMacro(LowerIntensity, double);
-  vtkGetMacro(LowerIntensity, double);
-  vtkSetMacro(UpperIntensity, double);
-  vtkGetMacro(UpperIntensity, double);
-  ///@}
-
-  ///@{
-  /// In-plane smoothing before the features are computed, mm. Default 1.
-  vtkSetClampMacro(SmoothingSigma, double, 0.0, 20.0);
-  vtkGetMacro(SmoothingSigma, double);
   ///@}
 
   ///@{
@@ -132,8 +120,7 @@ public:
   vtkGetMacro(MinimumSeedAgreement, double);
   ///@}
 
-  /// Copies the intensity window and smoothing of \a preset.
-  void SetPreset(vtkRAOrganPreset* preset);
+  void SetPreset(vtkRAOrganPreset* preset) override;
 
   ///@{
   /// After an update: the first and last slice with organ, how many slices were classified and
@@ -142,7 +129,6 @@ public:
   vtkGetMacro(LastSlice, int);
   vtkGetMacro(ClassifiedSlices, int);
   vtkGetMacro(EditedSlices, int);
-  vtkGetMacro(SegmentedVolume, double);
   ///@}
 
 protected:
@@ -151,13 +137,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SeedPoint[3] = { 0, 0, 0 };
-  double LowerIntensity = -60;
-  double UpperIntensity = 250;
-  double SmoothingSigma = 1.0;
   double MaximumBoundaryShift = 0;
   double MaximumWallTilt = 60;
   double MinimumSliceArea = 20;
@@ -171,7 +153,6 @@ protected:
   int LastSlice = -1;
   int ClassifiedSlices = 0;
   int EditedSlices = 0;
-  double SegmentedVolume = 0;
 
 private:
   vtkRAPropagationLearningSegmentation(const vtkRAPropagationLearningSegmentation&) = delete;

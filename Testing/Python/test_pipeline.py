@@ -11,10 +11,20 @@ import rapidanatomy as ra
 DATA = os.environ.get("RA_TEST_DATA_DIR", "")
 
 
+# Base classes that only their subclasses instantiate.
+ABSTRACT = {"vtkRAOrganSegmentation"}
+
+
 class Properties(unittest.TestCase):
+    def test_abstract_bases_have_subclasses(self):
+        for base in ABSTRACT:
+            subclasses = [n for n in dir(ra) if n.startswith("vtkRA") and n not in ABSTRACT and
+                          getattr(ra, n)().IsA(base)]
+            self.assertGreaterEqual(len(subclasses), 2, base)
+
     def test_every_property_round_trips(self):
         checked = 0
-        for name in sorted(n for n in dir(ra) if n.startswith("vtkRA")):
+        for name in sorted(n for n in dir(ra) if n.startswith("vtkRA") and n not in ABSTRACT):
             obj = getattr(ra, name)()
             for method in dir(obj):
                 if not method.startswith("Set") or not hasattr(obj, "Get" + method[3:]):

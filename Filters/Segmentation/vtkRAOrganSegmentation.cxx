@@ -1,0 +1,36 @@
+#include "vtkRAOrganSegmentation.h"
+
+#include "vtkRAOrganPreset.h"
+
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+
+void vtkRAOrganSegmentation::SetPreset(vtkRAOrganPreset* preset)
+{
+  if (!preset)
+  {
+    return;
+  }
+  this->SetLowerIntensity(preset->GetLowerIntensity());
+  this->SetUpperIntensity(preset->GetUpperIntensity());
+  this->SetSmoothingSigma(preset->GetSmoothingSigma());
+}
+
+int vtkRAOrganSegmentation::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+void vtkRAOrganSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LowerIntensity: " << this->LowerIntensity << "\n";
+  os << indent << "UpperIntensity: " << this->UpperIntensity << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+  os << indent << "SegmentedVolume: " << this->SegmentedVolume << "\n";
+}
