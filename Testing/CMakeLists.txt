@@ -442,3 +442,9 @@ if (RAPIDANATOMY_PARAVIEW_PLUGIN)
   set_tests_properties(ParaView.Pipeline PROPERTIES LABELS paraview
     FAIL_REGULAR_EXPRESSION "ERR\\|")
 endif ()
+
+# The source's shape: no file over 1,200 lines, no function over 200, at most three over 150
+# (universal-ctags finds the functions; `make test-deps` installs it).
+add_test(NAME Style.Structure
+  COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/check-structure.py" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Style.Structure PROPERTIES LABELS unit)
