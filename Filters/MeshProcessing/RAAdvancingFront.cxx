@@ -102,10 +102,8 @@ public:
   {
     // Expected size, for a guard against endless loops.
     const double expected = Sizing.ExpectedTriangles(Geometry);
-    // A front that completes takes under twice as many steps as the expected triangle count
-    // (1.4-1.9 on the eight cases measured: liver, bowel, stomach, the pancreas case's left lung,
-    // the breast case's body and left lung, frog organs 1 and 10); one not done after four times
-    // is stuck in places.
+    // A front that completes takes under twice as many steps as the expected triangle count; one
+    // not done after four times is stuck in places.
     const size_t limit = static_cast<size_t>(4 * expected) + 1000;
     // A front that completes makes fewer triangles than expected (0.89-0.98 of the count, 22
     // fronts over 11 cases, uniform or graded); one past 1.3 times is laying triangles over its
@@ -678,8 +676,8 @@ private:
       }
       return false;
     };
-    // The neighbours first: two steps in five close a sharp turn (the fine liver's fronts: 15.6k
-    // of 38.9k), and then the ideal point's projection and the search around it are not needed.
+    // The neighbours first: about two steps in five close a sharp turn, and then the ideal
+    // point's projection and the search around it are not needed.
     if (connectFirstValid(candidates))
     {
       return true;

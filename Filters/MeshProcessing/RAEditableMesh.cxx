@@ -227,8 +227,8 @@ EditableMesh::EditableMesh(const VirtualGeometry& geometry,
     edges += Distance(X[t[0]], X[t[1]]) + Distance(X[t[1]], X[t[2]]) + Distance(X[t[2]], X[t[0]]);
   }
   // Cells of two mean edges: a vertex star's box then spans 2-3 cells a side rather than 3-4,
-  // fewer cells to look up for each clash check (a smoothing pass on the benchmark's fine liver:
-  // 0.118 -> 0.110 s). No answer depends on the cell size or on the order of the listings.
+  // fewer cells to look up for each clash check. No answer depends on the cell size or on the
+  // order of the listings.
   Grid.Reset(T.empty() ? 1.0 : 2.0 * edges / (3.0 * T.size()), 2 * T.size());
   Slots.resize(T.size());
   for (size_t t = 0; t < T.size(); ++t)

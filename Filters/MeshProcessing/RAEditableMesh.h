@@ -125,8 +125,8 @@ public:
   /// corner of, or \a radius when none is nearer.
   double Clearance(int v, const Vec3& x, double radius, int w = -1) const;
   /// Calls \a visit(v) once for every live vertex, on every core, in an order that gives the same
-  /// mesh on any number of them (the smoothing passes and the final volume match, sweeps of one
-  /// edit per vertex, were two fifths of the fine liver's remeshing time on one core). The
+  /// mesh on any number of them (the smoothing passes and the final volume match are sweeps of
+  /// one edit per vertex, a large share of a remesh's time). The
   /// vertices go into cubic blocks so wide that what one vertex's edit reads and writes (its star,
   /// the grid cells and triangles its checks meet) lies far from any vertex in another block of
   /// the same colour; the eight colours (the parities of a block's coordinates) take turns, the
@@ -164,21 +164,49 @@ public:
   /// Live triangles, compacted.
   std::vector<std::array<int, 3>> LiveTriangles() const;
 
+  ///@{
+  /// The mesh as the edits leave it (read only: every change goes through an edit, which keeps
+  /// the stars, the grid and the log current).
+  const Vec3& Position(int v) const { return X[v]; }
+  const std::vector<Vec3>& Positions() const { return X; }
+  size_t VertexCount() const { return X.size(); }
+  const std::array<int, 3>& Corners(int t) const { return T[t]; }
+  const std::vector<std::array<int, 3>>& Triangles() const { return T; }
+  size_t TriangleCount() const { return T.size(); }
+  bool IsDead(int t) const { return Dead[t] != 0; }
+  const std::vector<char>& DeadTriangles() const { return Dead; }
+  bool IsVertexDead(int v) const { return VertexDead[v] != 0; }
+  const std::vector<int>& StarOf(int v) const { return Star[v]; }
+  /// The geometry's frame normal at v (VirtualGeometry::FrameNormal).
+  const Vec3& FrameNormal(int v) const { return Normal[v]; }
+  /// The flat triangle v is located on.
+  int HintOf(int v) const { return Hint[v]; }
+  ///@}
+
+  ///@{
+  /// Triangles edited (changed, born or killed) since a caller last cleared the log, for figures
+  /// kept per triangle; in no order, with repeats, and after CopyStateFrom cut the mesh back,
+  /// some past its end. Only kept while EditedEverything is false: a new mesh, a whole copy, or
+  /// a log grown longer than the triangles set it, meaning every triangle may have changed.
+  const std::vector<int>& EditLog() const { return Edited; }
+  bool EditedEverything() const { return EditedAll; }
+  void ClearEditLog()
+  {
+    Edited.clear();
+    EditedAll = false;
+  }
+  ///@}
+
+private:
   std::vector<Vec3> X;      ///< vertex positions (on the virtual geometry)
-  std::vector<Vec3> Normal; ///< the geometry's frame normals (VirtualGeometry::FrameNormal)
+  std::vector<Vec3> Normal; ///< the geometry's frame normals
   std::vector<int> Hint;    ///< flat triangle of each vertex's location
   std::vector<std::array<int, 3>> T;
   std::vector<char> Dead, VertexDead;
   std::vector<std::vector<int>> Star; ///< triangles around each vertex
-
-  /// Triangles edited (changed, born or killed) since a caller last cleared the log, for figures
-  /// kept per triangle; in no order, with repeats, and after CopyStateFrom cut the mesh back,
-  /// some past its end. Only kept while EditedAll is false: a new mesh, a whole copy, or a log
-  /// grown longer than the triangles set it, meaning every triangle may have changed.
-  std::vector<int> Edited;
+  std::vector<int> Edited;            ///< see EditLog
   bool EditedAll = true;
 
-private:
   /// Logs an edit of triangle t (see Edited and Journal); in ForEachVertexInBlocks, in the block's
   /// own log, taken in block order after each colour.
   void LogEdit(int t);

@@ -100,8 +100,8 @@ inline uint64_t CellKey(int64_t x, int64_t y, int64_t z)
 
 /// Grid cell (CellKey) -> the ids listed in it, by open addressing: linear probing in a
 /// power-of-two table of keys mixed by a multiplicative hash. A lookup is a probe or two, where
-/// std::unordered_map walks a bucket chain with a division per node (a front on the benchmark's
-/// fine liver: 0.31 -> 0.29 s; it asks for tens of cells per candidate triangle).
+/// std::unordered_map walks a bucket chain with a division per node (a front asks for tens of
+/// cells per candidate triangle).
 class CellTable
 {
 public:

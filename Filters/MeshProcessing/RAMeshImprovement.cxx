@@ -41,27 +41,30 @@ double EnclosedVolume(const std::vector<Vec3>& points,
 double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double volume)
 {
   MeshImprover improver(mesh, options);
-  auto enclosed = [&]() { return EnclosedVolume(mesh.X, mesh.LiveTriangles()); };
-  const size_t n = mesh.X.size();
+  auto enclosed = [&]() { return EnclosedVolume(mesh.Positions(), mesh.LiveTriangles()); };
+  const size_t n = mesh.VertexCount();
   std::vector<char> held(n, 0);
   // Knife edges and folds stay as they are: offsets along the bisector of an edge whose
   // triangles turn by more than 120 degrees bring its facets near each other.
-  for (size_t t = 0; t < mesh.T.size(); ++t)
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t)
   {
-    if (mesh.Dead[t])
+    if (mesh.IsDead(t))
     {
       continue;
     }
-    const auto& f = mesh.T[t];
-    const Vec3 nt = Normalized(AreaVector(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]));
+    const auto& f = mesh.Corners(t);
+    const Vec3 nt =
+      Normalized(AreaVector(mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2])));
     for (int k = 0; k < 3; ++k)
     {
       int t1, c, t2, d;
       if (mesh.EdgeTriangles(f[k], f[(k + 1) % 3], t1, c, t2, d))
       {
         const int other = t1 == static_cast<int>(t) ? t2 : t1;
-        const auto& g = mesh.T[other];
-        if (Dot(nt, Normalized(AreaVector(mesh.X[g[0]], mesh.X[g[1]], mesh.X[g[2]]))) <
+        const auto& g = mesh.Corners(other);
+        if (Dot(nt,
+              Normalized(
+                AreaVector(mesh.Position(g[0]), mesh.Position(g[1]), mesh.Position(g[2])))) <
           VolumeTuning::FoldCosine)
         {
           held[f[0]] = held[f[1]] = held[f[2]] = held[c] = held[d] = 1;
@@ -82,14 +85,15 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
     for (size_t v = 0; v < n; ++v)
     {
       gradient[v] = Vec3();
-      if (mesh.VertexDead[v] || mesh.Star[v].empty() || held[v])
+      if (mesh.IsVertexDead(v) || mesh.StarOf(v).empty() || held[v])
       {
         continue;
       }
-      for (int t : mesh.Star[v])
+      for (int t : mesh.StarOf(v))
       {
-        const auto& f = mesh.T[t];
-        gradient[v] += AreaVector(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]) / 6.0;
+        const auto& f = mesh.Corners(t);
+        gradient[v] +=
+          AreaVector(mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2])) / 6.0;
       }
       rate += Norm(gradient[v]);
     }
@@ -110,21 +114,22 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
         {
           return;
         }
-        const Vec3 x = mesh.X[v] + gradient[v] * (offset / g);
+        const Vec3 x = mesh.Position(v) + gradient[v] * (offset / g);
         // Triangle by triangle (StarScore's worst of the star would let one leave the bounds
         // while a worse one gets better).
         bool keeps = true;
-        for (int t : mesh.Star[v])
+        for (int t : mesh.StarOf(v))
         {
-          const auto& f = mesh.T[t];
-          Vec3 c[3] = { mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]] };
+          const auto& f = mesh.Corners(t);
+          Vec3 c[3] = { mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2]) };
           for (int k = 0; k < 3; ++k)
           {
             c[k] = f[k] == iv ? x : c[k];
           }
           keeps = keeps &&
             improver.Score(c[0], c[1], c[2]) >=
-              std::min(improver.Score(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]]), 1.0);
+              std::min(
+                improver.Score(mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2])), 1.0);
         }
         // Nor may it bring the mesh near itself elsewhere (a tetrahedral mesher gives up where
         // facets nearly touch), unless it was nearer still before.
@@ -132,7 +137,7 @@ double MatchVolume(EditableMesh& mesh, const ImprovementOptions& options, double
         if (keeps)
         {
           const double after = mesh.Clearance(iv, x, clearance);
-          keeps = after >= clearance || after >= mesh.Clearance(iv, mesh.X[v], clearance);
+          keeps = after >= clearance || after >= mesh.Clearance(iv, mesh.Position(v), clearance);
           if (EditableMesh::Deferred())
           {
             return;
@@ -154,11 +159,12 @@ int CountBadTriangles(const EditableMesh& mesh, double minimumAngle, double maxi
   const double cosMinimum = std::cos(minimumAngle / Degrees);
   const double cosMaximum = std::cos(maximumAngle / Degrees);
   int bad = 0;
-  for (size_t t = 0; t < mesh.T.size(); ++t)
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t)
   {
-    const auto& f = mesh.T[t];
-    bad += !mesh.Dead[t] &&
-      OutsideAngles(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]], cosMinimum, cosMaximum);
+    const auto& f = mesh.Corners(t);
+    bad += !mesh.IsDead(t) &&
+      OutsideAngles(
+        mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2]), cosMinimum, cosMaximum);
   }
   return bad;
 }

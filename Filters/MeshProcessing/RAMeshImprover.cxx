@@ -6,7 +6,8 @@ namespace ra
 {
 std::vector<std::pair<int, int>> MeshImprover::Intersections() const
 {
-  return IntersectingPairs(Mesh.X, Mesh.T, Options.EdgeLength, &Mesh.Dead);
+  return IntersectingPairs(
+    Mesh.Positions(), Mesh.Triangles(), Options.EdgeLength, &Mesh.DeadTriangles());
 }
 
 int MeshImprover::CountIntersections()
@@ -25,8 +26,8 @@ int MeshImprover::Edge(const std::array<int, 3>& f, bool longest) const
   int k = 0;
   for (int e = 1; e < 3; ++e)
   {
-    const double here = Norm2(Mesh.X[f[e]] - Mesh.X[f[(e + 1) % 3]]);
-    const double best = Norm2(Mesh.X[f[k]] - Mesh.X[f[(k + 1) % 3]]);
+    const double here = Norm2(Mesh.Position(f[e]) - Mesh.Position(f[(e + 1) % 3]));
+    const double best = Norm2(Mesh.Position(f[k]) - Mesh.Position(f[(k + 1) % 3]));
     if (longest ? here > best : here < best)
     {
       k = e;
@@ -41,12 +42,12 @@ Vec3 MeshImprover::TangentialCentroid(int v, std::vector<int>& nb) const
   Vec3 c;
   for (int u : nb)
   {
-    c += Mesh.X[u];
+    c += Mesh.Position(u);
   }
   c = c / static_cast<double>(std::max<size_t>(nb.size(), 1));
-  const Vec3 d = c - Mesh.X[v];
-  const Vec3& n = Mesh.Normal[v];
-  return Mesh.X[v] + d - n * Dot(d, n);
+  const Vec3 d = c - Mesh.Position(v);
+  const Vec3& n = Mesh.FrameNormal(v);
+  return Mesh.Position(v) + d - n * Dot(d, n);
 }
 
 double MeshImprover::MeanEdge(int v, std::vector<int>& nb) const
@@ -55,19 +56,19 @@ double MeshImprover::MeanEdge(int v, std::vector<int>& nb) const
   double length = 0;
   for (int u : nb)
   {
-    length += Distance(Mesh.X[u], Mesh.X[v]);
+    length += Distance(Mesh.Position(u), Mesh.Position(v));
   }
   return length / static_cast<double>(std::max<size_t>(nb.size(), 1));
 }
 
 unsigned char MeshImprover::Classify(int t) const
 {
-  if (Mesh.Dead[t])
+  if (Mesh.IsDead(t))
   {
     return 0;
   }
-  const auto& f = Mesh.T[t];
-  const Vec3 &a = Mesh.X[f[0]], &b = Mesh.X[f[1]], &c = Mesh.X[f[2]];
+  const auto& f = Mesh.Corners(t);
+  const Vec3 &a = Mesh.Position(f[0]), &b = Mesh.Position(f[1]), &c = Mesh.Position(f[2]);
   return (Score(t) < 1.0 ? Poor : 0) |
     (OutsideAngles(a, b, c, CosDegenerate[0], CosDegenerate[1]) ? Degenerate : 0) |
     (OutsideAngles(a, b, c, CosBounds[0], CosBounds[1]) ? Outside : 0);
@@ -75,11 +76,11 @@ unsigned char MeshImprover::Classify(int t) const
 
 void MeshImprover::Track()
 {
-  if (Mesh.EditedAll)
+  if (Mesh.EditedEverything())
   {
-    Flags.assign(Mesh.T.size(), 0);
+    Flags.assign(Mesh.TriangleCount(), 0);
     vtkSMPTools::For(0,
-      static_cast<vtkIdType>(Mesh.T.size()),
+      static_cast<vtkIdType>(Mesh.TriangleCount()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType t = begin; t < end; ++t)
@@ -100,28 +101,27 @@ void MeshImprover::Track()
         }
       }
     }
-    Mesh.EditedAll = false;
-    Mesh.Edited.clear();
+    Mesh.ClearEditLog();
     return;
   }
-  if (Flags.size() > Mesh.T.size())
+  if (Flags.size() > Mesh.TriangleCount())
   {
     // Cut back to a copy with fewer triangles: those past its end go, and their bits.
-    for (size_t t = Mesh.T.size(); t < Flags.size(); ++t)
+    for (size_t t = Mesh.TriangleCount(); t < Flags.size(); ++t)
     {
       for (int k = 0; k < 3; ++k)
       {
         Count[k] -= (Flags[t] >> k) & 1;
       }
     }
-    const int end = static_cast<int>(Mesh.T.size());
+    const int end = static_cast<int>(Mesh.TriangleCount());
     Listed.erase(std::remove_if(Listed.begin(), Listed.end(), [end](int t) { return t >= end; }),
       Listed.end());
   }
-  Flags.resize(Mesh.T.size(), 0);
-  for (int t : Mesh.Edited)
+  Flags.resize(Mesh.TriangleCount(), 0);
+  for (int t : Mesh.EditLog())
   {
-    if (static_cast<size_t>(t) >= Mesh.T.size())
+    if (static_cast<size_t>(t) >= Mesh.TriangleCount())
     {
       continue;
     }
@@ -140,7 +140,7 @@ void MeshImprover::Track()
     }
     Flags[t] = now;
   }
-  Mesh.Edited.clear();
+  Mesh.ClearEditLog();
 }
 
 std::vector<int> MeshImprover::PoorTriangles()

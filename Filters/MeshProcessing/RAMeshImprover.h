@@ -131,25 +131,28 @@ public:
   }
   double Score(int t) const
   {
-    const auto& f = Mesh.T[t];
+    const auto& f = Mesh.Corners(t);
     // A triangle facing away from the surface is the worst there is.
-    if (!Mesh.Faces(Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]], f[0], f[1], f[2], 0.0))
+    if (!Mesh.Faces(
+          Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]), f[0], f[1], f[2], 0.0))
     {
       return -1.0;
     }
-    return Score(Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]]);
+    return Score(Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]));
   }
 
   /// Worst score of v's star with v at x.
   double StarScore(int v, const Vec3& x) const
   {
     double worst = HUGE_VAL;
-    for (int t : Mesh.Star[v])
+    for (int t : Mesh.StarOf(v))
     {
-      Vec3 c[3] = { Mesh.X[Mesh.T[t][0]], Mesh.X[Mesh.T[t][1]], Mesh.X[Mesh.T[t][2]] };
+      Vec3 c[3] = { Mesh.Position(Mesh.Corners(t)[0]),
+        Mesh.Position(Mesh.Corners(t)[1]),
+        Mesh.Position(Mesh.Corners(t)[2]) };
       for (int k = 0; k < 3; ++k)
       {
-        if (Mesh.T[t][k] == v)
+        if (Mesh.Corners(t)[k] == v)
         {
           c[k] = x;
         }
@@ -170,21 +173,21 @@ public:
   template<typename F>
   void ForEachEdge(F&& f)
   {
-    const size_t n = Mesh.T.size();
+    const size_t n = Mesh.TriangleCount();
     for (size_t t = 0; t < n; ++t)
     {
-      if (Mesh.Dead[t])
+      if (Mesh.IsDead(t))
       {
         continue;
       }
       for (int k = 0; k < 3; ++k)
       {
-        const int a = Mesh.T[t][k], b = Mesh.T[t][(k + 1) % 3];
+        const int a = Mesh.Corners(t)[k], b = Mesh.Corners(t)[(k + 1) % 3];
         if (a < b && (IsActive(a) || IsActive(b)))
         {
           f(a, b);
         }
-        if (Mesh.Dead[t])
+        if (Mesh.IsDead(t))
         {
           break;
         }
@@ -196,7 +199,7 @@ public:
   double Size(int a, int b) const
   {
     return Options.Sizing
-      ? 0.5 * (Options.Sizing->At(Mesh.Hint[a]) + Options.Sizing->At(Mesh.Hint[b]))
+      ? 0.5 * (Options.Sizing->At(Mesh.HintOf(a)) + Options.Sizing->At(Mesh.HintOf(b)))
       : Options.EdgeLength;
   }
 
@@ -204,7 +207,7 @@ public:
 
   void CollapseShort();
 
-  int Valence(int v) const { return static_cast<int>(Mesh.Star[v].size()); }
+  int Valence(int v) const { return static_cast<int>(Mesh.StarOf(v).size()); }
 
   void FlipForValence();
 
@@ -288,13 +291,13 @@ public:
   }
   double Penalty(int t) const
   {
-    const auto& f = Mesh.T[t];
-    return Penalty(Score(Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]]));
+    const auto& f = Mesh.Corners(t);
+    return Penalty(Score(Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2])));
   }
   double StarPenalty(int v) const
   {
     double sum = 0;
-    for (int t : Mesh.Star[v])
+    for (int t : Mesh.StarOf(v))
     {
       sum += Penalty(t);
     }

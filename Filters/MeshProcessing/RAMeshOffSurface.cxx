@@ -43,10 +43,10 @@ bool MeshImprover::KeepsApart(int v,
   const double after = Mesh.Clearance(v, x, gap, w);
   if (after < gap)
   {
-    double before = Mesh.Clearance(v, Mesh.X[v], gap, w);
+    double before = Mesh.Clearance(v, Mesh.Position(v), gap, w);
     if (w >= 0)
     {
-      before = std::min(before, Mesh.Clearance(w, Mesh.X[w], gap, v));
+      before = std::min(before, Mesh.Clearance(w, Mesh.Position(w), gap, v));
     }
     if (after < before)
     {
@@ -61,8 +61,8 @@ bool MeshImprover::KeepsApart(int v,
       {
         continue;
       }
-      const double now = NearestOther(Mesh.X[u], u, newIds, newCorners);
-      if (now < gap && now < NearestOther(Mesh.X[u], u, oldIds, oldCorners))
+      const double now = NearestOther(Mesh.Position(u), u, newIds, newCorners);
+      if (now < gap && now < NearestOther(Mesh.Position(u), u, oldIds, oldCorners))
       {
         return false;
       }
@@ -75,11 +75,11 @@ bool MeshImprover::MoveKeepsApart(int v, const Vec3& x) const
 {
   std::vector<std::array<int, 3>> ids;
   std::vector<std::array<Vec3, 3>> before, after;
-  for (int t : Mesh.Star[v])
+  for (int t : Mesh.StarOf(v))
   {
-    const auto& f = Mesh.T[t];
+    const auto& f = Mesh.Corners(t);
     ids.push_back(f);
-    before.push_back({ Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]] });
+    before.push_back({ Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]) });
     after.push_back(before.back());
     for (int k = 0; k < 3; ++k)
     {
@@ -95,15 +95,15 @@ bool MeshImprover::CollapseKeepsApart(int a, int b, int t1, int t2, const Vec3& 
   std::vector<std::array<Vec3, 3>> before, after;
   for (int end : { a, b })
   {
-    for (int t : Mesh.Star[end])
+    for (int t : Mesh.StarOf(end))
     {
-      const auto& f = Mesh.T[t];
+      const auto& f = Mesh.Corners(t);
       if (end == b && (t == t1 || t == t2))
       {
         continue; // listed with a's star
       }
       oldIds.push_back(f);
-      before.push_back({ Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]] });
+      before.push_back({ Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]) });
       if (t == t1 || t == t2)
       {
         continue;
@@ -131,12 +131,12 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
   Vec3 centroid;
   for (int u : nb)
   {
-    centroid += Mesh.X[u];
+    centroid += Mesh.Position(u);
   }
   centroid = centroid / static_cast<double>(std::max<size_t>(nb.size(), 1));
-  const double current = StarScore(v, Mesh.X[v]);
+  const double current = StarScore(v, Mesh.Position(v));
   std::vector<std::pair<double, Vec3>> better;
-  Vec3 best = Mesh.X[v];
+  Vec3 best = Mesh.Position(v);
   double bestScore = current;
   auto consider = [&](const Vec3& x)
   {
@@ -153,7 +153,7 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
   };
   for (double step : Tuning::MoveSteps)
   {
-    consider(Mesh.X[v] + (centroid - Mesh.X[v]) * step);
+    consider(Mesh.Position(v) + (centroid - Mesh.Position(v)) * step);
   }
   // Half the offsets around the vertex, half around the best point found so far.
   uint64_t h = (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ salt;
@@ -166,7 +166,8 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
     const double angle = static_cast<double>((h >> 16) & 0xFFFF) / 65535.0 * TwoPi;
     const double r = std::sqrt(std::max(0.0, 1 - z * z));
     const Vec3 direction(r * std::cos(angle), r * std::sin(angle), z);
-    consider((s < OffsetsAround ? Mesh.X[v] : best) + direction * (OffsetScales[s % 4] * length));
+    consider(
+      (s < OffsetsAround ? Mesh.Position(v) : best) + direction * (OffsetScales[s % 4] * length));
   }
   std::sort(better.begin(),
     better.end(),
@@ -187,7 +188,7 @@ bool MeshImprover::MoveOffSurface(int v, uint64_t salt, std::vector<int>& nb)
 
 bool MeshImprover::CollapseOffSurface(int t)
 {
-  const auto f = Mesh.T[t];
+  const auto f = Mesh.Corners(t);
   const int k = Edge(f, false);
   const int a = f[k], b = f[(k + 1) % 3];
   int t1, c, t2, d;
@@ -195,15 +196,16 @@ bool MeshImprover::CollapseOffSurface(int t)
   {
     return false;
   }
-  const double before = std::min(StarScore(a, Mesh.X[a]), StarScore(b, Mesh.X[b]));
+  const double before = std::min(StarScore(a, Mesh.Position(a)), StarScore(b, Mesh.Position(b)));
   Vec3 best;
   double bestScore = before;
-  for (const Vec3& x : { (Mesh.X[a] + Mesh.X[b]) * 0.5, Mesh.X[a], Mesh.X[b] })
+  for (const Vec3& x :
+    { (Mesh.Position(a) + Mesh.Position(b)) * 0.5, Mesh.Position(a), Mesh.Position(b) })
   {
     double worst = HUGE_VAL;
     for (int end : { a, b })
     {
-      for (int s : Mesh.Star[end])
+      for (int s : Mesh.StarOf(end))
       {
         if (s == t1 || s == t2)
         {
@@ -212,7 +214,9 @@ bool MeshImprover::CollapseOffSurface(int t)
         Vec3 p[3];
         for (int i = 0; i < 3; ++i)
         {
-          p[i] = Mesh.T[s][i] == a || Mesh.T[s][i] == b ? x : Mesh.X[Mesh.T[s][i]];
+          p[i] = Mesh.Corners(s)[i] == a || Mesh.Corners(s)[i] == b
+            ? x
+            : Mesh.Position(Mesh.Corners(s)[i]);
         }
         worst = std::min(worst, Score(p[0], p[1], p[2]));
       }
@@ -238,11 +242,11 @@ int MeshImprover::RepairOffSurface(int rounds, unsigned seed)
     int done = 0;
     for (int t : PoorTriangles())
     {
-      if (Mesh.Dead[t] || Score(t) >= 1.0)
+      if (Mesh.IsDead(t) || Score(t) >= 1.0)
       {
         continue;
       }
-      const auto f = Mesh.T[t];
+      const auto f = Mesh.Corners(t);
       bool flipped = false;
       for (int k = 0; k < 3 && !flipped; ++k)
       {
@@ -251,8 +255,8 @@ int MeshImprover::RepairOffSurface(int rounds, unsigned seed)
         if (Mesh.EdgeTriangles(a, b, t1, c, t2, d))
         {
           const double old = std::min(Score(t1), Score(t2));
-          const double now = std::min(
-            Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+          const double now = std::min(Score(Mesh.Position(a), Mesh.Position(d), Mesh.Position(c)),
+            Score(Mesh.Position(b), Mesh.Position(c), Mesh.Position(d)));
           flipped = now > old + Tuning::Gain && Mesh.Flip(a, b, Turn(Tuning::MostTurn), true);
         }
       }
@@ -265,7 +269,7 @@ int MeshImprover::RepairOffSurface(int rounds, unsigned seed)
       {
         done += MoveOffSurface(v, salt, nb);
       }
-      if (!Mesh.Dead[t] && Score(t) < 1.0)
+      if (!Mesh.IsDead(t) && Score(t) < 1.0)
       {
         done += CollapseOffSurface(t);
       }
@@ -289,18 +293,18 @@ void MeshImprover::SearchOffSurfaceMove(int v,
   const double length = MeanEdge(v, nb);
   const double angle = u * TwoPi;
   const double zz = 2 * z - 1, r = std::sqrt(std::max(0.0, 1 - zz * zz));
-  const Vec3 x = Mesh.X[v] +
+  const Vec3 x = Mesh.Position(v) +
     Vec3(r * std::cos(angle), r * std::sin(angle), zz) * (Tuning::SearchReach * w * length);
   if (Mesh.OffSurface(v, x) > Options.OffSurfaceReach * length || !MoveKeepsApart(v, x))
   {
     return;
   }
   const double before = StarPenalty(v);
-  const Vec3 old = Mesh.X[v];
+  const Vec3 old = Mesh.Position(v);
   if (Mesh.Displace(v, x, std::cos(OffSurfaceTurn / Degrees)) &&
     StarPenalty(v) > before + allowance)
   {
-    Mesh.Restore(v, old, Mesh.Normal[v], Mesh.Hint[v]);
+    Mesh.Restore(v, old, Mesh.FrameNormal(v), Mesh.HintOf(v));
   }
 }
 }

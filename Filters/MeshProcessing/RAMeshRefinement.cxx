@@ -20,7 +20,10 @@ constexpr int UntangleRings = 3;
 void MeshImprover::SplitLong()
 {
   auto tooLong = [&](int a, int b)
-  { return Norm2(Mesh.X[a] - Mesh.X[b]) > std::pow(Tuning::SplitAbove * Size(a, b), 2); };
+  {
+    return Norm2(Mesh.Position(a) - Mesh.Position(b)) >
+      std::pow(Tuning::SplitAbove * Size(a, b), 2);
+  };
   std::vector<std::pair<int, int>> edges;
   ForEachEdge(
     [&](int a, int b)
@@ -42,7 +45,10 @@ void MeshImprover::SplitLong()
 void MeshImprover::CollapseShort()
 {
   auto tooShort = [&](int a, int b)
-  { return Norm2(Mesh.X[a] - Mesh.X[b]) < std::pow(Tuning::CollapseBelow * Size(a, b), 2); };
+  {
+    return Norm2(Mesh.Position(a) - Mesh.Position(b)) <
+      std::pow(Tuning::CollapseBelow * Size(a, b), 2);
+  };
   std::vector<std::pair<int, int>> edges;
   ForEachEdge(
     [&](int a, int b)
@@ -56,18 +62,19 @@ void MeshImprover::CollapseShort()
   for (const auto& e : edges)
   {
     const int a = e.first, b = e.second;
-    if (Mesh.VertexDead[a] || Mesh.VertexDead[b] || !tooShort(a, b))
+    if (Mesh.IsVertexDead(a) || Mesh.IsVertexDead(b) || !tooShort(a, b))
     {
       continue;
     }
-    const Vec3 mid = (Mesh.X[a] + Mesh.X[b]) * 0.5;
+    const Vec3 mid = (Mesh.Position(a) + Mesh.Position(b)) * 0.5;
     bool tooLong = false;
     for (int v : { a, b })
     {
       Mesh.Neighbours(v, nb);
       for (int u : nb)
       {
-        tooLong = tooLong || Norm2(Mesh.X[u] - mid) > std::pow(Tuning::SplitAbove * Size(u, v), 2);
+        tooLong =
+          tooLong || Norm2(Mesh.Position(u) - mid) > std::pow(Tuning::SplitAbove * Size(u, v), 2);
       }
     }
     if (!tooLong)
@@ -85,7 +92,7 @@ void MeshImprover::FlipForValence()
   {
     const int a = e.first, b = e.second;
     int t1, c, t2, d;
-    if (Mesh.VertexDead[a] || Mesh.VertexDead[b] || !Mesh.EdgeTriangles(a, b, t1, c, t2, d))
+    if (Mesh.IsVertexDead(a) || Mesh.IsVertexDead(b) || !Mesh.EdgeTriangles(a, b, t1, c, t2, d))
     {
       continue;
     }
@@ -98,8 +105,8 @@ void MeshImprover::FlipForValence()
       continue;
     }
     const double old = std::min(Score(t1), Score(t2));
-    const double now =
-      std::min(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+    const double now = std::min(Score(Mesh.Position(a), Mesh.Position(d), Mesh.Position(c)),
+      Score(Mesh.Position(b), Mesh.Position(c), Mesh.Position(d)));
     if (now >= std::min(old, 1.0))
     {
       Mesh.Flip(a, b, std::cos(Tuning::RefineFlipTurn / Degrees));
@@ -144,14 +151,14 @@ void MeshImprover::ResolveIntersections()
     bool done = false;
     for (int t : { pair.first, pair.second })
     {
-      for (int k = 0; k < 3 && !done && !Mesh.Dead[t]; ++k)
+      for (int k = 0; k < 3 && !done && !Mesh.IsDead(t); ++k)
       {
-        const int v = Mesh.T[t][k];
+        const int v = Mesh.Corners(t)[k];
         const Vec3 target = TangentialCentroid(v, nb);
         for (double step : UntangleSteps)
         {
           if (Mesh.Move(v,
-                Mesh.X[v] + (target - Mesh.X[v]) * step,
+                Mesh.Position(v) + (target - Mesh.Position(v)) * step,
                 std::cos(Tuning::UntangleTurn / Degrees),
                 true))
           {
@@ -163,33 +170,36 @@ void MeshImprover::ResolveIntersections()
     }
     for (int t : { pair.first, pair.second })
     {
-      if (done || Mesh.Dead[t])
+      if (done || Mesh.IsDead(t))
       {
         continue;
       }
-      const auto f = Mesh.T[t];
+      const auto f = Mesh.Corners(t);
       const int k = Edge(f, false);
       const int a = f[k], b = f[(k + 1) % 3];
-      done = Mesh.Collapse(
-        a, b, (Mesh.X[a] + Mesh.X[b]) * 0.5, std::cos(Tuning::UntangleTurn / Degrees));
+      done = Mesh.Collapse(a,
+        b,
+        (Mesh.Position(a) + Mesh.Position(b)) * 0.5,
+        std::cos(Tuning::UntangleTurn / Degrees));
     }
     // A fold where fronts were forced shut: take out a corner and fill its star's hole flat.
     for (int t : { pair.first, pair.second })
     {
-      for (int k = 0; k < 3 && !done && !Mesh.Dead[t]; ++k)
+      for (int k = 0; k < 3 && !done && !Mesh.IsDead(t); ++k)
       {
-        done = Mesh.RemoveVertex(Mesh.T[t][k], std::cos(Tuning::UntangleTurn / Degrees), true);
+        done =
+          Mesh.RemoveVertex(Mesh.Corners(t)[k], std::cos(Tuning::UntangleTurn / Degrees), true);
       }
     }
     // Where two sheets of the surface come closer than the triangles' sagitta, no move along
     // the sheets separates them: smaller triangles, on the virtual geometry, do.
     for (int t : { pair.first, pair.second })
     {
-      if (done || Mesh.Dead[t])
+      if (done || Mesh.IsDead(t))
       {
         continue;
       }
-      const auto f = Mesh.T[t];
+      const auto f = Mesh.Corners(t);
       const int k = Edge(f, true);
       done = Mesh.Split(f[k], f[(k + 1) % 3], true) >= 0;
     }
@@ -198,7 +208,7 @@ void MeshImprover::ResolveIntersections()
     for (int t : { pair.first, pair.second })
     {
       std::vector<int> region = { t };
-      for (int ring = 0; ring < UntangleRings && !done && !Mesh.Dead[t]; ++ring)
+      for (int ring = 0; ring < UntangleRings && !done && !Mesh.IsDead(t); ++ring)
       {
         region = Mesh.Grown(region);
         done = Mesh.RetriangulateRegion(region, std::cos(Tuning::UntangleTurn / Degrees), true);
@@ -216,7 +226,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
   std::copy_if(Listed.begin(),
     Listed.end(),
     std::back_inserter(bad),
-    [&](int t) { return !Mesh.Dead[t] && (Flags[t] & Outside); });
+    [&](int t) { return !Mesh.IsDead(t) && (Flags[t] & Outside); });
   std::sort(bad.begin(), bad.end());
   bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   // Clusters: union-find over the bad triangles, joined where they share a corner.
@@ -233,7 +243,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
   std::unordered_map<int, int> firstAt; // vertex -> a bad triangle's position in bad
   for (int i = 0; i < static_cast<int>(bad.size()); ++i)
   {
-    for (int v : Mesh.T[bad[i]])
+    for (int v : Mesh.Corners(bad[i]))
     {
       const auto found = firstAt.emplace(v, i);
       if (!found.second)
@@ -247,7 +257,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
   {
     clusters[root(i)].push_back(bad[i]);
   }
-  Active.assign(Mesh.X.size(), 0);
+  Active.assign(Mesh.VertexCount(), 0);
   int fills = 0;
   std::vector<int> nb;
   for (const auto& cluster : clusters)
@@ -255,7 +265,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
     std::vector<int> region = cluster.second;
     for (int ring = 1; ring <= rings; ++ring)
     {
-      if (std::any_of(region.begin(), region.end(), [&](int t) { return Mesh.Dead[t]; }))
+      if (std::any_of(region.begin(), region.end(), [&](int t) { return Mesh.IsDead(t); }))
       {
         break; // an earlier cluster's fill took some of it
       }
@@ -267,7 +277,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
         corners.clear();
         for (int t : what)
         {
-          corners.insert(corners.end(), Mesh.T[t].begin(), Mesh.T[t].end());
+          corners.insert(corners.end(), Mesh.Corners(t).begin(), Mesh.Corners(t).end());
         }
         return Mesh.RetriangulateRegion(
           what, std::cos(Tuning::UntangleTurn / Degrees), false, MaxFill, bands);
@@ -288,7 +298,7 @@ int MeshImprover::RefillBadClusters(int rings, bool bands)
       ++fills;
       for (int v : corners)
       {
-        if (!Mesh.VertexDead[v])
+        if (!Mesh.IsVertexDead(v))
         {
           Active[v] = 1;
           Mesh.Neighbours(v, nb);

@@ -91,24 +91,24 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
       continue;
     }
     far.push_back(i);
-    int v = Mesh.T[t][0];
+    int v = Mesh.Corners(t)[0];
     for (int k = 1; k < 3; ++k)
     {
-      if (Norm2(Mesh.X[Mesh.T[t][k]] - r) < Norm2(Mesh.X[v] - r))
+      if (Norm2(Mesh.Position(Mesh.Corners(t)[k]) - r) < Norm2(Mesh.Position(v) - r))
       {
-        v = Mesh.T[t][k];
+        v = Mesh.Corners(t)[k];
       }
     }
-    const double bound = std::min(StarScore(v, Mesh.X[v]), 1.0);
-    const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
-    const int oldHint = Mesh.Hint[v];
+    const double bound = std::min(StarScore(v, Mesh.Position(v)), 1.0);
+    const Vec3 old = Mesh.Position(v), oldNormal = Mesh.FrameNormal(v);
+    const int oldHint = Mesh.HintOf(v);
     bool moved = false;
     for (double step : Tuning::MoveSteps)
     {
       const Vec3 x = old + (r - old) * step;
       if (StarScore(v, x) >= bound && Mesh.Move(v, x, Turn(Tuning::MoveTurn)))
       {
-        if (StarScore(v, Mesh.X[v]) >= bound)
+        if (StarScore(v, Mesh.Position(v)) >= bound)
         {
           moved = true;
           break;
@@ -116,9 +116,9 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
         Mesh.Restore(v, old, oldNormal, oldHint); // the projection made it worse
       }
     }
-    if (!moved && split && !Mesh.Dead[t])
+    if (!moved && split && !Mesh.IsDead(t))
     {
-      const auto f = Mesh.T[t];
+      const auto f = Mesh.Corners(t);
       const int k = Edge(f, true);
       int w = -1;
       for (int e = 0; e < (anyEdge ? 3 : 1) && w < 0; ++e)
@@ -128,12 +128,12 @@ std::vector<int> MeshImprover::PullOnce(const std::vector<int>& candidates,
       }
       if (w >= 0)
       {
-        const Vec3 start = Mesh.X[w], startNormal = Mesh.Normal[w];
-        const int startHint = Mesh.Hint[w];
+        const Vec3 start = Mesh.Position(w), startNormal = Mesh.FrameNormal(w);
+        const int startHint = Mesh.HintOf(w);
         for (double step : Tuning::MoveSteps)
         {
           if (Mesh.Move(w, start + (r - start) * step, Turn(Tuning::MoveTurn)) &&
-            StarScore(w, Mesh.X[w]) >= 1.0)
+            StarScore(w, Mesh.Position(w)) >= 1.0)
           {
             break;
           }
@@ -151,12 +151,12 @@ int MeshImprover::Repair()
   std::vector<int> nb;
   for (int t : bad)
   {
-    if (Mesh.Dead[t] || Score(t) >= 1.0)
+    if (Mesh.IsDead(t) || Score(t) >= 1.0)
     {
       continue;
     }
-    const auto f = Mesh.T[t];
-    const auto angle = Angles(Mesh.X[f[0]], Mesh.X[f[1]], Mesh.X[f[2]]);
+    const auto f = Mesh.Corners(t);
+    const auto angle = Angles(Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]));
     const int big = static_cast<int>(std::max_element(angle.begin(), angle.end()) - angle.begin());
     const int small =
       static_cast<int>(std::min_element(angle.begin(), angle.end()) - angle.begin());
@@ -170,8 +170,8 @@ int MeshImprover::Repair()
       if (Mesh.EdgeTriangles(a, b, t1, c, t2, d))
       {
         const double old = std::min(Score(t1), Score(t2));
-        const double now =
-          std::min(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c]), Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+        const double now = std::min(Score(Mesh.Position(a), Mesh.Position(d), Mesh.Position(c)),
+          Score(Mesh.Position(b), Mesh.Position(c), Mesh.Position(d)));
         flipped = now > old && Mesh.Flip(a, b, Turn(Tuning::FlipTurn));
       }
     }
@@ -184,13 +184,13 @@ int MeshImprover::Repair()
     for (int k = 0; k < 3 && !moved; ++k)
     {
       const int v = f[k];
-      const double current = StarScore(v, Mesh.X[v]);
+      const double current = StarScore(v, Mesh.Position(v));
       // Targets: the neighbours' centroid, and the apex that would make this triangle
       // equilateral over its opposite edge.
       const Vec3 centroid = TangentialCentroid(v, nb);
-      const Vec3 &p = Mesh.X[f[(k + 1) % 3]], &q = Mesh.X[f[(k + 2) % 3]];
+      const Vec3 &p = Mesh.Position(f[(k + 1) % 3]), &q = Mesh.Position(f[(k + 2) % 3]);
       const Vec3 mid = (p + q) * 0.5;
-      const Vec3 n = Mesh.Normal[v];
+      const Vec3 n = Mesh.FrameNormal(v);
       const Vec3 across = Normalized(Cross(n, q - p));
       const Vec3 apex = mid + across * (Distance(p, q) * std::sqrt(3.0) / 2.0);
       const std::pair<Vec3, double> tries[] = { { centroid, 1.0 },
@@ -201,13 +201,13 @@ int MeshImprover::Repair()
         { apex, 0.1 } };
       for (const auto& attempt : tries)
       {
-        const Vec3 x = Mesh.X[v] + (attempt.first - Mesh.X[v]) * attempt.second;
+        const Vec3 x = Mesh.Position(v) + (attempt.first - Mesh.Position(v)) * attempt.second;
         if (StarScore(v, x) > current + Tuning::Gain)
         {
-          const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
-          const int oldHint = Mesh.Hint[v];
+          const Vec3 old = Mesh.Position(v), oldNormal = Mesh.FrameNormal(v);
+          const int oldHint = Mesh.HintOf(v);
           if (Mesh.Move(v, x, Turn(Tuning::MoveTurn)) &&
-            StarScore(v, Mesh.X[v]) > current + Tuning::Gain)
+            StarScore(v, Mesh.Position(v)) > current + Tuning::Gain)
           {
             moved = true;
             break;
@@ -217,7 +217,7 @@ int MeshImprover::Repair()
         }
       }
     }
-    if (moved || Mesh.Dead[t])
+    if (moved || Mesh.IsDead(t))
     {
       continue;
     }
@@ -227,7 +227,7 @@ int MeshImprover::Repair()
       bool removed = false;
       for (int k = 0; k < 3 && !removed; ++k)
       {
-        const double before = StarScore(f[k], Mesh.X[f[k]]);
+        const double before = StarScore(f[k], Mesh.Position(f[k]));
         removed = Mesh.RemoveVertex(f[k],
           Turn(Tuning::CollapseTurn),
           false,
@@ -249,7 +249,7 @@ int MeshImprover::Repair()
     // 2c. The obtuse corner has only three triangles (on a ridge, their angles there sum to
     // far more than 180 degrees): no move gives all three good angles, and a split of the
     // opposite edge, settled, spreads the corner over four.
-    if (angle[big] * Degrees > 90.0 && Mesh.Star[f[big]].size() == RidgeValence)
+    if (angle[big] * Degrees > 90.0 && Mesh.StarOf(f[big]).size() == RidgeValence)
     {
       const int v = Mesh.Split(f[(big + 1) % 3], f[(big + 2) % 3]);
       if (v >= 0)
@@ -261,9 +261,10 @@ int MeshImprover::Repair()
     // 3. A needle: collapse its shortest edge when that leaves a better neighbourhood.
     {
       const int a = f[(small + 1) % 3], b = f[(small + 2) % 3];
-      const Vec3 mid = (Mesh.X[a] + Mesh.X[b]) * 0.5;
-      const double shortest = Distance(Mesh.X[a], Mesh.X[b]);
-      const double longest = Distance(Mesh.X[f[(big + 1) % 3]], Mesh.X[f[(big + 2) % 3]]);
+      const Vec3 mid = (Mesh.Position(a) + Mesh.Position(b)) * 0.5;
+      const double shortest = Distance(Mesh.Position(a), Mesh.Position(b));
+      const double longest =
+        Distance(Mesh.Position(f[(big + 1) % 3]), Mesh.Position(f[(big + 2) % 3]));
       if (shortest < NeedleRatio * longest && Mesh.Collapse(a, b, mid, Turn(Tuning::CollapseTurn)))
       {
         continue;
@@ -289,7 +290,7 @@ void MeshImprover::Shake(double step, unsigned seed)
   std::vector<int> around, nb;
   for (int t : PoorTriangles())
   {
-    for (int v : Mesh.T[t])
+    for (int v : Mesh.Corners(t))
     {
       around.push_back(v);
       Mesh.Neighbours(v, nb);
@@ -305,16 +306,16 @@ void MeshImprover::Shake(double step, unsigned seed)
       (static_cast<uint64_t>(v) + 1) * 0x9E3779B97F4A7C15ull ^ (seed * 0xBF58476D1CE4E5B9ull);
     h ^= h >> 31;
     const double angle = static_cast<double>(h % ShakeDirections) / ShakeDirections * TwoPi;
-    const Vec3& n = Mesh.Normal[v];
+    const Vec3& n = Mesh.FrameNormal(v);
     const Vec3 u = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
     const Vec3 w = Cross(n, u);
-    const double before = StarScore(v, Mesh.X[v]);
-    const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
-    const int oldHint = Mesh.Hint[v];
+    const double before = StarScore(v, Mesh.Position(v));
+    const Vec3 old = Mesh.Position(v), oldNormal = Mesh.FrameNormal(v);
+    const int oldHint = Mesh.HintOf(v);
     if (Mesh.Move(v,
-          Mesh.X[v] + (u * std::cos(angle) + w * std::sin(angle)) * step,
+          Mesh.Position(v) + (u * std::cos(angle) + w * std::sin(angle)) * step,
           Turn(Tuning::MoveTurn)) &&
-      StarScore(v, Mesh.X[v]) < std::min(before, 1.0) - ShakeLoss)
+      StarScore(v, Mesh.Position(v)) < std::min(before, 1.0) - ShakeLoss)
     {
       Mesh.Restore(v, old, oldNormal, oldHint);
     }

@@ -38,7 +38,7 @@ void MeshImprover::Search(int tries, unsigned seed)
     {
       if (Penalty(t) > 0)
       {
-        region.insert(region.end(), Mesh.T[t].begin(), Mesh.T[t].end());
+        region.insert(region.end(), Mesh.Corners(t).begin(), Mesh.Corners(t).end());
       }
     }
     for (int ring = 0; ring < SearchRings && !region.empty(); ++ring)
@@ -59,7 +59,7 @@ void MeshImprover::Search(int tries, unsigned seed)
     for (int i = 0; i < EditsPerRegion && done < tries; ++i, ++done)
     {
       const int v = region[random() % region.size()];
-      if (Mesh.VertexDead[v] || Mesh.Star[v].empty())
+      if (Mesh.IsVertexDead(v) || Mesh.StarOf(v).empty())
       {
         continue;
       }
@@ -104,15 +104,15 @@ void MeshImprover::Search(int tries, unsigned seed)
 void MeshImprover::SearchMove(int v, double u, double w, double allowance, std::vector<int>& nb)
 {
   const double length = MeanEdge(v, nb);
-  const Vec3& n = Mesh.Normal[v];
+  const Vec3& n = Mesh.FrameNormal(v);
   const Vec3 e1 = Normalized(Cross(n, std::abs(n.X) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
   const Vec3 e2 = Cross(n, e1);
   const double angle = u * TwoPi;
-  const Vec3 x =
-    Mesh.X[v] + (e1 * std::cos(angle) + e2 * std::sin(angle)) * (Tuning::SearchReach * w * length);
+  const Vec3 x = Mesh.Position(v) +
+    (e1 * std::cos(angle) + e2 * std::sin(angle)) * (Tuning::SearchReach * w * length);
   const double before = StarPenalty(v);
-  const Vec3 old = Mesh.X[v], oldNormal = Mesh.Normal[v];
-  const int oldHint = Mesh.Hint[v];
+  const Vec3 old = Mesh.Position(v), oldNormal = Mesh.FrameNormal(v);
+  const int oldHint = Mesh.HintOf(v);
   if (Mesh.Move(v, x, Turn(Tuning::MoveTurn), false, true) && StarPenalty(v) > before + allowance)
   {
     Mesh.Restore(v, old, oldNormal, oldHint);
@@ -127,8 +127,8 @@ void MeshImprover::SearchFlip(int a, int b, double allowance)
     return;
   }
   const double before = Penalty(t1) + Penalty(t2);
-  const double after = Penalty(Score(Mesh.X[a], Mesh.X[d], Mesh.X[c])) +
-    Penalty(Score(Mesh.X[b], Mesh.X[c], Mesh.X[d]));
+  const double after = Penalty(Score(Mesh.Position(a), Mesh.Position(d), Mesh.Position(c))) +
+    Penalty(Score(Mesh.Position(b), Mesh.Position(c), Mesh.Position(d)));
   if (after <= before + allowance)
   {
     Mesh.Flip(a, b, Turn(Tuning::FlipTurn), true);
@@ -139,7 +139,7 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
 {
   int worst = -1;
   double highest = 0.0;
-  for (int t : Mesh.Star[v])
+  for (int t : Mesh.StarOf(v))
   {
     const double p = Penalty(t);
     if (p > highest)
@@ -152,7 +152,7 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
   {
     return;
   }
-  const auto f = Mesh.T[worst];
+  const auto f = Mesh.Corners(worst);
   const int k = Edge(f, split);
   const int a = f[k], b = f[(k + 1) % 3];
   int t1, c, t2, d;
@@ -160,14 +160,14 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
   {
     return;
   }
-  const Vec3 mid = (Mesh.X[a] + Mesh.X[b]) * 0.5;
+  const Vec3 mid = (Mesh.Position(a) + Mesh.Position(b)) * 0.5;
   if (split)
   {
     // Where the new vertex lands on the surface decides its triangles: tried, and undone by
     // the collapse back (any turn allowed: the triangles it restores were there before).
     const double before = Penalty(t1) + Penalty(t2);
-    const Vec3 oldA = Mesh.X[a], oldNormal = Mesh.Normal[a];
-    const int oldHint = Mesh.Hint[a];
+    const Vec3 oldA = Mesh.Position(a), oldNormal = Mesh.FrameNormal(a);
+    const int oldHint = Mesh.HintOf(a);
     const int w = Mesh.Split(a, b);
     if (w >= 0 && StarPenalty(w) >= before && Mesh.Collapse(a, w, oldA, -1.0))
     {
@@ -179,9 +179,9 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
   double before = 0, after = 0;
   for (int end : { a, b })
   {
-    for (int t : Mesh.Star[end])
+    for (int t : Mesh.StarOf(end))
     {
-      const auto& g = Mesh.T[t];
+      const auto& g = Mesh.Corners(t);
       const bool shared = t == t1 || t == t2;
       if (end == b && shared)
       {
@@ -193,7 +193,7 @@ void MeshImprover::SearchSplitOrCollapse(int v, bool split)
         Vec3 p[3];
         for (int i = 0; i < 3; ++i)
         {
-          p[i] = g[i] == a || g[i] == b ? mid : Mesh.X[g[i]];
+          p[i] = g[i] == a || g[i] == b ? mid : Mesh.Position(g[i]);
         }
         after += Penalty(Score(p[0], p[1], p[2]));
       }

@@ -256,13 +256,12 @@ std::vector<ra::Vec3> BadSpots(const PartRemesh& r, double minimum, double maxim
 }
 
 /// The combined parts \a points and \a triangles after MatchVolume (see RemeshPart): where a
-/// part was offset into another part, or within a twentieth of an edge of one (frog organ 13's
-/// model made tetgen abort so), it takes back its points from before the offset around those
-/// spots, within one, two, then four edges, and all of them if it still meets one then or if
-/// going back round the spots left triangles outside [\a minimum, \a maximum] degrees. (Going
-/// back whole parts lost frog organ 13 at 4.5 mm slices 4.5% of its second largest part's volume,
-/// and the model 1.1%.) In \a parts and in the combination; \a crossings is the combination's
-/// count of intersecting pairs, kept current.
+/// part was offset into another part, or within a twentieth of an edge of one (a tetrahedral
+/// mesher gives up there), it takes back its points from before the offset around those spots,
+/// within one, two, then four edges, and all of them if it still meets one then or if going back
+/// round the spots left triangles outside [\a minimum, \a maximum] degrees. (Going back whole
+/// parts would lose the volume the offset gave them.) In \a parts and in the combination; \a
+/// crossings is the combination's count of intersecting pairs, kept current.
 void UndoOffsetsThatMeet(std::vector<PartRemesh>& parts,
   std::vector<ra::Vec3>& partPoints,
   std::vector<std::array<int, 3>>& partTriangles,
@@ -825,14 +824,14 @@ void FinishPart(const PartSurface& surface,
 {
   const double h = settings.EdgeLength;
   const auto& input = surface.Mesh;
-  out.OnSurface = editable.X;
-  const double before = ra::EnclosedVolume(editable.X, editable.LiveTriangles());
+  out.OnSurface = editable.Positions();
+  const double before = ra::EnclosedVolume(editable.Positions(), editable.LiveTriangles());
   out.Offset =
     ra::MatchVolume(editable, options, ra::EnclosedVolume(input.Points, input.Triangles)) != before;
   out.Result = result;
   out.OffSurface = result.OffSurface;
   out.Refilled = result.Refilled;
-  out.Points = editable.X;
+  out.Points = editable.Positions();
   out.Triangles = editable.LiveTriangles();
   out.EdgeLength = h;
   if (!settings.Graded)

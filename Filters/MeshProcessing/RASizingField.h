@@ -1,5 +1,5 @@
-// The edge length the remesher aims at over a virtual geometry (paper §5.2: "uniform, or graded
-// by curvature"; private to the module).
+// The edge length the remesher aims at over a virtual geometry: uniform, as the paper's §5.2
+// has it, or graded by curvature, which is ours (private to the module).
 #ifndef RASizingField_h
 #define RASizingField_h
 

@@ -83,17 +83,16 @@ public:
   ///@}
 
   ///@{
-  /// Grade the edge length by curvature (paper §5.2's option; ra::SizingField). At each vertex
-  /// of the input the length is MaximumEdgeTurn (radians) over the fastest turn, per mm, of the
-  /// virtual geometry's normals toward the vertices half an edge to an edge away, between
-  /// MinimumEdgeLengthRatio times the target edge length and the target itself, and it grows by
-  /// at most 0.3 mm per mm along the surface. Tubes, fins and rims thinner than the target are
-  /// then gone round rather than cut across (a needle 3 mm across at 2.5 mm edges: Hausdorff
-  /// 1.81 -> 1.00 mm, volume -43% -> -15%; the benchmark's fine liver at 40k faces: 3.63 ->
-  /// 0.99 mm). A part whose graded mesh keeps triangles outside the angle bounds, or whose
+  /// Grade the edge length by curvature (an option of ours: the paper's edge length is uniform;
+  /// ra::SizingField). At each vertex of the input the length is MaximumEdgeTurn (radians) over
+  /// the fastest turn, per mm, of the virtual geometry's normals toward the vertices half an edge
+  /// to an edge away, between MinimumEdgeLengthRatio times the target edge length and the target
+  /// itself, and it grows by at most 0.3 mm per mm along the surface. Tubes, fins and rims thinner
+  /// than the target are then gone round rather than cut across (docs/benchmarks.md has both
+  /// meshes' figures). A part whose graded mesh keeps triangles outside the angle bounds, or whose
   /// graded fronts fail, is remeshed with uniform edges too and the better mesh kept
-  /// (GetUniformParts). Default off. Graded, the mesh has more faces than TargetNumberOfFaces
-  /// asks (which sets the largest edge).
+  /// (GetUniformParts). Default off. Graded, the mesh has more faces than TargetNumberOfFaces asks
+  /// (which sets the largest edge).
   vtkSetMacro(GradeByCurvature, bool);
   vtkGetMacro(GradeByCurvature, bool);
   vtkBooleanMacro(GradeByCurvature, bool);

@@ -607,8 +607,8 @@ private:
     {
       const double dA = NearestDistance(p, r.Lower), dB = NearestDistance(p, r.Upper);
       double z = this->ZA + gap * (dA + dB > 0 ? dA / (dA + dB) : 0.5);
-      // A narrow strip of one slice's region far from the other slice's boundary (a frog
-      // organ's arm 2-3 mm wide, 15 mm from it) would be interpolated to within 0.1 mm of its
+      // A narrow strip of one slice's region far from the other slice's boundary (an arm a few
+      // mm wide, far from it) would be interpolated to within 0.1 mm of its
       // slice, and with the next slice pair's strip make a wafer 0.2 mm thick that no remesh can
       // follow. It rises at least as a cap's rim does, but no higher than it is wide (its
       // half-width, the distance from its edge to the chord's midpoint): a narrower strip would

@@ -663,13 +663,6 @@ int vtkRAFlippingFreeDeformationSegmentation::FillInputPortInformation(int, vtkI
   return 1;
 }
 
-int vtkRAFlippingFreeDeformationSegmentation::FillOutputPortInformation(int port,
-  vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
-  return 1;
-}
-
 int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)

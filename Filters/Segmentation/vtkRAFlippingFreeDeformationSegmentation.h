@@ -103,7 +103,6 @@ protected:
   ~vtkRAFlippingFreeDeformationSegmentation() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double TargetEdgeLength = 0;

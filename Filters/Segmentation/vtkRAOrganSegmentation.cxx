@@ -17,6 +17,12 @@ void vtkRAOrganSegmentation::SetPreset(vtkRAOrganPreset* preset)
   this->SetSmoothingSigma(preset->GetSmoothingSigma());
 }
 
+int vtkRAOrganSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
 int vtkRAOrganSegmentation::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)

@@ -3,7 +3,8 @@
  * \brief What the segmentation filters share: a CT in, a label map of the organ (1) out, the
  * organ's intensity window, the smoothing, an organ preset, and the segmented volume.
  *
- * Input 0 is the CT (HU); output 0 an unsigned-char label map on the CT's grid. Subclasses
+ * Input 0 is the CT (HU); output 0 an unsigned-char label map on the CT's grid (further
+ * outputs are vtkPolyData). Subclasses
  * decide the rest (more inputs and outputs, their own properties); each sets its own default
  * SmoothingSigma.
  */
@@ -47,7 +48,9 @@ protected:
   vtkRAOrganSegmentation() = default;
   ~vtkRAOrganSegmentation() override = default;
 
-  /// Output 0 is a label map of unsigned chars.
+  /// Output 0 is a label map of unsigned chars; outputs after it, where a subclass has them,
+  /// are surfaces or contours (vtkPolyData).
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double LowerIntensity = -60;

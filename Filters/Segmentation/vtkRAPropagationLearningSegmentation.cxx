@@ -581,12 +581,6 @@ int vtkRAPropagationLearningSegmentation::FillInputPortInformation(int port, vtk
   return 1;
 }
 
-int vtkRAPropagationLearningSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
-  return 1;
-}
-
 int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)

@@ -136,7 +136,6 @@ protected:
   ~vtkRAPropagationLearningSegmentation() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SeedPoint[3] = { 0, 0, 0 };

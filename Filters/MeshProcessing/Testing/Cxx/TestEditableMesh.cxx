@@ -31,12 +31,12 @@ struct SphereOnItself
 std::vector<int> Equator(const ra::EditableMesh& mesh, double halfWidth)
 {
   std::vector<int> band;
-  for (size_t t = 0; t < mesh.T.size(); ++t)
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t)
   {
     double z = 0;
-    for (int v : mesh.T[t])
+    for (int v : mesh.Corners(t))
     {
-      z += mesh.X[v].Z / 3.0;
+      z += mesh.Position(v).Z / 3.0;
     }
     if (std::abs(z) < halfWidth)
     {
@@ -50,11 +50,11 @@ std::vector<int> Equator(const ra::EditableMesh& mesh, double halfWidth)
 void ExpectClosedSphere(const ra::EditableMesh& mesh)
 {
   const auto live = mesh.LiveTriangles();
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), live, true), "");
-  const ra::Topology topology = ra::ClosedMeshTopology(mesh.X.size(), live);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.VertexCount(), live, true), "");
+  const ra::Topology topology = ra::ClosedMeshTopology(mesh.VertexCount(), live);
   EXPECT_EQ(topology.Components, 1);
   EXPECT_EQ(topology.EulerCharacteristic, 2);
-  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, live, 2.0), 0u);
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.Positions(), live, 2.0), 0u);
 }
 }
 
@@ -100,9 +100,11 @@ TEST(EditableMesh, RegionsPastTheSizeAskedAreRefused)
   SphereOnItself s(48);
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   std::vector<int> cap;
-  for (size_t t = 0; t < mesh.T.size(); ++t)
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t)
   {
-    if (std::all_of(mesh.T[t].begin(), mesh.T[t].end(), [&](int v) { return mesh.X[v].Z > 8.5; }))
+    if (std::all_of(mesh.Corners(t).begin(),
+          mesh.Corners(t).end(),
+          [&](int v) { return mesh.Position(v).Z > 8.5; }))
     {
       cap.push_back(static_cast<int>(t));
     }
@@ -128,16 +130,16 @@ TEST(EditableMesh, RegionThatIsNoDiskIsRefused)
   const double cos60 = std::cos(vtkMath::RadiansFromDegrees(60.0));
   EXPECT_FALSE(mesh.RetriangulateRegion(band, cos60, false));
   int far = -1;
-  for (size_t t = 0; t < mesh.T.size() && far < 0; ++t)
+  for (size_t t = 0; t < mesh.TriangleCount() && far < 0; ++t)
   {
-    if (ra::Distance(mesh.X[mesh.T[t][0]], mesh.X[mesh.T[0][0]]) > 15)
+    if (ra::Distance(mesh.Position(mesh.Corners(t)[0]), mesh.Position(mesh.Corners(0)[0])) > 15)
     {
       far = static_cast<int>(t);
     }
   }
   ASSERT_GE(far, 0);
   EXPECT_FALSE(mesh.RetriangulateRegion({ 0, far }, cos60, false));
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.VertexCount(), mesh.LiveTriangles(), true), "");
 }
 
 TEST(EditableMesh, PinchedRegionIsUnpinchedIntoADisk)
@@ -147,19 +149,19 @@ TEST(EditableMesh, PinchedRegionIsUnpinchedIntoADisk)
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   int v = -1;
-  for (size_t i = 0; i < mesh.Star.size() && v < 0; ++i)
+  for (size_t i = 0; i < mesh.VertexCount() && v < 0; ++i)
   {
-    v = mesh.Star[i].size() >= 5 && std::abs(mesh.X[i].Z) < 5 ? static_cast<int>(i) : -1;
+    v = mesh.StarOf(i).size() >= 5 && std::abs(mesh.Position(i).Z) < 5 ? static_cast<int>(i) : -1;
   }
   ASSERT_GE(v, 0);
-  const std::vector<int>& star = mesh.Star[v];
+  const std::vector<int>& star = mesh.StarOf(v);
   std::vector<int> pinched = { star[0] };
   for (int t : star)
   {
     int shared = 0;
-    for (int a : mesh.T[t])
+    for (int a : mesh.Corners(t))
     {
-      shared += std::count(mesh.T[star[0]].begin(), mesh.T[star[0]].end(), a) > 0;
+      shared += std::count(mesh.Corners(star[0]).begin(), mesh.Corners(star[0]).end(), a) > 0;
     }
     if (shared == 1)
     {
@@ -176,7 +178,7 @@ TEST(EditableMesh, PinchedRegionIsUnpinchedIntoADisk)
   EXPECT_EQ(region, starSorted) << "the pinch's star, no more";
   EXPECT_EQ(mesh.Unpinched(starSorted, 2000), starSorted) << "a disk is left as it is";
   ASSERT_TRUE(mesh.RetriangulateRegion(region, cos60, false));
-  EXPECT_TRUE(mesh.VertexDead[v]);
+  EXPECT_TRUE(mesh.IsVertexDead(v));
   ExpectClosedSphere(mesh);
 }
 
@@ -199,8 +201,8 @@ TEST(EditableMesh, TriangleWithinTriesTheRememberedOneFirstAndIsRightWithout)
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   // A point just off the sphere (radius 10) beside triangle 40, and one 3 mm outside.
-  const auto f = mesh.T[40];
-  const ra::Vec3 c = (mesh.X[f[0]] + mesh.X[f[1]] + mesh.X[f[2]]) / 3.0;
+  const auto f = mesh.Corners(40);
+  const ra::Vec3 c = (mesh.Position(f[0]) + mesh.Position(f[1]) + mesh.Position(f[2])) / 3.0;
   const ra::Vec3 near = c * 1.01, far = c * (13.0 / ra::Norm(c));
   const int found = mesh.TriangleWithin(near, 0.5);
   ASSERT_GE(found, 0);
@@ -208,25 +210,27 @@ TEST(EditableMesh, TriangleWithinTriesTheRememberedOneFirstAndIsRightWithout)
   // A remembered triangle on the far side, one past the end, or one taken out by an edit: the
   // search finds what it finds without one.
   int opposite = -1;
-  for (size_t t = 0; t < mesh.T.size() && opposite < 0; ++t)
+  for (size_t t = 0; t < mesh.TriangleCount() && opposite < 0; ++t)
   {
-    if (ra::Dot(mesh.X[mesh.T[t][0]], c) < 0)
+    if (ra::Dot(mesh.Position(mesh.Corners(t)[0]), c) < 0)
     {
       opposite = static_cast<int>(t);
     }
   }
   ASSERT_GE(opposite, 0);
   EXPECT_EQ(mesh.TriangleWithin(near, 0.5, opposite), found);
-  EXPECT_EQ(mesh.TriangleWithin(near, 0.5, static_cast<int>(mesh.T.size())), found);
+  EXPECT_EQ(mesh.TriangleWithin(near, 0.5, static_cast<int>(mesh.TriangleCount())), found);
   EXPECT_EQ(mesh.TriangleWithin(far, 0.5, 40), -1);
   EXPECT_EQ(mesh.TriangleWithin(far, 0.5), -1);
   const int a = f[0], b = f[1];
-  ASSERT_TRUE(mesh.Collapse(
-    a, b, (mesh.X[a] + mesh.X[b]) * 0.5, std::cos(vtkMath::RadiansFromDegrees(60.0))));
-  ASSERT_TRUE(mesh.Dead[40]);
+  ASSERT_TRUE(mesh.Collapse(a,
+    b,
+    (mesh.Position(a) + mesh.Position(b)) * 0.5,
+    std::cos(vtkMath::RadiansFromDegrees(60.0))));
+  ASSERT_TRUE(mesh.IsDead(40));
   const int after = mesh.TriangleWithin(near, 0.5, 40);
   ASSERT_GE(after, 0);
-  EXPECT_FALSE(mesh.Dead[after]);
+  EXPECT_FALSE(mesh.IsDead(after));
   EXPECT_TRUE(mesh.HasTriangleWithin(near, 0.5));
 }
 
@@ -236,24 +240,25 @@ TEST(EditableMesh, OnACreaseAMoveMayLeaveATurnedTriangleNoWorse)
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   // Triangle 40's corner u lifted off the sphere (no checks): the triangles of v's star that
   // hold u turn far from the surface, as on a crease the remeshing left.
-  const int v = mesh.T[40][0], u = mesh.T[40][1];
-  const ra::Vec3 lifted = mesh.X[u] * 1.5;
-  mesh.Restore(u, lifted, mesh.Normal[u], mesh.Hint[u]);
+  const int v = mesh.Corners(40)[0], u = mesh.Corners(40)[1];
+  const ra::Vec3 lifted = mesh.Position(u) * 1.5;
+  mesh.Restore(u, lifted, mesh.FrameNormal(u), mesh.HintOf(u));
   const double cos45 = std::cos(vtkMath::RadiansFromDegrees(45.0));
-  const auto& f = mesh.T[40];
-  ASSERT_FALSE(mesh.Faces(mesh.X[f[0]], mesh.X[f[1]], mesh.X[f[2]], f[0], f[1], f[2], cos45));
+  const auto& f = mesh.Corners(40);
+  ASSERT_FALSE(mesh.Faces(
+    mesh.Position(f[0]), mesh.Position(f[1]), mesh.Position(f[2]), f[0], f[1], f[2], cos45));
   // Along the surface away from u the turned triangles flatten; toward u they steepen.
-  const ra::Vec3 n = mesh.Normal[v];
-  ra::Vec3 away = mesh.X[v] - mesh.X[u];
+  const ra::Vec3 n = mesh.FrameNormal(v);
+  ra::Vec3 away = mesh.Position(v) - mesh.Position(u);
   away = ra::Normalized(away - n * ra::Dot(away, n));
-  const ra::Vec3 start = mesh.X[v];
+  const ra::Vec3 start = mesh.Position(v);
   const double step = 0.2 * ra::Distance(start, s.Mesh.Points[u]);
   EXPECT_FALSE(mesh.Move(v, start + away * step, cos45));
   EXPECT_FALSE(mesh.Move(v, start - away * step, cos45, false, true));
-  EXPECT_EQ(ra::Distance(mesh.X[v], start), 0.0);
+  EXPECT_EQ(ra::Distance(mesh.Position(v), start), 0.0);
   EXPECT_TRUE(mesh.Move(v, start + away * step, cos45, false, true));
-  EXPECT_GT(ra::Distance(mesh.X[v], start), 0.5 * step);
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+  EXPECT_GT(ra::Distance(mesh.Position(v), start), 0.5 * step);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.VertexCount(), mesh.LiveTriangles(), true), "");
 }
 
 TEST(EditableMesh, OffSurfaceEditsKeepThePointTheyAreGiven)
@@ -261,21 +266,21 @@ TEST(EditableMesh, OffSurfaceEditsKeepThePointTheyAreGiven)
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   const double cos85 = std::cos(vtkMath::RadiansFromDegrees(85.0));
-  const int a = mesh.T[40][0], b = mesh.T[40][1];
+  const int a = mesh.Corners(40)[0], b = mesh.Corners(40)[1];
   // The midpoint of an edge is a chord's, inside the sphere: how far is what OffSurface says.
-  const ra::Vec3 mid = (mesh.X[a] + mesh.X[b]) * 0.5;
+  const ra::Vec3 mid = (mesh.Position(a) + mesh.Position(b)) * 0.5;
   EXPECT_NEAR(mesh.OffSurface(a, mid), 10.0 - ra::Norm(mid), 0.05);
-  EXPECT_NEAR(mesh.OffSurface(a, mesh.X[a]), 0.0, 1e-9);
+  EXPECT_NEAR(mesh.OffSurface(a, mesh.Position(a)), 0.0, 1e-9);
   // Collapsed there without projecting, the merged vertex stays on the chord; a collapse that
   // projects puts it on the sphere.
   ra::EditableMesh projected(mesh);
   ASSERT_TRUE(mesh.Collapse(a, b, mid, cos85, false));
-  EXPECT_EQ(ra::Distance(mesh.X[a], mid), 0.0);
-  EXPECT_TRUE(mesh.VertexDead[b]);
+  EXPECT_EQ(ra::Distance(mesh.Position(a), mid), 0.0);
+  EXPECT_TRUE(mesh.IsVertexDead(b));
   ASSERT_TRUE(projected.Collapse(a, b, mid, cos85));
-  EXPECT_NEAR(ra::Norm(projected.X[a]), 10.0, 0.05);
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
-  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, mesh.LiveTriangles(), 4.0), 0u);
+  EXPECT_NEAR(ra::Norm(projected.Position(a)), 10.0, 0.05);
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.VertexCount(), mesh.LiveTriangles(), true), "");
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.Positions(), mesh.LiveTriangles(), 4.0), 0u);
 }
 
 namespace
@@ -284,35 +289,36 @@ namespace
 void ExpectSameState(const ra::EditableMesh& a, ra::EditableMesh& b, const std::string& when)
 {
   SCOPED_TRACE(when);
-  ASSERT_EQ(a.X.size(), b.X.size());
-  ASSERT_EQ(a.T.size(), b.T.size());
-  for (size_t v = 0; v < a.X.size(); ++v)
+  ASSERT_EQ(a.VertexCount(), b.VertexCount());
+  ASSERT_EQ(a.TriangleCount(), b.TriangleCount());
+  for (size_t v = 0; v < a.VertexCount(); ++v)
   {
-    ASSERT_EQ(ra::Distance(a.X[v], b.X[v]), 0.0) << "vertex " << v;
-    ASSERT_EQ(ra::Distance(a.Normal[v], b.Normal[v]), 0.0) << "vertex " << v;
-    ASSERT_EQ(a.Hint[v], b.Hint[v]) << "vertex " << v;
-    ASSERT_EQ(a.VertexDead[v], b.VertexDead[v]) << "vertex " << v;
-    ASSERT_EQ(a.Star[v], b.Star[v]) << "vertex " << v; // in the same order
+    ASSERT_EQ(ra::Distance(a.Position(v), b.Position(v)), 0.0) << "vertex " << v;
+    ASSERT_EQ(ra::Distance(a.FrameNormal(v), b.FrameNormal(v)), 0.0) << "vertex " << v;
+    ASSERT_EQ(a.HintOf(v), b.HintOf(v)) << "vertex " << v;
+    ASSERT_EQ(a.IsVertexDead(v), b.IsVertexDead(v)) << "vertex " << v;
+    ASSERT_EQ(a.StarOf(v), b.StarOf(v)) << "vertex " << v; // in the same order
   }
-  EXPECT_EQ(a.T, b.T);
-  EXPECT_EQ(a.Dead, b.Dead);
+  EXPECT_EQ(a.Triangles(), b.Triangles());
+  EXPECT_EQ(a.DeadTriangles(), b.DeadTriangles());
   // The index: b's nearest live triangle to a point just off each live vertex is the one a
   // search of every live triangle finds (ties to the lowest id, as Nearest breaks them).
-  for (size_t i = 0; i < a.X.size(); ++i)
+  for (size_t i = 0; i < a.VertexCount(); ++i)
   {
-    if (a.VertexDead[i])
+    if (a.IsVertexDead(i))
     {
       continue;
     }
-    const ra::Vec3 x = a.X[i] * 1.02 + ra::Vec3(0.01, 0.02, 0.03);
+    const ra::Vec3 x = a.Position(i) * 1.02 + ra::Vec3(0.01, 0.02, 0.03);
     int expected = -1;
     double nearest = 3.0 * 3.0;
-    for (size_t t = 0; t < a.T.size(); ++t)
+    for (size_t t = 0; t < a.TriangleCount(); ++t)
     {
       double u, v, w;
-      const auto& f = a.T[t];
-      const double d = ra::ClosestPointOnTriangle(x, a.X[f[0]], a.X[f[1]], a.X[f[2]], u, v, w);
-      if (!a.Dead[t] && d < nearest)
+      const auto& f = a.Corners(t);
+      const double d = ra::ClosestPointOnTriangle(
+        x, a.Position(f[0]), a.Position(f[1]), a.Position(f[2]), u, v, w);
+      if (!a.IsDead(t) && d < nearest)
       {
         nearest = d;
         expected = static_cast<int>(t);
@@ -332,11 +338,11 @@ void EditAround(ra::EditableMesh& mesh, int v)
   ASSERT_GE(nb.size(), 4u);
   const int w = mesh.Split(v, nb[0]);
   ASSERT_GE(w, 0);
-  EXPECT_TRUE(mesh.Move(nb[1], mesh.X[nb[1]] * 0.97 + mesh.X[v] * 0.03, cos60));
+  EXPECT_TRUE(mesh.Move(nb[1], mesh.Position(nb[1]) * 0.97 + mesh.Position(v) * 0.03, cos60));
   EXPECT_TRUE(mesh.Flip(v, nb[2], cos60) || mesh.Flip(v, nb[3], cos60));
   mesh.Neighbours(w, nb);
-  EXPECT_TRUE(mesh.Collapse(w, nb[0], (mesh.X[w] + mesh.X[nb[0]]) * 0.5, cos60) ||
-    mesh.Collapse(w, nb[1], (mesh.X[w] + mesh.X[nb[1]]) * 0.5, cos60));
+  EXPECT_TRUE(mesh.Collapse(w, nb[0], (mesh.Position(w) + mesh.Position(nb[0])) * 0.5, cos60) ||
+    mesh.Collapse(w, nb[1], (mesh.Position(w) + mesh.Position(nb[1])) * 0.5, cos60));
 }
 }
 
@@ -348,7 +354,7 @@ TEST(EditableMesh, CopiesTakeOnlyWhatWasEditedAndEndAsWholeCopiesDo)
   ra::EditableMesh kept(mesh), saved(mesh);
   EditAround(mesh, 10);
   EditAround(mesh, 100);
-  ASSERT_GT(mesh.T.size(), start.T.size()); // the splits' triangles
+  ASSERT_GT(mesh.TriangleCount(), start.TriangleCount()); // the splits' triangles
   // Back to the copy: the triangles and vertices born since go.
   mesh.CopyStateFrom(kept);
   ExpectSameState(start, mesh, "back to the copy");
@@ -367,7 +373,7 @@ TEST(EditableMesh, CopiesTakeOnlyWhatWasEditedAndEndAsWholeCopiesDo)
   EditAround(kept, 200);
   mesh.CopyStateFrom(kept);
   ExpectSameState(kept, mesh, "from an edited copy");
-  EXPECT_EQ(ra::CheckTriangleMesh(mesh.X.size(), mesh.LiveTriangles(), true), "");
+  EXPECT_EQ(ra::CheckTriangleMesh(mesh.VertexCount(), mesh.LiveTriangles(), true), "");
 }
 
 namespace
@@ -381,9 +387,9 @@ void DrawnMove(ra::EditableMesh& mesh, int v, std::vector<int>& nb)
   ra::Vec3 centroid;
   for (int u : nb)
   {
-    centroid += mesh.X[u] / static_cast<double>(nb.size());
+    centroid += mesh.Position(u) / static_cast<double>(nb.size());
   }
-  const ra::Vec3 n = mesh.Normal[v];
+  const ra::Vec3 n = mesh.FrameNormal(v);
   const ra::Vec3 a = ra::Normalized(ra::Cross(n, ra::Vec3(0.3, 0.5, 0.8)));
   const ra::Vec3 b = ra::Cross(n, a);
   const double angle = 2.39996 * v, length = 0.5 * (v % 7);
@@ -396,8 +402,8 @@ void DrawnMove(ra::EditableMesh& mesh, int v, std::vector<int>& nb)
 /// put off, and those that were.
 void SweepInBlocks(ra::EditableMesh& mesh, std::vector<int>& visits, std::vector<int>& putOff)
 {
-  visits.assign(mesh.X.size(), 0);
-  putOff.assign(mesh.X.size(), 0);
+  visits.assign(mesh.VertexCount(), 0);
+  putOff.assign(mesh.VertexCount(), 0);
   mesh.ForEachVertexInBlocks(
     [&](int v)
     {
@@ -428,26 +434,26 @@ TEST(EditableMesh, SweepsInBlocksGiveTheMeshOneCoreGives)
   SweepInBlocks(two, visits, putOff);
   ExpectSameState(one, two, "one thread and two");
   size_t moved = 0;
-  for (size_t v = 0; v < two.X.size(); ++v)
+  for (size_t v = 0; v < two.VertexCount(); ++v)
   {
     EXPECT_EQ(visits[v], 1) << "vertex " << v;
-    moved += ra::Distance(two.X[v], before.X[v]) > 0;
+    moved += ra::Distance(two.Position(v), before.Position(v)) > 0;
   }
-  EXPECT_GT(moved, two.X.size() / 2);
+  EXPECT_GT(moved, two.VertexCount() / 2);
   // The longer steps take some stars out of their vertex's reach: those were put off and
   // visited again (402 of them).
   EXPECT_GT(std::accumulate(putOff.begin(), putOff.end(), 0), 0);
-  EXPECT_EQ(ra::CountSelfIntersections(two.X, two.LiveTriangles(), 10.0), 0u);
-  EXPECT_EQ(ra::CheckTriangleMesh(two.X.size(), two.LiveTriangles(), true), "");
+  EXPECT_EQ(ra::CountSelfIntersections(two.Positions(), two.LiveTriangles(), 10.0), 0u);
+  EXPECT_EQ(ra::CheckTriangleMesh(two.VertexCount(), two.LiveTriangles(), true), "");
   copy.CopyStateFrom(two);
   ExpectSameState(two, copy, "a copy from before, brought up to date");
   // The sweep went by blocks: vertex after vertex, the same moves meet the centroids otherwise.
   std::vector<int> nb;
   bool differs = false;
-  for (size_t v = 0; v < inOrder.X.size(); ++v)
+  for (size_t v = 0; v < inOrder.VertexCount(); ++v)
   {
     DrawnMove(inOrder, static_cast<int>(v), nb);
-    differs = differs || ra::Distance(inOrder.X[v], two.X[v]) > 0;
+    differs = differs || ra::Distance(inOrder.Position(v), two.Position(v)) > 0;
   }
   EXPECT_TRUE(differs);
 }
@@ -456,7 +462,7 @@ TEST(EditableMesh, MatchVolumeGivesBackWhatTheChordsCutOff)
 {
   SphereOnItself s;
   ra::EditableMesh mesh(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
-  const double inscribed = ra::EnclosedVolume(mesh.X, mesh.LiveTriangles());
+  const double inscribed = ra::EnclosedVolume(mesh.Positions(), mesh.LiveTriangles());
   const double sphere = 4.0 / 3.0 * vtkMath::Pi() * 1000.0;
   ASSERT_LT(inscribed, 0.97 * sphere); // the flat triangles are chords under the sphere
   ra::ImprovementOptions options;
@@ -465,13 +471,13 @@ TEST(EditableMesh, MatchVolumeGivesBackWhatTheChordsCutOff)
   options.MaximumAngle = 180;
   const double reached = ra::MatchVolume(mesh, options, sphere);
   EXPECT_NEAR(reached, sphere, 1e-3 * sphere);
-  EXPECT_NEAR(ra::EnclosedVolume(mesh.X, mesh.LiveTriangles()), reached, 1e-9 * sphere);
+  EXPECT_NEAR(ra::EnclosedVolume(mesh.Positions(), mesh.LiveTriangles()), reached, 1e-9 * sphere);
   // Outward, and by about the same for every vertex.
-  for (size_t v = 0; v < mesh.X.size(); ++v)
+  for (size_t v = 0; v < mesh.VertexCount(); ++v)
   {
-    EXPECT_GT(ra::Norm(mesh.X[v]), ra::Norm(s.Mesh.Points[v]));
+    EXPECT_GT(ra::Norm(mesh.Position(v)), ra::Norm(s.Mesh.Points[v]));
   }
-  EXPECT_EQ(ra::CountSelfIntersections(mesh.X, mesh.LiveTriangles(), 4.0), 0u);
+  EXPECT_EQ(ra::CountSelfIntersections(mesh.Positions(), mesh.LiveTriangles(), 4.0), 0u);
   // With the remesher's bounds, no triangle goes outside them on the way.
   ra::EditableMesh bounded(s.Geometry, s.Mesh.Points, s.Mesh.Triangles);
   options.MinimumAngle = 30;
