@@ -657,12 +657,6 @@ vtkPolyData* vtkRAFlippingFreeDeformationSegmentation::GetSurfaceOutput()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-int vtkRAFlippingFreeDeformationSegmentation::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  return 1;
-}
-
 int vtkRAFlippingFreeDeformationSegmentation::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)

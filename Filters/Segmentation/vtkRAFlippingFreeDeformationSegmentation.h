@@ -102,7 +102,6 @@ protected:
   vtkRAFlippingFreeDeformationSegmentation();
   ~vtkRAFlippingFreeDeformationSegmentation() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double TargetEdgeLength = 0;

@@ -17,6 +17,12 @@ void vtkRAOrganSegmentation::SetPreset(vtkRAOrganPreset* preset)
   this->SetSmoothingSigma(preset->GetSmoothingSigma());
 }
 
+int vtkRAOrganSegmentation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
 int vtkRAOrganSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");

@@ -48,6 +48,8 @@ protected:
   vtkRAOrganSegmentation() = default;
   ~vtkRAOrganSegmentation() override = default;
 
+  /// Every input is an image (a subclass says where one is not).
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   /// Output 0 is a label map of unsigned chars; outputs after it, where a subclass has them,
   /// are surfaces or contours (vtkPolyData).
   int FillOutputPortInformation(int port, vtkInformation* info) override;

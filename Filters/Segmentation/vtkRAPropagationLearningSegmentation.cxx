@@ -577,8 +577,7 @@ int vtkRAPropagationLearningSegmentation::FillInputPortInformation(int port, vtk
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  return 1;
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkRAPropagationLearningSegmentation::RequestData(vtkInformation*,
