@@ -3,6 +3,7 @@
 MAX_FUNCTION lines, at most MAX_LONG over LONG lines. Prints the offenders and exits 1.
 
 usage: check-structure.py SOURCE_DIR"""
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -23,7 +24,11 @@ def sources(root):
 
 def functions(paths):
     """(lines, where, name) of each function and lambda universal-ctags finds."""
-    out = subprocess.run(["ctags", "-f", "-", "--fields=+ne", "--kinds-c++=f", "--language-force=c++"]
+    # Debian installs universal-ctags as ctags-universal, and as ctags by an alternative.
+    ctags = shutil.which("ctags-universal") or shutil.which("ctags")
+    if not ctags:
+        sys.exit("check-structure.py: no ctags (install universal-ctags: make test-deps)")
+    out = subprocess.run([ctags, "-f", "-", "--fields=+ne", "--kinds-c++=f", "--language-force=c++"]
                          + [str(p) for p in paths], capture_output=True, text=True, check=True)
     for line in out.stdout.splitlines():
         fields = line.split("\t")
