@@ -155,9 +155,9 @@ enum class Verdict
 class Simplifier
 {
 public:
-  std::vector<Vec3> P;
-  std::vector<std::array<int, 3>> T;
-  std::vector<Quadric> Q;
+  std::vector<Vec3> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<Quadric> Quadrics;
   std::vector<char> FaceDead, VertexDead, OnBoundary;
   ra::TriangleGrid Grid;
   std::vector<ra::Box> Boxes; // of each face, kept current while the grid is used
@@ -170,7 +170,10 @@ public:
   std::vector<char> Touched, Moved, Locked;
   std::vector<int> TouchedList, MovedList;
 
-  std::array<Vec3, 3> Corners(int f) const { return { P[T[f][0]], P[T[f][1]], P[T[f][2]] }; }
+  std::array<Vec3, 3> Corners(int f) const
+  {
+    return { Points[Triangles[f][0]], Points[Triangles[f][1]], Points[Triangles[f][2]] };
+  }
 
   void Init(size_t vertices)
   {
@@ -187,17 +190,17 @@ public:
   {
     if (LiveFaces.empty())
     {
-      LiveFaces.resize(T.size());
+      LiveFaces.resize(Triangles.size());
       std::iota(LiveFaces.begin(), LiveFaces.end(), 0);
     }
     LiveFaces.erase(
       std::remove_if(LiveFaces.begin(), LiveFaces.end(), [&](int f) { return FaceDead[f] != 0; }),
       LiveFaces.end());
-    const size_t nv = P.size();
+    const size_t nv = Points.size();
     StarStart.assign(nv + 1, 0);
     for (int f : LiveFaces)
     {
-      for (int v : T[f])
+      for (int v : Triangles[f])
       {
         ++StarStart[v + 1];
       }
@@ -210,7 +213,7 @@ public:
     Cursor.assign(StarStart.begin(), StarStart.end() - 1);
     for (int f : LiveFaces)
     {
-      for (int v : T[f])
+      for (int v : Triangles[f])
       {
         StarFaces[Cursor[v]++] = f;
       }
@@ -237,7 +240,7 @@ public:
     ForEachStarFace(a,
       [&](int face)
       {
-        for (int v : T[face])
+        for (int v : Triangles[face])
         {
           if (v != a && Mark[v] != stamp)
           {
@@ -251,10 +254,10 @@ public:
   void BuildGrid()
   {
     // Scratch marks of the intersection tests (only a run with the grid makes them).
-    FaceMark.resize(T.size(), 0);
-    QueryStamp.resize(T.size(), 0);
+    FaceMark.resize(Triangles.size(), 0);
+    QueryStamp.resize(Triangles.size(), 0);
     double area = 0;
-    for (size_t f = 0; f < T.size(); ++f)
+    for (size_t f = 0; f < Triangles.size(); ++f)
     {
       if (!FaceDead[f])
       {
@@ -265,8 +268,8 @@ public:
     // Cells about a mean edge length wide hold two or three triangles each.
     const double edge = std::sqrt(4.0 * area / (std::sqrt(3.0) * std::max<vtkIdType>(Faces, 1)));
     Grid.Reset(edge, static_cast<size_t>(Faces));
-    Boxes.resize(T.size());
-    for (size_t f = 0; f < T.size(); ++f)
+    Boxes.resize(Triangles.size());
+    for (size_t f = 0; f < Triangles.size(); ++f)
     {
       if (!FaceDead[f])
       {
@@ -279,8 +282,8 @@ public:
   /// Where collapsing edge ab puts the vertex, and the quadric error there.
   std::pair<Vec3, double> Placement(int a, int b) const
   {
-    const Quadric q = Q[a] + Q[b];
-    const Vec3 pa = P[a], pb = P[b], d = pb - pa;
+    const Quadric q = Quadrics[a] + Quadrics[b];
+    const Vec3 pa = Points[a], pb = Points[b], d = pb - pa;
     Vec3 x;
     if (q.Minimum(x) && ra::Norm2(x - (pa + pb) * 0.5) <= ra::Norm2(d))
     {
@@ -333,7 +336,7 @@ public:
     ForEachStarFace(a,
       [&](int f)
       {
-        const auto& t = T[f];
+        const auto& t = Triangles[f];
         Mark[t[0]] = Mark[t[1]] = Mark[t[2]] = ofA;
         if (t[0] == b || t[1] == b || t[2] == b)
         {
@@ -362,7 +365,7 @@ public:
     ForEachStarFace(b,
       [&](int f)
       {
-        const auto& t = T[f];
+        const auto& t = Triangles[f];
         for (int v : t)
         {
           if (v != a && v != b && Mark[v] == ofA)
@@ -386,7 +389,7 @@ public:
     NewIds.clear();
     for (int f : Changed)
     {
-      std::array<int, 3> ids = T[f];
+      std::array<int, 3> ids = Triangles[f];
       std::array<Vec3, 3> c = Corners(f);
       const Vec3 before = ra::AreaVector(c[0], c[1], c[2]);
       for (int k = 0; k < 3; ++k)
@@ -420,7 +423,7 @@ public:
     // Apply. The stars' vertices are marked first, while the faces still name them.
     auto touch = [&](int f)
     {
-      for (int u : T[f])
+      for (int u : Triangles[f])
       {
         if (!Touched[u])
         {
@@ -456,12 +459,12 @@ public:
         Boxes[f] = NewBoxes[i];
         Grid.Insert(f, Boxes[f]);
       }
-      T[f] = NewIds[i];
+      Triangles[f] = NewIds[i];
     }
-    P[a] = p;
+    Points[a] = p;
     VertexDead[b] = 1;
     OnBoundary[a] = OnBoundary[a] || OnBoundary[b];
-    Q[a] += Q[b];
+    Quadrics[a] += Quadrics[b];
     if (!Moved[a])
     {
       Moved[a] = 1;
@@ -527,8 +530,8 @@ private:
         const auto q = Corners(g);
         for (size_t i = 0; i < NewIds.size() && !hit; ++i)
         {
-          hit =
-            NewBoxes[i].Overlaps(gb) && ra::TrianglesIntersect(NewIds[i], NewCorners[i], T[g], q);
+          hit = NewBoxes[i].Overlaps(gb) &&
+            ra::TrianglesIntersect(NewIds[i], NewCorners[i], Triangles[g], q);
         }
       });
     for (size_t i = 0; i < NewIds.size() && !hit; ++i)
@@ -567,14 +570,14 @@ Quadric FacePlane(const Simplifier& s, int f)
 void GatherPlanes(Simplifier& s)
 {
   vtkSMPTools::For(0,
-    static_cast<vtkIdType>(s.P.size()),
+    static_cast<vtkIdType>(s.Points.size()),
     [&](vtkIdType first, vtkIdType last)
     {
       for (vtkIdType v = first; v < last; ++v)
       {
         Quadric sum;
         s.ForEachStarFace(static_cast<int>(v), [&](int f) { sum += FacePlane(s, f); });
-        s.Q[v] = sum;
+        s.Quadrics[v] = sum;
       }
     });
 }
@@ -586,7 +589,7 @@ constexpr double HeldEdgeWeight = 1e3;
 /// hold their place through planes perpendicular to their faces; marks the boundary vertices.
 void HoldEdges(Simplifier& s, bool boundary, bool features, double cosFeature)
 {
-  const size_t nf = s.T.size();
+  const size_t nf = s.Triangles.size();
   std::vector<Vec3> normals(nf);
   for (size_t f = 0; f < nf; ++f)
   {
@@ -599,14 +602,15 @@ void HoldEdges(Simplifier& s, bool boundary, bool features, double cosFeature)
   {
     for (int k = 0; k < 3; ++k)
     {
-      directed.emplace(ra::EdgeKey(s.T[f][k], s.T[f][(k + 1) % 3]), static_cast<int>(f));
+      directed.emplace(
+        ra::EdgeKey(s.Triangles[f][k], s.Triangles[f][(k + 1) % 3]), static_cast<int>(f));
     }
   }
   for (size_t f = 0; f < nf && !directed.empty(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const int u = s.T[f][k], v = s.T[f][(k + 1) % 3];
+      const int u = s.Triangles[f][k], v = s.Triangles[f][(k + 1) % 3];
       auto twin = directed.find(ra::EdgeKey(v, u));
       const bool open = twin == directed.end();
       if (open)
@@ -618,11 +622,11 @@ void HoldEdges(Simplifier& s, bool boundary, bool features, double cosFeature)
         : (features && u < v && ra::Dot(normals[f], normals[twin->second]) < cosFeature);
       if (hold)
       {
-        const Vec3 e = s.P[v] - s.P[u];
+        const Vec3 e = s.Points[v] - s.Points[u];
         const Vec3 m = ra::Normalized(ra::Cross(e, normals[f]));
-        Quadric q = Quadric::Plane(m, s.P[u], HeldEdgeWeight * ra::Norm2(e));
-        s.Q[u] += q;
-        s.Q[v] += q;
+        Quadric q = Quadric::Plane(m, s.Points[u], HeldEdgeWeight * ra::Norm2(e));
+        s.Quadrics[u] += q;
+        s.Quadrics[v] += q;
       }
     }
   }
@@ -634,8 +638,8 @@ void HoldEdges(Simplifier& s, bool boundary, bool features, double cosFeature)
 std::vector<EdgeCost> ListEdges(Simplifier& s)
 {
   std::vector<EdgeCost> edges;
-  edges.reserve(3 * s.T.size() / 2 + 16);
-  for (size_t u = 0; u < s.P.size(); ++u)
+  edges.reserve(3 * s.Triangles.size() / 2 + 16);
+  for (size_t u = 0; u < s.Points.size(); ++u)
   {
     s.ForEachNeighbour(static_cast<int>(u),
       [&](int v)
@@ -660,7 +664,7 @@ public:
     const SimplifyOptions& options,
     SimplifyReport& report,
     const std::function<bool(double)>& progress)
-    : S(s)
+    : Mesh(s)
     , Options(options)
     , Report(report)
     , Progress(progress)
@@ -673,12 +677,12 @@ public:
   {
     const vtkIdType target = Options.TargetFaces;
     const vtkIdType toRemove = std::max<vtkIdType>(1, InputFaces - target);
-    vtkIdType gridFaces = S.Faces;
+    vtkIdType gridFaces = Mesh.Faces;
     bool collapsedSinceRetry = true;
     // Edges [0, candidates) may be taken; those after wait, refused with an unchanged
     // neighbourhood.
     size_t candidates = edges.size();
-    while (S.Faces > target)
+    while (Mesh.Faces > target)
     {
       if (candidates == 0)
       {
@@ -698,15 +702,15 @@ public:
       }
       collapsedSinceRetry = Pass(edges, candidates) > 0 || collapsedSinceRetry;
       candidates = NextPassEdges(edges);
-      S.EndPass();
+      Mesh.EndPass();
       // Triangles grow as the mesh coarsens; a grid rebuilt at each quartering of the face
       // count keeps a few of them per cell.
-      if (S.UseGrid && S.Faces * 4 < gridFaces)
+      if (Mesh.UseGrid && Mesh.Faces * 4 < gridFaces)
       {
-        gridFaces = S.Faces;
-        S.BuildGrid();
+        gridFaces = Mesh.Faces;
+        Mesh.BuildGrid();
       }
-      if (Progress(std::min(1.0, static_cast<double>(InputFaces - S.Faces) / toRemove)))
+      if (Progress(std::min(1.0, static_cast<double>(InputFaces - Mesh.Faces) / toRemove)))
       {
         break;
       }
@@ -721,25 +725,25 @@ private:
   {
     const vtkIdType target = Options.TargetFaces;
     const size_t take = std::min<size_t>(
-      candidates, static_cast<size_t>(std::max<vtkIdType>(1, (S.Faces - target + 1) / 2)));
+      candidates, static_cast<size_t>(std::max<vtkIdType>(1, (Mesh.Faces - target + 1) / 2)));
     SelectCheapest(edges, candidates, take, BucketCount, Order);
     vtkIdType collapsed = 0;
-    for (size_t i = 0; i < Order.size() && S.Faces > target; ++i)
+    for (size_t i = 0; i < Order.size() && Mesh.Faces > target; ++i)
     {
       EdgeCost& e = edges[Order[i]];
-      if (S.Locked[e.A] || S.Locked[e.B])
+      if (Mesh.Locked[e.A] || Mesh.Locked[e.B])
       {
         continue;
       }
-      const auto placement = S.Placement(e.A, e.B);
-      const double weight = S.Q[e.A].Weight + S.Q[e.B].Weight;
+      const auto placement = Mesh.Placement(e.A, e.B);
+      const double weight = Mesh.Quadrics[e.A].Weight + Mesh.Quadrics[e.B].Weight;
       const double error2 = weight > 0 ? placement.second / weight : 0.0;
       if (MaxError2 > 0 && error2 > MaxError2)
       {
         e.Rejected = true;
         continue;
       }
-      switch (S.Collapse(e.A, e.B, placement.first))
+      switch (Mesh.Collapse(e.A, e.B, placement.first))
       {
         case Verdict::Topology:
           ++Report.RejectedByTopology;
@@ -766,16 +770,16 @@ private:
   /// end go, and those next to a collapse may be tried again. Returns how many may be taken.
   size_t NextPassEdges(std::vector<EdgeCost>& edges)
   {
-    S.BuildStars();
+    Mesh.BuildStars();
     Waiting.clear();
     size_t kept = 0;
     for (const EdgeCost& e : edges)
     {
-      if (S.VertexDead[e.A] || S.VertexDead[e.B] || S.Moved[e.A] || S.Moved[e.B])
+      if (Mesh.VertexDead[e.A] || Mesh.VertexDead[e.B] || Mesh.Moved[e.A] || Mesh.Moved[e.B])
       {
         continue;
       }
-      if (e.Rejected && !S.Touched[e.A] && !S.Touched[e.B])
+      if (e.Rejected && !Mesh.Touched[e.A] && !Mesh.Touched[e.B])
       {
         Waiting.push_back(e);
       }
@@ -786,24 +790,24 @@ private:
       }
     }
     edges.resize(kept);
-    for (int a : S.MovedList)
+    for (int a : Mesh.MovedList)
     {
-      S.ForEachNeighbour(a,
+      Mesh.ForEachNeighbour(a,
         [&](int v)
         {
-          if (!S.Moved[v] || a < v)
+          if (!Mesh.Moved[v] || a < v)
           {
             edges.push_back({ 0.0, a, v, 0, false });
           }
         });
     }
-    S.Cost(edges, kept, edges.size());
+    Mesh.Cost(edges, kept, edges.size());
     const size_t candidates = edges.size();
     edges.insert(edges.end(), Waiting.begin(), Waiting.end());
     return candidates;
   }
 
-  Simplifier& S;
+  Simplifier& Mesh;
   const SimplifyOptions& Options;
   SimplifyReport& Report;
   const std::function<bool(double)>& Progress;
@@ -823,11 +827,11 @@ void SimplifyMesh(IndexedMesh mesh,
   report = SimplifyReport();
   Simplifier s;
   const bool holdEdges = mesh.BoundaryEdges > 0 || options.PreserveFeatures;
-  s.P = std::move(mesh.Points);
-  s.T = std::move(mesh.Triangles);
-  const size_t nv = s.P.size(), nf = s.T.size();
+  s.Points = std::move(mesh.Points);
+  s.Triangles = std::move(mesh.Triangles);
+  const size_t nv = s.Points.size(), nf = s.Triangles.size();
   s.Init(nv);
-  s.Q.assign(nv, Quadric());
+  s.Quadrics.assign(nv, Quadric());
   s.FaceDead.assign(nf, 0);
   s.VertexDead.assign(nv, 0);
   s.OnBoundary.assign(nv, 0);
@@ -862,9 +866,9 @@ void SimplifyMesh(IndexedMesh mesh,
   {
     if (!s.FaceDead[f])
     {
-      report.Triangles.push_back(s.T[f]);
+      report.Triangles.push_back(s.Triangles[f]);
     }
   }
-  report.Points = std::move(s.P);
+  report.Points = std::move(s.Points);
 }
 }
