@@ -252,6 +252,19 @@ public:
     Take(now);
     return true;
   }
+  /// Takes the mesh when \a better says its measure \a now beats the checkpoint's, else goes
+  /// back to the checkpoint's mesh; whether it took it.
+  template<typename Better>
+  bool KeepOrGoBack(const ImprovementResult& now, Better better)
+  {
+    if (better(now, Measure))
+    {
+      Take(now);
+      return true;
+    }
+    GoBack();
+    return false;
+  }
   /// Back to the checkpoint's mesh.
   void GoBack() { Mesh.CopyStateFrom(Copy); }
   /// Back to the checkpoint's mesh when the mesh, measured \a now, is worse.
@@ -457,17 +470,6 @@ public:
         std::tie(a.Intersections, a.BadTriangles, a.Degenerate) <
         std::tie(b.Intersections, b.BadTriangles, b.Degenerate);
     };
-    auto keepOrGoBack = [&]()
-    {
-      const ImprovementResult now = Measure();
-      if (fewer(now, fewest.Measure))
-      {
-        fewest.Take(now);
-        return true;
-      }
-      fewest.GoBack();
-      return false;
-    };
     for (unsigned pass = 0, stale = 0; pass < ImprovementPlan::OffSurfacePasses &&
          stale < ImprovementPlan::OffSurfaceStale && fewest.Measure.BadTriangles > 0;
          ++pass)
@@ -478,7 +480,7 @@ public:
         Improver.Repair();
       }
       Improver.RepairOffSurface(ImprovementPlan::OffSurfaceRounds, pass);
-      stale = keepOrGoBack() ? 0 : stale + 1;
+      stale = fewest.KeepOrGoBack(Measure(), fewer) ? 0 : stale + 1;
     }
     Improver.SearchOffSurface = true;
     for (unsigned seed : ImprovementPlan::OffSurfaceSeeds)
@@ -488,7 +490,7 @@ public:
         break;
       }
       Improver.Search(SearchBudget(fewest.Measure.BadTriangles), seed);
-      keepOrGoBack();
+      fewest.KeepOrGoBack(Measure(), fewer);
     }
     Improver.SearchOffSurface = false;
     OffSurface = OffSurface || fewer(fewest.Measure, start);

@@ -464,8 +464,7 @@ private:
       case Try::Finer:
         s.EdgeLength = FinerEdgeRatio * Asked.EdgeLength;
         break;
-      default:
-        s.EdgeLength = 1.0 * Asked.EdgeLength;
+      default: // the asked length
         break;
     }
     return s;
