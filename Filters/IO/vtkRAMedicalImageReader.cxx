@@ -454,7 +454,7 @@ std::string HeaderTextProblem(const std::string& path, bool nrrd)
 
 /// NRRD and MetaImage spacings as the header states them, and whether the voxel data the header
 /// claims (\a bytes) can be in the file: checked before anything is allocated for it.
-std::string TextHeaderProblem(const std::string& path, const std::string& format, uint64_t bytes)
+std::string HeaderClaimsProblem(const std::string& path, const std::string& format, uint64_t bytes)
 {
   const bool nrrd = format == "NRRD";
   const auto fields = HeaderFields(path, nrrd);
@@ -503,7 +503,7 @@ std::string TextHeaderProblem(const std::string& path, const std::string& format
   const std::string encoding = Lower(field({ "encoding" }));
   const bool compressed =
     nrrd ? (encoding == "gzip" || encoding == "gz") : Lower(field({ "compresseddata" })) == "true";
-  if (nrrd ? (encoding == "bzip2" || encoding == "bz2") : false)
+  if (nrrd && (encoding == "bzip2" || encoding == "bz2"))
   {
     return ""; // bzip2 has no useful bound
   }
@@ -928,7 +928,7 @@ bool vtkRAMedicalImageReader::ReadVolumeInformation()
   }
   if (d.Format == std::string("NRRD") || d.Format == std::string("MetaImage"))
   {
-    const std::string problem = TextHeaderProblem(path, d.Format, io->GetImageSizeInBytes());
+    const std::string problem = HeaderClaimsProblem(path, d.Format, io->GetImageSizeInBytes());
     if (!problem.empty())
     {
       vtkErrorMacro(<< path << ": " << problem << ".");
