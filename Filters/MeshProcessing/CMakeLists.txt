@@ -8,6 +8,6 @@ vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
   HEADERS RASelfIntersections.h
   PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h RAEditableMesh.h
     RAAdvancingFront.h RAMeshImprovement.h RAMeshImprover.h RARemeshing.h RAQuadricSimplifier.h
-    RASizingField.h RAOrganContacts.h)
+    RASizingField.h RAOrganContacts.h RAMeshTopology.h)
 # CGAL (self-intersection test) stays inside the .cxx file.
 vtk_module_link(RapidAnatomy::FiltersMeshProcessing PRIVATE CGAL::CGAL)

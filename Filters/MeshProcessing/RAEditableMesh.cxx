@@ -1,4 +1,5 @@
 #include "RAEditableMesh.h"
+#include "RAMeshTopology.h"
 
 #include "vtkSMPTools.h"
 
@@ -425,7 +426,7 @@ bool EditableMesh::Faces(const Vec3& a,
   // A triangle is unfolded when it faces the way the surface does at its corners.
   const Vec3 n = AreaVector(a, b, c);
   const double nn = Norm(n);
-  if (!(nn > 1e-12 * (Norm2(b - a) + Norm2(c - a))))
+  if (IsDegenerate(n, a, b, c))
   {
     return false;
   }
@@ -454,7 +455,7 @@ double EditableMesh::Facing(const Vec3& a, const Vec3& b, const Vec3& c, int ia,
 {
   const Vec3 n = AreaVector(a, b, c);
   const double nn = Norm(n);
-  if (!(nn > 1e-12 * (Norm2(b - a) + Norm2(c - a))))
+  if (IsDegenerate(n, a, b, c))
   {
     return -2.0;
   }
@@ -602,23 +603,20 @@ bool EditableMesh::Collapse(int a, int b, const Vec3& x, double cosMaxTurn, bool
   {
     return false;
   }
-  // Link condition: a and b share exactly the neighbours c and d.
-  std::vector<int> nb;
-  Neighbours(b, nb);
-  const uint32_t stamp = ++Stamp;
-  for (int t : Star[a])
+  // The link condition, and both far corners keep more than three neighbours.
+  const auto starOf = [this](int v)
   {
-    for (int v : T[t])
+    return [this, v](auto&& f)
     {
-      Mark[v] = stamp;
-    }
-  }
-  int common = 0;
-  for (int v : nb)
-  {
-    common += v != a && Mark[v] == stamp;
-  }
-  if (common != 2 || Star[c].size() <= 3 || Star[d].size() <= 3)
+      for (int t : Star[v])
+      {
+        f(t);
+      }
+    };
+  };
+  if (!LinkConditionHolds(
+        a, b, 2, starOf(a), starOf(b), [this](int t) { return T[t]; }, Mark, Stamp) ||
+    Star[c].size() <= 3 || Star[d].size() <= 3)
   {
     return false;
   }

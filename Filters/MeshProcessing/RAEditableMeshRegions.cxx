@@ -198,7 +198,7 @@ bool EditableMesh::StitchLoops(const std::vector<int>& a,
     const Vec3 n = AreaVector(X[x], X[y], X[z]);
     const double nn = Norm(n);
     const Vec3 side = around(x) + around(y) + around(z);
-    return nn > 1e-12 * (Norm2(X[y] - X[x]) + Norm2(X[z] - X[x])) && Norm(side) > 0 &&
+    return !IsDegenerate(n, X[x], X[y], X[z]) && Norm(side) > 0 &&
       Dot(n, Normalized(side)) >= cosMaxTurn * nn;
   };
   // The squared length of new edge uv of triangle xyz, or infinity where it may not be made.

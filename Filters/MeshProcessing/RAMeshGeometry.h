@@ -204,6 +204,16 @@ inline Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
   return Cross(b - a, c - a);
 }
 
+/// A triangle is degenerate when its area is below this share of its two first edges' squared
+/// lengths: relative, so that the rule holds at any scale.
+constexpr double DegenerateAreaShare = 1e-12;
+
+/// Is triangle abc, whose area vector is \a area, too flat to have a direction?
+inline bool IsDegenerate(const Vec3& area, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return !(Norm(area) > DegenerateAreaShare * (Norm2(b - a) + Norm2(c - a)));
+}
+
 /// Interior angles of triangle abc at a, b, c, in radians (0 for a degenerate corner).
 inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -1,6 +1,7 @@
 #include "RAQuadricSimplifier.h"
 
 #include "RAMeshGeometry.h"
+#include "RAMeshTopology.h"
 
 #include "vtkMath.h"
 #include "vtkSMPTools.h"
@@ -328,16 +329,14 @@ public:
   /// Touched (their rejected edges may be tried again) and a and b Locked until the pass ends.
   Verdict Collapse(int a, int b, const Vec3& p)
   {
-    // Faces of the edge, and the rest of the two stars; a's neighbours marked on the way.
+    // Faces of the edge, and the rest of the two stars.
     int shared[2], nShared = 0;
     Changed.clear();
     bool tooMany = false;
-    const uint32_t ofA = ++Stamp;
     ForEachStarFace(a,
       [&](int f)
       {
         const auto& t = Triangles[f];
-        Mark[t[0]] = Mark[t[1]] = Mark[t[2]] = ofA;
         if (t[0] == b || t[1] == b || t[2] == b)
         {
           tooMany = tooMany || nShared == 2;
@@ -358,31 +357,20 @@ public:
     {
       return Verdict::Topology;
     }
-    // Link condition: the common neighbours of a and b are exactly the far corners of the edge's
-    // faces.
-    int common = 0;
-    const uint32_t seen = ++Stamp;
+    const auto starOf = [this](int v) { return [this, v](auto&& f) { ForEachStarFace(v, f); }; };
+    if (!ra::LinkConditionHolds(
+          a, b, nShared, starOf(a), starOf(b), [this](int f) { return Triangles[f]; }, Mark, Stamp))
+    {
+      return Verdict::Topology;
+    }
     ForEachStarFace(b,
       [&](int f)
       {
-        const auto& t = Triangles[f];
-        for (int v : t)
-        {
-          if (v != a && v != b && Mark[v] == ofA)
-          {
-            Mark[v] = seen;
-            ++common;
-          }
-        }
         if (f != shared[0] && (nShared < 2 || f != shared[1]))
         {
           Changed.push_back(f);
         }
       });
-    if (common != nShared)
-    {
-      return Verdict::Topology;
-    }
 
     // Normals: no face of the stars may fold or turn too far.
     NewCorners.clear();
@@ -402,8 +390,7 @@ public:
       }
       const Vec3 after = ra::AreaVector(c[0], c[1], c[2]);
       const double nb2 = ra::Norm2(before), na2 = ra::Norm2(after);
-      const double degenerate = 1e-12 * (ra::Norm2(c[1] - c[0]) + ra::Norm2(c[2] - c[0]));
-      if (!(na2 > degenerate * degenerate))
+      if (ra::IsDegenerate(after, c[0], c[1], c[2]))
       {
         return Verdict::Normals;
       }
