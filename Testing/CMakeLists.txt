@@ -203,6 +203,29 @@ if (RAPIDANATOMY_HAVE_DATA)
     list(GET parts 2 message)
     ra_bad_contours(Hostile.${name} "${file}: .*${message}" --labels "${bad}/hostile/${file}")
   endforeach ()
+  # Hostile DICOM: refused before GDCM reads them (it allocates what an element claims, then
+  # aborts); a series names the slice at fault.
+  foreach (case IN ITEMS
+      "HugeElementDicom:dicom-huge-element:slice2:data element .0029,1010. claims 2952790016 bytes, but 148 remain"
+      "HugePixelDataDicom:dicom-huge-pixels:slice2:data element .7FE0,0010. claims 4294967280 bytes"
+      "DeepSequencesDicom:dicom-deep-sequences:slice2:sequences nest more than 32 deep"
+      "UndefinedTextLengthDicom:dicom-undefined-text:slice2:data element .0008,2111. of VR UT has an undefined length"
+      "TruncatedDicom:dicom-truncated.dcm::data element .7FE0,0010. claims 128 bytes, but 88 remain")
+    string(REPLACE ":" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 input)
+    list(GET parts 2 slice)
+    list(GET parts 3 message)
+    set(named "${input}")
+    if (slice)
+      set(named "${input}/${slice}")
+    endif ()
+    ra_bad_contours(Hostile.${name} "${named}: not a readable DICOM file .${message}"
+      --labels "${bad}/hostile/${input}")
+  endforeach ()
+  ra_cli_test(HostileDicomControl --json "d['dimensions'] == [8, 8, 3]"
+    -- ${ra} info "${bad}/hostile/dicom-ok")
+  set_tests_properties(CLI.HostileDicomControl PROPERTIES FIXTURES_REQUIRED bad_inputs)
   # Bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")

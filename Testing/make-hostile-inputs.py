@@ -58,3 +58,59 @@ open(os.path.join(out, 'pattern.mhd'), 'w').write('ObjectType = Image\nNDims = 3
 open(os.path.join(out, 'random.nii.gz'), 'wb').write(bytes(rng.getrandbits(8) for _ in range(4000)))
 nifti('nan-spacing-qform.nii', (8, 8, 4), (float('nan'), 1.0, 1.0), qform=1)
 nifti('inf-spacing-qform.nii.gz', (8, 8, 4), (1.0, float('inf'), 1.0), qform=1, gz=True)
+
+
+# DICOM: elements whose stated length the file cannot hold (GDCM allocates the stated length
+# before reading, and aborts on an assertion after), and sequences nested past any real object.
+LONG_VR = {b'OB', b'OD', b'OF', b'OL', b'OV', b'OW', b'SQ', b'SV', b'UC', b'UN', b'UR', b'UT', b'UV'}
+
+
+def element(group, number, vr, value, length=None):
+    if isinstance(value, str): value = value.encode()
+    if len(value) % 2: value += b'\0' if vr in (b'UI', b'OB') else b' '
+    n = len(value) if length is None else length
+    if vr in LONG_VR: return struct.pack('<HH2sHI', group, number, vr, 0, n) + value
+    return struct.pack('<HH2sH', group, number, vr, n) + value
+
+
+def us(v): return struct.pack('<H', v)
+
+
+def ct_slice(z, extra=b'', pixel_length=None):
+    meta = (element(2, 1, b'OB', b'\0\1') + element(2, 2, b'UI', '1.2.840.10008.5.1.4.1.1.2')
+            + element(2, 3, b'UI', '1.2.3.4.%d' % z) + element(2, 0x10, b'UI', '1.2.840.10008.1.2.1'))
+    data = (element(8, 0x16, b'UI', '1.2.840.10008.5.1.4.1.1.2') + element(8, 0x18, b'UI', '1.2.3.4.%d' % z)
+            + element(8, 0x60, b'CS', 'CT') + element(0x20, 0xd, b'UI', '1.2.3') + element(0x20, 0xe, b'UI', '1.2.3.4')
+            + element(0x20, 0x32, b'DS', '0\\0\\%d' % z) + element(0x20, 0x37, b'DS', '1\\0\\0\\0\\1\\0')
+            + element(0x28, 2, b'US', us(1)) + element(0x28, 4, b'CS', 'MONOCHROME2')
+            + element(0x28, 0x10, b'US', us(8)) + element(0x28, 0x11, b'US', us(8)) + element(0x28, 0x30, b'DS', '1\\1')
+            + element(0x28, 0x100, b'US', us(16)) + element(0x28, 0x101, b'US', us(16))
+            + element(0x28, 0x102, b'US', us(15)) + element(0x28, 0x103, b'US', us(1))
+            + extra + element(0x7fe0, 0x10, b'OW', b'\0' * 128, pixel_length))
+    return b'\0' * 128 + b'DICM' + element(2, 0, b'UL', struct.pack('<I', len(meta))) + meta + data
+
+
+def ct_series(name, **last):
+    """Three 8 x 8 slices; the last one made with `last`."""
+    folder = os.path.join(out, name)
+    os.makedirs(folder, exist_ok=True)
+    for z in range(3):
+        open(os.path.join(folder, 'slice%d' % z), 'wb').write(ct_slice(z, **(last if z == 2 else {})))
+
+
+def nested(depth):
+    """A sequence of undefined length holding one item that holds the next, `depth` deep."""
+    body = b''
+    for _ in range(depth):
+        item = struct.pack('<HHI', 0xfffe, 0xe000, 0xffffffff) + body + struct.pack('<HHI', 0xfffe, 0xe00d, 0)
+        body = (struct.pack('<HH2sHI', 0x0040, 0x0275, b'SQ', 0, 0xffffffff) + item
+                + struct.pack('<HHI', 0xfffe, 0xe0dd, 0))
+    return body
+
+
+ct_series('dicom-ok')
+ct_series('dicom-huge-element', extra=element(0x29, 0x1010, b'OB', b'\0' * 8, 0xB0000000))
+ct_series('dicom-huge-pixels', pixel_length=0xFFFFFFF0)
+ct_series('dicom-deep-sequences', extra=nested(40))
+ct_series('dicom-undefined-text', extra=element(0x8, 0x2111, b'UT', b'', 0xffffffff))
+open(os.path.join(out, 'dicom-truncated.dcm'), 'wb').write(ct_slice(0)[:-40])

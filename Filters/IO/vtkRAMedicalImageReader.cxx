@@ -1,5 +1,6 @@
 #include "vtkRAMedicalImageReader.h"
 
+#include "RADicomScreen.h"
 #include "vtkRADicomText.h"
 
 #include "vtkDataArray.h"
@@ -682,6 +683,15 @@ bool vtkRAMedicalImageReader::ReadSeriesInformation()
   d.Format = "DICOM";
   gdcm::Directory dir;
   dir.Load(path, /*recursive=*/true);
+  for (const auto& file : dir.GetFilenames())
+  {
+    const std::string problem = ra::DicomStructureProblem(file);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< file << ": not a readable DICOM file (" << problem << ").");
+      return false;
+    }
+  }
   const gdcm::Tag tagSeries(0x0020, 0x000e), tagPosition(0x0020, 0x0032),
     tagOrientation(0x0020, 0x0037);
   gdcm::Scanner scanner;
@@ -825,6 +835,13 @@ bool vtkRAMedicalImageReader::ReadVolumeInformation()
   Internals& d = *this->Impl;
   const std::string& path = this->FileName;
   d.Kind = "volume";
+  // GDCM's probe below would read a DICOM file's elements already.
+  const std::string dicomProblem = ra::DicomStructureProblem(path);
+  if (!dicomProblem.empty())
+  {
+    vtkErrorMacro(<< path << ": not a readable DICOM file (" << dicomProblem << ").");
+    return false;
+  }
   std::vector<std::pair<itk::ImageIOBase::Pointer, const char*>> candidates = {
     { itk::NiftiImageIO::New().GetPointer(), "NIfTI" },
     { itk::NrrdImageIO::New().GetPointer(), "NRRD" },

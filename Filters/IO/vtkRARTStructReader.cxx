@@ -1,4 +1,5 @@
 #include "vtkRARTStructReader.h"
+#include "RADicomScreen.h"
 
 #include "vtkRAContourSchema.h"
 #include "vtkRADicomText.h"
@@ -146,6 +147,10 @@ bool vtkRARTStructReader::IsRTStructFile(const char* path)
 {
   std::error_code ec;
   if (!path || !std::filesystem::is_regular_file(path, ec))
+  {
+    return false;
+  }
+  if (!ra::DicomStructureProblem(path).empty())
   {
     return false;
   }
@@ -307,6 +312,12 @@ int vtkRARTStructReader::RequestInformation(vtkInformation*,
   if (!std::filesystem::is_regular_file(path, ec))
   {
     vtkErrorMacro(<< path << ": no such file.");
+    return 0;
+  }
+  const std::string problem = ra::DicomStructureProblem(path);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< path << ": not a readable DICOM file (" << problem << ").");
     return 0;
   }
   gdcm::Reader reader;
