@@ -76,8 +76,7 @@ public:
   /// Weight of the smoothness term against the boundary targets. Default 64: the edge voxels are
   /// decided on the CT's values afterwards (the partial-volume boundary), so the membrane can be
   /// stiff, following the organ's shape rather than where the smoothed image's noise crosses the
-  /// band. On the TotalSegmentator liver Dice rose from 0.903 (4, never settling in 100
-  /// iterations) to 0.914–0.917 (32 to 64, settling in 42–55), the phantom's from 0.898 to 0.900.
+  /// band; a soft membrane (4) follows that noise and does not settle.
   vtkSetClampMacro(Stiffness, double, 0.0, 1000.0);
   vtkGetMacro(Stiffness, double);
   ///@}

@@ -73,8 +73,8 @@ public:
 
   ///@{
   /// How far from the scan axis the organ's walls may lean, degrees, when MaximumBoundaryShift
-  /// is 0. Default 60; SetPreset takes the preset's (the liver's is 80: at 60 propagation lost a
-  /// fifth of its upper slices on the TotalSegmentator CT, Dice 0.878 against 0.90).
+  /// is 0. Default 60; SetPreset takes the preset's (the liver's is 80: its dome leans further
+  /// than 60 degrees, and a smaller bound stops the propagation short of its upper slices).
   vtkSetClampMacro(MaximumWallTilt, double, 1.0, 89.0);
   vtkGetMacro(MaximumWallTilt, double);
   ///@}
@@ -103,8 +103,7 @@ public:
   ///@{
   /// Smooth the label map by a Gaussian one voxel wide along each axis, kept where at least half
   /// in (ra::seg::SmoothByOneVoxel), after propagation: each slice is decided on its own, so its
-  /// boundary jitters from slice to slice. Edited slices stay as drawn. Default on (on the
-  /// TotalSegmentator CT: liver Dice +0.005 to +0.007 from three seeds, gallbladder +0.02).
+  /// boundary jitters from slice to slice. Edited slices stay as drawn. Default on.
   vtkSetMacro(SmoothAcrossSlices, bool);
   vtkGetMacro(SmoothAcrossSlices, bool);
   vtkBooleanMacro(SmoothAcrossSlices, bool);
@@ -112,10 +111,9 @@ public:
 
   ///@{
   /// A part of a slice's region is kept only if the seed slice's SVM takes at least this fraction
-  /// of its voxels for organ; 0 keeps every part. Default 0.5 (on the TotalSegmentator CT it
-  /// stops the liver's propagation within 3 slices of its lower tip, where without it
-  /// propagation ran 6 to 51 slices further down the abdominal wall muscle and the vena cava;
-  /// 0.3 to 0.5 give the same Dice within 0.003, 0.7 loses a third of the lower slices).
+  /// of its voxels for organ; 0 keeps every part. Default 0.5: a part the seed slice's
+  /// classifier mostly rejects is a neighbour of like intensity (a muscle, a vessel) that the
+  /// propagation would otherwise follow past the organ's end.
   vtkSetClampMacro(MinimumSeedAgreement, double, 0.0, 1.0);
   vtkGetMacro(MinimumSeedAgreement, double);
   ///@}
