@@ -36,6 +36,8 @@ ITK_HEADERS := /usr/include/ITK-5.2
 FUZZ_ITK := $(abspath $(FUZZ_BUILD))/itk-include
 DATA_DIR ?= $(abspath ../shared/data)
 SANITIZERS := -fsanitize=address,undefined -fno-omit-frame-pointer
+# The tests `make sanitize` runs: CI gives it the unit tests alone (make sanitize SANITIZE_LABELS=unit).
+SANITIZE_LABELS ?= unit|data
 
 .PHONY: all deps test-deps install-packages configure build test demo install format clean sanitize fuzz
 
@@ -114,7 +116,7 @@ sanitize: deps
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$(abspath Testing/ubsan.supp) \
-	  ctest -L "unit|data" -j $(JOBS) --output-on-failure
+	  ctest -L "$(SANITIZE_LABELS)" -j $(JOBS) --output-on-failure
 
 # libFuzzer on the readers, label map -> contours and contours -> surface, FUZZ_SECONDS each
 # (make fuzz FUZZ_SECONDS=600), with clang and AddressSanitizer; finds go to $(FUZZ_BUILD)/fuzz-finds.

@@ -3,6 +3,8 @@
 // preset's window, keep the part connected to the seed: vtkImageThreshold +
 // vtkImageConnectivityFilter). The paper's figures: 14.75 min for a liver, 7 min for a
 // gallbladder (Matlab, plus manual fixes).
+#include "RASegmentationChecks.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageConnectivityFilter.h"
 #include "vtkImageData.h"
@@ -39,21 +41,6 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   return reader->GetOutput();
 }
 
-double Dice(vtkImageData* a, vtkImageData* b)
-{
-  vtkDataArray* x = a->GetPointData()->GetScalars();
-  vtkDataArray* y = b->GetPointData()->GetScalars();
-  double both = 0, sx = 0, sy = 0;
-  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
-  {
-    const bool p = x->GetTuple1(i) != 0, q = y->GetTuple1(i) != 0;
-    both += p && q;
-    sx += p;
-    sy += q;
-  }
-  return sx + sy > 0 ? 2 * both / (sx + sy) : 1;
-}
-
 void Row(const char* organ, const char* method, double seconds, double dice)
 {
   std::printf("| %-11s | %-44s | %7.2f | %6.3f |\n", organ, method, seconds, dice);
@@ -71,7 +58,10 @@ void RunCase(vtkImageData* ct, vtkImageData* reference, const char* organ, const
   start->SetSeedPoint(seed);
   start->Update();
   const double startSeconds = Seconds(t0);
-  Row(organ, "ours: mixture-of-Gaussians start", startSeconds, Dice(start->GetOutput(), reference));
+  Row(organ,
+    "ours: mixture-of-Gaussians start",
+    startSeconds,
+    ratest::Dice(start->GetOutput(), reference));
 
   t0 = Clock::now();
   vtkNew<vtkRAPropagationLearningSegmentation> propagation;
@@ -83,7 +73,7 @@ void RunCase(vtkImageData* ct, vtkImageData* reference, const char* organ, const
   Row(organ,
     "ours: start + SVM propagation learning",
     startSeconds + Seconds(t0),
-    Dice(propagation->GetOutput(), reference));
+    ratest::Dice(propagation->GetOutput(), reference));
 
   t0 = Clock::now();
   vtkNew<vtkRAFlippingFreeDeformationSegmentation> deformation;
@@ -94,7 +84,7 @@ void RunCase(vtkImageData* ct, vtkImageData* reference, const char* organ, const
   Row(organ,
     "ours: start + flipping-free deformation",
     startSeconds + Seconds(t0),
-    Dice(deformation->GetOutput(), reference));
+    ratest::Dice(deformation->GetOutput(), reference));
 
   // The manual recipe: the preset's window, the part connected to the seed.
   t0 = Clock::now();
@@ -124,20 +114,7 @@ void RunCase(vtkImageData* ct, vtkImageData* reference, const char* organ, const
   Row(organ,
     "peer: window threshold + connected to seed (VTK)",
     Seconds(t0),
-    Dice(connected->GetOutput(), reference));
-}
-
-/// Label \a label of \a labels as a 0/1 map.
-vtkSmartPointer<vtkImageData> LabelOnly(vtkImageData* labels, int label)
-{
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(labels);
-  vtkDataArray* v = out->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
-  {
-    v->SetTuple1(i, v->GetTuple1(i) == label ? 1 : 0);
-  }
-  return out;
+    ratest::Dice(connected->GetOutput(), reference));
 }
 }
 
@@ -188,8 +165,10 @@ int main(int argc, char* argv[])
   {
     double seed[3];
     vtkRAAbdominalPhantomSource::GetOrganSeedPoint(label, seed);
-    RunCase(
-      big, LabelOnly(bigLabels, label), vtkRAAbdominalPhantomSource::GetLabelName(label), seed);
+    RunCase(big,
+      ratest::LabelOnly(bigLabels, label),
+      vtkRAAbdominalPhantomSource::GetLabelName(label),
+      seed);
   }
   std::printf("\nPaper (Table 1): liver 14.75 min, gallbladder 7 min per organ.\n");
   return 0;

@@ -28,6 +28,9 @@ add_executable(ra-benchmark-segmentation BenchmarkSegmentation.cxx)
 target_link_libraries(ra-benchmark-segmentation PRIVATE
   RapidAnatomy::FiltersIO RapidAnatomy::FiltersSegmentation RapidAnatomy::FiltersPhantom
   VTK::ImagingCore VTK::ImagingMorphological VTK::CommonDataModel)
+# The segmentation tests' Dice and label helpers, so that test and benchmark measure alike.
+target_include_directories(ra-benchmark-segmentation PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters/Segmentation/Testing/Cxx")
 target_compile_definitions(ra-benchmark-segmentation PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
 

@@ -1,10 +1,12 @@
-// Helpers of the segmentation tests: overlap with a reference mask and seeds inside it.
+// Helpers of the segmentation tests and benchmark: overlap with a reference mask, one label of a
+// map as a mask, and seeds inside it.
 #ifndef RASegmentationChecks_h
 #define RASegmentationChecks_h
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <array>
 #include <cmath>
@@ -30,6 +32,19 @@ inline double Dice(vtkImageData* a, vtkImageData* b)
     sb += ib;
   }
   return sa + sb > 0 ? 2 * both / (sa + sb) : 1.0;
+}
+
+/// Label \a label of \a labels as a 0/1 map.
+inline vtkSmartPointer<vtkImageData> LabelOnly(vtkImageData* labels, int label)
+{
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(labels);
+  vtkDataArray* v = out->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+  {
+    v->SetTuple1(i, v->GetTuple1(i) == label ? 1 : 0);
+  }
+  return out;
 }
 
 /// Voxels of \a mask (non-zero) ordered along the mask's longest extent; \a fraction in [0, 1]

@@ -41,18 +41,6 @@ Phantom MakePhantom(int slices = 40)
   return p;
 }
 
-vtkSmartPointer<vtkImageData> LabelOnly(vtkImageData* labels, int label)
-{
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(labels);
-  vtkDataArray* v = out->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
-  {
-    v->SetTuple1(i, v->GetTuple1(i) == label ? 1 : 0);
-  }
-  return out;
-}
-
 std::array<double, 3> Seed(int label)
 {
   std::array<double, 3> seed;
@@ -121,7 +109,7 @@ TEST(Segmentation, PhantomOrgansByEitherMethod)
          Case{ vtkRAAbdominalPhantomSource::Gallbladder, "gallbladder", "propagation", 0.93 } })
   {
     const ratest::Segmented s = ratest::Segment(p.CT, c.Organ, c.Method, Seed(c.Label));
-    const double dice = ratest::Dice(s.Labels, LabelOnly(p.Labels, c.Label));
+    const double dice = ratest::Dice(s.Labels, ratest::LabelOnly(p.Labels, c.Label));
     std::cout << c.Organ << " by " << c.Method << ": Dice " << dice << "\n";
     EXPECT_GE(dice, c.MinimumDice) << c.Organ << " " << c.Method;
     if (s.Surface)
