@@ -315,6 +315,11 @@ if (RAPIDANATOMY_HAVE_DATA)
       --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and ${ra_texture_ok}"
       -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi ${roi} --output "${work}/build-${folder}")
   endforeach ()
+  # A real organ whose contours meet the next slice's at a sharp tip, a lattice pitch apart (the
+  # right iliopsoas of the TotalSegmentator map): the contact is shared once, and the model built.
+  ra_cli_test(BuildSharpTipContact
+    --json "d['stages'][1]['watertight'] and d['stages'][3]['watertight'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120"
+    -- ${ra} build --labels "${data}/totalseg-abdomen-3mm-small/labels.nii.gz" --label 89 --output "${work}/build-sharp-tip")
   # Graded edges on the stomach: its graded fronts close over the knife-edge rim into
   # non-manifold vertices, so the uniform mesh is kept, within the bounds all the same.
   ra_cli_test(BuildStomachGraded

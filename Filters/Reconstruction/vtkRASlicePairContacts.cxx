@@ -123,6 +123,31 @@ double Param(const P2& a, const P2& b, const P2& p)
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   return ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy);
 }
+
+/// A vertex of the other slice that lies within half a pitch of both edges at a sharp corner is
+/// inserted into both, so the loop runs x, corner, x: out to the corner and straight back. That
+/// spike has no width, and the corner (a pitch from x) is x to the lattice: the loop keeps x once.
+void CutZeroWidthSpikes(std::vector<P2>& points)
+{
+  bool cut = true;
+  while (cut && points.size() > 3)
+  {
+    cut = false;
+    const size_t n = points.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (points[(i + n - 1) % n] == points[(i + 1) % n])
+      {
+        // Drop the corner and the second visit of x (the later index first).
+        const size_t corner = i, second = (i + 1) % n;
+        points.erase(points.begin() + static_cast<std::ptrdiff_t>(std::max(corner, second)));
+        points.erase(points.begin() + static_cast<std::ptrdiff_t>(std::min(corner, second)));
+        cut = true;
+        break;
+      }
+    }
+  }
+}
 } // namespace
 
 void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
@@ -261,6 +286,7 @@ void vtkRASlicePairTriangulator::ApplyInsertions(Loops& loops, std::vector<Inser
         }
       }
     }
+    CutZeroWidthSpikes(points);
     loops[l].Points = std::move(points);
     loops[l].Ids.clear();
   }

@@ -376,3 +376,22 @@ TEST(PlanarContoursToSurface, AdvancingRuleStitchesMatchedRegions)
   ratest::ExpectValidClosedSurface(on->GetOutput(), "stitched", 0);
   ratest::ExpectValidClosedSurface(off->GetOutput(), "not stitched", 0);
 }
+
+TEST(PlanarContoursToSurface, ContactAtASharpTipIsSharedOnce)
+{
+  // A vertex of the other slice one lattice pitch below a sharp tip lies within half a pitch of
+  // both edges at the tip, so it is inserted into both: the loop would run x, tip, x. The tip
+  // (a pitch from x) gives way to x, which the loop then visits once.
+  const double pitch = 3e-5;
+  const vtkRAContourStack::Point2 tip{ 0, 0 }, x{ 0, -pitch };
+  vtkRAContourStack::Loop loop;
+  loop.Points = { tip, { -0.5, -2.7 }, { 0.5, -2.7 } };
+  const double t = pitch / 2.7;
+  std::vector<vtkRAContourStack::Loop> loops{ loop };
+  vtkRASlicePairTriangulator::ApplyInsertions(loops, { { 0, 0, t, x }, { 0, 2, 1 - t, x } });
+  ASSERT_EQ(loops.size(), 1u);
+  const auto& p = loops[0].Points;
+  EXPECT_EQ(std::count(p.begin(), p.end(), x), 1);
+  EXPECT_EQ(std::count(p.begin(), p.end(), tip), 0);
+  EXPECT_EQ(p.size(), 3u);
+}
