@@ -284,7 +284,7 @@ if (RAPIDANATOMY_HAVE_DATA)
   # Every export's texture: stretched over 2x on at most 5% of the area, texel density within 2x.
   set(ra_texture_ok "d['stages'][-1]['texture']['area_stretched_over_2x'] <= 0.05 and d['stages'][-1]['texture']['texel_density_ratio'] <= 2")
   ra_cli_test(BuildLiver
-    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['hausdorff_to_previous_mm'] <= 1.5 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0 and ${ra_texture_ok}"
+    --json "d['coordinate_system'] == 'LPS' and [s['name'] for s in d['stages']] == ['contours', 'reconstruction', 'simplification', 'remeshing', 'export'] and d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and all(k in d['stages'][1] for k in ('seconds', 'vertices', 'faces', 'min_angle', 'max_angle')) and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['hausdorff_to_previous_mm'] <= 1.5 + d['stages'][3]['fairing']['bound_mm'] and d['stages'][3]['fairing']['largest_displacement_mm'] <= d['stages'][3]['fairing']['bound_mm'] + 1e-9 and d['stages'][3]['roughness_deg'] < d['stages'][3]['fairing']['roughness_before_deg'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0 and ${ra_texture_ok}"
     --present "${work}/build-liver/contours.vtp" --present "${work}/build-liver/surface_initial.vtp"
     --present "${work}/build-liver/surface_simplified.vtp"
     --present "${work}/build-liver/model.vtp" --present "${work}/build-liver/model.stl"
@@ -315,6 +315,11 @@ if (RAPIDANATOMY_HAVE_DATA)
       --json "all(s['watertight'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and [s['name'] for s in d['stages'] if 'self_intersections' in s] == ['reconstruction', 'simplification', 'remeshing'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and ${ra_texture_ok}"
       -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi ${roi} --output "${work}/build-${folder}")
   endforeach ()
+  # Smooth and faithful at once: every model of the shared cases and the phantom faired within
+  # half the slice gap, smoother than unfaired (on the real scans' organs, than the Slicer recipe
+  # at the same face count), within the angle bounds, its volume and Dice kept.
+  add_test(NAME CLI.SmoothAndFaithful COMMAND ra-benchmark-smoothness --check "${data}")
+  set_tests_properties(CLI.SmoothAndFaithful PROPERTIES LABELS cli)
   # A real organ whose contours meet the next slice's at a sharp tip, a lattice pitch apart (the
   # right iliopsoas of the TotalSegmentator map): the contact is shared once, and the model built.
   ra_cli_test(BuildSharpTipContact

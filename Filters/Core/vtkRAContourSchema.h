@@ -21,11 +21,16 @@
 #ifndef vtkRAContourSchema_h
 #define vtkRAContourSchema_h
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <vector>
 
 namespace vtkRAContourSchema
 {
@@ -35,6 +40,8 @@ constexpr const char* ROIName = "ROIName";
 constexpr const char* SliceNormal = "SliceNormal";
 constexpr const char* Label = "Label";
 constexpr const char* ROINumber = "ROINumber";
+/// mm: slice positions closer than this are one slice.
+constexpr double SliceTolerance = 1e-3;
 
 /// An empty "SliceIndex" cell array.
 inline vtkSmartPointer<vtkIntArray> NewSliceIndexArray()
@@ -60,6 +67,37 @@ inline void AddSliceNormal(vtkFieldData* fields, const double normal[3])
   a->SetNumberOfComponents(3);
   a->InsertNextTuple(normal);
   fields->AddArray(a);
+}
+
+/// The median gap between consecutive slices of \a contours (mm; 0 with fewer than two slices).
+inline double MedianSliceGap(vtkPolyData* contours)
+{
+  vtkDataArray* positions = contours ? contours->GetCellData()->GetArray(SlicePosition) : nullptr;
+  if (!positions)
+  {
+    return 0.0;
+  }
+  std::vector<double> z;
+  for (vtkIdType c = 0; c < positions->GetNumberOfTuples(); ++c)
+  {
+    z.push_back(positions->GetComponent(c, 0));
+  }
+  std::sort(z.begin(), z.end());
+  std::vector<double> gaps;
+  for (size_t i = 1; i < z.size(); ++i)
+  {
+    // Contours of one slice share its position up to rounding.
+    if (z[i] - z[i - 1] > SliceTolerance)
+    {
+      gaps.push_back(z[i] - z[i - 1]);
+    }
+  }
+  if (gaps.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  return gaps[gaps.size() / 2];
 }
 
 /// Adds the "Label" field array.

@@ -1,5 +1,7 @@
 #include "vtkRAMeshQuality.h"
 
+#include "RASurfaceFairing.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -293,6 +295,23 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
     this->MaximumAngle = std::max(this->MaximumAngle, shape.MaximumAngle);
   }
   this->NumberOfVertices = std::count(used.begin(), used.end(), 1);
+  {
+    std::vector<ra::Vec3> at(points->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+    {
+      double x[3];
+      points->GetPoint(v, x);
+      at[v] = { x[0], x[1], x[2] };
+    }
+    std::vector<std::array<int, 3>> corners(tris.size());
+    for (size_t t = 0; t < tris.size(); ++t)
+    {
+      corners[t] = {
+        static_cast<int>(tris[t][0]), static_cast<int>(tris[t][1]), static_cast<int>(tris[t][2])
+      };
+    }
+    this->MeanNormalDeviation = ra::MeanNormalDeviation(at, corners);
+  }
 
   const Topology topology = MeasureTopology(tris, used);
   this->BoundaryEdges = topology.BoundaryEdges;
@@ -345,6 +364,7 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
   addField("Genus", this->Genus);
   addField("Volume", this->Volume);
   addField("Area", this->Area);
+  addField("MeanNormalDeviation", this->MeanNormalDeviation);
   addField("MeanDistance", this->MeanDistance);
   addField("HausdorffDistance", this->HausdorffDistance);
   return 1;

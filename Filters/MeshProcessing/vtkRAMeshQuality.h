@@ -48,6 +48,9 @@ public:
   vtkGetMacro(Genus, int);
   vtkGetMacro(Volume, double);
   vtkGetMacro(Area, double);
+  /// Mean angle between the normals of the two triangles at each edge, degrees: how rough the
+  /// surface is at its own resolution (0 for a plane; slice terraces raise it).
+  vtkGetMacro(MeanNormalDeviation, double);
   /// With a reference on port 1: symmetric mean and Hausdorff distance (mm); else -1.
   vtkGetMacro(MeanDistance, double);
   vtkGetMacro(HausdorffDistance, double);
@@ -80,6 +83,7 @@ protected:
   int Genus = 0;
   double Volume = 0.0;
   double Area = 0.0;
+  double MeanNormalDeviation = 0.0;
   double MeanDistance = -1.0;
   double HausdorffDistance = -1.0;
   std::vector<vtkIdType> AngleHistogram;

@@ -23,6 +23,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_SOURCE_DIR}/Resources/totalsegmentator-classes.json")
 target_include_directories(rapid-anatomy PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(rapid-anatomy PRIVATE
+  RapidAnatomy::FiltersCore
   RapidAnatomy::FiltersIO
   RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersReconstruction

@@ -315,7 +315,8 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference)
     { "genus", quality->GetGenus() },
     { "components", quality->GetNumberOfComponents() },
     { "volume_ml", quality->GetVolume() / 1000.0 },
-    { "area_mm2", quality->GetArea() } };
+    { "area_mm2", quality->GetArea() },
+    { "roughness_deg", quality->GetMeanNormalDeviation() } };
   if (reference)
   {
     d["mean_distance_to_previous_mm"] = quality->GetMeanDistance();

@@ -182,6 +182,8 @@ struct BuildInput
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
   bool GradeByCurvature = false;
+  /// Fair the remeshed model within half the slice gap (vtkRASurfaceFairing): no terraces.
+  bool Fairing = true;
   /// Texture coordinates of the exports: vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC.
   int TextureMapping = 0;
   /// When the label map came from segmentation: its stage, reported first.

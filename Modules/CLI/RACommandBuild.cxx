@@ -6,7 +6,10 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRAContourSchema.h"
+#include "vtkRASurfaceFairing.h"
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +23,10 @@ namespace ra
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+/// The model may move off the reconstruction by half the slice gap: where the contours do not
+/// say where the surface lies, between two slices, the nearer slice's contour is as good a guess.
+constexpr double FairingShareOfSliceGap = 0.5;
 
 double Since(Clock::time_point t0)
 {
@@ -101,7 +108,27 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
   remeshing.TargetFaces = budget;
   remeshing.GradeByCurvature = in.GradeByCurvature;
   vtkSmartPointer<vtkPolyData> model = RemeshSurface(simplified, remeshing, source);
-  stage = { { "name", "remeshing" }, { "seconds", Since(t0) } };
+  nlohmann::json fairing = nullptr;
+  const double gap = vtkRAContourSchema::MedianSliceGap(contours);
+  if (in.Fairing && gap > 0)
+  {
+    vtkNew<vtkRASurfaceFairing> fair;
+    fair->SetInputData(model);
+    fair->SetMaximumDisplacement(FairingShareOfSliceGap * gap);
+    if (in.LabelMap)
+    {
+      fair->SetLabelMapData(in.LabelMap);
+      fair->SetLabel(in.Label);
+    }
+    Execute(fair, "fairing", source);
+    model = fair->GetOutput();
+    fairing = { { "slice_gap_mm", gap },
+      { "bound_mm", fair->GetMaximumDisplacement() },
+      { "largest_displacement_mm", fair->GetLargestDisplacement() },
+      { "roughness_before_deg", fair->GetRoughnessBefore() },
+      { "vertices_put_back", fair->GetVerticesPutBack() } };
+  }
+  stage = { { "name", "remeshing" }, { "seconds", Since(t0) }, { "fairing", fairing } };
   if (vtkDataArray* h = model->GetFieldData()->GetArray("TargetEdgeLength"))
   {
     stage["edge_length_mm"] = h->GetComponent(0, 0);
@@ -150,6 +177,7 @@ void AddBuildCommand(CLI::App& app)
     vtkIdType TargetFaces = 30000;
     double EdgeLength = 0;
     bool GradeByCurvature = false;
+    bool NoFairing = false;
     int TextureMapping = 0;
     SegmentationOptions Segmentation;
   };
@@ -173,6 +201,9 @@ void AddBuildCommand(CLI::App& app)
   cmd->add_flag("--grade-by-curvature",
     o->GradeByCurvature,
     "Remesh with shorter edges where the surface curves (see remesh --help)");
+  cmd->add_flag("--no-fairing",
+    o->NoFairing,
+    "Keep the slice terraces: no fairing of the model within half the slice gap");
   cmd->callback(
     [o]()
     {
@@ -183,6 +214,7 @@ void AddBuildCommand(CLI::App& app)
       in.TargetFaces = o->TargetFaces;
       in.EdgeLength = o->EdgeLength;
       in.GradeByCurvature = o->GradeByCurvature;
+      in.Fairing = !o->NoFairing;
       in.TextureMapping = o->TextureMapping;
       if (!segmentation.CT.empty())
       {

@@ -57,6 +57,7 @@ struct SceneOptions
   vtkIdType TargetFaces = 30000;
   double EdgeLength = 0;
   bool GradeByCurvature = false;
+  bool NoFairing = false;
   int TextureMapping = 0;
   double MinIslandMl = vtkNew<vtkRALabelMapIslands>()->GetMinimumIslandVolume();
   bool KeepIslands = false;
@@ -581,6 +582,7 @@ private:
       in.TargetFaces = O.TargetFaces;
       in.EdgeLength = O.EdgeLength;
       in.GradeByCurvature = O.GradeByCurvature;
+      in.Fairing = !O.NoFairing;
       in.TextureMapping = O.TextureMapping;
       if (FromLabels)
       {
@@ -843,6 +845,7 @@ void AddSceneCommand(CLI::App& app)
   cmd->add_option("--edge-length", o->EdgeLength, "Edge length in mm (overrides --target-faces)")
     ->check(CLI::PositiveNumber);
   cmd->add_flag("--grade-by-curvature", o->GradeByCurvature, "Shorter edges where surfaces curve");
+  cmd->add_flag("--no-fairing", o->NoFairing, "Keep the slice terraces (see build --help)");
   cmd
     ->add_option("--min-island-ml",
       o->MinIslandMl,

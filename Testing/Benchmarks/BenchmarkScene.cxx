@@ -4,6 +4,7 @@
 // run. Each side runs in a child process so that its time and peak memory are its own; the
 // recipe's meshes are then measured for crossings between organs with vtkRAOrganContacts.
 //   ra-benchmark-scene [--keep DIR]
+#include "RABenchmarkRun.h"
 #include "RASlicerRecipe.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRAMedicalImageReader.h"
@@ -37,61 +38,13 @@
 #include <thread>
 #include <vector>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace
 {
-struct Run
-{
-  double Seconds = 0, PeakMB = 0;
-  int Status = -1;
-};
-
-/// Runs \a work in a child process; its wall time, peak resident memory and exit status.
-Run InChild(const std::function<void()>& work)
-{
-  std::fflush(stdout); // the child must not print the parent's buffer again
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    work();
-    _exit(0);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  Run run;
-  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.PeakMB = usage.ru_maxrss / 1024.0;
-  run.Status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-/// Runs \a argv as a child process, its output to \a log (and log.err).
-Run RunChild(const std::vector<std::string>& argv, const std::string& log)
-{
-  return InChild(
-    [&]()
-    {
-      if (!std::freopen(log.c_str(), "w", stdout) ||
-        !std::freopen((log + ".err").c_str(), "w", stderr))
-      {
-        _exit(126);
-      }
-      std::vector<char*> args;
-      for (const std::string& a : argv)
-      {
-        args.push_back(const_cast<char*>(a.c_str()));
-      }
-      args.push_back(nullptr);
-      execv(args[0], args.data());
-      _exit(127);
-    });
-}
-
+using rabench::InChild;
+using rabench::Run;
+using rabench::RunChild;
 using rabench::SlicerRecipe;
 
 std::set<int> Labels(vtkImageData* image)

@@ -46,3 +46,17 @@ target_link_libraries(ra-benchmark-scene PRIVATE
 target_compile_definitions(ra-benchmark-scene PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
 add_dependencies(ra-benchmark-scene rapid-anatomy)
+
+add_executable(ra-benchmark-smoothness BenchmarkSmoothness.cxx)
+target_link_libraries(ra-benchmark-smoothness PRIVATE
+  RapidAnatomy::FiltersCore RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom
+  RapidAnatomy::FiltersMeshProcessing RapidAnatomy::FiltersSegmentation
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::ImagingStencil VTK::IOXML
+  VTK::CommonDataModel VTK::CommonTransforms
+  nlohmann_json::nlohmann_json)
+# The tests' fidelity measure (Dice and distance against a label), so test and benchmark agree.
+target_include_directories(ra-benchmark-smoothness PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
+target_compile_definitions(ra-benchmark-smoothness PRIVATE
+  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>"
+  RA_TEST_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_dependencies(ra-benchmark-smoothness rapid-anatomy)

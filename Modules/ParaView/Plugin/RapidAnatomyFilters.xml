@@ -633,6 +633,84 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="RASurfaceFairing" class="vtkRASurfaceFairing" label="RA Surface Fairing">
+      <Documentation long_help="Fairs a closed mesh within a distance bound, keeping its angles: no slice terraces."
+                     short_help="Bounded fairing that removes slice terraces.">
+        Taubin's lambda|mu smoothing with every vertex kept within MaximumDisplacement of where it
+        started (half the slice gap removes the terraces of surfaces built from contours without
+        leaving the data), no move that takes a triangle outside [MinimumAngle, MaximumAngle] or
+        folds it, the volume restored, and vertices around triangles that came to cross put back.
+        With the label map the surface came from, vertices next to other organs hold still.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A closed, manifold, oriented triangle mesh (RA Advancing Front Remeshing's).</Documentation>
+      </InputProperty>
+      <InputProperty name="LabelMap" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>Optional: the label map the surface was built from.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="Label" command="SetLabel" number_of_elements="1" default_values="1">
+        <Documentation>The surface's own label in the label map.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumDisplacement" command="SetMaximumDisplacement"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>How far a vertex may end from where it started, mm (half the slice gap); 0: no fairing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
+                         number_of_elements="1" default_values="40">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>Pairs of lambda|mu steps.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1"
+                            default_values="30" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="60" />
+        <Documentation>No move may take a triangle's smallest angle below this, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumAngle" command="SetMaximumAngle" number_of_elements="1"
+                            default_values="120" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="60" max="180" />
+        <Documentation>No move may take a triangle's largest angle above this, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveVolume" command="SetPreserveVolume" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Restore the enclosed volume after smoothing.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RoughnessBefore" command="GetRoughnessBefore" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>After an update: mean angle between neighbouring faces' normals before, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RoughnessAfter" command="GetRoughnessAfter" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>After an update: the same, after fairing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LargestDisplacement" command="GetLargestDisplacement"
+                            information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>After an update: the largest distance a vertex moved, mm.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="RapidAnatomy" />
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="RAMeshQuality" class="vtkRAMeshQuality" label="RA Mesh Quality">
       <Documentation long_help="Angles, validity and distance of a triangle mesh (paper Table 1)."
                      short_help="Triangle angles, watertightness, self-intersections, distance.">

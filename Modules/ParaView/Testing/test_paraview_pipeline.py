@@ -69,6 +69,7 @@ class Proxies(unittest.TestCase):
         "RAAdvancingFrontRemeshing":
             ("filters", "Filters/MeshProcessing/vtkRAAdvancingFrontRemeshing.h"),
         "RAMeshQuality": ("filters", "Filters/MeshProcessing/vtkRAMeshQuality.h"),
+        "RASurfaceFairing": ("filters", "Filters/MeshProcessing/vtkRASurfaceFairing.h"),
         "RALabelMapIslands": ("filters", "Filters/Reconstruction/vtkRALabelMapIslands.h"),
         "RAOrganContacts": ("filters", "Filters/MeshProcessing/vtkRAOrganContacts.h"),
         "RAMeshWriter": ("writers", "Filters/IO/vtkRAMeshWriter.h"),
