@@ -196,6 +196,7 @@ if (RAPIDANATOMY_HAVE_DATA)
       "FourD:four-d.nii:4-D image series"
       "ControlCharacterMeta:control-char.mha:not a MetaImage header .byte 0 of the header is not text."
       "FilePatternMeta:pattern.mhd:is a numbered file pattern, which is not read"
+      "SecondNDimsMeta:second-ndims.mha:line 3 of the header gives NDims again"
       "RandomBytes:random.nii.gz:not a readable image")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
@@ -225,7 +226,10 @@ if (RAPIDANATOMY_HAVE_DATA)
   endforeach ()
   ra_cli_test(HostileDicomControl --json "d['dimensions'] == [8, 8, 3]"
     -- ${ra} info "${bad}/hostile/dicom-ok")
-  set_tests_properties(CLI.HostileDicomControl PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  ra_cli_test(DicomFolderWithATextFile --json "d['dimensions'] == [8, 8, 3]"
+    -- ${ra} info "${bad}/hostile/dicom-with-readme")
+  set_tests_properties(CLI.HostileDicomControl CLI.DicomFolderWithATextFile PROPERTIES
+    FIXTURES_REQUIRED bad_inputs)
   # Bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")

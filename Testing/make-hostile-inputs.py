@@ -114,3 +114,8 @@ ct_series('dicom-huge-pixels', pixel_length=0xFFFFFFF0)
 ct_series('dicom-deep-sequences', extra=nested(40))
 ct_series('dicom-undefined-text', extra=element(0x8, 0x2111, b'UT', b'', 0xffffffff))
 open(os.path.join(out, 'dicom-truncated.dcm'), 'wb').write(ct_slice(0)[:-40])
+# A series folder holding a text file beside its slices: the text is left out, not refused.
+ct_series('dicom-with-readme')
+open(os.path.join(out, 'dicom-with-readme', 'README.txt'), 'w').write('Exported by a viewer.\n')
+# A MetaImage header giving NDims twice (fuzzing found MetaIO then allocate without bound).
+open(os.path.join(out, 'second-ndims.mha'), 'w').write('NDims = 1\nDimSizge\nNDims = 3\nDimSize = 8 8 4\nElementType = MET_UCHAR\nElementDataFile = ok.raw\n')

@@ -32,6 +32,8 @@ constexpr uint32_t Undefined = 0xffffffffu;
 constexpr uint16_t ItemGroup = 0xfffe;
 constexpr uint16_t Item = 0xe000, ItemEnd = 0xe00d, SequenceEnd = 0xe0dd;
 constexpr size_t PreambleBytes = 128;
+/// A tag and a short length: the least a data element takes.
+constexpr uint64_t MinimumElementBytes = 8;
 const char* const DeflatedSyntax = "1.2.840.10008.1.2.1.99";
 const char* const ImplicitSyntax = "1.2.840.10008.1.2";
 const char* const BigEndianSyntax = "1.2.840.10008.1.2.2";
@@ -339,29 +341,29 @@ private:
   }
 };
 
-/// Where the elements start (after the preamble and "DICM", or at 0 for a file without them), or
-/// -1 for a file that does not start as DICOM.
-int64_t DicomStart(std::ifstream& in)
+/// Where the elements start: after the preamble and "DICM", or at 0 for a file without them
+/// (GDCM reads any file as a data set from its first byte when "DICM" is not at 128).
+uint64_t DicomStart(std::ifstream& in, bool& magic)
 {
   std::array<char, PreambleBytes + 4> head{};
   in.read(head.data(), head.size());
   const std::streamsize got = in.gcount();
   in.clear();
-  if (got == static_cast<std::streamsize>(head.size()) &&
-    std::string(head.data() + PreambleBytes, 4) == "DICM")
-  {
-    return static_cast<int64_t>(PreambleBytes + 4);
-  }
-  const auto group =
-    static_cast<uint16_t>(static_cast<uint8_t>(head[1]) << 8 | static_cast<uint8_t>(head[0]));
-  return got >= 8 && (group == 0x0002 || group == 0x0008) ? 0 : -1;
+  magic = got == static_cast<std::streamsize>(head.size()) &&
+    std::string(head.data() + PreambleBytes, 4) == "DICM";
+  return magic ? PreambleBytes + 4 : 0;
 }
 }
 
 bool LooksLikeDicom(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  return in && DicomStart(in) >= 0;
+  bool magic = false;
+  if (in)
+  {
+    DicomStart(in, magic);
+  }
+  return magic;
 }
 
 std::string DicomStructureProblem(const std::string& path)
@@ -373,15 +375,16 @@ std::string DicomStructureProblem(const std::string& path)
   {
     return "";
   }
-  const int64_t start = DicomStart(in);
-  if (start < 0)
+  bool magic = false;
+  const uint64_t start = DicomStart(in, magic);
+  if (size < start + MinimumElementBytes)
   {
-    return "";
+    return magic ? "" : "the file is shorter than one data element";
   }
   Walker walk(in, size);
   std::string syntax;
   uint64_t dataSet = 0;
-  if (!walk.Meta(static_cast<uint64_t>(start), syntax, dataSet))
+  if (!walk.Meta(start, syntax, dataSet))
   {
     return walk.Problem;
   }
@@ -390,7 +393,7 @@ std::string DicomStructureProblem(const std::string& path)
     return "";
   }
   Encoding encoding;
-  if (syntax.empty() && start == 0)
+  if (syntax.empty() && !magic)
   {
     // No meta header: an old file whose first element says whether it writes VRs.
     std::array<char, 6> b{};

@@ -9,14 +9,14 @@
 
 namespace ra
 {
-/// Does the file start as DICOM does: the 128-byte preamble and "DICM", or (files without the
-/// preamble) a group 0002 or 0008 element?
+/// Does the file carry DICOM's mark: the 128-byte preamble and "DICM"?
 bool LooksLikeDicom(const std::string& path);
 
 /// Empty when every data element of the file fits in the file (or in the sequence or item that
 /// holds it) and sequences nest at most MaximumDicomNesting deep; otherwise what is wrong, as
-/// "data element (0029,1010) claims 2952790016 bytes, but 8 remain". Files that do not look like
-/// DICOM, and deflated data sets (which cannot be walked unread), give empty.
+/// "data element (0029,1010) claims 2952790016 bytes, but 8 remain". A file without the mark is
+/// walked from its first byte, as GDCM reads it (so any other file gets a problem too, and a
+/// folder's reader skips it); deflated data sets, which cannot be walked unread, give empty.
 std::string DicomStructureProblem(const std::string& path);
 
 /// Deeper nesting than this is refused: real objects nest a few levels (an RT structure set four).

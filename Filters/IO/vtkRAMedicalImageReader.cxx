@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -432,9 +433,23 @@ std::string HeaderTextProblem(const std::string& path, bool nrrd)
   constexpr std::size_t MetaIOLineBytes = 255;
   std::size_t offset = 0;
   int number = 0;
+  std::set<std::string> keys;
   for (const std::string& line : HeaderLines(path, nrrd))
   {
     ++number;
+    // MetaIO sizes its arrays by the first NDims and reads the later ones into them (fuzzing
+    // found a second NDims make it allocate without bound): every key may come once.
+    const std::size_t equals = line.find('=');
+    if (!nrrd && equals != std::string::npos)
+    {
+      std::string key = line.substr(0, equals);
+      key.erase(key.find_last_not_of(" \t\r") + 1);
+      key.erase(0, key.find_first_not_of(" \t"));
+      if (!key.empty() && !keys.insert(key).second)
+      {
+        return "line " + std::to_string(number) + " of the header gives " + key + " again";
+      }
+    }
     for (std::size_t i = 0; i < line.size(); ++i)
     {
       const unsigned char c = static_cast<unsigned char>(line[i]);
@@ -683,10 +698,17 @@ bool vtkRAMedicalImageReader::ReadSeriesInformation()
   d.Format = "DICOM";
   gdcm::Directory dir;
   dir.Load(path, /*recursive=*/true);
+  // Every file is walked before GDCM's scanner reads it: a DICOM file that fails is refused by
+  // name, any other file (a README, a viewer's index) is left out.
+  gdcm::Directory::FilenamesType files;
   for (const auto& file : dir.GetFilenames())
   {
     const std::string problem = ra::DicomStructureProblem(file);
-    if (!problem.empty())
+    if (problem.empty())
+    {
+      files.push_back(file);
+    }
+    else if (ra::LooksLikeDicom(file))
     {
       vtkErrorMacro(<< file << ": not a readable DICOM file (" << problem << ").");
       return false;
@@ -698,13 +720,13 @@ bool vtkRAMedicalImageReader::ReadSeriesInformation()
   scanner.AddTag(tagSeries);
   scanner.AddTag(tagPosition);
   scanner.AddTag(tagOrientation);
-  if (dir.GetFilenames().empty() || !scanner.Scan(dir.GetFilenames()))
+  if (files.empty() || !scanner.Scan(files))
   {
     vtkErrorMacro(<< path << ": the folder holds no DICOM files.");
     return false;
   }
   std::map<std::string, DicomSeries> byUID;
-  for (const auto& file : dir.GetFilenames())
+  for (const auto& file : files)
   {
     // Non-DICOM files, and DICOM objects without a slice position (RTSTRUCT, DICOMDIR,
     // reports), are not slices of an image series.
@@ -835,9 +857,10 @@ bool vtkRAMedicalImageReader::ReadVolumeInformation()
   Internals& d = *this->Impl;
   const std::string& path = this->FileName;
   d.Kind = "volume";
-  // GDCM's probe below would read a DICOM file's elements already.
+  // GDCM's probe below reads a file's elements already: a DICOM file that fails the walk is
+  // refused, any other file that fails it is not offered to GDCM.
   const std::string dicomProblem = ra::DicomStructureProblem(path);
-  if (!dicomProblem.empty())
+  if (!dicomProblem.empty() && ra::LooksLikeDicom(path))
   {
     vtkErrorMacro(<< path << ": not a readable DICOM file (" << dicomProblem << ").");
     return false;
@@ -850,6 +873,10 @@ bool vtkRAMedicalImageReader::ReadVolumeInformation()
   };
   for (auto& c : candidates)
   {
+    if (c.second == std::string("DICOM") && !dicomProblem.empty())
+    {
+      continue;
+    }
     try
     {
       if (c.first->CanReadFile(path.c_str()))
