@@ -28,6 +28,54 @@ bool HasLongLength(const char vr[2])
   return false;
 }
 
+/// DICOM PS3.5 §6.2: every value representation. Two capitals that are none of these are a
+/// broken header, which GDCM's compatibility readers meet with a failed assertion.
+bool IsKnownVR(const char vr[2])
+{
+  static const char* const Known[] = { "AE",
+    "AS",
+    "AT",
+    "CS",
+    "DA",
+    "DS",
+    "DT",
+    "FD",
+    "FL",
+    "IS",
+    "LO",
+    "LT",
+    "OB",
+    "OD",
+    "OF",
+    "OL",
+    "OV",
+    "OW",
+    "PN",
+    "SH",
+    "SL",
+    "SQ",
+    "SS",
+    "ST",
+    "SV",
+    "TM",
+    "UC",
+    "UI",
+    "UL",
+    "UN",
+    "UR",
+    "US",
+    "UT",
+    "UV" };
+  for (const char* v : Known)
+  {
+    if (vr[0] == v[0] && vr[1] == v[1])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 constexpr uint32_t Undefined = 0xffffffffu;
 constexpr uint16_t ItemGroup = 0xfffe;
 constexpr uint16_t Item = 0xe000, ItemEnd = 0xe00d, SequenceEnd = 0xe0dd;
@@ -248,6 +296,12 @@ private:
     }
     e.VR[0] = static_cast<char>(b[4]);
     e.VR[1] = static_cast<char>(b[5]);
+    if (!IsKnownVR(e.VR))
+    {
+      Problem = "data element " + TagName(e.Group, e.Number) + " has no value representation '" +
+        std::string(e.VR, 2) + "'";
+      return false;
+    }
     if (HasLongLength(e.VR))
     {
       if (avail < 12)
@@ -393,6 +447,20 @@ std::string DicomStructureProblem(const std::string& path)
     return "";
   }
   Encoding encoding;
+  if (!magic)
+  {
+    // Without the mark, a file is DICOM only if it starts as one does: with its file meta group
+    // or with group 0008 (ACR-NEMA style); GDCM's guesses at anything else end in assertions.
+    std::array<uint8_t, 2> g{};
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(g.data()), g.size());
+    in.clear();
+    const int group = g[1] << 8 | g[0];
+    if (group != 0x0002 && group != 0x0008)
+    {
+      return "the file starts with neither the DICOM preamble nor a group 0002 or 0008 element";
+    }
+  }
   if (syntax.empty() && !magic)
   {
     // No meta header: an old file whose first element says whether it writes VRs.
