@@ -143,6 +143,21 @@ public:
       {
         return false;
       }
+      if (e.Is(0x0002, 0x0000) && e.Length == 4)
+      {
+        // The group length GDCM reads the meta group by: it must end inside the file.
+        std::array<uint8_t, 4> v{};
+        In.seekg(static_cast<std::streamoff>(e.Value));
+        In.read(reinterpret_cast<char*>(v.data()), 4);
+        In.clear();
+        const uint64_t group = U32(v.data(), false);
+        if (e.Value + 4 + group > Size)
+        {
+          Problem = "the file meta group claims " + std::to_string(group) + " bytes, but " +
+            std::to_string(Size - e.Value - 4) + " remain";
+          return false;
+        }
+      }
       if (e.Is(0x0002, 0x0010) && e.Length < 128)
       {
         syntax.assign(e.Length, '\0');
@@ -286,6 +301,12 @@ private:
     e.VR[0] = e.VR[1] = 0;
     const bool hasVR =
       encoding.Explicit && e.Group != ItemGroup && std::isupper(b[4]) && std::isupper(b[5]);
+    if (!hasVR && e.Group == 0x0002)
+    {
+      // PS3.10 §7.1: the file meta elements are explicit little endian, always (GDCM asserts).
+      Problem = "file meta element " + TagName(e.Group, e.Number) + " has no value representation";
+      return false;
+    }
     if (!hasVR)
     {
       // Implicit, item tags, or an implicit element inside an explicit data set (some writers

@@ -20,7 +20,7 @@ vtkStandardNewMacro(vtkRASurfaceFairing);
 
 namespace
 {
-/// Which vertices lie within \a reach mm of the cell of a voxel of another organ
+/// Which vertices lie within \a reach mm (rounded up to whole voxels) of a voxel of another organ
 /// (a label neither 0 nor \a own): there the contacts' separation needs the surface as the remesh
 /// made it, so those vertices hold still.
 std::vector<char> NearOtherOrgans(vtkImageData* labels,
@@ -33,7 +33,7 @@ std::vector<char> NearOtherOrgans(vtkImageData* labels,
   int r[3];
   for (int k = 0; k < 3; ++k)
   {
-    r[k] = static_cast<int>(std::ceil(reach / h[k] + 0.5));
+    r[k] = static_cast<int>(std::ceil(reach / h[k]));
   }
   vtkDataArray* values = labels->GetPointData()->GetScalars();
   std::vector<char> near(points.size(), 0);
@@ -46,17 +46,6 @@ std::vector<char> NearOtherOrgans(vtkImageData* labels,
     {
       c[k] = static_cast<int>(std::lround(ijk[k]));
     }
-    // Distance (mm) from the vertex to voxel `at`'s cell, which spans half a voxel round it.
-    auto cellDistance2 = [&](const int at[3])
-    {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double d = std::max(0.0, std::abs(ijk[k] - at[k]) - 0.5) * h[k];
-        d2 += d * d;
-      }
-      return d2;
-    };
     for (int z = std::max(e[4], c[2] - r[2]); z <= std::min(e[5], c[2] + r[2]) && !near[v]; ++z)
     {
       for (int y = std::max(e[2], c[1] - r[1]); y <= std::min(e[3], c[1] + r[1]) && !near[v]; ++y)
@@ -65,7 +54,7 @@ std::vector<char> NearOtherOrgans(vtkImageData* labels,
         {
           int at[3] = { x, y, z };
           const int label = static_cast<int>(values->GetComponent(labels->ComputePointId(at), 0));
-          if (label != 0 && label != own && cellDistance2(at) <= reach * reach)
+          if (label != 0 && label != own)
           {
             near[v] = 1;
             break;
