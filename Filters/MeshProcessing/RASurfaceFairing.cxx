@@ -1,5 +1,7 @@
 #include "RASurfaceFairing.h"
 
+#include "RAMeshImprovement.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -72,16 +74,6 @@ struct Adjacency
   }
 };
 
-double Volume(const std::vector<Vec3>& p, const std::vector<std::array<int, 3>>& triangles)
-{
-  double six = 0;
-  for (const auto& t : triangles)
-  {
-    six += Dot(p[t[0]], Cross(p[t[1]], p[t[2]]));
-  }
-  return six / 6.0;
-}
-
 class Fairing
 {
 public:
@@ -100,12 +92,11 @@ public:
   FairingReport Run()
   {
     FairingReport report;
-    report.VolumeBefore = Volume(P, T);
+    const double volume = EnclosedVolume(P, T);
     report.RoughnessBefore = MeanNormalDeviation(P, T);
     if (Options.MaximumDisplacement <= 0 || T.empty() ||
       CountSelfIntersections(P, T, this->Cell()) > 0)
     {
-      report.VolumeAfter = report.VolumeBefore;
       report.RoughnessAfter = report.RoughnessBefore;
       return report;
     }
@@ -113,14 +104,14 @@ public:
     {
       for (double step : { Lambda, Mu })
       {
-        this->Step(step, report);
+        this->Step(step);
       }
     }
     if (Options.PreserveVolume)
     {
       for (int round = 0; round < VolumeRounds; ++round)
       {
-        this->Offset(report.VolumeBefore, report);
+        this->Offset(volume);
       }
     }
     if (!this->Untangle(report))
@@ -132,7 +123,6 @@ public:
     {
       report.LargestDisplacement = std::max(report.LargestDisplacement, Distance(P[v], Start[v]));
     }
-    report.VolumeAfter = Volume(P, T);
     report.RoughnessAfter = MeanNormalDeviation(P, T);
     return report;
   }
@@ -203,7 +193,7 @@ private:
 
   /// One Laplacian step of weight \a step: every target from the same positions (so the order
   /// of the vertices does not matter), then each move made where it is allowed.
-  void Step(double step, FairingReport& report)
+  void Step(double step)
   {
     Target.resize(P.size());
     vtkSMPTools::For(0,
@@ -221,12 +211,12 @@ private:
           Target[v] = end > begin ? P[v] + (mean / (end - begin) - P[v]) * step : P[v];
         }
       });
-    this->MoveTowardTargets(report);
+    this->MoveTowardTargets();
   }
 
   /// Each vertex to its target, within the bound, where the angles allow it (and MayMove, unless
   /// \a everyVertex: the volume's offset is a hundredth of a millimetre and may move them all).
-  void MoveTowardTargets(FairingReport& report, bool everyVertex = false)
+  void MoveTowardTargets(bool everyVertex = false)
   {
     for (size_t v = 0; v < P.size(); ++v)
     {
@@ -235,17 +225,12 @@ private:
         (everyVertex || !Options.MayMove || Options.MayMove(static_cast<int>(v), x)))
       {
         P[v] = x;
-        ++report.Moves;
-      }
-      else
-      {
-        ++report.Refused;
       }
     }
   }
 
   /// Moves every vertex along its normal by the common offset that would restore \a volume.
-  void Offset(double volume, FairingReport& report)
+  void Offset(double volume)
   {
     std::vector<Vec3> normal(P.size());
     double area = 0;
@@ -258,13 +243,13 @@ private:
         normal[v] += n;
       }
     }
-    const double offset = (volume - Volume(P, T)) / std::max(area, 1e-300);
+    const double offset = (volume - EnclosedVolume(P, T)) / std::max(area, 1e-300);
     Target.resize(P.size());
     for (size_t v = 0; v < P.size(); ++v)
     {
       Target[v] = Norm(normal[v]) > 0 ? P[v] + Normalized(normal[v]) * offset : P[v];
     }
-    this->MoveTowardTargets(report, true);
+    this->MoveTowardTargets(true);
   }
 
   /// Puts back the corners of crossing triangles, and their neighbours, until none cross and no

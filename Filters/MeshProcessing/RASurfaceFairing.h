@@ -33,11 +33,8 @@ struct FairingOptions
 
 struct FairingReport
 {
-  size_t Moves = 0;               ///< vertex moves made, over all steps
-  size_t Refused = 0;             ///< moves not made (they would break the angle or normal bounds)
   size_t Undone = 0;              ///< vertices put back where triangles came to cross
   double LargestDisplacement = 0; ///< mm
-  double VolumeBefore = 0, VolumeAfter = 0;
   double RoughnessBefore = 0, RoughnessAfter = 0; ///< MeanNormalDeviation, degrees
 };
 
