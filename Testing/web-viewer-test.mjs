@@ -157,6 +157,35 @@ try {
     return names.filter((n) => found.has(n)).length;
   }, expected);
   check(inGraph === expected.length, `every organ is in the scene graph under its name (${inGraph}/${expected.length})`);
+  // Each organ's surface as its look wrote it: the glTF material's opacity and clear coat.
+  const written = Object.fromEntries(
+    glb.json.nodes
+      .filter((n) => n.mesh !== undefined)
+      .map((n) => {
+        const material = glb.json.materials[glb.json.meshes[n.mesh].primitives[0].material];
+        const opacity = material.alphaMode === 'BLEND' ? material.pbrMetallicRoughness.baseColorFactor[3] : 1;
+        return [nodeName(n), { opacity, clearcoat: material.extensions?.KHR_materials_clearcoat?.clearcoatFactor ?? null }];
+      }),
+  );
+  // A slow renderer drops the coats to keep the frame rate (quality.clearcoat false).
+  const coats = await page.evaluate(() => window.raViewer.quality.clearcoat);
+  const drawn = await page.evaluate(() => {
+    const out = {};
+    window.raViewer.scene.traverse((o) => {
+      if (o.isMesh && o.material.isMeshPhysicalMaterial) {
+        out[o.name] = { opacity: o.material.opacity, transparent: o.material.transparent, clearcoat: o.material.clearcoat };
+      }
+    });
+    return out;
+  });
+  const surfaceKept = expected.every((name) => {
+    const w = written[name];
+    const d = drawn[name];
+    return d && Math.abs(d.opacity - w.opacity) < 1e-6 && d.transparent === w.opacity < 1 &&
+      (!coats || w.clearcoat === null || Math.abs(d.clearcoat - w.clearcoat) < 1e-6);
+  });
+  const translucent = expected.filter((name) => written[name].opacity < 1);
+  check(surfaceKept, `every organ is drawn with its look's opacity and clear coat (translucent: ${translucent.join(', ') || 'none'}${coats ? '' : '; coats dropped for speed'})`);
   const injected = await page.evaluate(
     () => document.querySelectorAll('#ra-panel img, #ra-panel script, #ra-panel b, #ra-panel iframe').length,
   );

@@ -143,6 +143,33 @@ std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
   }
   return triangles;
 }
+
+/// A material's coat (KHR_materials_clearcoat, declared in the model's extensionsUsed) and
+/// blending, where the organ has them.
+void SetSurface(tinygltf::Model& model,
+  tinygltf::Material& material,
+  double clearcoat,
+  double opacity)
+{
+  if (opacity < 1)
+  {
+    material.alphaMode = "BLEND";
+    material.pbrMetallicRoughness.baseColorFactor[3] = opacity;
+  }
+  if (clearcoat <= 0)
+  {
+    return;
+  }
+  const char* const extension = "KHR_materials_clearcoat";
+  material.extensions[extension] =
+    tinygltf::Value(tinygltf::Value::Object{ { "clearcoatFactor", tinygltf::Value(clearcoat) },
+      { "clearcoatRoughnessFactor", tinygltf::Value(vtkRAModelExporter::ClearcoatRoughness) } });
+  if (std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), extension) ==
+    model.extensionsUsed.end())
+  {
+    model.extensionsUsed.push_back(extension);
+  }
+}
 }
 
 void vtkRAModelExporter::AddOrgan(const char* name,
@@ -168,6 +195,19 @@ void vtkRAModelExporter::AddOrgan(const char* name,
   organ.Roughness = roughness;
   organ.LabelValue = labelValue;
   this->Organs.push_back(organ);
+  this->Modified();
+}
+
+void vtkRAModelExporter::SetOrganSurface(int index, double clearcoat, double opacity)
+{
+  if (index < 0 || index >= this->GetNumberOfOrgans())
+  {
+    vtkErrorMacro(<< "SetOrganSurface: no organ " << index << " (" << this->GetNumberOfOrgans()
+                  << " added).");
+    return;
+  }
+  this->Organs[index].Clearcoat = std::min(1.0, std::max(0.0, clearcoat));
+  this->Organs[index].Opacity = std::min(1.0, std::max(0.0, opacity));
   this->Modified();
 }
 
@@ -312,6 +352,7 @@ bool vtkRAModelExporter::WriteGLB(const char* path)
     {
       material.normalTexture.index = textureOf(organ.NormalTexture, organ.Name + "_normal");
     }
+    SetSurface(model, material, organ.Clearcoat, organ.Opacity);
     model.materials.push_back(material);
     primitive.material = static_cast<int>(model.materials.size() - 1);
 
@@ -389,7 +430,15 @@ bool vtkRAModelExporter::WriteOBJ(const char* path)
   for (const Organ& organ : this->Organs)
   {
     mtl << "newmtl " << organ.Name << "\nKd " << organ.Color[0] << " " << organ.Color[1] << " "
-        << organ.Color[2] << "\nKs 0.2 0.2 0.2\nNs " << 10 + 90 * (1 - organ.Roughness) << "\n";
+        << organ.Color[2] << "\n";
+    // OBJ's Phong highlight: the coat's strength, as sharp as the base layer's roughness allows.
+    const double ks = organ.Clearcoat > 0 ? organ.Clearcoat : 0.2;
+    mtl << "Ks " << ks << " " << ks << " " << ks << "\nNs " << 10 + 90 * (1 - organ.Roughness)
+        << "\n";
+    if (organ.Opacity < 1)
+    {
+      mtl << "d " << organ.Opacity << "\n";
+    }
     if (organ.ColorTexture)
     {
       const std::string name = organ.Name + "_color.png";

@@ -47,6 +47,17 @@ public:
     vtkImageData* normalTexture = nullptr,
     double roughness = 0.6,
     int labelValue = -1);
+
+  /// The surface of organ \a index (0-based, in the order added). \a clearcoat in [0, 1], the wet
+  /// film over tissue, is written as the glTF KHR_materials_clearcoat factor (a smooth coat,
+  /// roughness ClearcoatRoughness) and, with the base layer's roughness, as the OBJ's specular
+  /// (Ks, Ns); 0 (the default) writes no coat. An \a opacity below 1 (default 1) makes the glTF
+  /// material blend (alphaMode BLEND, alpha = opacity) and is the OBJ's dissolve (d).
+  void SetOrganSurface(int index, double clearcoat, double opacity);
+
+  /// Roughness of the clear coat (glTF clearcoatRoughnessFactor): a wet film is glossy.
+  static constexpr double ClearcoatRoughness = 0.15;
+
   void RemoveAllOrgans();
   int GetNumberOfOrgans() const { return static_cast<int>(this->Organs.size()); }
 
@@ -73,6 +84,7 @@ private:
     vtkSmartPointer<vtkImageData> ColorTexture, NormalTexture;
     double Roughness;
     int LabelValue;
+    double Clearcoat = 0, Opacity = 1;
   };
   std::vector<Organ> Organs;
   /// Empty when every organ can be written, else what is missing.

@@ -227,9 +227,9 @@ struct TexturedModel
 /// \a model textured by \a mapping (vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC).
 TexturedModel TextureModel(vtkPolyData* model, const std::string& name, int mapping);
 
-/// Adds \a model to \a exporter with the procedural textures and roughness of the look its
-/// \a name names (Resources/organ-looks.json); a \a labelValue of 0 or more goes into the glTF
-/// node's extras.
+/// Adds \a model to \a exporter with the procedural textures, roughness, coat and opacity of the
+/// look its \a name names (Resources/organ-looks.json); a \a labelValue of 0 or more goes into the
+/// glTF node's extras.
 void AddTexturedOrgan(vtkRAModelExporter* exporter,
   const TexturedModel& model,
   const std::string& name,

@@ -96,6 +96,9 @@ void AddTexturedOrgan(vtkRAModelExporter* exporter,
     normalTexture,
     vtkRAOrganTextureSource::GetOrganRoughness(look.c_str()),
     labelValue);
+  exporter->SetOrganSurface(exporter->GetNumberOfOrgans() - 1,
+    vtkRAOrganTextureSource::GetOrganSpecular(look.c_str()),
+    vtkRAOrganTextureSource::GetOrganOpacity(look.c_str()));
 }
 
 void WriteScenePage(const std::string& glb, const std::string& html, const std::string& title)

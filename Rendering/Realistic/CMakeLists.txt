@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 vtk_module_add_module(RapidAnatomy::RenderingRealistic
   CLASSES vtkRAOrganTextureSource vtkRASurfaceTexturing vtkRARealisticScene vtkRAShadowMapPass
   vtkRAShadowMapBakerPass
-  SOURCES RASurfaceCharts.cxx
+  SOURCES RASurfaceCharts.cxx RAOrganLooks.cxx
+  HEADERS RAOrganLooks.h
   PRIVATE_HEADERS RASurfaceCharts.h)
 vtk_module_link(RapidAnatomy::RenderingRealistic PRIVATE nlohmann_json::nlohmann_json)

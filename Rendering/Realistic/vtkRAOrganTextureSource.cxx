@@ -8,12 +8,9 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "vtkRAOrganLookTable.h"
-
-#include <nlohmann/json.hpp>
+#include "RAOrganLooks.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -23,83 +20,6 @@ vtkStandardNewMacro(vtkRAOrganTextureSource);
 
 namespace
 {
-struct Look
-{
-  std::string Organ;
-  std::vector<std::string> Match;
-  double Color[3];   // base colour, sRGB
-  double Variation;  // colour change from hollow to crest
-  double Lobules;    // weight of the fine ridge pattern
-  int BaseFrequency; // lattice cells across the tile, coarsest octave
-  double Roughness;  // glTF metallic-roughness
-};
-
-std::string Lower(std::string s)
-{
-  std::transform(s.begin(),
-    s.end(),
-    s.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-/// The looks of Resources/organ-looks.json (compiled in), in the table's order; the last one
-/// (no match words) is the fallback.
-const std::vector<Look>& Looks()
-{
-  static const std::vector<Look> looks = []()
-  {
-    std::vector<Look> table;
-    const nlohmann::json parsed = nlohmann::json::parse(RAOrganLookTable);
-    for (const auto& row : parsed.at("looks"))
-    {
-      Look look;
-      look.Organ = row["name"].get<std::string>();
-      for (const auto& word : row["match"])
-      {
-        look.Match.push_back(Lower(word.get<std::string>()));
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        look.Color[c] = row["color"][c].get<double>();
-      }
-      look.Variation = row["variation"].get<double>();
-      look.Lobules = row["lobules"].get<double>();
-      look.BaseFrequency = row["base_frequency"].get<int>();
-      look.Roughness = row["roughness"].get<double>();
-      table.push_back(look);
-    }
-    return table;
-  }();
-  return looks;
-}
-
-/// The look a name asks for: the first whose match words it contains, case-insensitively
-/// ("Liver", "ts-liver/model.vtp" -> liver; "kidney_left" -> kidney), else the fallback.
-const Look& LookOf(const std::string& name)
-{
-  const std::string organ = Lower(name);
-  const std::vector<Look>& looks = Looks();
-  for (const Look& look : looks)
-  {
-    if (look.Organ == organ)
-    {
-      return look;
-    }
-  }
-  for (const Look& look : looks)
-  {
-    for (const std::string& word : look.Match)
-    {
-      if (organ.find(word) != std::string::npos)
-      {
-        return look;
-      }
-    }
-  }
-  return looks.back();
-}
-
 /// Deterministic lattice hash (no std::rand: same texture everywhere).
 double Hash(int x, int y, unsigned int seed)
 {
@@ -123,6 +43,43 @@ double ValueNoise(double u, double v, int period, unsigned int seed)
   const double sx = smooth(fx), sy = smooth(fy);
   return (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy;
 }
+
+/// Distances from (u, v) to the nearest and the second-nearest feature point of a periodic
+/// Worley lattice of \a period cells, one jittered point per cell, in cell widths.
+void CellDistances(double u, double v, int period, unsigned int seed, double& f1, double& f2)
+{
+  // Feature points stay in the middle 80% of their cell: no two cells' points coincide.
+  constexpr double Jitter = 0.8;
+  const double x = u * period, y = v * period;
+  const int cx = static_cast<int>(std::floor(x)), cy = static_cast<int>(std::floor(y));
+  auto wrap = [period](int i) { return ((i % period) + period) % period; };
+  f1 = f2 = 1e9;
+  for (int dy = -1; dy <= 1; ++dy)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      const int nx = cx + dx, ny = cy + dy;
+      const double px = nx + 0.5 + Jitter * (Hash(wrap(nx), wrap(ny), seed) - 0.5);
+      const double py = ny + 0.5 + Jitter * (Hash(wrap(nx), wrap(ny), seed + 1u) - 0.5);
+      const double d = std::hypot(px - x, py - y);
+      if (d < f1)
+      {
+        f2 = f1;
+        f1 = d;
+      }
+      else if (d < f2)
+      {
+        f2 = d;
+      }
+    }
+  }
+}
+
+double SmoothStep(double edge0, double edge1, double x)
+{
+  const double t = std::min(1.0, std::max(0.0, (x - edge0) / (edge1 - edge0)));
+  return t * t * (3 - 2 * t);
+}
 }
 
 vtkRAOrganTextureSource::vtkRAOrganTextureSource()
@@ -133,18 +90,28 @@ vtkRAOrganTextureSource::vtkRAOrganTextureSource()
 
 void vtkRAOrganTextureSource::GetOrganColor(const char* organ, double rgb[3])
 {
-  const Look& look = LookOf(organ ? organ : "");
+  const ra::OrganLook& look = ra::FindOrganLook(organ ? organ : "");
   std::copy(look.Color, look.Color + 3, rgb);
 }
 
 const char* vtkRAOrganTextureSource::GetLookName(const char* name)
 {
-  return LookOf(name ? name : "").Organ.c_str();
+  return ra::FindOrganLook(name ? name : "").Name.c_str();
 }
 
 double vtkRAOrganTextureSource::GetOrganRoughness(const char* organ)
 {
-  return LookOf(organ ? organ : "").Roughness;
+  return ra::FindOrganLook(organ ? organ : "").Roughness;
+}
+
+double vtkRAOrganTextureSource::GetOrganSpecular(const char* organ)
+{
+  return ra::FindOrganLook(organ ? organ : "").Specular;
+}
+
+double vtkRAOrganTextureSource::GetOrganOpacity(const char* organ)
+{
+  return ra::FindOrganLook(organ ? organ : "").Opacity;
 }
 
 vtkImageData* vtkRAOrganTextureSource::GetColorOutput()
@@ -175,10 +142,24 @@ int vtkRAOrganTextureSource::RequestData(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
-  const Look& look = LookOf(this->Organ);
+  const ra::OrganLook& look = ra::FindOrganLook(this->Organ);
   const int n = this->Size;
-  // The height field: fractal sum of five octaves plus fine ridges (|noise - 0.5| inverted).
-  std::vector<double> height(static_cast<std::size_t>(n) * n);
+  // Lobules: cells of a Worley lattice this many times finer than the coarsest octave (a 60 mm
+  // tile of a liver's look gets lobules about 2 mm across), their outline bent by a noise of the
+  // same scale so that they are not a lattice. Each cell is a low dome (rising over this share
+  // of a cell width from its border: a gentle relief, not cracks); the colour darkens along the
+  // border, over a narrower line, by a share of the lobule weight.
+  constexpr int LobulesPerCell = 8;
+  constexpr double Bend = 0.35, DomeWidth = 0.45, BorderWidth = 0.08, BorderDarkening = 0.15;
+  // The mottle's relief against the lobules': its slopes spread over a whole octave's cell, so it
+  // needs more height to tilt the surface as visibly (at arm's length, where mipmaps have
+  // averaged the lobules away, the surface still reads as uneven tissue).
+  constexpr double MottleRelief = 6;
+  const int fine = look.BaseFrequency * LobulesPerCell;
+  // Two fields: the mottle (fractal sum of five octaves of value noise, Perlin's), which shades
+  // the colour, and the lobule relief, which with it makes the height of the normal map.
+  std::vector<double> mottle(static_cast<std::size_t>(n) * n), dome(mottle.size()),
+    border(mottle.size());
   for (int j = 0; j < n; ++j)
   {
     for (int i = 0; i < n; ++i)
@@ -192,23 +173,24 @@ int vtkRAOrganTextureSource::RequestData(vtkInformation*,
         amplitude *= 0.5;
         period *= 2;
       }
-      // Ridges of a domain-warped noise: rounded, cell-like lobules instead of the lattice's
-      // axis-aligned maze (the warp is periodic too, so the tile still wraps).
-      const int fine = look.BaseFrequency * 8;
-      const double wu = u + 0.6 / fine * (ValueNoise(u, v, fine, this->Seed + 31u) - 0.5);
-      const double wv = v + 0.6 / fine * (ValueNoise(u, v, fine, this->Seed + 57u) - 0.5);
-      const double ridge =
-        1.0 - 2.0 * std::abs(ValueNoise(wu, wv, fine, this->Seed + 104729u) - 0.5);
-      height[i + static_cast<std::size_t>(n) * j] =
-        (1 - look.Lobules) * h + look.Lobules * ridge * ridge;
+      const double wu = u + Bend / fine * (ValueNoise(u, v, fine, this->Seed + 31u) - 0.5);
+      const double wv = v + Bend / fine * (ValueNoise(u, v, fine, this->Seed + 57u) - 0.5);
+      double f1, f2;
+      CellDistances(wu, wv, fine, this->Seed + 104729u, f1, f2);
+      const std::size_t id = i + static_cast<std::size_t>(n) * j;
+      mottle[id] = h;
+      dome[id] = SmoothStep(0.0, DomeWidth, f2 - f1);
+      border[id] = 1.0 - SmoothStep(0.0, BorderWidth, f2 - f1);
     }
     this->UpdateProgress(0.5 * (j + 1) / n);
   }
-  const auto range = std::minmax_element(height.begin(), height.end());
+  const auto range = std::minmax_element(mottle.begin(), mottle.end());
   const double lo = *range.first, span = std::max(1e-9, *range.second - lo);
-  for (double& h : height)
+  std::vector<double> height(mottle.size());
+  for (std::size_t k = 0; k < mottle.size(); ++k)
   {
-    h = (h - lo) / span;
+    mottle[k] = (mottle[k] - lo) / span;
+    height[k] = MottleRelief * (1 - look.Lobules) * mottle[k] + look.Lobules * dome[k];
   }
 
   vtkImageData* outputs[2] = { this->GetColorOutput(), this->GetNormalOutput() };
@@ -222,14 +204,15 @@ int vtkRAOrganTextureSource::RequestData(vtkInformation*,
   }
   auto at = [&](int i, int j)
   { return height[((i + n) % n) + static_cast<std::size_t>(n) * ((j + n) % n)]; };
-  const double depth = this->BumpDepth * n / 64.0; // relief in height units per texel, size-free
+  // Relief in height units per texel, size-free.
+  const double depth = this->BumpDepth * look.NormalStrength * n / 64.0;
   for (int j = 0; j < n; ++j)
   {
     for (int i = 0; i < n; ++i)
     {
       const vtkIdType id = i + static_cast<vtkIdType>(n) * j;
-      const double h = at(i, j);
-      const double shade = 1.0 + look.Variation * (h - 0.5) * 2;
+      const double shade = (1.0 + look.Variation * (mottle[id] - 0.5) * 2) *
+        (1.0 - BorderDarkening * look.Lobules * border[id]);
       for (int c = 0; c < 3; ++c)
       {
         const double value = std::min(1.0, std::max(0.0, look.Color[c] * shade));

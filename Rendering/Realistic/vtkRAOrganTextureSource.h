@@ -3,10 +3,11 @@
  * \brief Procedural, seeded organ textures for texture mapping and bump shading (paper §6.1.3,
  * §6.3): output 0 a colour texture (RGB), output 1 its normal map (tangent-space RGB).
  *
- * Both come from one height field: octaves of smooth value noise (Perlin's fractal sum), lattice
- * periodic so the textures tile without seams, with a few fine ridges for the lobular pattern of
- * parenchyma. The colour varies around the organ's base colour with the height (darker in the
- * hollows); the normal map is the height field's gradient scaled by BumpDepth. Each kind of
+ * Both come from lattice-periodic noise, so the textures tile without seams: a mottle of smooth
+ * value noise (Perlin's fractal sum) and the lobules of parenchyma, the cells of a Worley
+ * pattern with grooves between them. The colour varies around the organ's base colour with the
+ * mottle and darkens in the grooves; the normal map is the gradient of their blend, scaled by
+ * BumpDepth and the look's normal strength. Each kind of
  * tissue has a look of its own in the table Resources/organ-looks.json, compiled in (liver,
  * gallbladder, kidney, spleen, pancreas, stomach, bowel, bladder, adrenal, arteries red, veins
  * blue, bone, muscle, lung, heart, fat); anything else gets a neutral pink tissue. The same Seed
@@ -46,7 +47,7 @@ public:
   ///@}
 
   ///@{
-  /// Relief of the normal map (0: flat). Default 1.
+  /// Relief of the normal map, times the look's own normal strength (0: flat). Default 1.
   vtkSetClampMacro(BumpDepth, double, 0.0, 20.0);
   vtkGetMacro(BumpDepth, double);
   ///@}
@@ -58,6 +59,12 @@ public:
 
   /// The organ's glTF roughness (wet, glossy tissue low).
   static double GetOrganRoughness(const char* organ);
+
+  /// The organ's highlight strength (the wet film over tissue; also the glTF clear coat).
+  static double GetOrganSpecular(const char* organ);
+
+  /// The organ's opacity (1 opaque; a thin-walled, fluid-filled organ is translucent).
+  static double GetOrganOpacity(const char* organ);
 
   /// The organ's base colour (sRGB in [0, 1]), also used without a texture.
   static void GetOrganColor(const char* organ, double rgb[3]);

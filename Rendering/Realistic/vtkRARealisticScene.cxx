@@ -1,5 +1,6 @@
 #include "vtkRARealisticScene.h"
 
+#include "RAOrganLooks.h"
 #include "vtkRAOrganTextureSource.h"
 #include "vtkRAShadowMapPass.h"
 #include "vtkRASurfaceTexturing.h"
@@ -35,7 +36,7 @@ vtkStandardNewMacro(vtkRARealisticScene);
 
 namespace
 {
-constexpr double Ambient = 0.15, Diffuse = 0.85, Specular = 0.25, SpecularPower = 30;
+constexpr double Ambient = 0.15, Diffuse = 0.85;
 
 /// The line of VTK 9.1's fragment shader that writes the per-pixel lighting.
 const char* const PerPixelLightingResult =
@@ -43,7 +44,7 @@ const char* const PerPixelLightingResult =
 
 /// Gouraud's replacement: the lighting interpolated from the vertices, its direct (diffuse and
 /// specular) share darkened by the shadow factor that vtkRAShadowMapPass defines, if it runs.
-std::string GouraudLightingResult()
+std::string GouraudLightingResult(double opacity)
 {
   std::ostringstream code;
   code << "float raLit = 1.0;\n"
@@ -51,7 +52,17 @@ std::string GouraudLightingResult()
        << "  raLit = RA_SHADOW_FACTOR;\n"
        << "#endif\n"
        << "  gl_FragData[0] = vec4(vertexColorVSOutput.rgb * (1.0 - "
-       << Diffuse / (Ambient + Diffuse) << " * (1.0 - raLit)), opacity);";
+       << Diffuse / (Ambient + Diffuse) << " * (1.0 - raLit)), " << opacity << ");";
+  return code.str();
+}
+
+/// The per-pixel result of a translucent organ. VTK is told the organ is opaque, so that it is
+/// drawn in the opaque pass, casts and receives shadows and writes depth; the organ blends over
+/// what was drawn before it (Internals::DrawTranslucentLast).
+std::string TranslucentLightingResult(double opacity)
+{
+  std::ostringstream code;
+  code << "gl_FragData[0] = vec4(ambientColor + diffuse + specular, " << opacity << ");";
   return code.str();
 }
 
@@ -80,6 +91,7 @@ struct vtkRARealisticScene::Internals
     vtkSmartPointer<vtkTexture> Color, Normal;
     vtkNew<vtkUnsignedCharArray> VertexColors;
     double BaseColor[3];
+    double Specular, SpecularPower, Opacity;
   };
   std::vector<std::unique_ptr<Organ>> Organs;
   vtkNew<vtkRenderer> Renderer;
@@ -123,8 +135,11 @@ struct vtkRARealisticScene::Internals
       }
       property->SetAmbient(Ambient);
       property->SetDiffuse(Diffuse);
-      property->SetSpecular(Specular);
-      property->SetSpecularPower(SpecularPower);
+      property->SetSpecular(organ->Specular);
+      property->SetSpecularPower(organ->SpecularPower);
+      // A translucent organ shows its front wall only (its own back faces would blend in the
+      // order they happen to be drawn).
+      property->SetBackfaceCulling(organ->Opacity < 1);
       property->RemoveTexture("normalTex");
       organ->Actor->SetTexture(this->Texturing ? organ->Color.Get() : nullptr);
       vtkShaderProperty* shader = organ->Actor->GetShaderProperty();
@@ -140,17 +155,36 @@ struct vtkRARealisticScene::Internals
         organ->Mapper->SetScalarModeToUsePointFieldData();
         organ->Mapper->SelectColorArray("GouraudLighting");
         shader->AddFragmentShaderReplacement(
-          PerPixelLightingResult, false, GouraudLightingResult(), false);
+          PerPixelLightingResult, false, GouraudLightingResult(organ->Opacity), false);
       }
       else
       {
         property->LightingOn();
         property->SetInterpolationToPhong();
         organ->Mapper->ScalarVisibilityOff();
+        if (organ->Opacity < 1)
+        {
+          shader->AddFragmentShaderReplacement(
+            PerPixelLightingResult, false, TranslucentLightingResult(organ->Opacity), false);
+        }
         if (this->Shading == Bump)
         {
           property->SetNormalTexture(organ->Normal);
         }
+      }
+    }
+  }
+
+  /// Translucent organs go to the end of the renderer's list, so that what lies behind them is
+  /// drawn first and shows through.
+  void DrawTranslucentLast()
+  {
+    for (auto& organ : this->Organs)
+    {
+      if (organ->Opacity < 1)
+      {
+        this->Renderer->RemoveActor(organ->Actor);
+        this->Renderer->AddActor(organ->Actor);
       }
     }
   }
@@ -198,11 +232,11 @@ struct vtkRARealisticScene::Internals
         vtkMath::Normalize(h);
         const double diffuse = std::max(0.0, vtkMath::Dot(nv, l));
         const double specular =
-          diffuse > 0 ? std::pow(std::max(0.0, vtkMath::Dot(nv, h)), SpecularPower) : 0.0;
+          diffuse > 0 ? std::pow(std::max(0.0, vtkMath::Dot(nv, h)), organ->SpecularPower) : 0.0;
         for (int c = 0; c < 3; ++c)
         {
           const double value = base[c] * (Ambient + Diffuse * diffuse * intensity * lightColor[c]) +
-            Specular * specular * intensity * lightColor[c];
+            organ->Specular * specular * intensity * lightColor[c];
           colors->SetTypedComponent(
             i, c, static_cast<unsigned char>(std::lround(255 * std::min(1.0, value))));
         }
@@ -271,11 +305,16 @@ void vtkRARealisticScene::AddOrgan(vtkPolyData* mesh, const char* organ)
   // The texture holds display colours, like the material colour: no sRGB decoding.
   o->Color = MakeTexture(textures->GetColorOutput(), false, d.Anisotropy);
   o->Normal = MakeTexture(textures->GetNormalOutput(), false, d.Anisotropy);
-  vtkRAOrganTextureSource::GetOrganColor(organ, o->BaseColor);
+  const ra::OrganLook& look = ra::FindOrganLook(organ ? organ : "");
+  std::copy(look.Color, look.Color + 3, o->BaseColor);
+  o->Specular = look.Specular;
+  o->SpecularPower = ra::SpecularPowerOf(look);
+  o->Opacity = look.Opacity;
   o->Mapper->SetInputData(o->Mesh);
   o->Actor->SetMapper(o->Mapper);
   d.Renderer->AddActor(o->Actor);
   d.Organs.push_back(std::move(o));
+  d.DrawTranslucentLast();
   d.Apply();
   this->Modified();
 }

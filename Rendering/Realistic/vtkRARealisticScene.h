@@ -4,7 +4,9 @@
  * per-pixel Phong and bump shading, optional texture mapping (§6.3), and a movable light.
  *
  * Each organ gets texture coordinates and tangents (vtkRASurfaceTexturing), its procedural
- * colour texture and normal map (vtkRAOrganTextureSource) and its colour. Shading modes:
+ * colour texture and normal map (vtkRAOrganTextureSource), and its look's colour, highlight
+ * (strength, and sharpness from its roughness: wet, glossy tissue has a small bright highlight)
+ * and opacity (a translucent gallbladder shows what lies behind it). Shading modes:
  *  - Gouraud: lighting evaluated at the vertices (diffuse + Blinn-Phong specular, on the CPU into
  *    vertex colours, re-evaluated whenever the camera or the light moves) and interpolated across
  *    triangles — what fixed-function OpenGL did (it replaces VTK's per-pixel result in the
@@ -42,8 +44,8 @@ public:
     Bump = 2
   };
 
-  /// Adds an organ; \a organ (any name or file name mentioning "liver" or "gallbladder", else
-  /// generic tissue) picks its look.
+  /// Adds an organ; \a organ (any name or file name: "liver", "kidney_left", "ts-liver/model.vtp")
+  /// picks its look from Resources/organ-looks.json, else a neutral tissue.
   void AddOrgan(vtkPolyData* mesh, const char* organ);
 
   ///@{

@@ -10,7 +10,10 @@ import { buildPanel, setOpacity, showInfo, syncPanel } from './panel.js';
 import { DistanceTool } from './measure.js';
 import { setUpXR } from './xr.js';
 
-/** Wet tissue: a thin clear coat over the organ's own roughness gives the moist sheen of viscera. */
+/**
+ * Wet tissue: a thin clear coat over the organ's own roughness gives the moist sheen of viscera.
+ * Scenes carry each look's coat (KHR_materials_clearcoat); these are for files without one.
+ */
 const TISSUE_CLEARCOAT = 0.35;
 const TISSUE_CLEARCOAT_ROUGHNESS = 0.3;
 /** A click moves the pointer less than this (CSS px); more is a drag of the view. */
@@ -35,8 +38,9 @@ function fail(message) {
   console.error(message);
 }
 
-/** Organs as tissue: the scene's colour, normal map and roughness under a thin clear coat. */
+/** Organs as tissue: the scene's colour, normal map, roughness, coat and opacity. */
 function tissueMaterial(source) {
+  const coated = source.isMeshPhysicalMaterial && source.clearcoat > 0;
   return new THREE.MeshPhysicalMaterial({
     name: source.name,
     color: source.color,
@@ -46,8 +50,8 @@ function tissueMaterial(source) {
     roughness: source.roughness,
     roughnessMap: source.roughnessMap,
     metalness: 0,
-    clearcoat: TISSUE_CLEARCOAT,
-    clearcoatRoughness: TISSUE_CLEARCOAT_ROUGHNESS,
+    clearcoat: coated ? source.clearcoat : TISSUE_CLEARCOAT,
+    clearcoatRoughness: coated ? source.clearcoatRoughness : TISSUE_CLEARCOAT_ROUGHNESS,
   });
 }
 
@@ -95,8 +99,10 @@ async function start() {
     fail('The scene holds no organs.');
   }
   for (const organ of organs) {
+    // A translucent look (the gallbladder's) arrives as a blended material; the panel starts there.
+    organ.lookOpacity = organ.mesh.material.transparent ? organ.mesh.material.opacity : 1;
     organ.mesh.material = tissueMaterial(organ.mesh.material);
-    organ.opacity = 1;
+    setOpacity(organ, organ.lookOpacity);
   }
   const bounds = new THREE.Box3().setFromObject(gltf.scene);
   const sphere = bounds.getBoundingSphere(new THREE.Sphere());
@@ -187,10 +193,10 @@ async function start() {
     showAll() {
       organs.forEach((o) => {
         o.mesh.visible = true;
-        setOpacity(o, 1);
+        setOpacity(o, o.lookOpacity);
       });
-      document.querySelectorAll('#ra-organs input[type=range]').forEach((r) => {
-        r.value = '1';
+      document.querySelectorAll('#ra-organs input[type=range]').forEach((r, i) => {
+        r.value = String(organs[i].lookOpacity);
       });
       syncPanel(organs);
       requestRender();

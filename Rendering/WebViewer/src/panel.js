@@ -48,7 +48,7 @@ export function buildPanel(organs, viewer) {
       min: '0',
       max: '1',
       step: '0.05',
-      value: '1',
+      value: String(organ.opacity),
       'aria-label': `opacity of ${organ.name}`,
     });
     opacity.addEventListener('input', () => {

@@ -1,4 +1,5 @@
 // Textures, texture coordinates and the textured exports (paper §6.3), without a display.
+#include "RAOrganLooks.h"
 #include "RATestSupport.h"
 
 #include "vtkDataArray.h"
@@ -17,6 +18,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
 
 namespace
 {
@@ -101,6 +105,70 @@ TEST(Realistic, TexturesAreSeededAndTile)
   vtkRAOrganTextureSource::GetOrganColor("gallbladder", gallbladder);
   EXPECT_GT(liver[0], liver[1]);
   EXPECT_GT(gallbladder[1], gallbladder[0]);
+}
+
+TEST(Realistic, EveryLookHasAFinishOfItsOwn)
+{
+  // Wet, glossy viscera shine: the liver's highlight is stronger and sharper than bone's.
+  const ra::OrganLook& liver = ra::FindOrganLook("liver");
+  const ra::OrganLook& bone = ra::FindOrganLook("vertebrae_L1");
+  EXPECT_GT(liver.Specular, bone.Specular);
+  EXPECT_GT(ra::SpecularPowerOf(liver), ra::SpecularPowerOf(bone));
+  EXPECT_LT(liver.Roughness, bone.Roughness);
+  // The gallbladder is translucent, the liver opaque.
+  EXPECT_LT(vtkRAOrganTextureSource::GetOrganOpacity("gallbladder"), 1.0);
+  EXPECT_GT(vtkRAOrganTextureSource::GetOrganOpacity("gallbladder"), 0.3);
+  EXPECT_EQ(vtkRAOrganTextureSource::GetOrganOpacity("liver"), 1.0);
+  // Every value in its range, and the table's looks told apart by their finish too.
+  std::set<std::string> names;
+  for (const char* organ : { "gallbladder",
+         "aorta",
+         "vena cava",
+         "liver",
+         "kidney",
+         "spleen",
+         "pancreas",
+         "stomach",
+         "colon",
+         "urinary_bladder",
+         "adrenal",
+         "rib",
+         "iliopsoas",
+         "lung",
+         "heart",
+         "fat",
+         "Areola" })
+  {
+    const ra::OrganLook& look = ra::FindOrganLook(organ);
+    names.insert(look.Name);
+    EXPECT_GT(look.Roughness, 0.0) << organ;
+    EXPECT_LE(look.Roughness, 1.0) << organ;
+    EXPECT_GE(look.Specular, 0.0) << organ;
+    EXPECT_LE(look.Specular, 1.0) << organ;
+    EXPECT_GE(look.NormalStrength, 0.0) << organ;
+    EXPECT_GT(look.Opacity, 0.0) << organ;
+    EXPECT_LE(look.Opacity, 1.0) << organ;
+    const double power = ra::SpecularPowerOf(look);
+    EXPECT_GE(power, 4.0) << organ;
+    EXPECT_LE(power, 256.0) << organ;
+  }
+  EXPECT_EQ(names.size(), 17u);
+  // The normal map's relief follows the look's strength: the liver's is gentler than muscle's.
+  auto relief = [](const char* organ)
+  {
+    vtkNew<vtkRAOrganTextureSource> source;
+    source->SetOrgan(organ);
+    source->SetSize(128);
+    source->Update();
+    vtkDataArray* normals = source->GetNormalOutput()->GetPointData()->GetScalars();
+    double tilt = 0;
+    for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+    {
+      tilt += 1.0 - (normals->GetComponent(i, 2) / 127.5 - 1.0);
+    }
+    return tilt / normals->GetNumberOfTuples();
+  };
+  EXPECT_LT(relief("liver"), 0.7 * relief("muscle"));
 }
 
 TEST(Realistic, SurfaceTexturingGivesNormalsCoordinatesTangents)
@@ -211,6 +279,15 @@ TEST(Realistic, GLBLoadsBackWithEveryAttribute)
   vtkRAOrganTextureSource::GetOrganColor("liver", color);
   exporter->AddOrgan("liver", mesh, color, Texture("liver", 1), Texture("liver", 1, true));
   exporter->AddOrgan("gallbladder", mesh, color); // colour only
+  exporter->SetOrganSurface(0, 0.55, 1.0);        // a wet coat
+  exporter->SetOrganSurface(1, 0.0, 0.7);         // translucent, no coat
+  {
+    vtkNew<ratest::MessageLog> log;
+    exporter->AddObserver(vtkCommand::ErrorEvent, log);
+    exporter->SetOrganSurface(2, 0.5, 1.0);
+    EXPECT_NE(log->AllErrors().find("no organ 2"), std::string::npos);
+    exporter->RemoveObserver(log);
+  }
   ASSERT_TRUE(exporter->WriteGLB((dir + "/scene.glb").c_str()));
   ASSERT_TRUE(exporter->WriteOBJ((dir + "/scene.obj").c_str()));
   for (const char* f : { "scene.obj", "scene.mtl", "liver_color.png", "liver_normal.png" })
@@ -247,6 +324,22 @@ TEST(Realistic, GLBLoadsBackWithEveryAttribute)
     model.materials[model.meshes[model.nodes[1].mesh].primitives[0].material];
   EXPECT_LT(plain.pbrMetallicRoughness.baseColorTexture.index, 0);
   EXPECT_NEAR(plain.pbrMetallicRoughness.baseColorFactor[0], color[0], 1e-9);
+  // The surfaces: the liver coated and opaque, the gallbladder blended at its opacity.
+  EXPECT_EQ(material.alphaMode, "OPAQUE");
+  ASSERT_TRUE(material.extensions.count("KHR_materials_clearcoat"));
+  EXPECT_NEAR(
+    material.extensions.at("KHR_materials_clearcoat").Get("clearcoatFactor").GetNumberAsDouble(),
+    0.55,
+    1e-9);
+  EXPECT_EQ(model.extensionsUsed, std::vector<std::string>{ "KHR_materials_clearcoat" });
+  EXPECT_EQ(plain.alphaMode, "BLEND");
+  EXPECT_NEAR(plain.pbrMetallicRoughness.baseColorFactor[3], 0.7, 1e-9);
+  EXPECT_FALSE(plain.extensions.count("KHR_materials_clearcoat"));
+  std::ifstream mtl(dir + "/scene.mtl");
+  const std::string mtlText(
+    (std::istreambuf_iterator<char>(mtl)), std::istreambuf_iterator<char>());
+  EXPECT_NE(mtlText.find("Ks 0.55 0.55 0.55"), std::string::npos) << mtlText;
+  EXPECT_NE(mtlText.find("d 0.7\n"), std::string::npos) << mtlText;
 
   // A mesh without texture coordinates is refused, and nothing is written.
   vtkNew<vtkSphereSource> bare;

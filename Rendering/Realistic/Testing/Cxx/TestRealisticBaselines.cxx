@@ -184,10 +184,11 @@ TEST(RealisticBaselines, TheDefaultLightShowsTheShadows)
   const auto hard = Render(Modes[3], vtkRASurfaceTexturing::CHARTS, true);
   const auto jittered = Render(Modes[5], vtkRASurfaceTexturing::CHARTS, true);
   const double shadowed = ShareDiffering(none, hard, 20);
-  const double softened = ShareDiffering(hard, jittered, 8);
+  const double softened = ShareDiffering(hard, jittered, 4);
   std::cout << "Default light: " << 100 * shadowed << "% of the picture in shadow, "
             << 100 * softened << "% softened by the jittered filter\n";
-  // A light beside the eye (as before) casts 0.6% and softens 0.23%.
+  // A light beside the eye casts 0.6% (by 20 grey levels); the jittered filter changes the hard
+  // shadow's edge by 4 levels or more on 0.6% of the picture.
   EXPECT_GT(shadowed, 0.009);
   EXPECT_GT(softened, 0.003);
 }

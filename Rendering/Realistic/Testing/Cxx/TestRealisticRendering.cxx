@@ -322,3 +322,58 @@ TEST(RealisticRendering, ConvexOrganCastsNoShadowOnItselfInAWideWindow)
     }
   }
 }
+
+TEST(RealisticRendering, TranslucentOrganShowsWhatLiesBehind)
+{
+  // A ball in front of a wall, seen from the front: through a translucent ball (the
+  // gallbladder's look) the wall's colour shows, through an opaque one (generic tissue) it does
+  // not; in every mode, and with shadows, where the ball is drawn in the shadow pass.
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(40);
+  ball->SetThetaResolution(48);
+  ball->SetPhiResolution(32);
+  vtkNew<vtkCubeSource> wall;
+  wall->SetCenter(0, 120, 0);
+  wall->SetXLength(400);
+  wall->SetYLength(20);
+  wall->SetZLength(400);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(wall->GetOutputPort());
+  ball->Update();
+  triangles->Update();
+  auto centre = [&](const char* look, const char* wallLook, int shading, int shadows)
+  {
+    vtkNew<vtkRARealisticScene> scene;
+    scene->AddOrgan(ball->GetOutput(), look);
+    scene->AddOrgan(triangles->GetOutput(), wallLook);
+    scene->SetShading(shading);
+    scene->SetTexturing(false);
+    scene->SetShadows(shadows);
+    scene->ResetView();
+    scene->GetRenderer()->GradientBackgroundOff();
+    scene->GetRenderer()->SetBackground(0, 0, 0);
+    auto image = ratest::Capture(scene->GetRenderer(), 200, 200);
+    vtkDataArray* v = image->GetPointData()->GetScalars();
+    const vtkIdType middle = 100 + 200 * 100;
+    return std::array<double, 3>{
+      v->GetComponent(middle, 0), v->GetComponent(middle, 1), v->GetComponent(middle, 2)
+    };
+  };
+  auto apart = [](const std::array<double, 3>& a, const std::array<double, 3>& b)
+  { return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]); };
+  for (int shading : { vtkRARealisticScene::Gouraud, vtkRARealisticScene::Phong })
+  {
+    for (int shadows : { vtkRARealisticScene::NoShadows, vtkRARealisticScene::JitteredShadows })
+    {
+      const double translucent = apart(centre("gallbladder", "liver", shading, shadows),
+        centre("gallbladder", "bone", shading, shadows));
+      const double opaque = apart(
+        centre("generic", "liver", shading, shadows), centre("generic", "bone", shading, shadows));
+      std::cout << "shading " << shading << ", shadows " << shadows
+                << ": a red wall for a white one changes the ball's centre by " << translucent
+                << " (translucent) and " << opaque << " (opaque)\n";
+      EXPECT_GT(translucent, 20) << shading << " " << shadows;
+      EXPECT_LT(opaque, 3) << shading << " " << shadows;
+    }
+  }
+}
