@@ -9,12 +9,14 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkRAContourSchema.h"
+#include "vtkRAOrganTextureSource.h"
 #include "vtkRASurfaceFairing.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -42,6 +44,24 @@ nlohmann::json ContourStage(vtkPolyData* contours, double seconds)
     { "contours", contours->GetNumberOfLines() },
     { "min_angle", nullptr },
     { "max_angle", nullptr } };
+}
+
+/// The organ's name (its look, its files' names) when built from a label map: --organ if given,
+/// else the file's name where it names a tissue (TotalSegmentator writes one mask per organ:
+/// liver.nii.gz, kidney_left.nii.gz), else "label N".
+std::string LabelOrganName(const std::string& labelMap, int label, const std::string& organ)
+{
+  if (!organ.empty())
+  {
+    return organ;
+  }
+  std::string stem = std::filesystem::path(labelMap).filename().string();
+  stem = stem.substr(0, stem.find('.'));
+  if (!stem.empty() && std::string(vtkRAOrganTextureSource::GetLookName(stem.c_str())) != "generic")
+  {
+    return stem;
+  }
+  return "label " + std::to_string(label);
 }
 } // namespace
 
@@ -245,7 +265,7 @@ void AddBuildCommand(CLI::App& app)
           in.LabelMap = ReadImage(source.Labels);
           in.Label = source.Label;
           in.LabelSource = source.Labels;
-          in.Name = "label " + std::to_string(source.Label);
+          in.Name = LabelOrganName(source.Labels, source.Label, segmentation.Organ);
         }
         else
         {

@@ -24,9 +24,14 @@ void AddSegmentationOptions(CLI::App& cmd, SegmentationOptions& options, bool re
 {
   auto* ct =
     cmd.add_option("--ct", options.CT, "CT image: DICOM folder, .nii/.nii.gz, .nrrd, .mha");
+  const std::string preset =
+    "Organ preset: liver, gallbladder, or any name (generic soft-tissue preset)";
   auto* organ = cmd.add_option("--organ",
     options.Organ,
-    "Organ preset: liver, gallbladder, or any name (generic soft-tissue preset)");
+    required ? preset
+             : preset +
+        "; with --labels, the organ's name (default: the file's name where it "
+        "names a tissue, else label N)");
   auto* seed =
     cmd.add_option("--seed", options.Seed, "A point inside the organ, patient LPS mm, as X,Y,Z");
   if (required)
