@@ -206,7 +206,10 @@ vtkIdType FindSelfIntersections(vtkPoints* points,
     return -1;
   }
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
-  CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
+  // On every core where CGAL has TBB: the pairs come in another order, the count and the marks
+  // are the same.
+  CGAL::Polygon_mesh_processing::self_intersections<CGAL::Parallel_if_available_tag>(
+    mesh, std::back_inserter(pairs));
   vtkNew<vtkUnsignedCharArray> intersecting;
   intersecting->SetName("SelfIntersecting");
   intersecting->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));

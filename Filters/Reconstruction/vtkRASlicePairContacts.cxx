@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <unordered_map>
+#include <vector>
 
 namespace
 {
@@ -24,7 +26,10 @@ using Loops = vtkRASlicePairTriangulator::Loops;
 
 namespace
 {
-/// Uniform grid over segments of a set of loops, for near-linear contact queries.
+/// Uniform grid over segments of a set of loops, for near-linear contact queries. Its entries
+/// (column, segment) are one table, row by row, each row sorted (a cell's segments in segment
+/// order): the grid is built for both slices of every pair, many times while the contacts
+/// settle, and cells of twice the mean segment would make a dense table mostly empty.
 class SegmentGrid
 {
 public:
@@ -45,7 +50,7 @@ public:
         this->Segs.push_back({ l, i });
         const P2& a = p[i];
         const P2& b = p[(i + 1) % p.size()];
-        total += std::hypot(b[0] - a[0], b[1] - a[1]);
+        total += std::sqrt(Distance2(a, b));
         for (int k = 0; k < 2; ++k)
         {
           this->Lo[k] = std::min(this->Lo[k], std::min(a[k], b[k]));
@@ -60,21 +65,45 @@ public:
     this->Cell = std::max(1e-9, 2.0 * total / this->Segs.size());
     this->Nx = static_cast<long>((this->Hi[0] - this->Lo[0]) / this->Cell) + 1;
     this->Ny = static_cast<long>((this->Hi[1] - this->Lo[1]) / this->Cell) + 1;
+    // Counting sort by row, then each (short) row by column and segment.
+    std::vector<long> ranges(4 * this->Segs.size());
+    this->RowStart.assign(static_cast<size_t>(this->Ny) + 1, 0);
     for (size_t j = 0; j < this->Segs.size(); ++j)
     {
       const auto& p = loops[this->Segs[j].Loop].Points;
-      long r[4];
+      long* r = &ranges[4 * j];
       this->Range(p[this->Segs[j].Edge], p[(this->Segs[j].Edge + 1) % p.size()], r);
       for (long y = r[2]; y <= r[3]; ++y)
+      {
+        this->RowStart[y + 1] += r[1] - r[0] + 1;
+      }
+    }
+    for (size_t y = 1; y < this->RowStart.size(); ++y)
+    {
+      this->RowStart[y] += this->RowStart[y - 1];
+    }
+    this->Entries.resize(this->RowStart.back());
+    std::vector<size_t> fill(this->RowStart.begin(), this->RowStart.end() - 1);
+    for (size_t j = 0; j < this->Segs.size(); ++j)
+    {
+      const long* r = &ranges[4 * j];
+      for (long y = r[2]; y <= r[3]; ++y)
         for (long x = r[0]; x <= r[1]; ++x)
-          this->Cells[y * this->Nx + x].push_back(j);
+          this->Entries[fill[y]++] = { x, j };
+    }
+    for (long y = 0; y < this->Ny; ++y)
+    {
+      std::sort(this->Entries.begin() + static_cast<std::ptrdiff_t>(this->RowStart[y]),
+        this->Entries.begin() + static_cast<std::ptrdiff_t>(this->RowStart[y + 1]));
     }
   }
 
-  /// Segments whose cells the box of (a, b), grown by the margin, touches.
-  void Query(const P2& a, const P2& b, std::vector<size_t>& out) const
+  /// Calls \a visit with each segment whose cells the box of (a, b), grown by the margin,
+  /// touches. A segment spanning several cells may come twice; its insertions are then identical
+  /// and ApplyInsertions drops the copy, which is cheaper than sorting every answer.
+  template<typename Visit>
+  void ForEach(const P2& a, const P2& b, Visit&& visit) const
   {
-    out.clear();
     if (this->Segs.empty())
     {
       return;
@@ -82,14 +111,16 @@ public:
     long r[4];
     this->Range(a, b, r);
     for (long y = r[2]; y <= r[3]; ++y)
-      for (long x = r[0]; x <= r[1]; ++x)
+    {
+      const auto begin = this->Entries.begin() + static_cast<std::ptrdiff_t>(this->RowStart[y]);
+      const auto end = this->Entries.begin() + static_cast<std::ptrdiff_t>(this->RowStart[y + 1]);
+      for (auto it = std::lower_bound(begin, end, std::make_pair(r[0], size_t(0)));
+           it != end && it->first <= r[1];
+           ++it)
       {
-        auto it = this->Cells.find(y * this->Nx + x);
-        if (it != this->Cells.end())
-          out.insert(out.end(), it->second.begin(), it->second.end());
+        visit(it->second);
       }
-    // A segment spanning several cells may come twice; its insertions are then identical and
-    // ApplyInsertions drops the copy, which is cheaper than sorting every answer.
+    }
   }
 
   std::vector<Seg> Segs;
@@ -115,8 +146,46 @@ private:
   double Lo[2] = { 1e300, 1e300 }, Hi[2] = { -1e300, -1e300 };
   double Cell = 1.0;
   long Nx = 1, Ny = 1;
-  std::unordered_map<long, std::vector<size_t>> Cells;
+  std::vector<size_t> RowStart;                 // row y's entries: [RowStart[y], RowStart[y + 1])
+  std::vector<std::pair<long, size_t>> Entries; // (column, segment), sorted within each row
 };
+
+/// Orientation of (a, b, c) on the lattice of pitch \a quantum that the contours' vertices lie on
+/// (vtkRAContourStack::Quantize): exact in integers, where the floating-point filter of CGAL's
+/// predicate fails on every collinear triple (contours on one pixel grid share lines across
+/// slices, so such triples are common) and falls back to multiprecision. CGAL's answer for a
+/// point off the lattice.
+CGAL::Orientation LatticeOrientation(const P2& a, const P2& b, const P2& c, double quantum)
+{
+  // A floating-point determinant far enough from zero has the right sign (the bound of a
+  // static filter: a few roundings of the two products).
+  const double l = (b[0] - a[0]) * (c[1] - a[1]), r = (b[1] - a[1]) * (c[0] - a[0]);
+  const double det = l - r,
+               bound = 8 * std::numeric_limits<double>::epsilon() * (std::abs(l) + std::abs(r));
+  if (det > bound)
+  {
+    return CGAL::LEFT_TURN;
+  }
+  if (det < -bound)
+  {
+    return CGAL::RIGHT_TURN;
+  }
+  long long k[6];
+  const double v[6] = { a[0], a[1], b[0], b[1], c[0], c[1] };
+  for (int i = 0; i < 6; ++i)
+  {
+    const double x = v[i] / quantum;
+    k[i] = std::llround(x);
+    if (std::abs(x) > 4e18 || std::abs(x - static_cast<double>(k[i])) > 1e-3)
+    {
+      return CGAL::orientation(
+        K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1]));
+    }
+  }
+  const __int128 cross = static_cast<__int128>(k[2] - k[0]) * (k[5] - k[1]) -
+    static_cast<__int128>(k[3] - k[1]) * (k[4] - k[0]);
+  return cross > 0 ? CGAL::LEFT_TURN : (cross < 0 ? CGAL::RIGHT_TURN : CGAL::COLLINEAR);
+}
 
 double Param(const P2& a, const P2& b, const P2& p)
 {
@@ -160,7 +229,6 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
   // Distinct vertices are lattice points, at least one pitch apart: half a pitch from an edge
   // means on it.
   const double tol2 = 0.25 * tolerance * tolerance;
-  std::vector<size_t> candidates;
   auto ends = [](const Loops& loops, const SegmentGrid::Seg& s, P2& a, P2& b)
   {
     const auto& p = loops[s.Loop].Points;
@@ -175,26 +243,28 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
     for (const auto& l : from)
       for (const P2& v : l.Points)
       {
-        grid.Query(v, v, candidates);
-        for (size_t j : candidates)
-        {
-          P2 a, b;
-          ends(onto, grid.Segs[j], a, b);
-          if (std::min(a[0], b[0]) - v[0] > tolerance || v[0] - std::max(a[0], b[0]) > tolerance ||
-            std::min(a[1], b[1]) - v[1] > tolerance || v[1] - std::max(a[1], b[1]) > tolerance)
+        grid.ForEach(v,
+          v,
+          [&](size_t j)
           {
-            continue; // outside the edge's box
-          }
-          if (v == a || v == b || SegmentDistance2(v, a, b) >= tol2)
-          {
-            continue;
-          }
-          const double t = Param(a, b, v);
-          if (t > 0 && t < 1)
-          {
-            into.push_back({ grid.Segs[j].Loop, grid.Segs[j].Edge, t, v });
-          }
-        }
+            P2 a, b;
+            ends(onto, grid.Segs[j], a, b);
+            if (std::min(a[0], b[0]) - v[0] > tolerance ||
+              v[0] - std::max(a[0], b[0]) > tolerance || std::min(a[1], b[1]) - v[1] > tolerance ||
+              v[1] - std::max(a[1], b[1]) > tolerance)
+            {
+              return; // outside the edge's box
+            }
+            if (v == a || v == b || SegmentDistance2(v, a, b) >= tol2)
+            {
+              return;
+            }
+            const double t = Param(a, b, v);
+            if (t > 0 && t < 1)
+            {
+              into.push_back({ grid.Segs[j].Loop, grid.Segs[j].Edge, t, v });
+            }
+          });
       }
   };
   vertexOnEdges(upper, lower, gridLower, intoLower);
@@ -208,52 +278,54 @@ void vtkRASlicePairTriangulator::FindContacts(const Loops& lower,
   {
     P2 a0, a1;
     ends(lower, s, a0, a1);
-    gridUpper.Query(a0, a1, candidates);
-    const K::Point_2 pa0(a0[0], a0[1]), pa1(a1[0], a1[1]);
-    for (size_t j : candidates)
-    {
-      P2 b0, b1;
-      ends(upper, gridUpper.Segs[j], b0, b1);
-      if (std::max(a0[0], a1[0]) < std::min(b0[0], b1[0]) ||
-        std::max(b0[0], b1[0]) < std::min(a0[0], a1[0]) ||
-        std::max(a0[1], a1[1]) < std::min(b0[1], b1[1]) ||
-        std::max(b0[1], b1[1]) < std::min(a0[1], a1[1]))
+    gridUpper.ForEach(a0,
+      a1,
+      [&](size_t j)
       {
-        continue; // disjoint boxes: no need for the (sometimes exact) orientation tests
-      }
-      if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
-      {
-        continue; // a shared end: no proper crossing, and the degenerate tests would be exact
-      }
-      const K::Point_2 pb0(b0[0], b0[1]), pb1(b1[0], b1[1]);
-      const auto o1 = CGAL::orientation(pa0, pa1, pb0), o2 = CGAL::orientation(pa0, pa1, pb1);
-      const auto o3 = CGAL::orientation(pb0, pb1, pa0), o4 = CGAL::orientation(pb0, pb1, pa1);
-      if (!(o1 * o2 < 0 && o3 * o4 < 0))
-      {
-        continue;
-      }
-      const double d =
-        Cross({ 0, 0 }, { a1[0] - a0[0], a1[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] });
-      const double t =
-        Cross({ 0, 0 }, { b0[0] - a0[0], b0[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] }) / d;
-      const P2 x = vtkRAContourStack::Quantize(
-        { a0[0] + t * (a1[0] - a0[0]), a0[1] + t * (a1[1] - a0[1]) }, tolerance);
-      if (x == a0 || x == a1)
-      {
-        // The crossing is (to the lattice) a vertex of the lower edge: the upper edge passes
-        // through that vertex instead.
+        P2 b0, b1;
+        ends(upper, gridUpper.Segs[j], b0, b1);
+        if (std::max(a0[0], a1[0]) < std::min(b0[0], b1[0]) ||
+          std::max(b0[0], b1[0]) < std::min(a0[0], a1[0]) ||
+          std::max(a0[1], a1[1]) < std::min(b0[1], b1[1]) ||
+          std::max(b0[1], b1[1]) < std::min(a0[1], a1[1]))
+        {
+          return; // disjoint boxes: no need for the orientation tests
+        }
+        if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1)
+        {
+          return; // a shared end: no proper crossing
+        }
+        const auto o1 = LatticeOrientation(a0, a1, b0, tolerance);
+        const auto o2 = LatticeOrientation(a0, a1, b1, tolerance);
+        const auto o3 = LatticeOrientation(b0, b1, a0, tolerance);
+        const auto o4 = LatticeOrientation(b0, b1, a1, tolerance);
+        if (!(o1 * o2 < 0 && o3 * o4 < 0))
+        {
+          return;
+        }
+        const double d =
+          Cross({ 0, 0 }, { a1[0] - a0[0], a1[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] });
+        const double t =
+          Cross({ 0, 0 }, { b0[0] - a0[0], b0[1] - a0[1] }, { b1[0] - b0[0], b1[1] - b0[1] }) / d;
+        const P2 x = vtkRAContourStack::Quantize(
+          { a0[0] + t * (a1[0] - a0[0]), a0[1] + t * (a1[1] - a0[1]) }, tolerance);
+        if (x == a0 || x == a1)
+        {
+          // The crossing is (to the lattice) a vertex of the lower edge: the upper edge passes
+          // through that vertex instead.
+          intoUpper.push_back(
+            { gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });
+          return;
+        }
+        if (x == b0 || x == b1)
+        {
+          intoLower.push_back({ s.Loop, s.Edge, t, x });
+          return;
+        }
+        intoLower.push_back({ s.Loop, s.Edge, t, x });
         intoUpper.push_back(
           { gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });
-        continue;
-      }
-      if (x == b0 || x == b1)
-      {
-        intoLower.push_back({ s.Loop, s.Edge, t, x });
-        continue;
-      }
-      intoLower.push_back({ s.Loop, s.Edge, t, x });
-      intoUpper.push_back({ gridUpper.Segs[j].Loop, gridUpper.Segs[j].Edge, Param(b0, b1, x), x });
-    }
+      });
   }
 }
 
