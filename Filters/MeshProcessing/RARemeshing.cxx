@@ -13,7 +13,9 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 namespace ra
@@ -390,7 +392,13 @@ public:
       {
         continue;
       }
-      PartRemesh other = RemeshPart(Mesh, SettingsFor(kind), Local && !IsGraded(kind));
+      if (kind == Try::Shorter)
+      {
+        Prefetch();
+      }
+      PartRemesh other = Ahead.count(kind)
+        ? std::move(Ahead[kind])
+        : RemeshPart(Mesh, SettingsFor(kind), Local && !IsGraded(kind));
       Mark(kind, other);
       if (Keeps(kind, other))
       {
@@ -407,6 +415,34 @@ public:
 
 private:
   static bool IsGraded(Try kind) { return kind == Try::Graded || kind == Try::GradedAtSpots; }
+
+  /// The retries at other lengths do not depend on one another's meshes, only on the asked
+  /// length: shorter and longer edges together, and the finer ones where the fronts failed too
+  /// (they are then asked for unless a retry comes out within the bounds), on every core. Each
+  /// is then taken in the plan's order as if it had just run, so the mesh kept is the same.
+  void Prefetch()
+  {
+    std::vector<Try> kinds = { Try::Shorter, Try::Longer };
+    if (Retry && !Best.FrontCompleted)
+    {
+      kinds.push_back(Try::Finer);
+    }
+    std::vector<PartRemesh> meshes(kinds.size());
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(kinds.size()),
+      1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          meshes[k] = RemeshPart(Mesh, SettingsFor(kinds[k]), Local);
+        }
+      });
+    for (size_t k = 0; k < kinds.size(); ++k)
+    {
+      Ahead[kinds[k]] = std::move(meshes[k]);
+    }
+  }
 
   /// Whether \a kind is tried, given the mesh kept so far.
   bool Wanted(Try kind) const
@@ -504,6 +540,7 @@ private:
   const PartSettings& Asked;
   const bool Local, Retry;
   PartRemesh Best;
+  std::map<Try, PartRemesh> Ahead; ///< retries run ahead of their turn (Prefetch)
 };
 
 /// RemeshPart, tried again where it falls short (RetryPlan). Graded edges (when asked) are kept
@@ -1019,10 +1056,28 @@ private:
         part.EdgeLength = fit;
         part.MinimumEdgeLength = Settings.MinimumEdgeLength * fit / h;
       }
-      byPart.push_back(RemeshPartAsAsked(Parts[i], part, true, true));
       partSettings.push_back(part);
-      Progress(0.4 + 0.55 * static_cast<double>(i + 1) / Parts.size());
     }
+    // Parts are independent (each has its own mesh and virtual geometry): on every core, one
+    // part a task, the largest first so that a big part does not start last. Taken in part
+    // order, the result is the one a part-by-part run gives.
+    byPart.resize(Parts.size());
+    std::vector<size_t> order(Parts.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(
+      order.begin(), order.end(), [&](size_t a, size_t b) { return PartArea[a] > PartArea[b]; });
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(order.size()),
+      1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          const size_t i = order[k];
+          byPart[i] = RemeshPartAsAsked(Parts[i], partSettings[i], true, true);
+        }
+      });
+    Progress(0.95);
     // The parts together, and their results summed.
     auto combine = [&]()
     {
