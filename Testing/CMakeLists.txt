@@ -197,6 +197,7 @@ if (RAPIDANATOMY_HAVE_DATA)
       "ControlCharacterMeta:control-char.mha:not a MetaImage header .byte 0 of the header is not text."
       "FilePatternMeta:pattern.mhd:is a numbered file pattern, which is not read"
       "SecondNDimsMeta:second-ndims.mha:line 3 of the header gives NDims again"
+      "ExponentNDimsMeta:exponent-ndims.mha:NDims is '3e30', not a number of dimensions from 1 to 4"
       "RandomBytes:random.nii.gz:not a readable image")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
@@ -211,7 +212,8 @@ if (RAPIDANATOMY_HAVE_DATA)
       "HugePixelDataDicom:dicom-huge-pixels:slice2:data element .7FE0,0010. claims 4294967280 bytes"
       "DeepSequencesDicom:dicom-deep-sequences:slice2:sequences nest more than 32 deep"
       "UndefinedTextLengthDicom:dicom-undefined-text:slice2:data element .0008,2111. of VR UT has an undefined length"
-      "TruncatedDicom:dicom-truncated.dcm::data element .7FE0,0010. claims 128 bytes, but 88 remain")
+      "TruncatedDicom:dicom-truncated.dcm::data element .7FE0,0010. claims 128 bytes, but 88 remain"
+      "MetaGroupOnlyDicom:dicom-meta-only.dcm::the file holds its file meta group only, no data set")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 input)

@@ -117,5 +117,11 @@ open(os.path.join(out, 'dicom-truncated.dcm'), 'wb').write(ct_slice(0)[:-40])
 # A series folder holding a text file beside its slices: the text is left out, not refused.
 ct_series('dicom-with-readme')
 open(os.path.join(out, 'dicom-with-readme', 'README.txt'), 'w').write('Exported by a viewer.\n')
+# A file that ends with its meta group (GDCM asserts on one).
+meta_only = element(2, 0x10, b'UI', '1.2.840.10008.1.2.1')
+open(os.path.join(out, 'dicom-meta-only.dcm'), 'wb').write(
+    b'\0' * 128 + b'DICM' + element(2, 0, b'UL', struct.pack('<I', len(meta_only))) + meta_only)
+# NDims in an exponent (MetaIO then loops for minutes).
+open(os.path.join(out, 'exponent-ndims.mha'), 'w').write('NDims = 3e30\nDimSize = 8 8 4\nElementType = MET_UCHAR\nElementDataFile = ok.raw\n')
 # A MetaImage header giving NDims twice (fuzzing found MetaIO then allocate without bound).
 open(os.path.join(out, 'second-ndims.mha'), 'w').write('NDims = 1\nDimSizge\nNDims = 3\nDimSize = 8 8 4\nElementType = MET_UCHAR\nElementDataFile = ok.raw\n')

@@ -463,6 +463,11 @@ std::string DicomStructureProblem(const std::string& path)
   {
     return walk.Problem;
   }
+  if (dataSet + MinimumElementBytes > size)
+  {
+    // GDCM asserts on a file that ends with its meta group.
+    return "the file holds its file meta group only, no data set";
+  }
   if (syntax == DeflatedSyntax)
   {
     return "";

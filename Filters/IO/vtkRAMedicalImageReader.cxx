@@ -449,6 +449,19 @@ std::string HeaderTextProblem(const std::string& path, bool nrrd)
       {
         return "line " + std::to_string(number) + " of the header gives " + key + " again";
       }
+      // MetaIO takes NDims as it comes (fuzzing found "3e30" make it loop for minutes): a few
+      // dimensions, in digits.
+      constexpr int MaximumMetaDimensions = 4;
+      std::string value = line.substr(equals + 1);
+      value.erase(value.find_last_not_of(" \t\r") + 1);
+      value.erase(0, value.find_first_not_of(" \t"));
+      if (key == "NDims" &&
+        (value.empty() || value.size() > 1 || value[0] < '1' ||
+          value[0] > '0' + MaximumMetaDimensions))
+      {
+        return "NDims is '" + value + "', not a number of dimensions from 1 to " +
+          std::to_string(MaximumMetaDimensions);
+      }
     }
     for (std::size_t i = 0; i < line.size(); ++i)
     {
