@@ -416,17 +416,14 @@ public:
 private:
   static bool IsGraded(Try kind) { return kind == Try::Graded || kind == Try::GradedAtSpots; }
 
-  /// The retries at other lengths do not depend on one another's meshes, only on the asked
-  /// length: shorter and longer edges together, and the finer ones where the fronts failed too
-  /// (they are then asked for unless a retry comes out within the bounds), on every core. Each
-  /// is then taken in the plan's order as if it had just run, so the mesh kept is the same.
+  /// The retries at shorter and longer edges do not depend on each other's meshes, only on the
+  /// asked length: they run side by side, on every core, and each is then taken in the plan's
+  /// order as if it had just run, so the mesh kept is the same. (Fronts that failed make neither
+  /// clean, so both are nearly always asked for; the finer retry, rarely asked for and four
+  /// times the work, is not run ahead.)
   void Prefetch()
   {
-    std::vector<Try> kinds = { Try::Shorter, Try::Longer };
-    if (Retry && !Best.FrontCompleted)
-    {
-      kinds.push_back(Try::Finer);
-    }
+    const std::vector<Try> kinds = { Try::Shorter, Try::Longer };
     std::vector<PartRemesh> meshes(kinds.size());
     vtkSMPTools::For(0,
       static_cast<vtkIdType>(kinds.size()),
