@@ -175,8 +175,8 @@ CGAL::Orientation LatticeOrientation(const P2& a, const P2& b, const P2& c, doub
   for (int i = 0; i < 6; ++i)
   {
     const double x = v[i] / quantum;
-    k[i] = std::llround(x);
-    if (std::abs(x) > 4e18 || std::abs(x - static_cast<double>(k[i])) > 1e-3)
+    k[i] = std::abs(x) <= 4e18 ? std::llround(x) : 0;
+    if (!(std::abs(x) <= 4e18) || std::abs(x - static_cast<double>(k[i])) > 1e-3)
     {
       return CGAL::orientation(
         K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1]));
