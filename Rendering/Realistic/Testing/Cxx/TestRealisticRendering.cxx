@@ -23,6 +23,13 @@
 
 namespace
 {
+/// A plain black background, so that the organ's pixels are told from it by luminance.
+void BlackBackground(vtkRARealisticScene* scene)
+{
+  scene->GetRenderer()->GradientBackgroundOff();
+  scene->GetRenderer()->SetBackground(0, 0, 0);
+}
+
 /// Renders a sphere "liver" with \a shading and returns the luminance image.
 vtkSmartPointer<vtkImageData> Render(int shading, bool texture)
 {
@@ -36,8 +43,7 @@ vtkSmartPointer<vtkImageData> Render(int shading, bool texture)
   scene->SetShading(shading);
   scene->SetTexturing(texture);
   scene->ResetView();
-  scene->GetRenderer()->GradientBackgroundOff();
-  scene->GetRenderer()->SetBackground(0, 0, 0);
+  BlackBackground(scene);
   auto image = ratest::Capture(scene->GetRenderer(), 300, 300);
   return image;
 }
@@ -158,8 +164,7 @@ vtkSmartPointer<vtkImageData> ShadowScene(int filter, int shading = vtkRARealist
   scene->SetTexturing(false);
   scene->SetShading(shading);
   scene->ResetView();
-  scene->GetRenderer()->GradientBackgroundOff();
-  scene->GetRenderer()->SetBackground(0, 0, 0);
+  BlackBackground(scene);
   vtkCamera* camera = scene->GetRenderer()->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(0, -500, 600);
@@ -293,8 +298,7 @@ TEST(RealisticRendering, ConvexOrganCastsNoShadowOnItselfInAWideWindow)
       scene->SetTexturing(mode.Texture);
       scene->SetShading(mode.Shading);
       scene->ResetView();
-      scene->GetRenderer()->GradientBackgroundOff();
-      scene->GetRenderer()->SetBackground(0, 0, 0);
+      BlackBackground(scene);
       auto lit = ratest::Capture(scene->GetRenderer(), size[0], size[1]);
       scene->SetShadows(filter);
       auto shadowed = ratest::Capture(scene->GetRenderer(), size[0], size[1]);
@@ -350,8 +354,7 @@ TEST(RealisticRendering, TranslucentOrganShowsWhatLiesBehind)
     scene->SetTexturing(false);
     scene->SetShadows(shadows);
     scene->ResetView();
-    scene->GetRenderer()->GradientBackgroundOff();
-    scene->GetRenderer()->SetBackground(0, 0, 0);
+    BlackBackground(scene);
     auto image = ratest::Capture(scene->GetRenderer(), 200, 200);
     vtkDataArray* v = image->GetPointData()->GetScalars();
     const vtkIdType middle = 100 + 200 * 100;
