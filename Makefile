@@ -17,7 +17,7 @@ PACKAGES := cmake make g++ pkg-config ccache \
 # Only the tests need these: a headless browser opens the HTML report and the scene pages (driven
 # by npm's puppeteer-core); ParaView builds and runs the plugin; Snakemake runs the cohort
 # workflow. Node.js (from deps) also runs the Khronos glTF validator and ESLint.
-TEST_PACKAGES := chromium paraview paraview-dev snakemake universal-ctags
+TEST_PACKAGES := chromium paraview paraview-dev snakemake universal-ctags python3-numpy
 
 # pvpython comes in python3-paraview, which conflicts with python3-vtk9 (both ship `vtkmodules`)
 # and so with libvtk9-dev: it is unpacked into the build tree instead of installed.

@@ -4,7 +4,8 @@ vtk_module_add_module(RapidAnatomy::FiltersMeshProcessing
   SOURCES RAIndexedMesh.cxx RAVirtualGeometry.cxx RAEditableMesh.cxx RAEditableMeshRegions.cxx
     RAAdvancingFront.cxx RARemeshing.cxx RAQuadricSimplifier.cxx RAMeshImprovement.cxx
     RAMeshImprover.cxx RAMeshRefinement.cxx RAMeshRepair.cxx RAMeshSearch.cxx RAMeshOffSurface.cxx
-    RATriangleIntersection.cxx RASelfIntersections.cxx RASizingField.cxx RAOrganContacts.cxx RASurfaceFairing.cxx
+    RATriangleIntersection.cxx RASelfIntersections.cxx RASizingField.cxx RAOrganContacts.cxx
+    RASignedDistance.cxx RASurfaceFairing.cxx
   HEADERS RASelfIntersections.h
   PRIVATE_HEADERS RAIndexedMesh.h RAMeshGeometry.h RAVirtualGeometry.h RAEditableMesh.h
     RAAdvancingFront.h RAMeshImprovement.h RAMeshImprover.h RARemeshing.h RAQuadricSimplifier.h

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 #include <unordered_map>
 #include <utility>
 
@@ -14,8 +15,6 @@ namespace
 /// Grid cells per mean edge for the signed distance: one edge per cell keeps a query to a few
 /// dozen triangles.
 constexpr double CellsPerEdge = 1.0;
-/// Empty cells round the surface's box, so the flood fill of the outside starts outside.
-constexpr int GridPadding = 2;
 
 double MeanEdge(const SurfaceMesh& mesh)
 {
@@ -28,16 +27,6 @@ double MeanEdge(const SurfaceMesh& mesh)
     }
   }
   return mesh.Triangles.empty() ? 1.0 : sum / (3.0 * mesh.Triangles.size());
-}
-
-Box BoxOf(const SurfaceMesh& mesh)
-{
-  Box box;
-  for (const Vec3& p : mesh.Points)
-  {
-    box.Add(p);
-  }
-  return box;
 }
 
 Box Grown(Box box, double margin)
@@ -143,25 +132,58 @@ private:
   std::unordered_map<uint64_t, std::vector<int>> Cells;
 };
 
-/// How far triangle abc's angles fall outside [minimum, maximum] degrees (0: within).
-double AngleExcess(const Vec3& a, const Vec3& b, const Vec3& c, const SeparationTuning& tuning)
+/// The angle bounds, with their cosines for the quick test that settles nearly every triangle.
+class AngleBounds
 {
-  constexpr double Degrees = 180.0 / 3.14159265358979323846;
-  double excess = 0;
-  for (double angle : Angles(a, b, c))
+public:
+  explicit AngleBounds(const SeparationTuning& tuning)
+    : Minimum(tuning.MinimumAngle)
+    , Maximum(tuning.MaximumAngle)
+    , CosMinimum(std::cos(tuning.MinimumAngle / Degrees))
+    , CosMaximum(std::cos(tuning.MaximumAngle / Degrees))
   {
-    excess += std::max(0.0, tuning.MinimumAngle - angle * Degrees) +
-      std::max(0.0, angle * Degrees - tuning.MaximumAngle);
   }
-  return excess;
-}
 
-/// Moves the corners of triangles outside the angle bounds towards the centre of their ring, in
-/// their tangent plane, where that shrinks the worst excess round them and turns no triangle
-/// over; returns the moves made.
-size_t RelaxAngles(SurfaceMesh& mesh,
-  const std::vector<std::vector<int>>& rings,
-  const SeparationTuning& tuning)
+  /// How far triangle abc's angles fall outside the bounds, in degrees (0: within).
+  double Excess(const Vec3& a, const Vec3& b, const Vec3& c) const
+  {
+    if (this->ClearlyWithin(a, b, c))
+    {
+      return 0;
+    }
+    double excess = 0;
+    for (double angle : Angles(a, b, c))
+    {
+      excess += std::max(0.0, this->Minimum - angle * Degrees) +
+        std::max(0.0, angle * Degrees - this->Maximum);
+    }
+    return excess;
+  }
+
+private:
+  static constexpr double Degrees = 180.0 / 3.14159265358979323846;
+  /// Every corner's cosine inside the bounds' by a margin far above rounding.
+  bool ClearlyWithin(const Vec3& a, const Vec3& b, const Vec3& c) const
+  {
+    constexpr double Margin = 1e-9;
+    const Vec3* p[3] = { &a, &b, &c };
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+      const double lengths = std::sqrt(Norm2(u) * Norm2(v));
+      const double d = Dot(u, v);
+      if (!(d < (this->CosMinimum - Margin) * lengths && d > (this->CosMaximum + Margin) * lengths))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  double Minimum, Maximum, CosMinimum, CosMaximum;
+};
+
+/// The triangles round each vertex.
+std::vector<std::vector<int>> Fans(const SurfaceMesh& mesh)
 {
   std::vector<std::vector<int>> fans(mesh.Points.size());
   for (size_t t = 0; t < mesh.Triangles.size(); ++t)
@@ -171,6 +193,64 @@ size_t RelaxAngles(SurfaceMesh& mesh,
       fans[v].push_back(static_cast<int>(t));
     }
   }
+  return fans;
+}
+
+/// Moves vertex v by \a step, or by a half or a quarter of it, where no triangle round it then
+/// leaves the angle bounds (or goes further out) or turns over, and \a allowed accepts where it
+/// lands; whether it moved.
+bool StepWithinAngles(SurfaceMesh& mesh,
+  const std::vector<int>& fan,
+  int v,
+  const Vec3& step,
+  const SeparationTuning& tuning,
+  const std::function<bool(const Vec3&)>& allowed)
+{
+  const AngleBounds bounds(tuning);
+  auto excess = [&](int t)
+  {
+    const auto& c = mesh.Triangles[t];
+    return bounds.Excess(mesh.Points[c[0]], mesh.Points[c[1]], mesh.Points[c[2]]);
+  };
+  auto facing = [&](int t)
+  {
+    const auto& c = mesh.Triangles[t];
+    return AreaVector(mesh.Points[c[0]], mesh.Points[c[1]], mesh.Points[c[2]]);
+  };
+  std::vector<double> before;
+  std::vector<Vec3> normal;
+  for (int t : fan)
+  {
+    before.push_back(excess(t));
+    normal.push_back(facing(t));
+  }
+  const Vec3 home = mesh.Points[v];
+  for (double fraction : { 1.0, 0.5, 0.25 })
+  {
+    mesh.Points[v] = home + step * fraction;
+    bool kept = allowed(mesh.Points[v]);
+    for (size_t k = 0; k < fan.size() && kept; ++k)
+    {
+      kept = excess(fan[k]) <= before[k] && Dot(facing(fan[k]), normal[k]) > 0;
+    }
+    if (kept)
+    {
+      return true;
+    }
+  }
+  mesh.Points[v] = home;
+  return false;
+}
+
+/// Moves the corners of triangles outside the angle bounds towards the centre of their ring, in
+/// their tangent plane, where that shrinks the worst excess round them and turns no triangle
+/// over; returns the moves made.
+size_t RelaxAngles(SurfaceMesh& mesh,
+  const std::vector<std::vector<int>>& rings,
+  const SeparationTuning& tuning)
+{
+  const std::vector<std::vector<int>> fans = Fans(mesh);
+  const AngleBounds bounds(tuning);
   auto corners = [&](int t) -> std::array<Vec3, 3>
   {
     const auto& tri = mesh.Triangles[t];
@@ -182,7 +262,7 @@ size_t RelaxAngles(SurfaceMesh& mesh,
     for (int t : fans[v])
     {
       const auto p = corners(t);
-      excess = std::max(excess, AngleExcess(p[0], p[1], p[2], tuning));
+      excess = std::max(excess, bounds.Excess(p[0], p[1], p[2]));
     }
     return excess;
   };
@@ -193,7 +273,7 @@ size_t RelaxAngles(SurfaceMesh& mesh,
     for (size_t t = 0; t < mesh.Triangles.size(); ++t)
     {
       const auto p = corners(static_cast<int>(t));
-      if (AngleExcess(p[0], p[1], p[2], tuning) > 0)
+      if (bounds.Excess(p[0], p[1], p[2]) > 0)
       {
         candidates.insert(candidates.end(), mesh.Triangles[t].begin(), mesh.Triangles[t].end());
       }
@@ -359,377 +439,6 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
 
 } // namespace
 
-SignedDistance::SignedDistance(const SurfaceMesh& mesh, double cell)
-  : Mesh(mesh)
-  , Cell(cell)
-{
-  this->Bounds_ = BoxOf(mesh);
-  const Vec3 origin = this->Bounds_.Min - Vec3(1, 1, 1) * (GridPadding * cell);
-  for (int a = 0; a < 3; ++a)
-  {
-    this->Dims[a] =
-      static_cast<int>(std::ceil((this->Bounds_.Max[a] - this->Bounds_.Min[a]) / cell)) +
-      2 * GridPadding + 1;
-  }
-  this->Bounds_ = { origin, origin + Vec3(this->Dims[0], this->Dims[1], this->Dims[2]) * cell };
-
-  this->ListTriangles(origin);
-  this->MarkOutside();
-  this->MeasureGaps();
-  this->ComputeNormals();
-}
-
-/// Each triangle is listed in every cell its box meets: two passes, counting then filling.
-void SignedDistance::ListTriangles(const Vec3& origin)
-{
-  const SurfaceMesh& mesh = this->Mesh;
-  const double cell = this->Cell;
-  const size_t cells = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
-  auto range = [&](const std::array<int, 3>& t, std::array<int, 3>& lo, std::array<int, 3>& hi)
-  {
-    const Box b = TriangleBox({ mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]] });
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = std::clamp(
-        static_cast<int>(std::floor((b.Min[a] - origin[a]) / cell)), 0, this->Dims[a] - 1);
-      hi[a] = std::clamp(
-        static_cast<int>(std::floor((b.Max[a] - origin[a]) / cell)), 0, this->Dims[a] - 1);
-    }
-  };
-  this->Start.assign(cells + 1, 0);
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    std::vector<int> fill;
-    if (pass == 1)
-    {
-      for (size_t c = 0; c < cells; ++c)
-      {
-        this->Start[c + 1] += this->Start[c];
-      }
-      this->Items.resize(this->Start[cells]);
-      fill.assign(this->Start.begin(), this->Start.end() - 1);
-    }
-    for (size_t t = 0; t < mesh.Triangles.size(); ++t)
-    {
-      std::array<int, 3> lo, hi;
-      range(mesh.Triangles[t], lo, hi);
-      for (int z = lo[2]; z <= hi[2]; ++z)
-        for (int y = lo[1]; y <= hi[1]; ++y)
-          for (int x = lo[0]; x <= hi[0]; ++x)
-          {
-            const size_t c = this->Index(x, y, z);
-            if (pass == 0)
-            {
-              ++this->Start[c + 1];
-            }
-            else
-            {
-              this->Items[fill[c]++] = static_cast<int>(t);
-            }
-          }
-    }
-  }
-}
-
-/// Empty cells reached from the padding without crossing a listed cell are outside; no surface
-/// passes between two face-adjacent empty cells, so the rest are inside.
-void SignedDistance::MarkOutside()
-{
-  const size_t cells = this->Start.size() - 1;
-  this->Side.assign(cells, -1);
-  for (size_t c = 0; c < cells; ++c)
-  {
-    if (this->Start[c + 1] > this->Start[c])
-    {
-      this->Side[c] = 0;
-    }
-  }
-  std::vector<size_t> stack = { 0 };
-  this->Side[0] = 1;
-  while (!stack.empty())
-  {
-    const size_t c = stack.back();
-    stack.pop_back();
-    const int x = static_cast<int>(c % this->Dims[0]);
-    const int y = static_cast<int>((c / this->Dims[0]) % this->Dims[1]);
-    const int z = static_cast<int>(c / (static_cast<size_t>(this->Dims[0]) * this->Dims[1]));
-    const int step[6][3] = {
-      { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }
-    };
-    for (const auto& s : step)
-    {
-      const int nx = x + s[0], ny = y + s[1], nz = z + s[2];
-      if (nx < 0 || ny < 0 || nz < 0 || nx >= this->Dims[0] || ny >= this->Dims[1] ||
-        nz >= this->Dims[2])
-      {
-        continue;
-      }
-      const size_t n = this->Index(nx, ny, nz);
-      if (this->Side[n] == -1)
-      {
-        this->Side[n] = 1;
-        stack.push_back(n);
-      }
-    }
-  }
-}
-
-/// Each cell's Chebyshev distance in cells to the nearest cell holding triangles (capped), by a
-/// forward and a backward sweep: a query skips the rings it cannot find a triangle in.
-void SignedDistance::MeasureGaps()
-{
-  const size_t cells = this->Side.size();
-  this->Gap.assign(cells, 255);
-  for (size_t c = 0; c < cells; ++c)
-  {
-    if (this->Side[c] == 0)
-    {
-      this->Gap[c] = 0;
-    }
-  }
-  // The grid's outer layer is padding (no triangles), so the sweeps skip it and read their 13
-  // passed neighbours at fixed offsets without bounds checks.
-  const long sx = 1, sy = this->Dims[0], sz = static_cast<long>(this->Dims[0]) * this->Dims[1];
-  std::vector<long> passed;
-  for (int dz = -1; dz <= 0; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-      {
-        if (!(dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))))
-        {
-          passed.push_back(dx * sx + dy * sy + dz * sz);
-        }
-      }
-  unsigned char* gap = this->Gap.data();
-  // The outer layer, which the sweeps skip, gets the bound every empty cell has: one ring.
-  for (int z = 0; z < this->Dims[2]; ++z)
-    for (int y = 0; y < this->Dims[1]; ++y)
-      for (int x = 0; x < this->Dims[0]; ++x)
-      {
-        if (x == 0 || y == 0 || z == 0 || x == this->Dims[0] - 1 || y == this->Dims[1] - 1 ||
-          z == this->Dims[2] - 1)
-        {
-          gap[this->Index(x, y, z)] = 1;
-        }
-      }
-  for (int z = 1; z + 1 < this->Dims[2]; ++z)
-    for (int y = 1; y + 1 < this->Dims[1]; ++y)
-    {
-      const long row = z * sz + y * sy;
-      for (long i = row + 1; i < row + this->Dims[0] - 1; ++i)
-      {
-        int g = gap[i];
-        for (long o : passed)
-        {
-          g = std::min(g, gap[i + o] + 1);
-        }
-        gap[i] = static_cast<unsigned char>(g);
-      }
-    }
-  for (int z = this->Dims[2] - 2; z >= 1; --z)
-    for (int y = this->Dims[1] - 2; y >= 1; --y)
-    {
-      const long row = z * sz + y * sy;
-      for (long i = row + this->Dims[0] - 2; i >= row + 1; --i)
-      {
-        int g = gap[i];
-        for (long o : passed)
-        {
-          g = std::min(g, gap[i - o] + 1);
-        }
-        gap[i] = static_cast<unsigned char>(g);
-      }
-    }
-}
-
-/// Pseudonormals: faces, edges (the two faces' sum), vertices (angle-weighted).
-void SignedDistance::ComputeNormals()
-{
-  const SurfaceMesh& mesh = this->Mesh;
-  const size_t nt = mesh.Triangles.size();
-  this->FaceNormal.resize(nt);
-  this->VertexNormal.assign(mesh.Points.size(), Vec3());
-  std::unordered_map<uint64_t, int> faceOfEdge;
-  faceOfEdge.reserve(3 * nt);
-  for (size_t t = 0; t < nt; ++t)
-  {
-    const auto& tri = mesh.Triangles[t];
-    const Vec3 &a = mesh.Points[tri[0]], &b = mesh.Points[tri[1]], &c = mesh.Points[tri[2]];
-    this->FaceNormal[t] = Normalized(AreaVector(a, b, c));
-    const std::array<double, 3> angle = Angles(a, b, c);
-    for (int k = 0; k < 3; ++k)
-    {
-      this->VertexNormal[tri[k]] += this->FaceNormal[t] * angle[k];
-      faceOfEdge[EdgeKey(tri[k], tri[(k + 1) % 3])] = static_cast<int>(t);
-    }
-  }
-  for (Vec3& n : this->VertexNormal)
-  {
-    n = Normalized(n);
-  }
-  this->EdgeNormal.resize(nt);
-  for (size_t t = 0; t < nt; ++t)
-  {
-    const auto& tri = mesh.Triangles[t];
-    for (int k = 0; k < 3; ++k)
-    {
-      const auto twin = faceOfEdge.find(EdgeKey(tri[(k + 1) % 3], tri[k]));
-      this->EdgeNormal[t][k] = Normalized(this->FaceNormal[t] +
-        (twin != faceOfEdge.end() ? this->FaceNormal[twin->second] : this->FaceNormal[t]));
-    }
-  }
-}
-
-bool SignedDistance::MaybeWithin(const Vec3& x, double reach) const
-{
-  std::array<int, 3> c;
-  if (!this->CellOf(x, c))
-  {
-    return BoxDistance2(x, this->Bounds_) <= reach * reach;
-  }
-  const size_t cell = this->Index(c[0], c[1], c[2]);
-  // Inside, or the nearest cell holding triangles no farther than the reach.
-  return this->Side[cell] == -1 || (this->Gap[cell] - 1) * this->Cell <= reach;
-}
-
-bool SignedDistance::CellOf(const Vec3& x, std::array<int, 3>& c) const
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    const double f = std::floor((x[a] - this->Bounds_.Min[a]) / this->Cell);
-    if (!(f >= 0 && f < this->Dims[a]))
-    {
-      return false;
-    }
-    c[a] = static_cast<int>(f);
-  }
-  return true;
-}
-
-void SignedDistance::ScanRing(const Vec3& x,
-  const std::array<int, 3>& c,
-  int ring,
-  double& best,
-  int& triangle,
-  std::array<double, 3>& weights) const
-{
-  const int lo[3] = {
-    std::max(c[0] - ring, 0), std::max(c[1] - ring, 0), std::max(c[2] - ring, 0)
-  };
-  const int hi[3] = { std::min(c[0] + ring, this->Dims[0] - 1),
-    std::min(c[1] + ring, this->Dims[1] - 1),
-    std::min(c[2] + ring, this->Dims[2] - 1) };
-  auto scanCell = [&](int xi, int y, int z)
-  {
-    const size_t cell = this->Index(xi, y, z);
-    for (int i = this->Start[cell]; i < this->Start[cell + 1]; ++i)
-    {
-      const auto& t = this->Mesh.Triangles[this->Items[i]];
-      double u, v, w;
-      const double d2 = ClosestPointOnTriangle(
-        x, this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u, v, w);
-      if (d2 < best)
-      {
-        best = d2;
-        triangle = this->Items[i];
-        weights = { u, v, w };
-      }
-    }
-  };
-  // Only the shell of the ring: whole rows where y or z is on it, else its two ends in x.
-  for (int z = lo[2]; z <= hi[2]; ++z)
-  {
-    for (int y = lo[1]; y <= hi[1]; ++y)
-    {
-      if (std::abs(z - c[2]) == ring || std::abs(y - c[1]) == ring)
-      {
-        for (int xi = lo[0]; xi <= hi[0]; ++xi)
-        {
-          scanCell(xi, y, z);
-        }
-      }
-      else
-      {
-        if (c[0] - ring >= 0)
-        {
-          scanCell(c[0] - ring, y, z);
-        }
-        if (ring > 0 && c[0] + ring < this->Dims[0])
-        {
-          scanCell(c[0] + ring, y, z);
-        }
-      }
-    }
-  }
-}
-
-SignedDistance::Result SignedDistance::Query(const Vec3& x, double reach) const
-{
-  Result result;
-  // Points within r cells of x lie in the cells up to ring r round its own.
-  const int near = std::max(1, static_cast<int>(std::ceil(reach / this->Cell)));
-  std::array<int, 3> c;
-  if (!this->CellOf(x, c))
-  {
-    result.Distance = std::max(near * this->Cell, std::sqrt(BoxDistance2(x, this->Bounds_)));
-    return result;
-  }
-  double best = HUGE_VAL;
-  int triangle = -1;
-  std::array<double, 3> weights{};
-  const size_t cell = this->Index(c[0], c[1], c[2]);
-  // No triangle lies in the rings inside the cell's gap; beyond the reach outside, a bound.
-  const int first = this->Gap[cell];
-  if (this->Side[cell] == 1 && first - 1 >= near)
-  {
-    result.Distance = (first - 1) * this->Cell;
-    return result;
-  }
-  for (int ring = first; ring <= std::max(first, near); ++ring)
-  {
-    this->ScanRing(x, c, ring, best, triangle, weights);
-  }
-  const double covered = std::max(first, near) * this->Cell;
-  if (!(best <= covered * covered) && this->Side[cell] == 1)
-  {
-    result.Distance = covered;
-    return result;
-  }
-  // Cells of ring r + 1 are at least r cells away: stop once the best is nearer.
-  const int rings = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
-  for (int ring = std::max(first, near) + 1;
-       ring <= rings && !(best <= (ring - 1) * (ring - 1) * this->Cell * this->Cell);
-       ++ring)
-  {
-    this->ScanRing(x, c, ring, best, triangle, weights);
-  }
-  const auto& t = this->Mesh.Triangles[triangle];
-  const Vec3& a = this->Mesh.Points[t[0]];
-  const Vec3& b = this->Mesh.Points[t[1]];
-  const Vec3& d = this->Mesh.Points[t[2]];
-  result.Closest = a * weights[0] + b * weights[1] + d * weights[2];
-  // Ericson's closest point puts exact zeros on the weights outside the closest feature.
-  const int zeros = (weights[0] == 0) + (weights[1] == 0) + (weights[2] == 0);
-  if (zeros == 2)
-  {
-    const int k = weights[0] != 0 ? 0 : (weights[1] != 0 ? 1 : 2);
-    result.Outward = this->VertexNormal[t[k]];
-  }
-  else if (zeros == 1)
-  {
-    const int opposite = weights[0] == 0 ? 0 : (weights[1] == 0 ? 1 : 2);
-    result.Outward = this->EdgeNormal[triangle][(opposite + 1) % 3];
-  }
-  else
-  {
-    result.Outward = this->FaceNormal[triangle];
-  }
-  const double distance = std::sqrt(best);
-  result.Distance = Dot(x - result.Closest, result.Outward) < 0 ? -distance : distance;
-  result.Exact = true;
-  return result;
-}
-
 double DistanceCell(const SurfaceMesh& mesh)
 {
   return CellsPerEdge * MeanEdge(mesh);
@@ -784,7 +493,7 @@ GapMeasure MeasureGap(const SurfaceMesh& a, const SurfaceMesh& b, const std::vec
   gaps.reserve(shared.size());
   for (const Vec3& p : shared)
   {
-    gaps.push_back(std::max(0.0, da.Query(p).Distance) + std::max(0.0, db.Query(p).Distance));
+    gaps.push_back(std::max(0.0, da.Query(p).Distance + db.Query(p).Distance));
   }
   std::sort(gaps.begin(), gaps.end());
   for (double x : gaps)
@@ -828,12 +537,21 @@ public:
     {
       Volumes[i] = Volume(Organs[i]);
     }
-    // Organs whose boxes, grown by the clearance, overlap.
+    // Organs whose boxes, grown by the clearance, overlap, or whose labels touch.
+    std::set<std::pair<size_t, size_t>> touching;
+    for (const SharedBoundary& boundary : Shared)
+    {
+      if (!boundary.Points.empty())
+      {
+        touching.insert(std::minmax(boundary.A, boundary.B));
+      }
+    }
     for (size_t i = 0; i < N; ++i)
     {
       for (size_t j = i + 1; j < N; ++j)
       {
-        if (Grown(BoxOf(Organs[i]), Tuning.Clearance).Overlaps(BoxOf(Organs[j])))
+        if (Grown(BoxOf(Organs[i]), Tuning.Clearance).Overlaps(BoxOf(Organs[j])) ||
+          touching.count({ i, j }))
         {
           Partners[i].push_back(j);
           Partners[j].push_back(i);
@@ -849,6 +567,14 @@ public:
     {
       CloseGaps();
       separated = PushApart(false);
+      for (int round = 0; round < Tuning.BoundaryRounds; ++round)
+      {
+        if (!ReachSharedBoundary())
+        {
+          break;
+        }
+        separated = PushApart(false);
+      }
     }
     for (int pass = 0; pass < Tuning.RelaxPasses; ++pass)
     {
@@ -1128,6 +854,137 @@ private:
     if (any)
     {
       Move(x, push, pushed);
+    }
+  }
+
+  /// Where a crack is left across the labels' shared boundary (at a shared point, how far the
+  /// two surfaces are apart through it), the surfaces that miss the point move out along their
+  /// normals to close it to the boundary's margin, each by its share: the closest triangle's
+  /// corners move by their weights, the moves asked of one corner averaged. Whether anything moved.
+  bool ReachSharedBoundary()
+  {
+    std::vector<std::vector<Vec3>> step(N);
+    std::vector<std::vector<double>> weight(N);
+    for (const SharedBoundary& boundary : Shared)
+    {
+      if (boundary.Points.empty() || boundary.A >= N || boundary.B >= N)
+      {
+        continue;
+      }
+      const size_t ends[2] = { boundary.A, boundary.B };
+      for (size_t e : ends)
+      {
+        step[e].resize(Organs[e].Points.size());
+        weight[e].resize(Organs[e].Points.size());
+      }
+      const SignedDistance* distance[2] = { &DistanceTo(boundary.A), &DistanceTo(boundary.B) };
+      for (const Vec3& p : boundary.Points)
+      {
+        const SignedDistance::Result r[2] = { distance[0]->Query(p, Tuning.GapReach),
+          distance[1]->Query(p, Tuning.GapReach) };
+        if (!r[0].Exact || !r[1].Exact)
+        {
+          continue;
+        }
+        const double crack = r[0].Distance + r[1].Distance;
+        if (crack <= Tuning.BoundaryLeft || crack > Tuning.GapReach)
+        {
+          continue;
+        }
+        // Neither surface goes past the shared point, into the other's label: one that covers
+        // it stays, and one that reaches it leaves the rest of the crack to the other.
+        const double need = std::min(crack - Tuning.BoundaryLeft, Tuning.GapLeft);
+        const double reach[2] = { std::max(0.0, r[0].Distance), std::max(0.0, r[1].Distance) };
+        double along[2];
+        along[0] = std::min(reach[0], need * Share(ends[0], ends[1]));
+        along[1] = std::min(reach[1], need - along[0]);
+        along[0] = std::min(reach[0], need - along[1]);
+        for (int k = 0; k < 2; ++k)
+        {
+          const auto& corners = Organs[ends[k]].Triangles[r[k].Triangle];
+          for (int c = 0; c < 3; ++c)
+          {
+            step[ends[k]][corners[c]] += r[k].Outward * (along[k] * r[k].Weights[c]);
+            weight[ends[k]][corners[c]] += r[k].Weights[c];
+          }
+        }
+      }
+    }
+    bool moved = false;
+    for (size_t x = 0; x < N; ++x)
+    {
+      std::vector<char> stepped(step[x].size(), 0);
+      for (size_t v = 0; v < step[x].size(); ++v)
+      {
+        if (weight[x][v] > 0)
+        {
+          step[x][v] = step[x][v] * (1.0 / weight[x][v]);
+          stepped[v] = 1;
+          moved = true;
+        }
+      }
+      if (std::find(stepped.begin(), stepped.end(), 1) == stepped.end())
+      {
+        continue;
+      }
+      // Unlike a push out of another organ, closing a crack is worth no triangle's shape, and
+      // it stops at the other organ's surface.
+      Fade(x, step[x], stepped);
+      const std::vector<Vec3> home = Organs[x].Points;
+      const std::vector<std::vector<int>> fans = Fans(Organs[x]);
+      auto outsideOthers = [&](const Vec3& p)
+      {
+        for (size_t y : Partners[x])
+        {
+          const SignedDistance& other = DistanceTo(y);
+          if (other.MaybeWithin(p, Tuning.Clearance) &&
+            other.Query(p, Tuning.Clearance).Distance < Tuning.Clearance)
+          {
+            return false;
+          }
+        }
+        return true;
+      };
+      for (size_t v = 0; v < stepped.size(); ++v)
+      {
+        if (stepped[v])
+        {
+          StepWithinAngles(
+            Organs[x], fans[v], static_cast<int>(v), step[x][v], Tuning, outsideOthers);
+        }
+      }
+      PutBackCrossings(x, home);
+      Stale[x] = 1;
+    }
+    return moved;
+  }
+
+  /// Organ x's triangles that came to cross each other put back, corners and their ring, to
+  /// \a home (where none crossed), until none cross.
+  void PutBackCrossings(size_t x, const std::vector<Vec3>& home)
+  {
+    SurfaceMesh& mesh = Organs[x];
+    for (;;)
+    {
+      const auto pairs = IntersectingPairs(mesh.Points, mesh.Triangles, Cell[x], nullptr);
+      if (pairs.empty())
+      {
+        return;
+      }
+      for (const auto& [f, g] : pairs)
+      {
+        for (int t : { f, g })
+        {
+          for (int v : mesh.Triangles[t])
+          {
+            mesh.Points[v] = home[v];
+            for (int u : Rings[x][v])
+            {
+              mesh.Points[u] = home[u];
+            }
+          }
+        }
+      }
     }
   }
 

@@ -20,6 +20,9 @@ struct SurfaceMesh
   std::vector<std::array<int, 3>> Triangles;
 };
 
+/// The box round a surface's points.
+Box BoxOf(const SurfaceMesh& mesh);
+
 /// Signed distance to a closed, outward-oriented surface (negative inside), exact near it: the
 /// closest triangle is found in a uniform grid, and the side from the angle-weighted pseudonormal
 /// of the closest feature (vertex, edge or face), which is exact on a closed 2-manifold
@@ -37,6 +40,8 @@ public:
     bool Exact = false;  ///< false: outside, and Distance a lower bound (a cell or more)
     Vec3 Closest;        ///< closest surface point (Exact only)
     Vec3 Outward;        ///< unit pseudonormal at Closest (Exact only)
+    int Triangle = -1;   ///< the triangle Closest lies on (Exact only)
+    std::array<double, 3> Weights{}; ///< Closest's barycentric weights on it
   };
 
   /// The signed distance at \a x: exact inside and within \a reach (at least a cell) outside;
@@ -99,8 +104,9 @@ ContactMeasure MeasureContact(const SurfaceMesh& a,
 /// The cell a signed distance to \a mesh is built with.
 double DistanceCell(const SurfaceMesh& mesh);
 
-/// The surfaces' gap at points of the two labels' shared boundary: at each point, how far it is
-/// outside both surfaces (0 where a surface covers it).
+/// The crack between the surfaces at points of the two labels' shared boundary: at each point,
+/// how far apart the two surfaces are through it (the sum of its signed distances to them; 0
+/// where they touch or overlap).
 struct GapMeasure
 {
   std::size_t Points = 0;
@@ -135,6 +141,12 @@ struct SeparationTuning
   double GapLeft = 0.75;
   /// A vertex is drawn only where its normal points within 60 degrees of the other organ.
   double GapFacing = 0.5;
+  /// Then the cracks left through the shared boundary's points are closed to this (mm): a
+  /// tenth of a voxel, well under the half voxel a crack may be. Set from the voxel size.
+  double BoundaryLeft = 0.3;
+  /// Rounds of closing cracks and pushing apart: the moves asked of one vertex are averaged,
+  /// so each round leaves a fraction of a crack, and a few close it.
+  int BoundaryRounds = 4;
 };
 
 /// The voxel faces two organs' labels share (their centres, patient mm): where their surfaces

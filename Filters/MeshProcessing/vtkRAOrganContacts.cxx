@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -173,9 +174,11 @@ std::vector<std::unique_ptr<ra::SignedDistance>> Distances(const std::vector<ra:
   return d;
 }
 
-/// The pairs of organs whose boxes overlap, and how they meet.
+/// The pairs of organs whose boxes overlap or whose labels touch (\a labelsTouch), and how they
+/// meet.
 std::vector<std::pair<size_t, size_t>> TouchingPairs(const std::vector<ra::SurfaceMesh>& meshes,
   const std::vector<std::unique_ptr<ra::SignedDistance>>& distances,
+  const std::function<bool(size_t, size_t)>& labelsTouch,
   std::vector<ra::ContactMeasure>& measures)
 {
   std::vector<std::pair<size_t, size_t>> pairs;
@@ -192,7 +195,7 @@ std::vector<std::pair<size_t, size_t>> TouchingPairs(const std::vector<ra::Surfa
       {
         b.Add(p);
       }
-      if (a.Overlaps(b))
+      if (a.Overlaps(b) || labelsTouch(i, j))
       {
         pairs.emplace_back(i, j);
         measures.push_back(ra::MeasureContact(meshes[i], *distances[i], meshes[j], *distances[j]));
@@ -349,12 +352,6 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   {
     meshes.push_back(organ.Mesh);
   }
-  const auto distanceBefore = Distances(meshes);
-  std::vector<ra::ContactMeasure> before;
-  const std::vector<std::pair<size_t, size_t>> pairs =
-    TouchingPairs(meshes, distanceBefore, before);
-  this->UpdateProgress(0.1);
-
   const auto shared = SharedFaces(labels);
   auto sharedOf = [&](size_t i, size_t j) -> const std::vector<ra::Vec3>*
   {
@@ -366,6 +363,12 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
       { std::min(organs[i].Label, organs[j].Label), std::max(organs[i].Label, organs[j].Label) });
     return found != shared.end() ? &found->second : nullptr;
   };
+  const auto distanceBefore = Distances(meshes);
+  std::vector<ra::ContactMeasure> before;
+  const std::vector<std::pair<size_t, size_t>> pairs = TouchingPairs(
+    meshes, distanceBefore, [&](size_t i, size_t j) { return sharedOf(i, j) != nullptr; }, before);
+  this->UpdateProgress(0.1);
+
   bool separated = true;
   if (this->Separate)
   {
@@ -379,6 +382,7 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
       const double voxel = std::max({ spacing[0], spacing[1], spacing[2] });
       tuning.GapReach = voxel;
       tuning.GapLeft = 0.25 * voxel;
+      tuning.BoundaryLeft = 0.1 * voxel;
       for (const auto& [i, j] : pairs)
       {
         if (const std::vector<ra::Vec3>* points = sharedOf(i, j))

@@ -12,14 +12,17 @@
  * millimetre costs a large organ less of its volume than a small one), so they meet between
  * their surfaces; each push fades over two rings of neighbours so the contact patch moves as one
  * piece. With the label map, where two labels share voxel faces the two surfaces are drawn
- * together across their gap, to a quarter voxel. Triangles that still cross without a vertex inside
+ * together across their gap, to a quarter voxel, and then the cracks left through the shared
+ * faces are closed to a tenth of a voxel by the surfaces that miss them, never past the shared
+ * face, never out of the angle bounds. Triangles that still cross without a vertex inside
  * step into their own organs. Rounds repeat until no vertex lies inside another and no triangles of
  * two organs cross (CGAL-exact tests), or MaximumRounds have run (a warning). Topology never
  * changes; point normals, now stale, are dropped.
  *
- * With the label map on optional input 1, the gap between each pair's surfaces is measured at the
- * centres of the voxel faces their labels share (how far each such point lies outside both
- * surfaces): a crack shows as a large gap.
+ * With the label map on optional input 1, the crack between each pair's surfaces is measured at
+ * the centres of the voxel faces their labels share (the sum of the point's signed distances to
+ * the two surfaces, 0 where they touch), and organs whose labels touch are a pair even where
+ * their boxes do not meet.
  *
  * Output 0 is the blocks with their points moved; output 1 a vtkTable with a row per pair of
  * organs whose boxes meet: "OrganA", "OrganB", and before and after the separation the crossing
