@@ -227,6 +227,30 @@ inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
   return angle;
 }
 
+/// Are all three corner angles of abc inside the bounds whose cosines are \a cosMinimum and
+/// \a cosMaximum, by a margin far above rounding? The quick test with no arc tangent that
+/// settles nearly every triangle of a good mesh; false says nothing (ask Angles).
+inline bool AnglesClearlyWithin(const Vec3& a,
+  const Vec3& b,
+  const Vec3& c,
+  double cosMinimum,
+  double cosMaximum)
+{
+  constexpr double Margin = 1e-9;
+  const Vec3* p[3] = { &a, &b, &c };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+    const double lengths = std::sqrt(Norm2(u) * Norm2(v));
+    const double d = Dot(u, v);
+    if (!(d < (cosMinimum - Margin) * lengths && d > (cosMaximum + Margin) * lengths))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Do triangles (i0, i1, i2) and (j0, j1, j2) with positions \a p, \a q intersect anywhere other
 /// than in the vertices they share? The triangles are closed: touching counts, two distinct
 /// vertices at one position count, and triangles sharing an edge count when folded flat onto each

@@ -162,22 +162,9 @@ public:
 
 private:
   static constexpr double Degrees = 180.0 / 3.14159265358979323846;
-  /// Every corner's cosine inside the bounds' by a margin far above rounding.
   bool ClearlyWithin(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    constexpr double Margin = 1e-9;
-    const Vec3* p[3] = { &a, &b, &c };
-    for (int k = 0; k < 3; ++k)
-    {
-      const Vec3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
-      const double lengths = std::sqrt(Norm2(u) * Norm2(v));
-      const double d = Dot(u, v);
-      if (!(d < (this->CosMinimum - Margin) * lengths && d > (this->CosMaximum + Margin) * lengths))
-      {
-        return false;
-      }
-    }
-    return true;
+    return AnglesClearlyWithin(a, b, c, this->CosMinimum, this->CosMaximum);
   }
   double Minimum, Maximum, CosMinimum, CosMaximum;
 };

@@ -86,6 +86,8 @@ public:
     , Start(points)
     , Adj(points.size(), triangles)
     , CosMaxTurn(std::cos(MaximumNormalTurn))
+    , CosMinimumAngle(std::cos(options.MinimumAngle / Degrees))
+    , CosMaximumAngle(std::cos(options.MaximumAngle / Degrees))
   {
   }
 
@@ -134,6 +136,7 @@ private:
   const std::vector<Vec3> Start;
   const Adjacency Adj;
   const double CosMaxTurn;
+  const double CosMinimumAngle, CosMaximumAngle; ///< of the angle bounds, for the quick test
   std::vector<Vec3> Target;
 
   double Cell() const
@@ -176,6 +179,10 @@ private:
         Dot(before, after) < CosMaxTurn * Norm(before) * Norm(after))
       {
         return false;
+      }
+      if (AnglesClearlyWithin(then[0], then[1], then[2], CosMinimumAngle, CosMaximumAngle))
+      {
+        continue;
       }
       const auto a0 = Angles(now[0], now[1], now[2]), a1 = Angles(then[0], then[1], then[2]);
       const double lowest =

@@ -1,11 +1,14 @@
 #include "vtkRAMeshQuality.h"
 
+#include "RASelfIntersections.h"
+
 #include "RASurfaceFairing.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -14,6 +17,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -77,17 +82,32 @@ std::pair<double, double> VertexDistances(vtkPolyData* from, vtkPolyData* to)
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(to);
   locator->BuildLocator();
+  // On every core (the locator's generic-cell query is thread-safe once built); summed in
+  // vertex order afterwards, so the figures do not depend on the threads.
+  std::vector<double> distance(from->GetNumberOfPoints());
+  vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPTools::For(0,
+    from->GetNumberOfPoints(),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      vtkGenericCell* cell = cells.Local();
+      for (vtkIdType p = first; p < last; ++p)
+      {
+        double x[3], closest[3], d2;
+        vtkIdType id;
+        int sub;
+        from->GetPoints()->GetPoint(p, x);
+        locator->FindClosestPoint(x, closest, cell, id, sub, d2);
+        distance[p] = std::sqrt(d2);
+      }
+    });
   double sum = 0, worst = 0;
-  for (vtkIdType p = 0; p < from->GetNumberOfPoints(); ++p)
+  for (double d : distance)
   {
-    double closest[3], d2;
-    vtkIdType cell;
-    int sub;
-    locator->FindClosestPoint(from->GetPoint(p), closest, cell, sub, d2);
-    sum += std::sqrt(d2);
-    worst = std::max(worst, std::sqrt(d2));
+    sum += d;
+    worst = std::max(worst, d);
   }
-  return { from->GetNumberOfPoints() ? sum / from->GetNumberOfPoints() : 0.0, worst };
+  return { distance.empty() ? 0.0 : sum / distance.size(), worst };
 }
 
 /// A triangle's area, its share of the enclosed volume, its angles and aspect ratio.
@@ -222,6 +242,36 @@ vtkIdType FindSelfIntersections(vtkPoints* points,
   output->GetCellData()->AddArray(intersecting);
   return static_cast<vtkIdType>(pairs.size());
 }
+
+/// The kernel's grid test of the same pairs, with the same marks.
+vtkIdType FindSelfIntersectionsOnGrid(vtkPoints* points,
+  const std::vector<std::array<vtkIdType, 3>>& tris,
+  vtkPolyData* output)
+{
+  std::vector<std::array<double, 3>> x(points->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+  {
+    points->GetPoint(v, x[v].data());
+  }
+  std::vector<std::array<int, 3>> t(tris.size());
+  for (size_t f = 0; f < tris.size(); ++f)
+  {
+    t[f] = {
+      static_cast<int>(tris[f][0]), static_cast<int>(tris[f][1]), static_cast<int>(tris[f][2])
+    };
+  }
+  std::vector<char> marks;
+  const std::size_t pairs = ra::FindIntersectingTriangles(x, t, marks);
+  vtkNew<vtkUnsignedCharArray> intersecting;
+  intersecting->SetName("SelfIntersecting");
+  intersecting->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  for (size_t f = 0; f < marks.size(); ++f)
+  {
+    intersecting->SetValue(static_cast<vtkIdType>(f), marks[f] ? 1 : 0);
+  }
+  output->GetCellData()->AddArray(intersecting);
+  return static_cast<vtkIdType>(pairs);
+}
 } // namespace
 
 int vtkRAMeshQuality::RequestData(vtkInformation*,
@@ -329,7 +379,9 @@ int vtkRAMeshQuality::RequestData(vtkInformation*,
   this->SelfIntersections = -1;
   if (this->ComputeSelfIntersections && this->GetWatertight() && this->GetConsistentlyOriented())
   {
-    this->SelfIntersections = FindSelfIntersections(points, tris, output);
+    this->SelfIntersections = this->SelfIntersectionTest == GridTest
+      ? FindSelfIntersectionsOnGrid(points, tris, output)
+      : FindSelfIntersections(points, tris, output);
   }
 
   this->MeanDistance = this->HausdorffDistance = -1.0;
@@ -377,6 +429,9 @@ void vtkRAMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeSelfIntersections: " << this->ComputeSelfIntersections << "\n";
+  os << indent
+     << "SelfIntersectionTest: " << (this->SelfIntersectionTest == GridTest ? "Grid" : "CGAL")
+     << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "AngleRange: [" << this->MinimumAngle << ", " << this->MaximumAngle << "]\n";
   os << indent << "BoundaryEdges: " << this->BoundaryEdges << "\n";

@@ -7,8 +7,9 @@
  * The output is the input mesh with cell data "MinAngle", "MaxAngle" (degrees) and "AspectRatio"
  * (1 for an equilateral triangle), and the summary below as getters and as field data of the
  * same names (with "AngleHistogram": all corner angles in 10-degree bins). Self-intersections are
- * counted with CGAL (pairs of faces that intersect other than along their shared edge or vertex)
- * when the mesh is a valid 2-manifold, and then the cell data "SelfIntersecting" (1 for a
+ * counted with CGAL, or the kernel's grid test (SelfIntersectionTest), as pairs of faces that
+ * intersect other than along their shared edge or vertex, when the mesh is a valid 2-manifold;
+ * then the cell data "SelfIntersecting" (1 for a
  * triangle of such a pair) marks them; otherwise the count is -1 (not computed).
  */
 #ifndef vtkRAMeshQuality_h
@@ -31,6 +32,24 @@ public:
   vtkSetMacro(ComputeSelfIntersections, bool);
   vtkGetMacro(ComputeSelfIntersections, bool);
   vtkBooleanMacro(ComputeSelfIntersections, bool);
+  ///@}
+
+  /// How self-intersections are counted: CGAL's Polygon_mesh_processing (the default, a check
+  /// independent of this project's kernels), or the mesh-processing kernel's exact grid test
+  /// (RASelfIntersections.h: the same answers, and the one the simplification and the remeshing
+  /// rely on; several times faster on reconstructions, whose coplanar neighbours send CGAL's
+  /// filter to exact arithmetic).
+  enum SelfIntersectionTests
+  {
+    CGALTest = 0,
+    GridTest = 1
+  };
+  ///@{
+  /// The self-intersection test, one of SelfIntersectionTests. Default CGALTest.
+  vtkSetClampMacro(SelfIntersectionTest, int, CGALTest, GridTest);
+  vtkGetMacro(SelfIntersectionTest, int);
+  void SetSelfIntersectionTestToCGAL() { this->SetSelfIntersectionTest(CGALTest); }
+  void SetSelfIntersectionTestToGrid() { this->SetSelfIntersectionTest(GridTest); }
   ///@}
 
   ///@{
@@ -70,6 +89,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool ComputeSelfIntersections = true;
+  int SelfIntersectionTest = CGALTest;
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfVertices = 0;
   double MinimumAngle = 0.0;

@@ -298,6 +298,9 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference)
 {
   vtkNew<vtkRAMeshQuality> quality;
   quality->SetInputData(mesh);
+  // The kernel's grid test: CGAL's answers at a fraction of its time on reconstructions (the
+  // tests count with CGAL).
+  quality->SetSelfIntersectionTestToGrid();
   if (reference)
   {
     quality->SetInputData(1, reference);
