@@ -745,7 +745,15 @@
       <IntVectorProperty name="ComputeSelfIntersections" command="SetComputeSelfIntersections"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Count self-intersecting face pairs with CGAL (the costly part).</Documentation>
+        <Documentation>Count self-intersecting face pairs (the costly part).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SelfIntersectionTest" command="SetSelfIntersectionTest"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="CGAL" />
+          <Entry value="1" text="Grid (the mesh-processing kernel's exact test)" />
+        </EnumerationDomain>
+        <Documentation>How self-intersections are counted: CGAL's Polygon_mesh_processing, or the kernel's exact grid test (the same pairs, faster on reconstructions).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumAngle" command="GetMinimumAngle" information_only="1">
         <SimpleDoubleInformationHelper />

@@ -8,6 +8,8 @@
 #include "vtkRAMeshQuality.h"
 
 #include "vtkCleanPolyData.h"
+#include "vtkCubeSource.h"
+#include "vtkLinearSubdivisionFilter.h"
 #include "vtkPointData.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
@@ -24,6 +26,25 @@ inline vtkSmartPointer<vtkPolyData> Sphere(double radius, int resolution)
   vtkSmartPointer<vtkPolyData> out = sphere->GetOutput();
   out->GetPointData()->Initialize();
   return out;
+}
+
+/// A closed box over \a bounds, each face cut into 2 x 4^3 right-angled triangles: coplanar
+/// neighbours everywhere, every angle 45 or 90 degrees.
+inline vtkSmartPointer<vtkPolyData> SubdividedBox(const double bounds[6])
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(bounds);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  vtkNew<vtkLinearSubdivisionFilter> subdivide;
+  subdivide->SetInputConnection(clean->GetOutputPort());
+  subdivide->SetNumberOfSubdivisions(3);
+  subdivide->Update();
+  vtkSmartPointer<vtkPolyData> box = subdivide->GetOutput();
+  box->GetPointData()->Initialize();
+  return box;
 }
 
 /// A torus (genus 1), outward oriented, whose seam points are repeated (the first row and

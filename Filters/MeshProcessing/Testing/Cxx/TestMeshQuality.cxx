@@ -5,9 +5,7 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
-#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
-#include "vtkLinearSubdivisionFilter.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
@@ -35,19 +33,8 @@ vtkSmartPointer<vtkPolyData> Together(vtkPolyData* a, vtkPolyData* b)
 
 vtkSmartPointer<vtkPolyData> SubdividedBox()
 {
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(-5, 5, -4, 4, -3, 3);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  vtkNew<vtkLinearSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(clean->GetOutputPort());
-  subdivide->SetNumberOfSubdivisions(3);
-  subdivide->Update();
-  vtkSmartPointer<vtkPolyData> box = subdivide->GetOutput();
-  box->GetPointData()->Initialize();
-  return box;
+  const double bounds[6] = { -5, 5, -4, 4, -3, 3 };
+  return ratest::SubdividedBox(bounds);
 }
 
 struct Count

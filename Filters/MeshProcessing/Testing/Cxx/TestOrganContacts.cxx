@@ -6,12 +6,10 @@
 
 #include "vtkRAOrganContacts.h"
 
-#include "vtkCubeSource.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
-#include "vtkLinearSubdivisionFilter.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 
@@ -23,19 +21,8 @@ constexpr double Voxel = 3, Half = 9, Length = 20, Short = 1.2;
 
 vtkSmartPointer<vtkPolyData> Box(double x0, double x1, int label)
 {
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(x0, x1, -Half, Half, -Half, Half);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  vtkNew<vtkLinearSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(clean->GetOutputPort());
-  subdivide->SetNumberOfSubdivisions(3);
-  subdivide->Update();
-  auto box = vtkSmartPointer<vtkPolyData>::New();
-  box->DeepCopy(subdivide->GetOutput());
-  box->GetPointData()->Initialize();
+  const double bounds[6] = { x0, x1, -Half, Half, -Half, Half };
+  auto box = ratest::SubdividedBox(bounds);
   vtkNew<vtkIntArray> value;
   value->SetName("Label");
   value->InsertNextValue(label);
