@@ -947,27 +947,30 @@ private:
   }
 
   /// Organ x's triangles that came to cross each other put back, corners and their ring, to
-  /// \a home (where none crossed), until none cross.
+  /// \a home, until none cross or all that cross are home (a crossing the pushes left is not
+  /// this step's to mend).
   void PutBackCrossings(size_t x, const std::vector<Vec3>& home)
   {
     SurfaceMesh& mesh = Organs[x];
-    for (;;)
+    for (bool moved = true; moved;)
     {
-      const auto pairs = IntersectingPairs(mesh.Points, mesh.Triangles, Cell[x], nullptr);
-      if (pairs.empty())
+      moved = false;
+      auto putBack = [&](int v)
       {
-        return;
-      }
-      for (const auto& [f, g] : pairs)
+        const Vec3& p = mesh.Points[v];
+        moved = moved || p.X != home[v].X || p.Y != home[v].Y || p.Z != home[v].Z;
+        mesh.Points[v] = home[v];
+      };
+      for (const auto& [f, g] : IntersectingPairs(mesh.Points, mesh.Triangles, Cell[x], nullptr))
       {
         for (int t : { f, g })
         {
           for (int v : mesh.Triangles[t])
           {
-            mesh.Points[v] = home[v];
+            putBack(v);
             for (int u : Rings[x][v])
             {
-              mesh.Points[u] = home[u];
+              putBack(u);
             }
           }
         }
