@@ -213,7 +213,8 @@ if (RAPIDANATOMY_HAVE_DATA)
       "DeepSequencesDicom:dicom-deep-sequences:slice2:sequences nest more than 32 deep"
       "UndefinedTextLengthDicom:dicom-undefined-text:slice2:data element .0008,2111. of VR UT has an undefined length"
       "TruncatedDicom:dicom-truncated.dcm::data element .7FE0,0010. claims 128 bytes, but 88 remain"
-      "MetaGroupOnlyDicom:dicom-meta-only.dcm::the file holds its file meta group only, no data set")
+      "MetaGroupOnlyDicom:dicom-meta-only.dcm::the file holds its file meta group only, no data set"
+      "GarbageDeflatedDicom:dicom-deflated-garbage:slice2:the deflated data set is not a deflate stream")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 input)
@@ -230,8 +231,14 @@ if (RAPIDANATOMY_HAVE_DATA)
     -- ${ra} info "${bad}/hostile/dicom-ok")
   ra_cli_test(DicomFolderWithATextFile --json "d['dimensions'] == [8, 8, 3]"
     -- ${ra} info "${bad}/hostile/dicom-with-readme")
-  set_tests_properties(CLI.HostileDicomControl CLI.DicomFolderWithATextFile PROPERTIES
-    FIXTURES_REQUIRED bad_inputs)
+  # Read as an RT Structure Set (any file is; an image needs the DICOM mark).
+  ra_bad_contours(Hostile.MetaInDataSetRTStruct
+    "dicom-meta-in-data-set.dcm: not a readable DICOM file .file meta element .0002,0012. stands among the data set's elements"
+    --rtstruct "${bad}/hostile/dicom-meta-in-data-set.dcm" --roi GTV)
+  ra_cli_test(DeflatedDicomSeries --json "d['dimensions'] == [8, 8, 3]"
+    -- ${ra} info "${bad}/hostile/dicom-deflated")
+  set_tests_properties(CLI.HostileDicomControl CLI.DicomFolderWithATextFile
+    CLI.DeflatedDicomSeries PROPERTIES FIXTURES_REQUIRED bad_inputs)
   # Bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")

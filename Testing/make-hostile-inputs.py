@@ -5,6 +5,7 @@ import gzip
 import os
 import random
 import struct
+import zlib
 import sys
 
 out = sys.argv[1]
@@ -76,9 +77,12 @@ def element(group, number, vr, value, length=None):
 def us(v): return struct.pack('<H', v)
 
 
-def ct_slice(z, extra=b'', pixel_length=None):
+def ct_slice(z, extra=b'', pixel_length=None, deflated=None):
+    """A CT slice; `deflated`: None, or a function of the data set's bytes giving what the file
+    holds after its meta group under the deflated transfer syntax."""
+    syntax = '1.2.840.10008.1.2.1' if deflated is None else '1.2.840.10008.1.2.1.99'
     meta = (element(2, 1, b'OB', b'\0\1') + element(2, 2, b'UI', '1.2.840.10008.5.1.4.1.1.2')
-            + element(2, 3, b'UI', '1.2.3.4.%d' % z) + element(2, 0x10, b'UI', '1.2.840.10008.1.2.1'))
+            + element(2, 3, b'UI', '1.2.3.4.%d' % z) + element(2, 0x10, b'UI', syntax))
     data = (element(8, 0x16, b'UI', '1.2.840.10008.5.1.4.1.1.2') + element(8, 0x18, b'UI', '1.2.3.4.%d' % z)
             + element(8, 0x60, b'CS', 'CT') + element(0x20, 0xd, b'UI', '1.2.3') + element(0x20, 0xe, b'UI', '1.2.3.4')
             + element(0x20, 0x32, b'DS', '0\\0\\%d' % z) + element(0x20, 0x37, b'DS', '1\\0\\0\\0\\1\\0')
@@ -87,7 +91,13 @@ def ct_slice(z, extra=b'', pixel_length=None):
             + element(0x28, 0x100, b'US', us(16)) + element(0x28, 0x101, b'US', us(16))
             + element(0x28, 0x102, b'US', us(15)) + element(0x28, 0x103, b'US', us(1))
             + extra + element(0x7fe0, 0x10, b'OW', b'\0' * 128, pixel_length))
+    if deflated is not None: data = deflated(data)
     return b'\0' * 128 + b'DICM' + element(2, 0, b'UL', struct.pack('<I', len(meta))) + meta + data
+
+
+def deflate(data):
+    packer = zlib.compressobj(9, zlib.DEFLATED, -15)
+    return packer.compress(data) + packer.flush()
 
 
 def ct_series(name, **last):
@@ -121,6 +131,13 @@ open(os.path.join(out, 'dicom-with-readme', 'README.txt'), 'w').write('Exported 
 meta_only = element(2, 0x10, b'UI', '1.2.840.10008.1.2.1')
 open(os.path.join(out, 'dicom-meta-only.dcm'), 'wb').write(
     b'\0' * 128 + b'DICM' + element(2, 0, b'UL', struct.pack('<I', len(meta_only))) + meta_only)
+# A file meta element among the data set's (GDCM asserts on one).
+open(os.path.join(out, 'dicom-meta-in-data-set.dcm'), 'wb').write(
+    element(8, 0xe000, b'UI', '1.2.840.10008.1.2') + element(2, 0x12, b'UI', '1.3.6.1.4.1.22213'))
+# The deflated transfer syntax: a series that inflates to good slices, and one whose data set
+# is not a deflate stream (GDCM then allocated without bound).
+ct_series('dicom-deflated', deflated=deflate)
+ct_series('dicom-deflated-garbage', deflated=lambda data: b'DICM' + b'\xff' * 64)
 # NDims in an exponent (MetaIO then loops for minutes).
 open(os.path.join(out, 'exponent-ndims.mha'), 'w').write('NDims = 3e30\nDimSize = 8 8 4\nElementType = MET_UCHAR\nElementDataFile = ok.raw\n')
 # A MetaImage header giving NDims twice (fuzzing found MetaIO then allocate without bound).

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <vector>
+
+#include <zlib.h>
 
 namespace ra
 {
@@ -83,6 +86,9 @@ constexpr size_t PreambleBytes = 128;
 /// A tag and a short length: the least a data element takes.
 constexpr uint64_t MinimumElementBytes = 8;
 const char* const DeflatedSyntax = "1.2.840.10008.1.2.1.99";
+/// The most a deflated data set may inflate to: a thousand CT slices' worth, far above any
+/// single file, and a bound on what a deflate bomb costs.
+constexpr uint64_t MaximumInflatedBytes = uint64_t{ 512 } << 20;
 const char* const ImplicitSyntax = "1.2.840.10008.1.2";
 const char* const BigEndianSyntax = "1.2.840.10008.1.2.2";
 
@@ -122,7 +128,7 @@ std::string TagName(uint16_t group, uint16_t number)
 class Walker
 {
 public:
-  Walker(std::ifstream& in, uint64_t size)
+  Walker(std::istream& in, uint64_t size)
     : In(in)
     , Size(size)
   {
@@ -198,6 +204,14 @@ public:
       {
         return false;
       }
+      // The meta group's elements all come first (Meta reads them); GDCM asserts on one met
+      // among the data set's.
+      if (depth == 0 && e.Group == 0x0002)
+      {
+        Problem = "file meta element " + TagName(e.Group, e.Number) +
+          " stands among the data set's elements";
+        return false;
+      }
       if (e.Group == ItemGroup && e.Number == ItemEnd)
       {
         if (delimited)
@@ -253,7 +267,7 @@ public:
   }
 
 private:
-  std::ifstream& In;
+  std::istream& In;
   const uint64_t Size;
 
   uint16_t U16(const uint8_t* p, bool big) const
@@ -430,6 +444,54 @@ uint64_t DicomStart(std::ifstream& in, bool& magic)
 }
 }
 
+namespace
+{
+/// A deflated data set (PS3.5 A.5: raw deflate after the meta group) screened as the explicit
+/// little-endian one it inflates to.
+std::string DeflatedDataSetProblem(std::istream& in, uint64_t dataSet, uint64_t size)
+{
+  std::vector<char> packed(static_cast<size_t>(size - dataSet));
+  in.seekg(static_cast<std::streamoff>(dataSet));
+  in.read(packed.data(), static_cast<std::streamsize>(packed.size()));
+  in.clear();
+  z_stream z{};
+  if (inflateInit2(&z, -MAX_WBITS) != Z_OK)
+  {
+    return "";
+  }
+  std::string data;
+  std::array<char, 1 << 16> chunk{};
+  z.next_in = reinterpret_cast<Bytef*>(packed.data());
+  z.avail_in = static_cast<uInt>(packed.size());
+  int status = Z_OK;
+  while (status == Z_OK && data.size() <= MaximumInflatedBytes)
+  {
+    z.next_out = reinterpret_cast<Bytef*>(chunk.data());
+    z.avail_out = static_cast<uInt>(chunk.size());
+    status = inflate(&z, Z_NO_FLUSH);
+    data.append(chunk.data(), chunk.size() - z.avail_out);
+    if (status == Z_BUF_ERROR && z.avail_in == 0)
+    {
+      break; // the stream stops short of its end: readers take what inflated
+    }
+  }
+  inflateEnd(&z);
+  if (data.size() > MaximumInflatedBytes)
+  {
+    return "the deflated data set inflates to more than " +
+      std::to_string(MaximumInflatedBytes >> 20) + " MiB";
+  }
+  if (status != Z_STREAM_END && status != Z_BUF_ERROR)
+  {
+    return "the deflated data set is not a deflate stream";
+  }
+  std::istringstream inflated(data);
+  Walker walk(inflated, data.size());
+  walk.DataSet(0, data.size(), Encoding{}, 0, false);
+  return walk.Problem;
+}
+}
+
 bool LooksLikeDicom(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -470,7 +532,7 @@ std::string DicomStructureProblem(const std::string& path)
   }
   if (syntax == DeflatedSyntax)
   {
-    return "";
+    return DeflatedDataSetProblem(in, dataSet, size);
   }
   Encoding encoding;
   if (!magic)
