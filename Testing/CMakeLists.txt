@@ -214,7 +214,9 @@ if (RAPIDANATOMY_HAVE_DATA)
       "UndefinedTextLengthDicom:dicom-undefined-text:slice2:data element .0008,2111. of VR UT has an undefined length"
       "TruncatedDicom:dicom-truncated.dcm::data element .7FE0,0010. claims 128 bytes, but 88 remain"
       "MetaGroupOnlyDicom:dicom-meta-only.dcm::the file holds its file meta group only, no data set"
-      "GarbageDeflatedDicom:dicom-deflated-garbage:slice2:the deflated data set is not a deflate stream")
+      "GarbageDeflatedDicom:dicom-deflated-garbage:slice2:the deflated data set is not a deflate stream"
+      "StrayTagDicom:dicom-stray-tag.dcm::the file ends inside a data element's header"
+      "MarkOnlyDicom:dicom-mark-only.dcm::the file ends after its DICOM mark, with no data element")
     string(REPLACE ":" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 input)
@@ -235,10 +237,12 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_bad_contours(Hostile.MetaInDataSetRTStruct
     "dicom-meta-in-data-set.dcm: not a readable DICOM file .file meta element .0002,0012. stands among the data set's elements"
     --rtstruct "${bad}/hostile/dicom-meta-in-data-set.dcm" --roi GTV)
+  ra_cli_test(DicomWithStrayBytes --json "d['dimensions'] == [8, 8, 3]"
+    -- ${ra} info "${bad}/hostile/dicom-stray-bytes")
   ra_cli_test(DeflatedDicomSeries --json "d['dimensions'] == [8, 8, 3]"
     -- ${ra} info "${bad}/hostile/dicom-deflated")
   set_tests_properties(CLI.HostileDicomControl CLI.DicomFolderWithATextFile
-    CLI.DeflatedDicomSeries PROPERTIES FIXTURES_REQUIRED bad_inputs)
+    CLI.DeflatedDicomSeries CLI.DicomWithStrayBytes PROPERTIES FIXTURES_REQUIRED bad_inputs)
   # Bad contours, through the surface command.
   foreach (case IN ITEMS "open-mesh:the mesh is open" "nonmanifold-mesh:the edge between points 0 and 1 is used twice")
     string(REPLACE ":" ";" parts "${case}")

@@ -131,6 +131,12 @@ open(os.path.join(out, 'dicom-with-readme', 'README.txt'), 'w').write('Exported 
 meta_only = element(2, 0x10, b'UI', '1.2.840.10008.1.2.1')
 open(os.path.join(out, 'dicom-meta-only.dcm'), 'wb').write(
     b'\0' * 128 + b'DICM' + element(2, 0, b'UL', struct.pack('<I', len(meta_only))) + meta_only)
+# A whole tag after the last element, and a mark with half an element after it (GDCM asserts
+# on both; up to three stray bytes it ignores).
+open(os.path.join(out, 'dicom-stray-tag.dcm'), 'wb').write(ct_slice(0) + struct.pack('<HH', 0x18, 0x1100))
+ct_series('dicom-stray-bytes')
+open(os.path.join(out, 'dicom-stray-bytes', 'slice2'), 'ab').write(b'\0\0\0')
+open(os.path.join(out, 'dicom-mark-only.dcm'), 'wb').write(b'\0' * 128 + b'DICM' + struct.pack('<HH', 2, 0x10))
 # A file meta element among the data set's (GDCM asserts on one).
 open(os.path.join(out, 'dicom-meta-in-data-set.dcm'), 'wb').write(
     element(8, 0xe000, b'UI', '1.2.840.10008.1.2') + element(2, 0x12, b'UI', '1.3.6.1.4.1.22213'))

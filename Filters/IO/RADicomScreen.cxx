@@ -196,7 +196,13 @@ public:
     {
       if (end - at < 8)
       {
-        // A few stray bytes after the last element: readers ignore them.
+        // Up to three stray bytes after the last element: readers ignore them. From a whole tag
+        // on, GDCM reads an element and asserts on the missing rest.
+        if (end - at >= 4)
+        {
+          Problem = "the file ends inside a data element's header";
+          return false;
+        }
         at = end;
         break;
       }
@@ -516,7 +522,9 @@ std::string DicomStructureProblem(const std::string& path)
   const uint64_t start = DicomStart(in, magic);
   if (size < start + MinimumElementBytes)
   {
-    return magic ? "" : "the file is shorter than one data element";
+    // GDCM asserts on a marked file with no whole element after its mark.
+    return magic ? "the file ends after its DICOM mark, with no data element"
+                 : "the file is shorter than one data element";
   }
   Walker walk(in, size);
   std::string syntax;
