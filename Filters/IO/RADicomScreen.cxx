@@ -476,10 +476,6 @@ std::string DeflatedDataSetProblem(std::istream& in, uint64_t dataSet, uint64_t 
     z.avail_out = static_cast<uInt>(chunk.size());
     status = inflate(&z, Z_NO_FLUSH);
     data.append(chunk.data(), chunk.size() - z.avail_out);
-    if (status == Z_BUF_ERROR && z.avail_in == 0)
-    {
-      break; // the stream stops short of its end: readers take what inflated
-    }
   }
   inflateEnd(&z);
   if (data.size() > MaximumInflatedBytes)
@@ -487,6 +483,7 @@ std::string DeflatedDataSetProblem(std::istream& in, uint64_t dataSet, uint64_t 
     return "the deflated data set inflates to more than " +
       std::to_string(MaximumInflatedBytes >> 20) + " MiB";
   }
+  // Z_BUF_ERROR: the stream stops short of its end, and readers take what inflated.
   if (status != Z_STREAM_END && status != Z_BUF_ERROR)
   {
     return "the deflated data set is not a deflate stream";

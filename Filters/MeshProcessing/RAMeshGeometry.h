@@ -227,28 +227,43 @@ inline std::array<double, 3> Angles(const Vec3& a, const Vec3& b, const Vec3& c)
   return angle;
 }
 
-/// Are all three corner angles of abc inside the bounds whose cosines are \a cosMinimum and
-/// \a cosMaximum, by a margin far above rounding? The quick test with no arc tangent that
-/// settles nearly every triangle of a good mesh; false says nothing (ask Angles).
-inline bool AnglesClearlyWithin(const Vec3& a,
+/// A triangle's squared sides (side k opposite corner k) and its extreme corners: the smallest
+/// angle lies opposite the shortest side and the largest opposite the longest (law of sines), so
+/// the angle checks need only those two corners.
+struct Sides
+{
+  const Vec3* P[3];
+  double Squared[3];
+  int Shortest, Longest;
+  Sides(const Vec3& a, const Vec3& b, const Vec3& c)
+    : P{ &a, &b, &c }
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Squared[k] = Norm2(*P[(k + 2) % 3] - *P[(k + 1) % 3]);
+    }
+    Shortest = static_cast<int>(std::min_element(Squared, Squared + 3) - Squared);
+    Longest = static_cast<int>(std::max_element(Squared, Squared + 3) - Squared);
+  }
+  /// The dot product of the two sides leaving corner k.
+  double DotAt(int k) const { return Dot(*P[(k + 1) % 3] - *P[k], *P[(k + 2) % 3] - *P[k]); }
+};
+
+/// Is triangle abc outside the angle bounds whose cosines are \a cosMinimum and \a cosMaximum?
+/// Cosines, no arctangent: only the corner opposite the shortest side can be below the bounds
+/// and only the one opposite the longest above them. A side of length zero leaves a corner
+/// without an angle: degenerate, so outside.
+inline bool OutsideAngles(const Vec3& a,
   const Vec3& b,
   const Vec3& c,
   double cosMinimum,
   double cosMaximum)
 {
-  constexpr double Margin = 1e-9;
-  const Vec3* p[3] = { &a, &b, &c };
-  for (int k = 0; k < 3; ++k)
-  {
-    const Vec3 u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
-    const double lengths = std::sqrt(Norm2(u) * Norm2(v));
-    const double d = Dot(u, v);
-    if (!(d < (cosMinimum - Margin) * lengths && d > (cosMaximum + Margin) * lengths))
-    {
-      return false;
-    }
-  }
-  return true;
+  const Sides s(a, b, c);
+  auto cosineAt = [&](int k)
+  { return s.DotAt(k) / std::sqrt(s.Squared[(k + 1) % 3] * s.Squared[(k + 2) % 3]); };
+  return s.Squared[s.Shortest] == 0 || Norm2(Cross(b - a, c - a)) == 0 ||
+    cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
 }
 
 /// Do triangles (i0, i1, i2) and (j0, j1, j2) with positions \a p, \a q intersect anywhere other

@@ -17,28 +17,6 @@
 
 namespace ra
 {
-/// A triangle's squared sides (side k opposite corner k) and its extreme corners: the smallest
-/// angle lies opposite the shortest side and the largest opposite the longest (law of sines), so
-/// the angle checks need only those two corners.
-struct Sides
-{
-  const Vec3* P[3];
-  double Squared[3];
-  int Shortest, Longest;
-  Sides(const Vec3& a, const Vec3& b, const Vec3& c)
-    : P{ &a, &b, &c }
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      Squared[k] = Norm2(*P[(k + 2) % 3] - *P[(k + 1) % 3]);
-    }
-    Shortest = static_cast<int>(std::min_element(Squared, Squared + 3) - Squared);
-    Longest = static_cast<int>(std::max_element(Squared, Squared + 3) - Squared);
-  }
-  /// The dot product of the two sides leaving corner k.
-  double DotAt(int k) const { return Dot(*P[(k + 1) % 3] - *P[k], *P[(k + 2) % 3] - *P[k]); }
-};
-
 /// Smallest and largest angle of a triangle, degrees. The cross product of any two sides is
 /// twice the area: two arctangents and one cross product instead of three of each. The
 /// improvement scores every candidate move by this, so it is its hottest arithmetic.
@@ -49,23 +27,6 @@ inline std::pair<double, double> AngleRange(const Vec3& a, const Vec3& b, const 
   const double smallest = std::atan2(area2, s.DotAt(s.Shortest));
   const double largest = s.Longest == s.Shortest ? smallest : std::atan2(area2, s.DotAt(s.Longest));
   return { Degrees * std::min(smallest, largest), Degrees * std::max(smallest, largest) };
-}
-
-/// Is triangle abc outside the angle bounds whose cosines are \a cosMinimum and \a cosMaximum?
-/// Cosines, no arctangent: only the corner opposite the shortest side can be below the bounds
-/// and only the one opposite the longest above them. A side of length zero leaves a corner
-/// without an angle: degenerate, so outside.
-inline bool OutsideAngles(const Vec3& a,
-  const Vec3& b,
-  const Vec3& c,
-  double cosMinimum,
-  double cosMaximum)
-{
-  const Sides s(a, b, c);
-  auto cosineAt = [&](int k)
-  { return s.DotAt(k) / std::sqrt(s.Squared[(k + 1) % 3] * s.Squared[(k + 2) % 3]); };
-  return s.Squared[s.Shortest] == 0 || Norm2(Cross(b - a, c - a)) == 0 ||
-    cosineAt(s.Shortest) > cosMinimum || cosineAt(s.Longest) < cosMaximum;
 }
 
 /// The rules of the improvement's edits, each named once. Turn limits bound how far from the

@@ -139,15 +139,15 @@ public:
   explicit AngleBounds(const SeparationTuning& tuning)
     : Minimum(tuning.MinimumAngle)
     , Maximum(tuning.MaximumAngle)
-    , CosMinimum(std::cos(tuning.MinimumAngle / Degrees))
-    , CosMaximum(std::cos(tuning.MaximumAngle / Degrees))
+    , CosMinimum(std::cos(tuning.MinimumAngle / Degrees) - CosineMargin)
+    , CosMaximum(std::cos(tuning.MaximumAngle / Degrees) + CosineMargin)
   {
   }
 
   /// How far triangle abc's angles fall outside the bounds, in degrees (0: within).
   double Excess(const Vec3& a, const Vec3& b, const Vec3& c) const
   {
-    if (this->ClearlyWithin(a, b, c))
+    if (!OutsideAngles(a, b, c, this->CosMinimum, this->CosMaximum))
     {
       return 0;
     }
@@ -162,10 +162,9 @@ public:
 
 private:
   static constexpr double Degrees = 180.0 / 3.14159265358979323846;
-  bool ClearlyWithin(const Vec3& a, const Vec3& b, const Vec3& c) const
-  {
-    return AnglesClearlyWithin(a, b, c, this->CosMinimum, this->CosMaximum);
-  }
+  /// The quick test's bounds are narrowed far above rounding, so that what it passes the
+  /// arctangents would pass too.
+  static constexpr double CosineMargin = 1e-9;
   double Minimum, Maximum, CosMinimum, CosMaximum;
 };
 
@@ -190,10 +189,9 @@ bool StepWithinAngles(SurfaceMesh& mesh,
   const std::vector<int>& fan,
   int v,
   const Vec3& step,
-  const SeparationTuning& tuning,
+  const AngleBounds& bounds,
   const std::function<bool(const Vec3&)>& allowed)
 {
-  const AngleBounds bounds(tuning);
   auto excess = [&](int t)
   {
     const auto& c = mesh.Triangles[t];
@@ -533,12 +531,16 @@ public:
         touching.insert(std::minmax(boundary.A, boundary.B));
       }
     }
+    std::vector<Box> boxes;
+    for (const SurfaceMesh& organ : Organs)
+    {
+      boxes.push_back(BoxOf(organ));
+    }
     for (size_t i = 0; i < N; ++i)
     {
       for (size_t j = i + 1; j < N; ++j)
       {
-        if (Grown(BoxOf(Organs[i]), Tuning.Clearance).Overlaps(BoxOf(Organs[j])) ||
-          touching.count({ i, j }))
+        if (Grown(boxes[i], Tuning.Clearance).Overlaps(boxes[j]) || touching.count({ i, j }))
         {
           Partners[i].push_back(j);
           Partners[j].push_back(i);
@@ -901,24 +903,27 @@ private:
     for (size_t x = 0; x < N; ++x)
     {
       std::vector<char> stepped(step[x].size(), 0);
+      bool any = false;
       for (size_t v = 0; v < step[x].size(); ++v)
       {
         if (weight[x][v] > 0)
         {
           step[x][v] = step[x][v] * (1.0 / weight[x][v]);
           stepped[v] = 1;
-          moved = true;
+          any = true;
         }
       }
-      if (std::find(stepped.begin(), stepped.end(), 1) == stepped.end())
+      if (!any)
       {
         continue;
       }
+      moved = true;
       // Unlike a push out of another organ, closing a crack is worth no triangle's shape, and
       // it stops at the other organ's surface.
       Fade(x, step[x], stepped);
       const std::vector<Vec3> home = Organs[x].Points;
       const std::vector<std::vector<int>> fans = Fans(Organs[x]);
+      const AngleBounds bounds(Tuning);
       auto outsideOthers = [&](const Vec3& p)
       {
         for (size_t y : Partners[x])
@@ -937,7 +942,7 @@ private:
         if (stepped[v])
         {
           StepWithinAngles(
-            Organs[x], fans[v], static_cast<int>(v), step[x][v], Tuning, outsideOthers);
+            Organs[x], fans[v], static_cast<int>(v), step[x][v], bounds, outsideOthers);
         }
       }
       PutBackCrossings(x, home);

@@ -86,8 +86,8 @@ public:
     , Start(points)
     , Adj(points.size(), triangles)
     , CosMaxTurn(std::cos(MaximumNormalTurn))
-    , CosMinimumAngle(std::cos(options.MinimumAngle / Degrees))
-    , CosMaximumAngle(std::cos(options.MaximumAngle / Degrees))
+    , CosMinimumAngle(std::cos(options.MinimumAngle / Degrees) - CosineMargin)
+    , CosMaximumAngle(std::cos(options.MaximumAngle / Degrees) + CosineMargin)
   {
   }
 
@@ -136,7 +136,10 @@ private:
   const std::vector<Vec3> Start;
   const Adjacency Adj;
   const double CosMaxTurn;
-  const double CosMinimumAngle, CosMaximumAngle; ///< of the angle bounds, for the quick test
+  /// The angle bounds' cosines, narrowed far above rounding for the quick test, so that what it
+  /// passes the arctangents would pass too.
+  static constexpr double CosineMargin = 1e-9;
+  const double CosMinimumAngle, CosMaximumAngle;
   std::vector<Vec3> Target;
 
   double Cell() const
@@ -180,7 +183,7 @@ private:
       {
         return false;
       }
-      if (AnglesClearlyWithin(then[0], then[1], then[2], CosMinimumAngle, CosMaximumAngle))
+      if (!OutsideAngles(then[0], then[1], then[2], CosMinimumAngle, CosMaximumAngle))
       {
         continue;
       }

@@ -37,7 +37,7 @@ public:
   /// How self-intersections are counted: CGAL's Polygon_mesh_processing (the default, a check
   /// independent of this project's kernels), or the mesh-processing kernel's exact grid test
   /// (RASelfIntersections.h: the same answers, and the one the simplification and the remeshing
-  /// rely on; several times faster on reconstructions, whose coplanar neighbours send CGAL's
+  /// rely on; about twice as fast on reconstructions, whose coplanar neighbours send CGAL's
   /// filter to exact arithmetic).
   enum SelfIntersectionTests
   {

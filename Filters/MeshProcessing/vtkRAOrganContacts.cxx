@@ -182,20 +182,16 @@ std::vector<std::pair<size_t, size_t>> TouchingPairs(const std::vector<ra::Surfa
   std::vector<ra::ContactMeasure>& measures)
 {
   std::vector<std::pair<size_t, size_t>> pairs;
+  std::vector<ra::Box> boxes;
+  for (const ra::SurfaceMesh& mesh : meshes)
+  {
+    boxes.push_back(ra::BoxOf(mesh));
+  }
   for (size_t i = 0; i < meshes.size(); ++i)
   {
     for (size_t j = i + 1; j < meshes.size(); ++j)
     {
-      ra::Box a, b;
-      for (const ra::Vec3& p : meshes[i].Points)
-      {
-        a.Add(p);
-      }
-      for (const ra::Vec3& p : meshes[j].Points)
-      {
-        b.Add(p);
-      }
-      if (a.Overlaps(b) || labelsTouch(i, j))
+      if (boxes[i].Overlaps(boxes[j]) || labelsTouch(i, j))
       {
         pairs.emplace_back(i, j);
         measures.push_back(ra::MeasureContact(meshes[i], *distances[i], meshes[j], *distances[j]));

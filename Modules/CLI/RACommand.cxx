@@ -298,7 +298,7 @@ nlohmann::json DescribeMesh(vtkPolyData* mesh, vtkPolyData* reference)
 {
   vtkNew<vtkRAMeshQuality> quality;
   quality->SetInputData(mesh);
-  // The kernel's grid test: CGAL's answers at a fraction of its time on reconstructions (the
+  // The kernel's grid test: CGAL's answers in about half its time on reconstructions (the
   // tests count with CGAL).
   quality->SetSelfIntersectionTestToGrid();
   if (reference)
