@@ -21,8 +21,7 @@ vtkStandardNewMacro(vtkRASurfaceFairing);
 namespace
 {
 /// Which vertices lie within \a reach mm (rounded up to whole voxels) of a voxel of another organ
-/// (a label neither 0 nor \a own): there the contacts' separation needs the surface as the remesh
-/// made it, so those vertices hold still.
+/// (a label neither 0 nor \a own): only their moves need the label map's say.
 std::vector<char> NearOtherOrgans(vtkImageData* labels,
   int own,
   const std::vector<ra::Vec3>& points,
@@ -64,6 +63,26 @@ std::vector<char> NearOtherOrgans(vtkImageData* labels,
     }
   }
   return near;
+}
+
+/// Whether \a x lies in a voxel of another organ: beyond the voxel faces between the labels.
+bool InOtherOrgan(vtkImageData* labels, int own, const ra::Vec3& x)
+{
+  double p[3] = { x.X, x.Y, x.Z }, ijk[3];
+  labels->TransformPhysicalPointToContinuousIndex(p, ijk);
+  const int* e = labels->GetExtent();
+  int at[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    at[k] = static_cast<int>(std::lround(ijk[k]));
+    if (at[k] < e[2 * k] || at[k] > e[2 * k + 1])
+    {
+      return false;
+    }
+  }
+  const int label = static_cast<int>(
+    labels->GetPointData()->GetScalars()->GetComponent(labels->ComputePointId(at), 0));
+  return label != 0 && label != own;
 }
 }
 
@@ -116,11 +135,14 @@ int vtkRASurfaceFairing::RequestData(vtkInformation*,
   options.MaximumAngle = this->MaximumAngle;
   options.PreserveVolume = this->PreserveVolume;
   vtkImageData* labels = vtkImageData::GetData(inputVector[1]);
-  std::vector<char> held;
+  std::vector<char> nearOthers;
   if (labels && labels->GetPointData()->GetScalars())
   {
-    held = NearOtherOrgans(labels, this->Label, mesh.Points, this->MaximumDisplacement);
-    options.MayMove = [&held](int v, const ra::Vec3&) { return held[v] == 0; };
+    nearOthers = NearOtherOrgans(labels, this->Label, mesh.Points, this->MaximumDisplacement);
+    const int own = this->Label;
+    const bool hold = this->HoldContacts;
+    options.MayMove = [&nearOthers, labels, own, hold](int v, const ra::Vec3& x)
+    { return nearOthers[v] == 0 || (!hold && !InOtherOrgan(labels, own, x)); };
   }
   const ra::FairingReport report = ra::FairSurface(mesh.Points, mesh.Triangles, options);
   this->RoughnessBefore = report.RoughnessBefore;
@@ -162,6 +184,7 @@ void vtkRASurfaceFairing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
   os << indent << "PreserveVolume: " << this->PreserveVolume << "\n";
+  os << indent << "HoldContacts: " << this->HoldContacts << "\n";
   os << indent << "RoughnessBefore: " << this->RoughnessBefore << "\n";
   os << indent << "RoughnessAfter: " << this->RoughnessAfter << "\n";
   os << indent << "LargestDisplacement: " << this->LargestDisplacement << "\n";

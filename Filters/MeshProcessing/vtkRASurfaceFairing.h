@@ -15,10 +15,11 @@
  * With MaximumDisplacement half the slice gap (what `rapid-anatomy build` sets), the model stays
  * within half a gap of the reconstruction. 0 (default): the mesh is passed through.
  *
- * Given the label map the surface was built from (input 1, optional) and its Label, vertices
- * within MaximumDisplacement and a voxel of another organ (a label neither 0 nor Label) hold
- * still: fairing rounds off the grooves where neighbours lie, and would fair organs that touch
- * in the map into each other; their contacts keep the remesh's surface.
+ * Given the label map the surface was built from (input 1, optional) and its Label, no vertex
+ * within MaximumDisplacement and a voxel of another organ (a label neither 0 nor Label) moves
+ * into that organ's voxels: fairing rounds off the grooves where neighbours lie, and would fair
+ * organs that touch in the map into each other. With HoldContacts, those vertices do not move
+ * at all.
  *
  * Input: a closed, manifold, oriented triangle mesh (what vtkRAAdvancingFrontRemeshing writes);
  * its connectivity and field data are kept, point normals dropped (the points moved).
@@ -54,6 +55,15 @@ public:
   /// The surface's own label in the label map. Default 1.
   vtkSetMacro(Label, int);
   vtkGetMacro(Label, int);
+  ///@}
+
+  ///@{
+  /// With the label map: vertices near another organ's voxels keep the remesh's place (on), or
+  /// move but never into those voxels (off, default). A scene turns it on: its separation of
+  /// touching organs starts from their remeshed surfaces, which meet along the labels' boundary.
+  vtkSetMacro(HoldContacts, bool);
+  vtkGetMacro(HoldContacts, bool);
+  vtkBooleanMacro(HoldContacts, bool);
   ///@}
 
   ///@{
@@ -100,6 +110,7 @@ protected:
   double MinimumAngle = 30.0;
   double MaximumAngle = 120.0;
   bool PreserveVolume = true;
+  bool HoldContacts = false;
 
   double RoughnessBefore = 0.0;
   double RoughnessAfter = 0.0;

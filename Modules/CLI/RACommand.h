@@ -184,6 +184,9 @@ struct BuildInput
   bool GradeByCurvature = false;
   /// Fair the remeshed model within half the slice gap (vtkRASurfaceFairing): no terraces.
   bool Fairing = true;
+  /// Fairing leaves the model as remeshed next to other organs' voxels (a scene's separation of
+  /// touching organs starts from there); otherwise it only keeps out of those voxels.
+  bool HoldContacts = false;
   /// Texture coordinates of the exports: vtkRASurfaceTexturing::CHARTS or ::ORTHOGRAPHIC.
   int TextureMapping = 0;
   /// When the label map came from segmentation: its stage, reported first.

@@ -139,6 +139,7 @@ BuiltModel BuildSurfaces(const BuildInput& in, const std::string& dir)
     {
       fair->SetLabelMapData(in.LabelMap);
       fair->SetLabel(in.Label);
+      fair->SetHoldContacts(in.HoldContacts);
     }
     Execute(fair, "fairing", source);
     model = fair->GetOutput();

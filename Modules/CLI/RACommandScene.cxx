@@ -583,6 +583,7 @@ private:
       in.EdgeLength = O.EdgeLength;
       in.GradeByCurvature = O.GradeByCurvature;
       in.Fairing = !O.NoFairing;
+      in.HoldContacts = true;
       in.TextureMapping = O.TextureMapping;
       if (FromLabels)
       {

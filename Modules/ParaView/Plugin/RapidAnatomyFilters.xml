@@ -693,6 +693,12 @@
         <BooleanDomain name="bool" />
         <Documentation>Restore the enclosed volume after smoothing.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="HoldContacts" command="SetHoldContacts" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>With the label map: vertices near another organ's voxels keep their place,
+          rather than only never moving into those voxels.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RoughnessBefore" command="GetRoughnessBefore" information_only="1">
         <SimpleDoubleInformationHelper />
         <Documentation>After an update: mean angle between neighbouring faces' normals before, degrees.</Documentation>

@@ -1,6 +1,6 @@
 // vtkRASurfaceFairing on a sphere remeshed and then rippled one "slice" apart: the ripples go,
 // the bound, the angles, the volume and the topology hold; no bound leaves the mesh as it was; a
-// label map's other organ holds the vertices next to it.
+// label map's other organ keeps the vertices next to it out of its voxels, or holds them.
 #include "RAMeshFixtures.h"
 
 #include "vtkRAAdvancingFrontRemeshing.h"
@@ -92,11 +92,15 @@ TEST(SurfaceFairing, NoBoundNoChange)
   EXPECT_EQ(LargestMove(rippled, fair->GetOutput()), 0.0);
 }
 
-TEST(SurfaceFairing, VerticesNextToAnotherOrganHoldStill)
+namespace
 {
-  vtkSmartPointer<vtkPolyData> rippled = RippledSphere();
-  // Label 1 is the sphere's organ, label 2 a neighbour filling x > Radius / 2.
-  vtkNew<vtkImageData> labels;
+/// Label 1 is the sphere's organ, label 2 a neighbour filling the voxels x > Radius / 2, whose
+/// faces toward the sphere's lie at x = Radius / 2 + 0.5.
+constexpr double NeighbourFaces = Radius / 2 + 0.5;
+
+vtkSmartPointer<vtkImageData> SphereAndNeighbour()
+{
+  auto labels = vtkSmartPointer<vtkImageData>::New();
   labels->SetOrigin(-30, -30, -30);
   labels->SetSpacing(1, 1, 1);
   labels->SetDimensions(61, 61, 61);
@@ -109,14 +113,47 @@ TEST(SurfaceFairing, VerticesNextToAnotherOrganHoldStill)
         const bool inside = px * px + py * py + pz * pz <= Radius * Radius;
         labels->SetScalarComponentFromDouble(x, y, z, 0, px > Radius / 2 ? 2 : (inside ? 1 : 0));
       }
+  return labels;
+}
+
+vtkSmartPointer<vtkPolyData> FairBeside(vtkPolyData* rippled, bool holdContacts)
+{
   vtkNew<vtkRASurfaceFairing> fair;
   fair->SetInputData(rippled);
-  fair->SetLabelMapData(labels);
+  fair->SetLabelMapData(SphereAndNeighbour());
   fair->SetLabel(1);
   fair->SetMaximumDisplacement(Gap / 2);
+  fair->SetHoldContacts(holdContacts);
   fair->PreserveVolumeOff();
   fair->Update();
-  vtkPolyData* out = fair->GetOutput();
+  return fair->GetOutput();
+}
+}
+
+TEST(SurfaceFairing, NoVertexMovesIntoAnotherOrgan)
+{
+  vtkSmartPointer<vtkPolyData> rippled = RippledSphere();
+  vtkSmartPointer<vtkPolyData> out = FairBeside(rippled, false);
+  int movedNear = 0;
+  for (vtkIdType v = 0; v < rippled->GetNumberOfPoints(); ++v)
+  {
+    double x[3], y[3];
+    rippled->GetPoint(v, x);
+    out->GetPoint(v, y);
+    if (vtkMath::Distance2BetweenPoints(x, y) == 0)
+    {
+      continue;
+    }
+    EXPECT_LT(y[0], NeighbourFaces) << "vertex " << v << " moved into the neighbour's voxels";
+    movedNear += x[0] > Radius / 2 - Gap / 2;
+  }
+  EXPECT_GT(movedNear, 10) << "next to the neighbour the sphere is faired too";
+}
+
+TEST(SurfaceFairing, VerticesNextToAnotherOrganHoldStill)
+{
+  vtkSmartPointer<vtkPolyData> rippled = RippledSphere();
+  vtkSmartPointer<vtkPolyData> out = FairBeside(rippled, true);
   int held = 0, moved = 0;
   for (vtkIdType v = 0; v < rippled->GetNumberOfPoints(); ++v)
   {
