@@ -511,6 +511,7 @@ public:
     , Partners(N)
     , Distances(N)
     , Stale(N, 1)
+    , Moved(N, 0)
   {
     for (size_t i = 0; i < N; ++i)
     {
@@ -576,9 +577,14 @@ public:
       {
         if (!Partners[x].empty())
         {
+          const std::vector<Vec3> before = Organs[x].Points;
           const size_t moves = RelaxAngles(Organs[x], Rings[x], Tuning);
           Stale[x] = Stale[x] || moves > 0;
           relaxed += moves;
+          if (moves > 0) // nor is a relaxation worth it
+          {
+            PutBackCrossings(x, before);
+          }
         }
       }
       if (relaxed == 0)
@@ -645,6 +651,7 @@ private:
       Organs[x].Points[v] += push[v];
     }
     Stale[x] = 1;
+    Moved[x] = 1;
   }
 
   /// Each organ's signed distance, rebuilt only after the organ moved.
@@ -688,6 +695,12 @@ private:
   {
     for (int round = 0; round < Tuning.MaximumRounds; ++round)
     {
+      std::vector<std::vector<Vec3>> before(N);
+      for (size_t x = 0; x < N; ++x)
+      {
+        before[x] = Organs[x].Points;
+      }
+      std::fill(Moved.begin(), Moved.end(), 0);
       bool settled = true;
       for (size_t x = 0; x < N; ++x)
       {
@@ -703,6 +716,15 @@ private:
         for (size_t y : Partners[x])
         {
           settled = (y < x || !StepBackFromCrossings(x, y)) && settled;
+        }
+      }
+      // A push is never worth an organ crossing itself: once it does, inside and outside are
+      // lost and the pushes that follow go astray.
+      for (size_t x = 0; x < N; ++x)
+      {
+        if (Moved[x])
+        {
+          PutBackCrossings(x, before[x]);
         }
       }
       if (settled)
@@ -783,6 +805,7 @@ private:
         }
       }
       Stale[organ] = 1;
+      Moved[organ] = 1;
     }
     return true;
   }
@@ -952,8 +975,8 @@ private:
   }
 
   /// Organ x's triangles that came to cross each other put back, corners and their ring, to
-  /// \a home, until none cross or all that cross are home (a crossing the pushes left is not
-  /// this step's to mend).
+  /// \a home, until none cross or all that cross are home (a crossing already there at home is
+  /// not this step's to mend).
   void PutBackCrossings(size_t x, const std::vector<Vec3>& home)
   {
     SurfaceMesh& mesh = Organs[x];
@@ -964,6 +987,7 @@ private:
       {
         const Vec3& p = mesh.Points[v];
         moved = moved || p.X != home[v].X || p.Y != home[v].Y || p.Z != home[v].Z;
+        Stale[x] = Stale[x] || moved;
         mesh.Points[v] = home[v];
       };
       for (const auto& [f, g] : IntersectingPairs(mesh.Points, mesh.Triangles, Cell[x], nullptr))
@@ -993,6 +1017,8 @@ private:
   std::vector<std::vector<size_t>> Partners;
   std::vector<std::unique_ptr<SignedDistance>> Distances;
   std::vector<char> Stale;
+  /// Which organs the current round of pushes moved.
+  std::vector<char> Moved;
   std::map<std::pair<size_t, size_t>, std::vector<int>> Candidates;
 };
 }

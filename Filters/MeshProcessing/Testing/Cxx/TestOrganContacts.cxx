@@ -1,7 +1,8 @@
 // vtkRAOrganContacts on two boxes whose labels share a face but whose surfaces stop short of it,
 // as smoothing leaves them: the crack through the shared voxel faces closes to under half a
 // voxel, the boxes stay apart, closed and within the angle bounds, and each grows toward its
-// label; measured alone (Separate off), nothing moves.
+// label; measured alone (Separate off), nothing moves. Organs pressed deep into a thin one never
+// make any of them cross itself.
 #include "RAMeshFixtures.h"
 
 #include "vtkRAOrganContacts.h"
@@ -105,5 +106,34 @@ TEST(OrganContacts, ACrackThroughTheSharedFaceClosesToUnderHalfAVoxel)
     // Toward its label (which reaches x = 0), never past it.
     EXPECT_GT(q->GetVolume(), alone);
     EXPECT_LE(q->GetVolume(), Length * 4 * Half * Half);
+  }
+}
+
+// A thin plate pressed from both sides by two organs reaching past its middle: pushed out of
+// one, its vertices land in the other, and pushed back and forth its faces would fold through
+// each other. Whatever the pushes leave, no organ crosses itself.
+TEST(OrganContacts, APlatePressedFromBothSidesNeverCrossesItself)
+{
+  const double plate[6] = { -Half, Half, -Half, Half, -1, 1 };
+  const double above[6] = { -6, 6, -5, 7, -0.5, 10 };
+  const double below[6] = { -5, 7, -6, 6, -10, 0.5 };
+  vtkNew<vtkMultiBlockDataSet> organs;
+  unsigned int block = 0;
+  for (const double* bounds : { plate, above, below })
+  {
+    organs->SetBlock(block, ratest::SubdividedBox(bounds));
+    organs->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), std::to_string(block).c_str());
+    ++block;
+  }
+  vtkNew<vtkRAOrganContacts> filter;
+  filter->SetInputData(0, organs);
+  filter->Update();
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutput());
+  for (unsigned int b = 0; b < out->GetNumberOfBlocks(); ++b)
+  {
+    vtkNew<vtkRAMeshQuality> q;
+    q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
+    q->Update();
+    EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
   }
 }
