@@ -72,6 +72,12 @@ struct ImprovementTuning
 class MeshImprover
 {
 public:
+  /// Stars up to this size are scored from cotangents first (StarScore); larger ones, rare, one
+  /// triangle at a time.
+  static constexpr size_t MaximumQuickStar = 32;
+  /// Far above the relative rounding of a cotangent and of an arctangent (1e-15), far below any
+  /// difference of angles an edit weighs.
+  static constexpr double CotangentMargin = 1e-9;
   MeshImprover(EditableMesh& mesh, const ImprovementOptions& o)
     : Mesh(mesh)
     , Options(o)
@@ -102,8 +108,60 @@ public:
     return Score(Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]));
   }
 
-  /// Worst score of v's star with v at x.
+  /// Worst score of v's star with v at x. The worst is the star's smallest angle's or its
+  /// largest's, so cotangents (no arctangent) pick the triangles that can hold them, and only
+  /// those are scored: the same value as scoring every triangle.
   double StarScore(int v, const Vec3& x) const
+  {
+    const std::vector<int>& star = Mesh.StarOf(v);
+    if (star.size() > MaximumQuickStar)
+    {
+      return StarScoreOfEach(v, x);
+    }
+    struct Cotangents
+    {
+      double Smallest, Largest; ///< of the smallest and the largest angle
+      bool Degenerate;
+    };
+    std::array<Cotangents, MaximumQuickStar> cot;
+    std::array<std::array<Vec3, 3>, MaximumQuickStar> corners;
+    double mostSmall = -HUGE_VAL, leastLarge = HUGE_VAL;
+    for (size_t i = 0; i < star.size(); ++i)
+    {
+      std::array<Vec3, 3>& c = corners[i];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int corner = Mesh.Corners(star[i])[k];
+        c[k] = corner == v ? x : Mesh.Position(corner);
+      }
+      const Sides s(c[0], c[1], c[2]);
+      const double area2 = Norm(Cross(c[1] - c[0], c[2] - c[0]));
+      cot[i] = { s.DotAt(s.Shortest) / area2, s.DotAt(s.Longest) / area2, false };
+      cot[i].Degenerate =
+        !(area2 > 0) || !std::isfinite(cot[i].Smallest) || !std::isfinite(cot[i].Largest);
+      if (!cot[i].Degenerate)
+      {
+        mostSmall = std::max(mostSmall, cot[i].Smallest);
+        leastLarge = std::min(leastLarge, cot[i].Largest);
+      }
+    }
+    // A cotangent this far (relative) from the extreme is an angle farther from it than the
+    // arctangent's and the cotangent's rounding can reorder.
+    auto near = [](double c, double extreme)
+    { return std::abs(c - extreme) <= CotangentMargin * (1.0 + std::abs(extreme)); };
+    double worst = HUGE_VAL;
+    for (size_t i = 0; i < star.size(); ++i)
+    {
+      if (cot[i].Degenerate || near(cot[i].Smallest, mostSmall) || near(cot[i].Largest, leastLarge))
+      {
+        worst = std::min(worst, Score(corners[i][0], corners[i][1], corners[i][2]));
+      }
+    }
+    return worst;
+  }
+
+  /// StarScore by scoring each triangle of the star.
+  double StarScoreOfEach(int v, const Vec3& x) const
   {
     double worst = HUGE_VAL;
     for (int t : Mesh.StarOf(v))
