@@ -865,7 +865,14 @@ private:
     }
     if (any)
     {
+      // A draw that brings a thin organ's sides through each other is not taken: the crack
+      // steps that follow close its gaps vertex by vertex, each kept clear of crossings.
+      std::vector<Vec3> before = Organs[x].Points;
       Move(x, push, pushed);
+      if (!IntersectingPairs(Organs[x].Points, Organs[x].Triangles, Cell[x], nullptr).empty())
+      {
+        Organs[x].Points = std::move(before);
+      }
     }
   }
 
