@@ -257,6 +257,7 @@ private:
     Out.emplace_back();
     In.emplace_back();
     MeshOut.emplace_back();
+    Around.emplace_back();
     OnFront.push_back(0);
     return static_cast<int>(X.size() - 1);
   }
@@ -333,6 +334,32 @@ private:
     MeshOut[a].push_back(b);
     MeshOut[b].push_back(c);
     MeshOut[c].push_back(a);
+    Around[a].push_back({ b, c });
+    Around[b].push_back({ c, a });
+    Around[c].push_back({ a, b });
+  }
+
+  /// Would a triangle closing the free wedge at w between front edges x->w and w->y join the fan
+  /// of w's triangles that runs from y round to x to itself, while w has other triangles? That
+  /// pinches w (two fans meeting at a point), which no later triangle mends: the front's mesh
+  /// would not be a manifold.
+  bool Pinches(int w, int x, int y) const
+  {
+    // w's triangles (w, p, q), each the next across edge w-p from the one ending in p.
+    const auto& around = Around[w];
+    int v = y;
+    size_t fan = 0;
+    for (; fan < around.size(); ++fan)
+    {
+      const auto next = std::find_if(
+        around.begin(), around.end(), [v](const std::pair<int, int>& pq) { return pq.first == v; });
+      if (next == around.end())
+      {
+        break;
+      }
+      v = next->second;
+    }
+    return v == x && fan < around.size();
   }
 
   /// Tangent-plane frame at the edge being advanced.
@@ -352,11 +379,22 @@ private:
   {
     const Vec3 n = AreaVector(X[b], X[a], pc);
     const double nn = Norm(n);
-    if (c >= 0 && (FrontEdgeId(c, a) >= 0) && (FrontEdgeId(b, c) >= 0))
+    if (c >= 0)
     {
-      // The last triangle of a front loop: the connectivity leaves no choice, whatever its
-      // shape; the quality improvement reshapes it.
-      return true;
+      // A front that touches itself at a vertex runs through it twice, and three of its edges
+      // can make a loop there that is not one: closing it would pinch the vertex.
+      const bool closesAtB = FrontEdgeId(b, c) >= 0, closesAtA = FrontEdgeId(c, a) >= 0;
+      if ((closesAtB && Pinches(b, a, c)) || (closesAtA && Pinches(a, c, b)) ||
+        (closesAtA && closesAtB && Pinches(c, b, a)))
+      {
+        return false;
+      }
+      if (closesAtA && closesAtB)
+      {
+        // The last triangle of a front loop: the connectivity leaves no choice, whatever its
+        // shape; the quality improvement reshapes it.
+        return true;
+      }
     }
     if (Desperate)
     {
@@ -729,6 +767,8 @@ private:
   std::vector<std::vector<int>> Out, In; ///< a vertex's live front edges, leaving and entering
   /// The ends of the mesh edges leaving a vertex: a handful, faster scanned than hashed.
   std::vector<std::vector<int>> MeshOut;
+  /// Each vertex's triangles (w, p, q), as (p, q).
+  std::vector<std::vector<std::pair<int, int>>> Around;
   std::vector<char> OnFront;
   std::priority_queue<std::pair<double, int>> Queue; // (-length, edge): shortest first
   TriangleGrid MeshGrid;                             ///< the triangles made so far
