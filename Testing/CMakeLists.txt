@@ -393,6 +393,9 @@ if (RAPIDANATOMY_HAVE_DATA)
       --json "all(s['watertight'] and s['manifold'] and s['self_intersections'] == 0 for s in d['stages'] if 'self_intersections' in s) and d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and ${ra_texture_ok}"
       -- ${ra} build ${case} --output "${work}/build-${name}")
   endforeach ()
+  # Fronts that touch themselves at a vertex close round it without pinching it (frog organ 13's
+  # largest parts did: their fronts were thrown away as non-manifold).
+  set_tests_properties(CLI.BuildFrogOrgan13 PROPERTIES FAIL_REGULAR_EXPRESSION "non-manifold vertex")
   # 160 parts, some of which no front covers: each part is remeshed on its own, none left
   # uncovered (a front that met itself across a neck once cut a 35 mm piece off), and within the
   # angle bounds since the randomised search (19.5 degrees before it).
