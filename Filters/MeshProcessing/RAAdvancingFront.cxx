@@ -379,22 +379,21 @@ private:
   {
     const Vec3 n = AreaVector(X[b], X[a], pc);
     const double nn = Norm(n);
-    if (c >= 0)
+    // New edges a-c and c-b that are front edges already close the loop there.
+    const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
+    const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
+    // A front that touches itself at a vertex runs through it twice, and three of its edges can
+    // make a loop there that is not one: closing it would pinch the vertex.
+    if ((closesCB && Pinches(b, a, c)) || (closesAC && Pinches(a, c, b)) ||
+      (closesAC && closesCB && Pinches(c, b, a)))
     {
-      // A front that touches itself at a vertex runs through it twice, and three of its edges
-      // can make a loop there that is not one: closing it would pinch the vertex.
-      const bool closesAtB = FrontEdgeId(b, c) >= 0, closesAtA = FrontEdgeId(c, a) >= 0;
-      if ((closesAtB && Pinches(b, a, c)) || (closesAtA && Pinches(a, c, b)) ||
-        (closesAtA && closesAtB && Pinches(c, b, a)))
-      {
-        return false;
-      }
-      if (closesAtA && closesAtB)
-      {
-        // The last triangle of a front loop: the connectivity leaves no choice, whatever its
-        // shape; the quality improvement reshapes it.
-        return true;
-      }
+      return false;
+    }
+    if (closesAC && closesCB)
+    {
+      // The last triangle of a front loop: the connectivity leaves no choice, whatever its
+      // shape; the quality improvement reshapes it.
+      return true;
     }
     if (Desperate)
     {
@@ -429,9 +428,6 @@ private:
     {
       return false;
     }
-    // New edges a-c and c-b that are front edges already close the loop there.
-    const bool closesAC = c >= 0 && (FrontEdgeId(c, a) >= 0);
-    const bool closesCB = c >= 0 && (FrontEdgeId(b, c) >= 0);
     double A[2], B[2], C[2];
     f.To2D(X[a], A);
     f.To2D(X[b], B);

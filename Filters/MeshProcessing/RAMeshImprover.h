@@ -136,9 +136,9 @@ public:
       }
       const Sides s(c[0], c[1], c[2]);
       const double area2 = Norm(Cross(c[1] - c[0], c[2] - c[0]));
-      cot[i] = { s.DotAt(s.Shortest) / area2, s.DotAt(s.Longest) / area2, false };
-      cot[i].Degenerate =
-        !(area2 > 0) || !std::isfinite(cot[i].Smallest) || !std::isfinite(cot[i].Largest);
+      const double smallest = s.DotAt(s.Shortest) / area2, largest = s.DotAt(s.Longest) / area2;
+      // No area: the cotangents are infinite or not numbers.
+      cot[i] = { smallest, largest, !std::isfinite(smallest) || !std::isfinite(largest) };
       if (!cot[i].Degenerate)
       {
         mostSmall = std::max(mostSmall, cot[i].Smallest);

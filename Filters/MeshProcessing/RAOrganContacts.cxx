@@ -511,7 +511,8 @@ public:
     , Partners(N)
     , Distances(N)
     , Stale(N, 1)
-    , Moved(N, 0)
+    , RoundStart(N)
+    , MovedThisRound(N, 0)
   {
     for (size_t i = 0; i < N; ++i)
     {
@@ -651,7 +652,16 @@ private:
       Organs[x].Points[v] += push[v];
     }
     Stale[x] = 1;
-    Moved[x] = 1;
+  }
+
+  /// Keeps organ x as the current round of pushes found it, before the round first moves it.
+  void KeepRoundStart(size_t x)
+  {
+    if (!MovedThisRound[x])
+    {
+      RoundStart[x] = Organs[x].Points;
+      MovedThisRound[x] = 1;
+    }
   }
 
   /// Each organ's signed distance, rebuilt only after the organ moved.
@@ -695,12 +705,7 @@ private:
   {
     for (int round = 0; round < Tuning.MaximumRounds; ++round)
     {
-      std::vector<std::vector<Vec3>> before(N);
-      for (size_t x = 0; x < N; ++x)
-      {
-        before[x] = Organs[x].Points;
-      }
-      std::fill(Moved.begin(), Moved.end(), 0);
+      std::fill(MovedThisRound.begin(), MovedThisRound.end(), 0);
       bool settled = true;
       for (size_t x = 0; x < N; ++x)
       {
@@ -722,9 +727,9 @@ private:
       // lost and the pushes that follow go astray.
       for (size_t x = 0; x < N; ++x)
       {
-        if (Moved[x])
+        if (MovedThisRound[x])
         {
-          PutBackCrossings(x, before[x]);
+          PutBackCrossings(x, RoundStart[x]);
         }
       }
       if (settled)
@@ -766,6 +771,7 @@ private:
     {
       return false;
     }
+    KeepRoundStart(x);
     Move(x, push, pushed);
     return true;
   }
@@ -788,6 +794,7 @@ private:
     }
     for (size_t organ : { x, y })
     {
+      KeepRoundStart(organ);
       const std::vector<Vec3> normals = VertexNormals(Organs[organ]);
       std::vector<char> step(Organs[organ].Points.size(), 0);
       for (const auto& [tx, ty] : crossing)
@@ -805,7 +812,6 @@ private:
         }
       }
       Stale[organ] = 1;
-      Moved[organ] = 1;
     }
     return true;
   }
@@ -1024,8 +1030,9 @@ private:
   std::vector<std::vector<size_t>> Partners;
   std::vector<std::unique_ptr<SignedDistance>> Distances;
   std::vector<char> Stale;
-  /// Which organs the current round of pushes moved.
-  std::vector<char> Moved;
+  /// The organs the current round of pushes moved, each as the round found it.
+  std::vector<std::vector<Vec3>> RoundStart;
+  std::vector<char> MovedThisRound;
   std::map<std::pair<size_t, size_t>, std::vector<int>> Candidates;
 };
 }
