@@ -128,6 +128,19 @@ if (RAPIDANATOMY_HAVE_DATA)
     set_tests_properties(CLI.TetgenAcceptsLiverAndGallbladderTogether PROPERTIES
       FIXTURES_REQUIRED scene_ts LABELS cli)
   endif ()
+  # Every one of its 41 labels: ribs, cartilages and lung lobes thinner than a few voxels, where
+  # a push, a relaxation or a gap draw could fold an organ through itself. The one-voxel middle
+  # lobe cannot be built; the other 40 are apart, within their bounds and crack-free as promised.
+  ra_cli_test(SceneTotalSegmentatorAllLabels --exit 3
+    --json "[f['organ'] for f in d['failures']] == ['lung_middle_lobe_right'] and sum(o['status'] != 'failed' for o in d['organs']) == 40 and all(c['after']['crossing_pairs'] == 0 and c['after']['vertices_inside'] == 0 for c in d['contacts'])"
+    -- ${ra} scene --labels "${data}/totalseg-abdomen-3mm-small/labels.nii.gz" --names totalsegmentator
+       --output "${scene}/ts-all")
+  set_tests_properties(CLI.SceneTotalSegmentatorAllLabels PROPERTIES FIXTURES_SETUP scene_ts_all)
+  add_test(NAME CLI.SceneTotalSegmentatorAllLabelsHold
+    COMMAND "${ra_python}" "${CMAKE_CURRENT_SOURCE_DIR}/check-scene.py" "${scene}/ts-all"
+      --labels "${data}/totalseg-abdomen-3mm-small/labels.nii.gz" --failures 1)
+  set_tests_properties(CLI.SceneTotalSegmentatorAllLabelsHold PROPERTIES
+    FIXTURES_REQUIRED scene_ts_all ENVIRONMENT "${scene_env}" LABELS cli)
   # RT structures overlap on purpose (BODY holds the heart): reported, nothing moved; an ROI
   # without contours is skipped with a warning, and named as a failure when asked for.
   ra_cli_test(SceneRTStructOverlaps --exit 3 --stderr "ROI Areola has no contours.*skipped"
