@@ -19,6 +19,21 @@ ra_cli_test(NoSubcommand --fail -- ${ra})
 ra_cli_test(Phantom
   --present "${work}/phantom/ct.nii.gz" --present "${work}/phantom/labels.nii.gz"
   -- ${ra} phantom --output "${work}/phantom" --size 64 --slices 12 --spacing 5)
+# Thin slices (1.2 mm, under the 2 mm pixels): neighbouring contours coincide over long
+# stretches, and the reconstruction must share their vertices rather than multiply them where
+# they cross; the model within the same bounds as any other.
+ra_cli_test(PhantomThinSlices
+  --present "${work}/phantom-thin/labels.nii.gz"
+  -- ${ra} phantom --output "${work}/phantom-thin" --size 128 --pixel-spacing 2 --slices 150 --spacing 1.2)
+set_tests_properties(CLI.PhantomThinSlices PROPERTIES FIXTURES_SETUP phantom_thin)
+foreach (organ IN ITEMS "Liver;1" "Gallbladder;2")
+  list(GET organ 0 name)
+  list(GET organ 1 label)
+  ra_cli_test(BuildThinSlice${name}
+    --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and d['stages'][1]['vertices'] <= 1.5 * d['stages'][0]['vertices'] and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0"
+    -- ${ra} build --labels "${work}/phantom-thin/labels.nii.gz" --label ${label} --output "${work}/build-thin-${label}")
+  set_tests_properties(CLI.BuildThinSlice${name} PROPERTIES FIXTURES_REQUIRED phantom_thin)
+endforeach ()
 ra_cli_test(InfoPhantom
   --json "d['dimensions'] == [64, 64, 12] and d['spacing'][2] == 5.0 and d['coordinate_system'] == 'LPS'"
   -- ${ra} info "${work}/phantom/ct.nii.gz")
@@ -321,7 +336,7 @@ if (RAPIDANATOMY_HAVE_DATA)
       PROPERTIES DEPENDS CLI.BuildLiverFromCT LABELS cli)
   endif ()
   # Every mesh stage closed and free of self-intersections: the small bowel's loops come closer
-  # than the model's edge length, where advancing fronts meet folded before.
+  # than the model's edge length, where advancing fronts can meet folded.
   # The clinicians' small bowel (up to 7 contours a slice) and stomach (a knife-edge rim where a
   # contour stands out beyond both neighbours) within the angle bounds.
   foreach (case IN ITEMS "Bowel;Bowel_sm_planCT;bowel" "Stomach;Stomach_duo_planCT;stomach")
@@ -347,20 +362,14 @@ if (RAPIDANATOMY_HAVE_DATA)
   ra_cli_test(BuildStomachGraded
     --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['watertight'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['genus'] == d['stages'][1]['genus']"
     -- ${ra} build --rtstruct "${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm" --roi Stomach_duo_planCT --grade-by-curvature --output "${work}/build-stomach-graded")
-  # Where the mesh kept bad triangles at the asked edge length and is clean at another (the
-  # pancreas case's left lung, genus 2; frog organs 2 and 11, whose fronts meet in folds at one
-  # length and not at the next), where fronts close across tunnels on some parts (the breast
-  # case's body, genus 2 in 4 parts), or where a strip of one slice used to be a wafer 0.2 mm
-  # thick (frog organs 4 and 8), or where a triangle or two on the largest part needed the larger
-  # shakes and one-slice wafers their own edge length (frog organs 3 and 10, the breast case's
-  # lung, genus 4 in 23 parts), or where the repairs left a few triangles on creases and thin
-  # strands that only the randomised search mended (frog organ 12, genus 49 in 89 parts; frog
-  # organ 15, genus 86 in 38 parts), or where the fronts end with folds they cannot mend and close
-  # across tunnels, and the local operations that take over leave crumples (frog organ 13, genus
-  # 181 in 189 parts: 5.9% of its volume short before MatchVolume; angles outside the bounds
-  # 1,351 -> 564 with its failed parts remeshed at half the edge, 244 after the off-surface
-  # repairs, 8 after the crumples' fills, 3 after the bands' at the end, none since the off-surface
-  # repairs after those): within the angle bounds, topology and volume (1%) kept.
+  # Every organ of the shared cases, each within the angle bounds, of its reconstruction's
+  # topology and within 1% of its volume. The hard ones exercise one part of the remesher each:
+  # meshes clean at one edge length and not at the next (the pancreas case's left lung, frog
+  # organs 2 and 11), fronts that close across tunnels (the breast case's body), strips one slice
+  # thick (frog organs 4 and 8), the larger shakes and one-slice wafers (frog organs 3 and 10, the
+  # breast case's lung), the randomised search on creases and thin strands (frog organs 12 and
+  # 15), and the local fall-back with its off-surface repairs and fills on high-genus parts whose
+  # fronts fail (frog organ 13, genus 181 in 189 parts).
   set(ra_built_models "")
   foreach (case IN ITEMS "FrogOrgan13;--labels;${data}/frog-tissue/frogtissue.mhd;--label;13"
       "FrogOrgan2;--labels;${data}/frog-tissue/frogtissue.mhd;--label;2"
@@ -374,7 +383,7 @@ if (RAPIDANATOMY_HAVE_DATA)
       "LeftLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_L"
       "BreastBody;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;BODY"
       "BreastLung;--rtstruct;${data}/dicompyler-breast-rtss/rtss.dcm;--roi;Lt Lung"
-      # The other cases of ../shared/data, clean since the first sweeps: held there by a test each.
+      # The other cases of ../shared/data, held clean by a test each.
       "Gallbladder;--labels;${data}/totalseg-abdomen-3mm/gallbladder.nii.gz;--label;1"
       "RightLung;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;LUNG_R"
       "PancreasROI;--rtstruct;${data}/rtstruct-pancreas-ct-cb-001/rtstruct.dcm;--roi;ROI"
@@ -396,9 +405,9 @@ if (RAPIDANATOMY_HAVE_DATA)
   # Fronts that touch themselves at a vertex close round it without pinching it (frog organ 13's
   # largest parts did: their fronts were thrown away as non-manifold).
   set_tests_properties(CLI.BuildFrogOrgan13 PROPERTIES FAIL_REGULAR_EXPRESSION "non-manifold vertex")
-  # 160 parts, some of which no front covers: each part is remeshed on its own, none left
-  # uncovered (a front that met itself across a neck once cut a 35 mm piece off), and within the
-  # angle bounds since the randomised search (19.5 degrees before it).
+  # 160 parts, some of which no single front covers (a front that meets itself across a neck
+  # would cut a piece off): each part is remeshed on its own, none left uncovered, within the
+  # angle bounds.
   ra_cli_test(BuildFrogOrgan1CoversEveryPart
     --json "d['stages'][3]['name'] == 'remeshing' and d['stages'][3]['components'] == d['stages'][1]['components'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and d['stages'][3]['self_intersections'] == 0 and d['stages'][3]['hausdorff_to_previous_mm'] < 4 and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01"
     -- ${ra} build --labels "${data}/frog-tissue/frogtissue.mhd" --label 1 --output "${work}/build-frog1")
@@ -450,10 +459,9 @@ if (RAPIDANATOMY_HAVE_PYTHON)
     include("${CMAKE_CURRENT_SOURCE_DIR}/SceneTests.cmake")
     include("${CMAKE_CURRENT_SOURCE_DIR}/ReliabilityTests.cmake")
     # Slice spacings the data folder does not have: the frog's label map with every second and
-    # every third slice (3 and 4.5 mm), its hardest organ built from each. At 3 mm a crumple on a
-    # wafer 0.4 mm thick kept 19 triangles outside the bounds until pinched regions were filled
-    # (EditableMesh::Unpinched); at 4.5 mm the model was 1.1% short of the volume until parts
-    # offset into each other went back only round where they meet (UndoOffsetsThatMeet).
+    # every third slice (3 and 4.5 mm), its hardest organ built from each. Thicker slices make
+    # wafers whose crumples leave pinched regions (EditableMesh::Unpinched) and parts offset into
+    # each other (UndoOffsetsThatMeet).
     if (RAPIDANATOMY_HAVE_DATA)
       add_test(NAME CLI.MakeThickerSlices
         COMMAND sh -c "mkdir -p '${work}' && '${ra_python}' '${CMAKE_CURRENT_SOURCE_DIR}/subsample-slices.py' '${data}/frog-tissue/frogtissue.mhd' '${work}/frog-3mm.mha' 2 && '${ra_python}' '${CMAKE_CURRENT_SOURCE_DIR}/subsample-slices.py' '${data}/frog-tissue/frogtissue.mhd' '${work}/frog-4.5mm.mha' 3")

@@ -27,6 +27,14 @@ namespace
 /// above the vertex lattice (1e-5 of it), far below anything a reader of the model could see.
 constexpr double TouchGap = 0.01;
 
+/// A grid of pitch h samples a curve at h / cos(theta) for a direction theta within 45° of the
+/// lines' normal, on average 4 asinh(1) / pi h: the pitch that gives mean vertex gaps of Spacing.
+const double GridPitch = M_PI / (4.0 * std::asinh(1.0));
+
+/// Slices are thin when their gap is below the point spacing by more than rounding: isotropic
+/// voxels, whose gap equals their pixel size, are not.
+constexpr double ThinSliceRounding = 1e-3;
+
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P2 = vtkRAContourStack::Point2;
 using Loop = vtkRAContourStack::Loop;
@@ -169,6 +177,49 @@ std::vector<P2> Resample(const std::vector<P2>& p, double spacing)
   return out;
 }
 
+/// Vertices where the loop crosses the lines of one square grid of pitch \a pitch, common to all
+/// slices: lines x = k pitch along the loop's edges that run closer to the x axis, y = k pitch
+/// along the others. A rule of position rather than of arc length: the same curve on two slices
+/// gets the same vertices, so their contours meet only where they part, not once an edge. Points
+/// closer than half a pitch to the last one kept are dropped (where the edges turn through 45°).
+std::vector<P2> GridSample(const std::vector<P2>& p, double pitch)
+{
+  const size_t m = p.size();
+  std::vector<P2> out;
+  auto keep = [&](const P2& x)
+  {
+    if (out.empty() || Distance(out.back(), x) >= 0.5 * pitch)
+    {
+      out.push_back(x);
+    }
+  };
+  for (size_t i = 0; i < m; ++i)
+  {
+    const P2& a = p[i];
+    const P2& b = p[(i + 1) % m];
+    const int axis = std::abs(b[0] - a[0]) >= std::abs(b[1] - a[1]) ? 0 : 1;
+    const double from = a[axis] / pitch, to = b[axis] / pitch;
+    if (from == to)
+    {
+      continue;
+    }
+    // Grid lines in (from, to]: a crossing at a vertex counts for the edge that ends there.
+    const double step = to > from ? 1.0 : -1.0;
+    for (double k = to > from ? std::floor(from) + 1 : std::ceil(from) - 1;
+         to > from ? k <= to : k >= to;
+         k += step)
+    {
+      const double t = (k - from) / (to - from);
+      keep({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+    }
+  }
+  while (out.size() > 1 && Distance(out.back(), out.front()) < 0.5 * pitch)
+  {
+    out.pop_back();
+  }
+  return out;
+}
+
 bool SegmentsMeet(const P2& a, const P2& b, const P2& c, const P2& d)
 {
   const auto pa = ToCGAL(a), pb = ToCGAL(b), pc = ToCGAL(c), pd = ToCGAL(d);
@@ -221,6 +272,21 @@ void OrientByDepth(std::vector<Loop>& cleaned)
 }
 
 } // namespace
+
+bool vtkRAContourStack::ThinSlices(double spacing) const
+{
+  std::vector<double> gaps;
+  for (size_t s = 1; s < this->Slices.size(); ++s)
+  {
+    gaps.push_back(this->Slices[s].Height - this->Slices[s - 1].Height);
+  }
+  if (gaps.empty())
+  {
+    return false;
+  }
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  return gaps[gaps.size() / 2] < (1.0 - ThinSliceRounding) * spacing;
+}
 
 vtkRAContourStack::Point2 vtkRAContourStack::Quantize(const Point2& p, double quantum)
 {
@@ -648,6 +714,7 @@ bool RepairLoops(const std::vector<Loop>& loopsIn,
 /// than it; false when even the finest crosses (\a cleaned is then left for the caller).
 bool Respace(const std::vector<Loop>& cleaned,
   const vtkRAContourStack::Options& o,
+  bool onGrid,
   std::vector<Loop>& out,
   bool& finer)
 {
@@ -656,7 +723,15 @@ bool Respace(const std::vector<Loop>& cleaned,
     std::vector<Loop> resampled = cleaned;
     for (size_t i = 0; i < resampled.size(); ++i)
     {
-      resampled[i].Points = Resample(cleaned[i].Points, o.Spacing * factor);
+      const double spacing = o.Spacing * factor;
+      if (onGrid)
+      {
+        resampled[i].Points = GridSample(cleaned[i].Points, GridPitch * spacing);
+      }
+      if (!onGrid || resampled[i].Points.size() < 4)
+      {
+        resampled[i].Points = Resample(cleaned[i].Points, spacing);
+      }
       for (P2& p : resampled[i].Points)
       {
         p = vtkRAContourStack::Quantize(p, o.Quantum);
@@ -703,6 +778,7 @@ bool vtkRAContourStack::Prepare(const Options& o,
   const double minArea = o.MinimumArea > 0 ? o.MinimumArea : 0.25 * o.Spacing * o.Spacing;
   int noise = 0, refined = 0;
   RepairLog log;
+  const bool onGrid = this->ThinSlices(o.Spacing);
   for (size_t s = 0; s < this->Slices.size(); ++s)
   {
     Slice& slice = this->Slices[s];
@@ -753,7 +829,7 @@ bool vtkRAContourStack::Prepare(const Options& o,
     }
     OrientByDepth(cleaned);
     bool finer = false;
-    if (Respace(cleaned, o, slice.Loops, finer))
+    if (Respace(cleaned, o, onGrid, slice.Loops, finer))
     {
       refined += finer;
       continue;

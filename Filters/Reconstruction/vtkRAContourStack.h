@@ -17,7 +17,14 @@
  * of its slice that contain it. Orientation by depth: even depth counter-clockwise (material on the
  *    left), odd depth clockwise, alternating.
  * 5. Re-spacing: each loop is resampled at equal arc length so that consecutive vertices are about
- *    Spacing apart (at least three vertices).
+ *    Spacing apart (at least three vertices). Thin slices (ThinSlices: the median slice gap
+ *    below Spacing) are sampled on one square grid common to all slices instead: a loop's vertices
+ *    are its crossings with lines x = k g along edges that run closer to the x axis, y = k g
+ *    along the others (the pitch g makes the mean gap Spacing). Thin slices' contours coincide
+ *    with their neighbours' over long stretches; there they then share their vertices, where
+ *    equal-arc vertices fall out of step and cross the neighbour's contour once an edge, each
+ *    crossing a new vertex of both slices. (A loop too small to cross four grid lines is
+ *    resampled at equal arc length.)
  * 6. Quantisation: vertices are rounded to a lattice of pitch Options::Quantum (1e-5 of the
  *    spacing by default), so that two distinct vertices of the stack are never closer than that
  *    and near-coincidences between slices become exact shared vertices.
@@ -77,6 +84,11 @@ public:
 
   /// Steps 2-6 above. False with \a error when a slice's contours cross even after repair.
   bool Prepare(const Options& options, std::string& error, std::vector<std::string>& warnings);
+
+  /// Whether the median gap between neighbouring slices is below \a spacing: thin slices,
+  /// whose contours coincide with their neighbours' over long stretches (step 5 samples them on
+  /// the grid).
+  bool ThinSlices(double spacing) const;
 
   /// The median edge length of the input contours (the automatic P_spacing).
   double GetMedianEdgeLength() const { return this->MedianEdgeLength; }

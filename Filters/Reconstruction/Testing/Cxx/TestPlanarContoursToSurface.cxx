@@ -348,6 +348,43 @@ TEST(PlanarContoursToSurface, ProximityMatchingVotesAndScores)
   EXPECT_EQ(count(near), 0) << "S_min";
 }
 
+TEST(PlanarContoursToSurface, ThinSlicesShareTheirCommonOutline)
+{
+  // Half a millimetre apart, each slice's outline is its neighbour's on the left (a half circle)
+  // and a little wider on the right, as thin slices through an organ are. Where outlines
+  // coincide their vertices must too: vertices out of step would cross the neighbour's outline
+  // once an edge, and every crossing would add a vertex to both slices.
+  const double spacing = 1.0, radius = 20.0;
+  const int n = 40;
+  std::vector<std::vector<Shape>> slices;
+  for (int s = 0; s < n; ++s)
+  {
+    Shape d;
+    for (int i = 0; i < 400; ++i)
+    {
+      const double a = 2 * M_PI * i / 400, c = std::cos(a);
+      d.push_back({ c * (c > 0 ? radius + 0.37 * s : radius), radius * std::sin(a) });
+    }
+    slices.push_back({ d });
+  }
+  const std::vector<double> heights = Heights(n, 0.5);
+  auto r = ratest::Reconstruct(Stack(slices, heights), spacing);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  ratest::ExpectValidClosedSurface(r.Surface, "thin slices", 0);
+  // About one vertex a P_spacing of outline on every slice, as re-spacing leaves them.
+  for (int s = 0; s < n; ++s)
+  {
+    int onSlice = 0;
+    for (vtkIdType p = 0; p < r.Surface->GetNumberOfPoints(); ++p)
+    {
+      onSlice += std::fabs(r.Surface->GetPoint(p)[2] - heights[s]) < 1e-9;
+    }
+    const double perimeter = M_PI * radius + M_PI * (radius + radius + 0.37 * s) / 2;
+    EXPECT_LE(onSlice, 1.15 * perimeter / spacing) << "slice " << s;
+    EXPECT_GE(onSlice, 0.85 * perimeter / spacing) << "slice " << s;
+  }
+}
+
 TEST(PlanarContoursToSurface, AdvancingRuleStitchesMatchedRegions)
 {
   // Nearly identical contours cross many times: thin matched slivers, stitched by §4.3's rule.
