@@ -141,6 +141,13 @@ if (RAPIDANATOMY_HAVE_DATA)
       --labels "${data}/totalseg-abdomen-3mm-small/labels.nii.gz" --failures 1)
   set_tests_properties(CLI.SceneTotalSegmentatorAllLabelsHold PROPERTIES
     FIXTURES_REQUIRED scene_ts_all ENVIRONMENT "${scene_env}" LABELS cli)
+  # The same map with contours a little coarser than its 3 mm voxels (so on the shared grid):
+  # other models meet at the same contacts, where the gap draw would bend a lung lobe's
+  # triangles out of the angle bounds unless each vertex takes its share within them.
+  ra_cli_test(SceneTotalSegmentatorCoarserContours --exit 3
+    --json "[f['organ'] for f in d['failures']] == ['lung_middle_lobe_right'] and all(o['status'] == 'failed' or (o['min_angle'] >= 30 and o['max_angle'] <= 120 and o['watertight'] and o['self_intersections'] == 0) for o in d['organs']) and all(c['after']['crossing_pairs'] == 0 and c['after']['vertices_inside'] == 0 for c in d['contacts'])"
+    -- ${ra} scene --labels "${data}/totalseg-abdomen-3mm-small/labels.nii.gz" --names totalsegmentator
+       --point-spacing 3.01 --output "${scene}/ts-coarser")
   # RT structures overlap on purpose (BODY holds the heart): reported, nothing moved; an ROI
   # without contours is skipped with a warning, and named as a failure when asked for.
   ra_cli_test(SceneRTStructOverlaps --exit 3 --stderr "ROI Areola has no contours.*skipped"

@@ -871,10 +871,27 @@ private:
     }
     if (any)
     {
-      // A draw that brings a thin organ's sides through each other is not taken: the crack
-      // steps that follow close its gaps vertex by vertex, each kept clear of crossings.
+      // Each vertex takes its share of the draw (faded round the drawn ones) only as far as no
+      // triangle round it leaves the angle bounds. A draw that brings a thin organ's sides
+      // through each other is not taken: the crack steps that follow close its gaps vertex by
+      // vertex, each kept clear of crossings.
       std::vector<Vec3> before = Organs[x].Points;
-      Move(x, push, pushed);
+      Fade(x, push, pushed);
+      const std::vector<std::vector<int>> fans = Fans(Organs[x]);
+      const AngleBounds bounds(Tuning);
+      for (size_t v = 0; v < push.size(); ++v)
+      {
+        if (pushed[v])
+        {
+          StepWithinAngles(Organs[x],
+            fans[v],
+            static_cast<int>(v),
+            push[v],
+            bounds,
+            [](const Vec3&) { return true; });
+        }
+      }
+      Stale[x] = 1;
       if (!IntersectingPairs(Organs[x].Points, Organs[x].Triangles, Cell[x], nullptr).empty())
       {
         Organs[x].Points = std::move(before);
