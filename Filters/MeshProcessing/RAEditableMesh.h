@@ -189,6 +189,20 @@ public:
   /// some past its end. Only kept while EditedEverything is false: a new mesh, a whole copy, or
   /// a log grown longer than the triangles set it, meaning every triangle may have changed.
   const std::vector<int>& EditLog() const { return Edited; }
+  /// Calls \a f(t) for each live triangle listed in a cell of the spatial index that \a box
+  /// overlaps (a triangle listed in several of them comes several times).
+  template<typename F>
+  void ForEachTriangleListed(const Box& box, F&& f) const
+  {
+    Grid.ForEachListed(box,
+      [&](int t)
+      {
+        if (!Dead[t])
+        {
+          f(t);
+        }
+      });
+  }
   bool EditedEverything() const { return EditedAll; }
   void ClearEditLog()
   {

@@ -566,6 +566,44 @@ std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& poin
   const std::vector<std::array<int, 3>>& triangles,
   double cell,
   const std::vector<char>* dead);
+
+/// One pair IntersectingPairs finds, with what orders it there: the later triangle, the low
+/// corner (cells \a cell wide) of the two boxes' overlap, taken z, y, x, then the earlier one.
+struct IntersectingPair
+{
+  int Later, Earlier;
+  int64_t Corner[3];
+  bool operator<(const IntersectingPair& o) const
+  {
+    if (Later != o.Later)
+    {
+      return Later < o.Later;
+    }
+    for (int a = 2; a >= 0; --a)
+    {
+      if (Corner[a] != o.Corner[a])
+      {
+        return Corner[a] < o.Corner[a];
+      }
+    }
+    return Earlier < o.Earlier;
+  }
+};
+
+/// IntersectingPairs with each pair's order, sorted.
+std::vector<IntersectingPair> SortedIntersectingPairs(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  const std::vector<char>* dead);
+
+/// Whether triangles \a i and \a j (i < j) intersect, tested as the whole search tests them;
+/// if so, \a pair is the pair as it finds it.
+bool TestIntersectingPair(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  int i,
+  int j,
+  IntersectingPair& pair);
 }
 
 #endif

@@ -4,10 +4,82 @@
 
 namespace ra
 {
-std::vector<std::pair<int, int>> MeshImprover::Intersections() const
+namespace
 {
-  return IntersectingPairs(
-    Mesh.Positions(), Mesh.Triangles(), Options.EdgeLength, &Mesh.DeadTriangles());
+/// Past this share of the triangles edited since the last search, a whole search on every core
+/// costs less than testing each edited triangle against its neighbours.
+constexpr double WholeSearchShare = 0.25;
+}
+
+std::vector<std::pair<int, int>> MeshImprover::Intersections()
+{
+  Track();
+  const size_t n = Mesh.TriangleCount();
+  if (!CrossingsKnown || CrossingsEdited.size() > WholeSearchShare * n)
+  {
+    Crossings = SortedIntersectingPairs(
+      Mesh.Positions(), Mesh.Triangles(), Options.EdgeLength, &Mesh.DeadTriangles());
+    CrossingsKnown = true;
+  }
+  else if (!CrossingsEdited.empty())
+  {
+    // The pairs of edited triangles go; each edited triangle is tested again against every
+    // live one whose box it may overlap (a pair of two edited ones once, from the later).
+    std::vector<char> edited(n, 0);
+    for (int t : CrossingsEdited)
+    {
+      if (static_cast<size_t>(t) < n)
+      {
+        edited[t] = 1;
+      }
+    }
+    Crossings.erase(
+      std::remove_if(Crossings.begin(),
+        Crossings.end(),
+        [&](const IntersectingPair& x)
+        { return static_cast<size_t>(x.Later) >= n || edited[x.Later] || edited[x.Earlier]; }),
+      Crossings.end());
+    std::vector<int> met(n, -1);
+    for (size_t t = 0; t < n; ++t)
+    {
+      if (!edited[t] || Mesh.IsDead(static_cast<int>(t)))
+      {
+        continue;
+      }
+      const auto& f = Mesh.Corners(static_cast<int>(t));
+      const Box box =
+        TriangleBox({ Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]) });
+      Mesh.ForEachTriangleListed(box,
+        [&](int g)
+        {
+          if (static_cast<size_t>(g) == t || met[g] == static_cast<int>(t) ||
+            (edited[g] && static_cast<size_t>(g) > t))
+          {
+            return;
+          }
+          met[g] = static_cast<int>(t);
+          IntersectingPair pair;
+          if (TestIntersectingPair(Mesh.Positions(),
+                Mesh.Triangles(),
+                Options.EdgeLength,
+                static_cast<int>(t),
+                g,
+                pair))
+          {
+            Crossings.push_back(pair);
+          }
+        });
+    }
+    std::sort(Crossings.begin(), Crossings.end());
+  }
+  CrossingsEdited.clear();
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(Crossings.size());
+  for (const IntersectingPair& x : Crossings)
+  {
+    pairs.push_back({ x.Later, x.Earlier });
+  }
+  return pairs;
 }
 
 int MeshImprover::CountIntersections()
@@ -78,6 +150,8 @@ void MeshImprover::Track()
 {
   if (Mesh.EditedEverything())
   {
+    CrossingsKnown = false;
+    CrossingsEdited.clear();
     Flags.assign(Mesh.TriangleCount(), 0);
     vtkSMPTools::For(0,
       static_cast<vtkIdType>(Mesh.TriangleCount()),
@@ -119,6 +193,11 @@ void MeshImprover::Track()
       Listed.end());
   }
   Flags.resize(Mesh.TriangleCount(), 0);
+  if (CrossingsKnown)
+  {
+    CrossingsEdited.insert(CrossingsEdited.end(), Mesh.EditLog().begin(), Mesh.EditLog().end());
+    CrossingsKnown = CrossingsEdited.size() <= Mesh.TriangleCount(); // else search it all again
+  }
   for (int t : Mesh.EditLog())
   {
     if (static_cast<size_t>(t) >= Mesh.TriangleCount())

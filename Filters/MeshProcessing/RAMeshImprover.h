@@ -236,8 +236,9 @@ public:
   /// (EditableMesh::ForEachVertexInBlocks: the vertices go block by block, not in index order).
   void Smooth();
 
-  /// Pairs of live triangles that cut through each other.
-  std::vector<std::pair<int, int>> Intersections() const;
+  /// Pairs of live triangles that cut through each other, in IntersectingPairs' order. The
+  /// pairs are kept between calls, and only the triangles edited since are tested again.
+  std::vector<std::pair<int, int>> Intersections();
 
   /// The edge (f[k], f[k + 1]) of triangle f that is the longest, or the shortest.
   int Edge(const std::array<int, 3>& f, bool longest) const;
@@ -459,6 +460,11 @@ private:
   std::array<int, 3> Count{};       ///< live triangles with each bit
   std::vector<int> Listed;          ///< every triangle with a bit, and some without, any order
   bool Untangled = false;           ///< a scan found no intersections (edits keep it so)
+  /// The intersecting pairs Intersections last found (while CrossingsKnown), and the triangles
+  /// edited since, which Track moves here from the mesh's log.
+  std::vector<IntersectingPair> Crossings;
+  std::vector<int> CrossingsEdited;
+  bool CrossingsKnown = false;
   /// For each input vertex, the triangle the last pull pass found within the tolerance of it
   /// (or -1): tested first the next time, it spares most vertices the search.
   std::vector<int> Witness;

@@ -138,7 +138,7 @@ size_t CountSelfIntersections(const std::vector<Vec3>& points,
   return total;
 }
 
-std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& points,
+std::vector<IntersectingPair> SortedIntersectingPairs(const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles,
   double cell,
   const std::vector<char>* dead)
@@ -146,27 +146,7 @@ std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& poin
   // A one-core search that queries each triangle's cells (z, y, x) before listing it meets the
   // pairs by the later triangle, then by the first of its cells that lists the earlier one,
   // which is the low corner of their cells' overlap, then by the earlier triangle.
-  struct Found
-  {
-    int Later, Earlier;
-    int64_t Corner[3];
-    bool operator<(const Found& o) const
-    {
-      if (Later != o.Later)
-      {
-        return Later < o.Later;
-      }
-      for (int a = 2; a >= 0; --a)
-      {
-        if (Corner[a] != o.Corner[a])
-        {
-          return Corner[a] < o.Corner[a];
-        }
-      }
-      return Earlier < o.Earlier;
-    }
-  };
-  vtkSMPThreadLocal<std::vector<Found>> found;
+  vtkSMPThreadLocal<std::vector<IntersectingPair>> found;
   ScanIntersectingPairs(points,
     triangles,
     cell,
@@ -176,19 +156,60 @@ std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& poin
       found.Local().push_back(
         { std::max(i, j), std::min(i, j), { corner[0], corner[1], corner[2] } });
     });
-  std::vector<Found> all;
-  for (const std::vector<Found>& some : found)
+  std::vector<IntersectingPair> all;
+  for (const std::vector<IntersectingPair>& some : found)
   {
     all.insert(all.end(), some.begin(), some.end());
   }
   std::sort(all.begin(), all.end());
+  return all;
+}
+
+std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  const std::vector<char>* dead)
+{
   std::vector<std::pair<int, int>> pairs;
-  pairs.reserve(all.size());
-  for (const Found& x : all)
+  for (const IntersectingPair& x : SortedIntersectingPairs(points, triangles, cell, dead))
   {
     pairs.push_back({ x.Later, x.Earlier });
   }
   return pairs;
+}
+
+bool TestIntersectingPair(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles,
+  double cell,
+  int i,
+  int j,
+  IntersectingPair& pair)
+{
+  if (i > j)
+  {
+    std::swap(i, j); // the whole search tests the earlier triangle first
+  }
+  const double inverse = 1.0 / std::max(cell, 1e-12);
+  const std::array<Vec3, 3> p = {
+    points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+  };
+  const std::array<Vec3, 3> q = {
+    points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+  };
+  const Box a = TriangleBox(p), b = TriangleBox(q);
+  if (!a.Overlaps(b) ||
+    !TrianglesIntersect(triangles[i], p, PlaneOf(p), triangles[j], q, PlaneOf(q)))
+  {
+    return false;
+  }
+  pair.Later = std::max(i, j);
+  pair.Earlier = std::min(i, j);
+  for (int k = 0; k < 3; ++k)
+  {
+    pair.Corner[k] = std::max(static_cast<int64_t>(std::floor(a.Min[k] * inverse)),
+      static_cast<int64_t>(std::floor(b.Min[k] * inverse)));
+  }
+  return true;
 }
 
 std::size_t FindIntersectingTriangles(const std::vector<std::array<double, 3>>& points,
