@@ -57,6 +57,16 @@ vtkSmartPointer<vtkPolyData> Ours(vtkImageData* labels, int label)
   return surface->GetOutput();
 }
 
+/// Our contours alone (label map -> planar contours), the part of Ours the recipe does not do.
+vtkSmartPointer<vtkPolyData> OurContours(vtkImageData* labels, int label)
+{
+  vtkNew<vtkRALabelMapToContours> contours;
+  contours->SetInputData(labels);
+  contours->SetLabel(label);
+  contours->Update();
+  return contours->GetOutput();
+}
+
 /// The label's voxel-boundary surface (no smoothing), the reference for surface distances.
 vtkSmartPointer<vtkPolyData> VoxelSurface(vtkImageData* labels, int label)
 {
@@ -119,7 +129,8 @@ Figures Measure(const Input& input, const Method& method, int label, bool qualit
     f.PeakMB = usage.ru_maxrss / 1024.0;
     if (mesh->GetNumberOfPolys() == 0 && mesh->GetNumberOfStrips() == 0)
     {
-      f.Faces = -1; // the method does not apply to this input
+      // Contours (lines only) have a time and no surface; no output: the method does not apply.
+      f.Faces = mesh->GetNumberOfLines() > 0 ? 0 : -1;
       if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f))
       {
         _exit(1);
@@ -234,11 +245,18 @@ int main(int argc, char** argv)
   for (const Case& c : cases)
   {
     const std::pair<const char*, Method> methods[] = { { "RapidAnatomy (paper §4)", Ours },
+      { "  of which contours alone", OurContours },
       { "Slicer recipe (FE+sinc)", SlicerRecipe },
       { "vtkRuledSurfaceFilter", RuledSurface } };
     for (const auto& m : methods)
     {
       const Figures f = Measure(c.Labels, m.second, c.Label, true);
+      if (f.Faces == 0)
+      {
+        std::printf("%-52s %-26s %9.3f %9.1f\n", c.Name, m.first, f.Seconds, f.PeakMB);
+        std::fflush(stdout);
+        continue;
+      }
       if (f.Faces < 0)
       {
         std::printf(
