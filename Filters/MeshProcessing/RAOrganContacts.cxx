@@ -345,44 +345,88 @@ std::vector<int> InBox(const SurfaceMesh& a, double reach, const SignedDistance&
 }
 
 /// The pairs of triangles, one of \a a and one of \a b, that intersect, among the triangles
-/// whose corners are all near the other organ (NearVertices).
+/// whose corners are all near the other organ (NearVertices), as (triangle of a, triangle of b).
+/// They are tested and ordered as IntersectingPairs would on the two sets of triangles as one
+/// mesh (a's first, b's corners numbered after a's), without testing either organ against itself.
 std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
   const std::vector<char>& nearA,
   const SurfaceMesh& b,
   const std::vector<char>& nearB)
 {
-  std::vector<Vec3> points = a.Points;
-  points.insert(points.end(), b.Points.begin(), b.Points.end());
-  const int offset = static_cast<int>(a.Points.size());
-  std::vector<std::array<int, 3>> triangles;
-  std::vector<int> source; // triangle of a (>= 0) or of b (-1 - index)
-  auto take = [&](const SurfaceMesh& mesh, const std::vector<char>& near, int shift, bool first)
+  auto taken = [](const SurfaceMesh& mesh, const std::vector<char>& near)
   {
+    std::vector<int> out;
     for (size_t t = 0; t < mesh.Triangles.size(); ++t)
     {
       const auto& tri = mesh.Triangles[t];
       if (near[tri[0]] && near[tri[1]] && near[tri[2]])
       {
-        triangles.push_back({ tri[0] + shift, tri[1] + shift, tri[2] + shift });
-        source.push_back(first ? static_cast<int>(t) : -1 - static_cast<int>(t));
+        out.push_back(static_cast<int>(t));
       }
     }
+    return out;
   };
-  take(a, nearA, 0, true);
-  take(b, nearB, offset, false);
-  std::vector<std::pair<int, int>> crossing;
-  if (triangles.empty())
+  const std::vector<int> inA = taken(a, nearA), inB = taken(b, nearB);
+  if (inA.empty() || inB.empty())
   {
-    return crossing;
+    return {};
   }
-  for (const auto& [i, j] :
-    IntersectingPairs(points, triangles, std::max(MeanEdge(a), MeanEdge(b)), nullptr))
+  auto corners = [](const SurfaceMesh& mesh, int t) -> std::array<Vec3, 3>
   {
-    const int si = source[i], sj = source[j];
-    if ((si >= 0) != (sj >= 0))
-    {
-      crossing.emplace_back(std::max(si, sj), -1 - std::min(si, sj));
-    }
+    const auto& c = mesh.Triangles[t];
+    return { mesh.Points[c[0]], mesh.Points[c[1]], mesh.Points[c[2]] };
+  };
+  const double cell = std::max(MeanEdge(a), MeanEdge(b)), inverse = 1.0 / std::max(cell, 1e-12);
+  const int offset = static_cast<int>(a.Points.size());
+  TriangleGrid grid;
+  grid.Reset(cell, inB.size());
+  std::vector<Box> boxB(inB.size());
+  std::vector<TrianglePlane> planeB(inB.size());
+  for (size_t k = 0; k < inB.size(); ++k)
+  {
+    const std::array<Vec3, 3> q = corners(b, inB[k]);
+    boxB[k] = TriangleBox(q);
+    planeB[k] = PlaneOf(q);
+    grid.Insert(static_cast<int>(k), boxB[k]);
+  }
+  std::vector<uint32_t> stamp(inB.size(), 0);
+  uint32_t counter = 0;
+  std::vector<IntersectingPair> found; // in the one mesh's numbering: a's taken, then b's
+  for (size_t i = 0; i < inA.size(); ++i)
+  {
+    const std::array<Vec3, 3> p = corners(a, inA[i]);
+    const Box box = TriangleBox(p);
+    const TrianglePlane plane = PlaneOf(p);
+    grid.Query(box,
+      stamp,
+      counter,
+      [&](int k)
+      {
+        const auto& tb = b.Triangles[inB[k]];
+        const std::array<int, 3> shifted = { tb[0] + offset, tb[1] + offset, tb[2] + offset };
+        if (!box.Overlaps(boxB[k]) ||
+          !TrianglesIntersect(
+            a.Triangles[inA[i]], p, plane, shifted, corners(b, inB[k]), planeB[k]))
+        {
+          return;
+        }
+        IntersectingPair x;
+        x.Later = static_cast<int>(inA.size()) + k;
+        x.Earlier = static_cast<int>(i);
+        for (int d = 0; d < 3; ++d)
+        {
+          x.Corner[d] = std::max(static_cast<int64_t>(std::floor(box.Min[d] * inverse)),
+            static_cast<int64_t>(std::floor(boxB[k].Min[d] * inverse)));
+        }
+        found.push_back(x);
+      });
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::pair<int, int>> crossing;
+  crossing.reserve(found.size());
+  for (const IntersectingPair& x : found)
+  {
+    crossing.emplace_back(inA[x.Earlier], inB[x.Later - inA.size()]);
   }
   return crossing;
 }
