@@ -30,7 +30,7 @@ foreach (organ IN ITEMS "Liver;1" "Gallbladder;2")
   list(GET organ 0 name)
   list(GET organ 1 label)
   ra_cli_test(BuildThinSlice${name}
-    --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and d['stages'][1]['vertices'] <= 1.5 * d['stages'][0]['vertices'] and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0"
+    --json "d['stages'][1]['watertight'] and d['stages'][1]['self_intersections'] == 0 and d['stages'][1]['vertices'] <= 1.5 * d['stages'][0]['vertices'] and d['stages'][3]['watertight'] and d['stages'][3]['manifold'] and d['stages'][3]['genus'] == d['stages'][1]['genus'] and abs(d['stages'][3]['volume_ml'] / d['stages'][1]['volume_ml'] - 1) < 0.01 and d['stages'][3]['mean_distance_to_previous_mm'] <= 0.3 and d['stages'][3]['hausdorff_to_previous_mm'] <= 1.5 + d['stages'][3]['fairing']['bound_mm'] and d['stages'][3]['fairing']['largest_displacement_mm'] <= d['stages'][3]['fairing']['bound_mm'] + 1e-9 and d['stages'][3]['roughness_deg'] < d['stages'][3]['fairing']['roughness_before_deg'] and d['stages'][3]['min_angle'] >= 30 and d['stages'][3]['max_angle'] <= 120 and d['stages'][3]['self_intersections'] == 0"
     -- ${ra} build --labels "${work}/phantom-thin/labels.nii.gz" --label ${label} --output "${work}/build-thin-${label}")
   set_tests_properties(CLI.BuildThinSlice${name} PROPERTIES FIXTURES_REQUIRED phantom_thin)
 endforeach ()

@@ -189,6 +189,14 @@ public:
   /// some past its end. Only kept while EditedEverything is false: a new mesh, a whole copy, or
   /// a log grown longer than the triangles set it, meaning every triangle may have changed.
   const std::vector<int>& EditLog() const { return Edited; }
+  bool EditedEverything() const { return EditedAll; }
+  void ClearEditLog()
+  {
+    Edited.clear();
+    EditedAll = false;
+  }
+  ///@}
+
   /// Calls \a f(t) for each live triangle listed in a cell of the spatial index that \a box
   /// overlaps (a triangle listed in several of them comes several times).
   template<typename F>
@@ -203,13 +211,6 @@ public:
         }
       });
   }
-  bool EditedEverything() const { return EditedAll; }
-  void ClearEditLog()
-  {
-    Edited.clear();
-    EditedAll = false;
-  }
-  ///@}
 
 private:
   std::vector<Vec3> X;      ///< vertex positions (on the virtual geometry)

@@ -596,14 +596,9 @@ std::vector<IntersectingPair> SortedIntersectingPairs(const std::vector<Vec3>& p
   double cell,
   const std::vector<char>* dead);
 
-/// Whether triangles \a i and \a j (i < j) intersect, tested as the whole search tests them;
-/// if so, \a pair is the pair as it finds it.
-bool TestIntersectingPair(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& triangles,
-  double cell,
-  int i,
-  int j,
-  IntersectingPair& pair);
+/// Triangles \a i and \a j, whose boxes are \a boxI and \a boxJ, as the whole search keys their
+/// pair: the one to sort it by where the two intersect (TrianglesIntersect, the earlier first).
+IntersectingPair KeyedPair(int i, int j, const Box& boxI, const Box& boxJ, double cell);
 }
 
 #endif

@@ -23,15 +23,18 @@ std::vector<std::pair<int, int>> MeshImprover::Intersections()
   }
   else if (!CrossingsEdited.empty())
   {
-    // The pairs of edited triangles go; each edited triangle is tested again against every
-    // live one whose box it may overlap (a pair of two edited ones once, from the later).
+    // The pairs of edited triangles go; each live edited triangle is tested again against every
+    // live one listed where its box is (a pair of two edited ones once, from the later).
+    std::sort(CrossingsEdited.begin(), CrossingsEdited.end());
+    CrossingsEdited.erase(
+      std::unique(CrossingsEdited.begin(), CrossingsEdited.end()), CrossingsEdited.end());
+    CrossingsEdited.erase(
+      std::lower_bound(CrossingsEdited.begin(), CrossingsEdited.end(), static_cast<int>(n)),
+      CrossingsEdited.end());
     std::vector<char> edited(n, 0);
     for (int t : CrossingsEdited)
     {
-      if (static_cast<size_t>(t) < n)
-      {
-        edited[t] = 1;
-      }
+      edited[t] = 1;
     }
     Crossings.erase(
       std::remove_if(Crossings.begin(),
@@ -39,34 +42,38 @@ std::vector<std::pair<int, int>> MeshImprover::Intersections()
         [&](const IntersectingPair& x)
         { return static_cast<size_t>(x.Later) >= n || edited[x.Later] || edited[x.Earlier]; }),
       Crossings.end());
-    std::vector<int> met(n, -1);
-    for (size_t t = 0; t < n; ++t)
+    auto corners = [&](int t) -> std::array<Vec3, 3>
     {
-      if (!edited[t] || Mesh.IsDead(static_cast<int>(t)))
+      const auto& f = Mesh.Corners(t);
+      return { Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]) };
+    };
+    std::vector<int> met(n, -1);
+    for (int t : CrossingsEdited)
+    {
+      if (Mesh.IsDead(t))
       {
         continue;
       }
-      const auto& f = Mesh.Corners(static_cast<int>(t));
-      const Box box =
-        TriangleBox({ Mesh.Position(f[0]), Mesh.Position(f[1]), Mesh.Position(f[2]) });
+      const std::array<Vec3, 3> p = corners(t);
+      const Box box = TriangleBox(p);
+      const TrianglePlane plane = PlaneOf(p);
       Mesh.ForEachTriangleListed(box,
         [&](int g)
         {
-          if (static_cast<size_t>(g) == t || met[g] == static_cast<int>(t) ||
-            (edited[g] && static_cast<size_t>(g) > t))
+          if (g == t || met[g] == t || (edited[g] && g > t))
           {
             return;
           }
-          met[g] = static_cast<int>(t);
-          IntersectingPair pair;
-          if (TestIntersectingPair(Mesh.Positions(),
-                Mesh.Triangles(),
-                Options.EdgeLength,
-                static_cast<int>(t),
-                g,
-                pair))
+          met[g] = t;
+          const std::array<Vec3, 3> q = corners(g);
+          const Box other = TriangleBox(q);
+          // The whole search tests the earlier triangle first.
+          const bool first = t < g;
+          if (box.Overlaps(other) &&
+            (first ? TrianglesIntersect(Mesh.Corners(t), p, plane, Mesh.Corners(g), q, PlaneOf(q))
+                   : TrianglesIntersect(Mesh.Corners(g), q, PlaneOf(q), Mesh.Corners(t), p, plane)))
           {
-            Crossings.push_back(pair);
+            Crossings.push_back(KeyedPair(t, g, box, other, Options.EdgeLength));
           }
         });
     }

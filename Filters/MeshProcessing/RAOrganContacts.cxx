@@ -376,7 +376,7 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
     const auto& c = mesh.Triangles[t];
     return { mesh.Points[c[0]], mesh.Points[c[1]], mesh.Points[c[2]] };
   };
-  const double cell = std::max(MeanEdge(a), MeanEdge(b)), inverse = 1.0 / std::max(cell, 1e-12);
+  const double cell = std::max(MeanEdge(a), MeanEdge(b));
   const int offset = static_cast<int>(a.Points.size());
   TriangleGrid grid;
   grid.Reset(cell, inB.size());
@@ -410,15 +410,8 @@ std::vector<std::pair<int, int>> CrossingPairs(const SurfaceMesh& a,
         {
           return;
         }
-        IntersectingPair x;
-        x.Later = static_cast<int>(inA.size()) + k;
-        x.Earlier = static_cast<int>(i);
-        for (int d = 0; d < 3; ++d)
-        {
-          x.Corner[d] = std::max(static_cast<int64_t>(std::floor(box.Min[d] * inverse)),
-            static_cast<int64_t>(std::floor(boxB[k].Min[d] * inverse)));
-        }
-        found.push_back(x);
+        found.push_back(
+          KeyedPair(static_cast<int>(i), static_cast<int>(inA.size()) + k, box, boxB[k], cell));
       });
   }
   std::sort(found.begin(), found.end());
@@ -698,6 +691,27 @@ private:
     Stale[x] = 1;
   }
 
+  /// Moves organ \a x by \a push, faded round the pushed vertices, vertex by vertex: each by its
+  /// move, or a half or a quarter of it, where no triangle round it leaves the angle bounds (or
+  /// goes further out) or turns over and \a allowed accepts where it lands.
+  void MoveWithinAngles(size_t x,
+    std::vector<Vec3>& push,
+    std::vector<char>& pushed,
+    const std::function<bool(const Vec3&)>& allowed)
+  {
+    Fade(x, push, pushed);
+    const std::vector<std::vector<int>> fans = Fans(Organs[x]);
+    const AngleBounds bounds(Tuning);
+    for (size_t v = 0; v < push.size(); ++v)
+    {
+      if (pushed[v])
+      {
+        StepWithinAngles(Organs[x], fans[v], static_cast<int>(v), push[v], bounds, allowed);
+      }
+    }
+    Stale[x] = 1;
+  }
+
   /// Keeps organ x as the current round of pushes found it, before the round first moves it.
   void KeepRoundStart(size_t x)
   {
@@ -920,22 +934,7 @@ private:
       // through each other is not taken: the crack steps that follow close its gaps vertex by
       // vertex, each kept clear of crossings.
       std::vector<Vec3> before = Organs[x].Points;
-      Fade(x, push, pushed);
-      const std::vector<std::vector<int>> fans = Fans(Organs[x]);
-      const AngleBounds bounds(Tuning);
-      for (size_t v = 0; v < push.size(); ++v)
-      {
-        if (pushed[v])
-        {
-          StepWithinAngles(Organs[x],
-            fans[v],
-            static_cast<int>(v),
-            push[v],
-            bounds,
-            [](const Vec3&) { return true; });
-        }
-      }
-      Stale[x] = 1;
+      MoveWithinAngles(x, push, pushed, [](const Vec3&) { return true; });
       if (!IntersectingPairs(Organs[x].Points, Organs[x].Triangles, Cell[x], nullptr).empty())
       {
         Organs[x].Points = std::move(before);
@@ -1017,10 +1016,7 @@ private:
       moved = true;
       // Unlike a push out of another organ, closing a crack is worth no triangle's shape, and
       // it stops at the other organ's surface.
-      Fade(x, step[x], stepped);
       const std::vector<Vec3> home = Organs[x].Points;
-      const std::vector<std::vector<int>> fans = Fans(Organs[x]);
-      const AngleBounds bounds(Tuning);
       auto outsideOthers = [&](const Vec3& p)
       {
         for (size_t y : Partners[x])
@@ -1034,16 +1030,8 @@ private:
         }
         return true;
       };
-      for (size_t v = 0; v < stepped.size(); ++v)
-      {
-        if (stepped[v])
-        {
-          StepWithinAngles(
-            Organs[x], fans[v], static_cast<int>(v), step[x][v], bounds, outsideOthers);
-        }
-      }
+      MoveWithinAngles(x, step[x], stepped, outsideOthers);
       PutBackCrossings(x, home);
-      Stale[x] = 1;
     }
     return moved;
   }

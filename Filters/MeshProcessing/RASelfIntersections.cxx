@@ -178,38 +178,18 @@ std::vector<std::pair<int, int>> IntersectingPairs(const std::vector<Vec3>& poin
   return pairs;
 }
 
-bool TestIntersectingPair(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& triangles,
-  double cell,
-  int i,
-  int j,
-  IntersectingPair& pair)
+IntersectingPair KeyedPair(int i, int j, const Box& boxI, const Box& boxJ, double cell)
 {
-  if (i > j)
-  {
-    std::swap(i, j); // the whole search tests the earlier triangle first
-  }
   const double inverse = 1.0 / std::max(cell, 1e-12);
-  const std::array<Vec3, 3> p = {
-    points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
-  };
-  const std::array<Vec3, 3> q = {
-    points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
-  };
-  const Box a = TriangleBox(p), b = TriangleBox(q);
-  if (!a.Overlaps(b) ||
-    !TrianglesIntersect(triangles[i], p, PlaneOf(p), triangles[j], q, PlaneOf(q)))
-  {
-    return false;
-  }
+  IntersectingPair pair;
   pair.Later = std::max(i, j);
   pair.Earlier = std::min(i, j);
   for (int k = 0; k < 3; ++k)
   {
-    pair.Corner[k] = std::max(static_cast<int64_t>(std::floor(a.Min[k] * inverse)),
-      static_cast<int64_t>(std::floor(b.Min[k] * inverse)));
+    pair.Corner[k] = std::max(static_cast<int64_t>(std::floor(boxI.Min[k] * inverse)),
+      static_cast<int64_t>(std::floor(boxJ.Min[k] * inverse)));
   }
-  return true;
+  return pair;
 }
 
 std::size_t FindIntersectingTriangles(const std::vector<std::array<double, 3>>& points,

@@ -220,6 +220,21 @@ std::vector<P2> GridSample(const std::vector<P2>& p, double pitch)
   return out;
 }
 
+/// Step 5 for one loop: on the grid (thin slices) unless the loop is too small to cross four of
+/// its lines, else at equal arc length.
+std::vector<P2> Respaced(const std::vector<P2>& p, double spacing, bool onGrid)
+{
+  if (onGrid)
+  {
+    std::vector<P2> sampled = GridSample(p, GridPitch * spacing);
+    if (sampled.size() >= 4)
+    {
+      return sampled;
+    }
+  }
+  return Resample(p, spacing);
+}
+
 bool SegmentsMeet(const P2& a, const P2& b, const P2& c, const P2& d)
 {
   const auto pa = ToCGAL(a), pb = ToCGAL(b), pc = ToCGAL(c), pd = ToCGAL(d);
@@ -723,15 +738,7 @@ bool Respace(const std::vector<Loop>& cleaned,
     std::vector<Loop> resampled = cleaned;
     for (size_t i = 0; i < resampled.size(); ++i)
     {
-      const double spacing = o.Spacing * factor;
-      if (onGrid)
-      {
-        resampled[i].Points = GridSample(cleaned[i].Points, GridPitch * spacing);
-      }
-      if (!onGrid || resampled[i].Points.size() < 4)
-      {
-        resampled[i].Points = Resample(cleaned[i].Points, spacing);
-      }
+      resampled[i].Points = Respaced(cleaned[i].Points, o.Spacing * factor, onGrid);
       for (P2& p : resampled[i].Points)
       {
         p = vtkRAContourStack::Quantize(p, o.Quantum);

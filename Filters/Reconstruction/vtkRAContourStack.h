@@ -85,11 +85,6 @@ public:
   /// Steps 2-6 above. False with \a error when a slice's contours cross even after repair.
   bool Prepare(const Options& options, std::string& error, std::vector<std::string>& warnings);
 
-  /// Whether the median gap between neighbouring slices is below \a spacing: thin slices,
-  /// whose contours coincide with their neighbours' over long stretches (step 5 samples them on
-  /// the grid).
-  bool ThinSlices(double spacing) const;
-
   /// The median edge length of the input contours (the automatic P_spacing).
   double GetMedianEdgeLength() const { return this->MedianEdgeLength; }
 
@@ -111,6 +106,11 @@ public:
   double N[3] = { 0, 0, 1 };
 
 private:
+  /// Whether the median gap between neighbouring slices is below \a spacing: thin slices,
+  /// whose contours coincide with their neighbours' over long stretches (step 5 samples them on
+  /// the grid).
+  bool ThinSlices(double spacing) const;
+
   double MedianEdgeLength = 1.0;
 };
 
