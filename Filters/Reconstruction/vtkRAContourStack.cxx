@@ -419,13 +419,21 @@ namespace
 /// counts those given open (closed implicitly) and those with fewer than three points (skipped).
 std::vector<std::vector<std::array<double, 3>>> ReadLoops(vtkPolyData* contours,
   int& open,
-  int& tooSmall)
+  int& tooSmall,
+  std::vector<int>& sliceIndices)
 {
   std::vector<std::vector<std::array<double, 3>>> loops3;
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = contours->GetLines();
+  // Cell data runs over vertices first, then lines.
+  vtkDataArray* indices = contours->GetCellData()->GetArray(vtkRAContourSchema::SliceIndex);
+  vtkIdType cell = contours->GetNumberOfVerts();
+  if (indices && indices->GetNumberOfTuples() < cell + lines->GetNumberOfCells())
+  {
+    indices = nullptr;
+  }
   lines->InitTraversal();
-  while (lines->GetNextCell(ids))
+  for (; lines->GetNextCell(ids); ++cell)
   {
     vtkIdType n = ids->GetNumberOfIds();
     if (n > 1 && ids->GetId(0) == ids->GetId(n - 1))
@@ -453,6 +461,10 @@ std::vector<std::vector<std::array<double, 3>>> ReadLoops(vtkPolyData* contours,
       contours->GetPoint(ids->GetId(i), loop[i].data());
     }
     loops3.push_back(std::move(loop));
+    if (indices)
+    {
+      sliceIndices.push_back(static_cast<int>(indices->GetComponent(cell, 0)));
+    }
   }
   return loops3;
 }
@@ -500,8 +512,9 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
   }
   // Gather the loops in 3-D first; the normal may have to be estimated from them.
   int open = 0, tooSmall = 0;
+  std::vector<int> sliceIndices; // per loop, where the contours say
   const std::vector<std::vector<std::array<double, 3>>> loops3 =
-    ReadLoops(contours, open, tooSmall);
+    ReadLoops(contours, open, tooSmall, sliceIndices);
   if (tooSmall)
   {
     warnings.push_back(std::to_string(tooSmall) + " contours with fewer than 3 points skipped");
@@ -563,14 +576,17 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
   struct Flat
   {
     double Height;
+    int Index; ///< in the contours' slice grid, where they say
     std::vector<P2> Points;
   };
   std::vector<Flat> flats;
   std::vector<double> edges;
   double worstOffPlane = 0.0;
-  for (const auto& l : loops3)
+  for (size_t k = 0; k < loops3.size(); ++k)
   {
+    const auto& l = loops3[k];
     Flat f;
+    f.Index = sliceIndices.empty() ? 0 : sliceIndices[k];
     double mean = 0.0;
     for (const auto& p : l)
     {
@@ -606,6 +622,8 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
     {
       this->Slices.push_back(Slice());
       this->Slices.back().Height = f.Height;
+      this->Slices.back().Index =
+        sliceIndices.empty() ? static_cast<int>(this->Slices.size()) - 1 : f.Index;
     }
     Loop loop;
     loop.Points = std::move(f.Points);

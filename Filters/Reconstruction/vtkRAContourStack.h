@@ -42,7 +42,9 @@
 
 #include "RapidAnatomyFiltersReconstructionModule.h"
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,11 @@ public:
   struct Slice
   {
     double Height = 0.0;
+    /// The slice's place in the grid its contours were drawn on (their "SliceIndex", which may
+    /// run either way along the normal; without it, its place among the slices). Neighbouring
+    /// slices whose indices differ by more than one have empty slices between them: the organ
+    /// ends above the one and starts again below the other.
+    int Index = 0;
     std::vector<Loop> Loops;
   };
 
@@ -87,6 +94,21 @@ public:
 
   /// The median edge length of the input contours (the automatic P_spacing).
   double GetMedianEdgeLength() const { return this->MedianEdgeLength; }
+
+  /// Whether slices \a lower and \a upper (of Slices) are neighbours in their grid, with no
+  /// empty slice between them.
+  bool Adjacent(size_t lower, size_t upper) const
+  {
+    return std::abs(this->Slices[upper].Index - this->Slices[lower].Index) == 1;
+  }
+
+  /// The grid's step between slices \a lower and \a upper: their gap over the slices it spans.
+  double Step(size_t lower, size_t upper) const
+  {
+    const int spanned =
+      std::max(1, std::abs(this->Slices[upper].Index - this->Slices[lower].Index));
+    return (this->Slices[upper].Height - this->Slices[lower].Height) / spanned;
+  }
 
   /// Patient coordinates of (x, y) at height h.
   void ToWorld(double x, double y, double h, double out[3]) const;

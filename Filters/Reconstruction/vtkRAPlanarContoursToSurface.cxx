@@ -56,9 +56,21 @@ void CanonicalOrder(vtkRASlicePairTriangulator::Result& r)
 /// until none is left. All vertices lie on a lattice of pitch \a tolerance (see
 /// vtkRAContourStack::Prepare), so distinct points are at least this far apart and
 /// near-degenerate contacts become exact ones. Whether the contacts settled.
-bool SettleContacts(std::vector<vtkRAContourStack::Slice>& slices, double tolerance)
+bool SettleContacts(vtkRAContourStack& stack, double tolerance)
 {
+  std::vector<vtkRAContourStack::Slice>& slices = stack.Slices;
   const int n = static_cast<int>(slices.size());
+  // Slices with empty slices between them do not meet.
+  auto findContacts = [&](int i,
+                        std::vector<vtkRASlicePairTriangulator::Insertion>& lower,
+                        std::vector<vtkRASlicePairTriangulator::Insertion>& upper)
+  {
+    if (stack.Adjacent(i, i + 1))
+    {
+      vtkRASlicePairTriangulator::FindContacts(
+        slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
+    }
+  };
   // A contact inserted into one slice can lie on an edge of its other neighbour (contours drawn on
   // one pixel grid share lines across many slices), so contacts propagate along the stack.
   // Alternating upward and downward sweeps, each applying what it finds at once, carry them
@@ -73,8 +85,7 @@ bool SettleContacts(std::vector<vtkRAContourStack::Slice>& slices, double tolera
       {
         for (vtkIdType i = begin; i < end; ++i)
         {
-          vtkRASlicePairTriangulator::FindContacts(
-            slices[i].Loops, slices[i + 1].Loops, tolerance, lower[i], upper[i]);
+          findContacts(static_cast<int>(i), lower[i], upper[i]);
         }
       });
     for (int i = 0; i < n; ++i)
@@ -116,8 +127,7 @@ bool SettleContacts(std::vector<vtkRAContourStack::Slice>& slices, double tolera
     for (int guard = 0; dirty[i] && guard < 64; ++guard)
     {
       std::vector<vtkRASlicePairTriangulator::Insertion> lower, upper;
-      vtkRASlicePairTriangulator::FindContacts(
-        slices[i].Loops, slices[i + 1].Loops, tolerance, lower, upper);
+      findContacts(i, lower, upper);
       dirty[i] = !lower.empty() || !upper.empty();
       if (!lower.empty())
       {
@@ -170,10 +180,29 @@ bool SettleContacts(std::vector<vtkRAContourStack::Slice>& slices, double tolera
   return settled;
 }
 
+/// \a more appended to \a result (its Steiner points numbered after the result's).
+void Append(vtkRASlicePairTriangulator::Result& result,
+  const vtkRASlicePairTriangulator::Result& more)
+{
+  const int base = static_cast<int>(result.Steiner.size());
+  result.Steiner.insert(result.Steiner.end(), more.Steiner.begin(), more.Steiner.end());
+  for (std::array<int, 3> t : more.Triangles)
+  {
+    for (int& v : t)
+    {
+      v = v >= 0 ? v : v - base;
+    }
+    result.Triangles.push_back(t);
+  }
+  result.StitchedRegions += more.StitchedRegions;
+  result.OtherRegions += more.OtherRegions;
+}
+
 /// The meshes between each pair of neighbouring slices (pair p joins slice p-1 below and slice
-/// p; pairs 0 and n are the caps, a single slice's \a single thick), on every core. False with
-/// where and why a pair failed.
-bool TriangulatePairs(const std::vector<vtkRAContourStack::Slice>& slices,
+/// p; pairs 0 and n are the caps, a single slice's \a single thick), on every core. Where
+/// empty slices lie between two slices, each is capped a grid step beyond itself instead. False
+/// with where and why a pair failed.
+bool TriangulatePairs(const vtkRAContourStack& stack,
   double spacing,
   double single,
   const vtkRASlicePairTriangulator::Matching& matching,
@@ -181,17 +210,11 @@ bool TriangulatePairs(const std::vector<vtkRAContourStack::Slice>& slices,
   std::string& where,
   std::string& error)
 {
+  const std::vector<vtkRAContourStack::Slice>& slices = stack.Slices;
   const int n = static_cast<int>(slices.size());
-  auto gapBelow = [&](int i)
-  {
-    return i > 0 ? slices[i].Height - slices[i - 1].Height
-                 : (n > 1 ? slices[1].Height - slices[0].Height : single);
-  };
-  auto gapAbove = [&](int i)
-  {
-    return i + 1 < n ? slices[i + 1].Height - slices[i].Height
-                     : (n > 1 ? slices[n - 1].Height - slices[n - 2].Height : single);
-  };
+  // The grid step at the bottom and the top of the stack, for their caps.
+  const double stepBelow = n > 1 ? stack.Step(0, 1) : single;
+  const double stepAbove = n > 1 ? stack.Step(n - 2, n - 1) : single;
   const std::vector<vtkRAContourStack::Loop> none;
   results.assign(n + 1, vtkRASlicePairTriangulator::Result());
   std::vector<std::string> errors(n + 1);
@@ -204,10 +227,21 @@ bool TriangulatePairs(const std::vector<vtkRAContourStack::Slice>& slices,
       {
         const auto& lower = p > 0 ? slices[p - 1].Loops : none;
         const auto& upper = p < n ? slices[p].Loops : none;
-        const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - gapBelow(0);
-        const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + gapAbove(n - 1);
+        const double zLower = p > 0 ? slices[p - 1].Height : slices[0].Height - stepBelow;
+        const double zUpper = p < n ? slices[p].Height : slices[n - 1].Height + stepAbove;
+        if (p == 0 || p == n || stack.Adjacent(p - 1, p))
+        {
+          ok[p] = vtkRASlicePairTriangulator::Triangulate(
+            lower, zLower, upper, zUpper, spacing, matching, results[p], errors[p]);
+          continue;
+        }
+        const double step = stack.Step(p - 1, p);
+        vtkRASlicePairTriangulator::Result top;
         ok[p] = vtkRASlicePairTriangulator::Triangulate(
-          lower, zLower, upper, zUpper, spacing, matching, results[p], errors[p]);
+                  lower, zLower, none, zLower + step, spacing, matching, results[p], errors[p]) &&
+          vtkRASlicePairTriangulator::Triangulate(
+            none, zUpper - step, upper, zUpper, spacing, matching, top, errors[p]);
+        Append(results[p], top);
       }
     });
   for (int p = 0; p <= n; ++p)
@@ -269,7 +303,7 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
 
   auto& slices = stack.Slices;
   const int n = static_cast<int>(slices.size());
-  if (!SettleContacts(slices, options.Quantum))
+  if (!SettleContacts(stack, options.Quantum))
   {
     vtkErrorMacro("Cannot reconstruct: contact points between adjacent slices do not settle.");
     return 0;
@@ -301,7 +335,7 @@ int vtkRAPlanarContoursToSurface::RequestData(vtkInformation*,
     this->SingleSliceThickness > 0 ? this->SingleSliceThickness : 2.0 * options.Spacing;
   std::vector<vtkRASlicePairTriangulator::Result> results;
   std::string where;
-  if (!TriangulatePairs(slices, options.Spacing, single, matching, results, where, error))
+  if (!TriangulatePairs(stack, options.Spacing, single, matching, results, where, error))
   {
     vtkErrorMacro("Cannot reconstruct " << where << ": " << error << ".");
     return 0;

@@ -16,6 +16,9 @@
  *    Steiner points, elevation (§4.3-4.4, vtkRASlicePairTriangulator). Branching, holes, several
  *    components, and contours that appear or vanish mid-stack are all regions of that
  *    triangulation; contours without a partner close with a dome half a slice gap high.
+ *    Where the contours' "SliceIndex" (a label map's slice numbers) skips slices between two
+ *    neighbours, the organ is absent there: each of the two is capped like the first and the
+ *    last, half a slice step beyond it, and no contacts are sought between them.
  * 4. Assembly: every re-spaced contour vertex is a mesh vertex, so each slice's cross-section of
  *    the surface is its input contour.
  *

@@ -6,8 +6,10 @@
 
 #include "vtkRASlicePairTriangulator.h"
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkOBBTree.h"
 #include "vtkPoints.h"
@@ -224,6 +226,74 @@ TEST(PlanarContoursToSurface, UnevenGapsSingleSliceAndObliquePlanes)
     1.0);
   ASSERT_TRUE(tilted.Errors.empty());
   ratest::ExpectValidClosedSurface(tilted.Surface, "oblique slices", 0);
+}
+
+/// \a contours with the slice grid's index of each contour (first + step per slice of \a slices).
+vtkSmartPointer<vtkPolyData> Indexed(vtkPolyData* contours,
+  const std::vector<std::vector<Shape>>& slices,
+  const std::vector<int>& indices)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName("SliceIndex");
+  for (size_t s = 0; s < slices.size(); ++s)
+  {
+    for (size_t k = 0; k < slices[s].size(); ++k)
+    {
+      a->InsertNextValue(indices[s]);
+    }
+  }
+  contours->GetCellData()->AddArray(a);
+  return contours;
+}
+
+TEST(PlanarContoursToSurface, EmptySlicesBetweenPartsAreNotBridged)
+{
+  // A label in two parts, slices 0-4 and 9-12 of its grid (3 mm apart), the upper part off to
+  // one side: with the grid's indices, the lower part is capped above slice 4 and the upper
+  // below slice 9, half a step beyond each, where a surface joining slices 4 and 9 would cross
+  // the empty slices between them.
+  std::vector<std::vector<Shape>> slices;
+  std::vector<double> heights;
+  std::vector<int> indices;
+  for (int k : { 0, 1, 2, 3, 4, 9, 10, 11, 12 })
+  {
+    slices.push_back({ Circle(k < 9 ? 0 : 12, 0, 8) });
+    heights.push_back(3.0 * k);
+    indices.push_back(k);
+  }
+  for (int direction : { 1, -1 })
+  {
+    // The grid's index may run against the slices' normal (a scan stored head first).
+    std::vector<int> along;
+    for (int k : indices)
+    {
+      along.push_back(direction * k + 100);
+    }
+    auto r = ratest::Reconstruct(Indexed(Stack(slices, heights), slices, along), 1.0);
+    ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+    ratest::ExpectValidClosedSurface(r.Surface, "two parts", 0);
+    vtkNew<vtkRAMeshQuality> quality;
+    quality->SetInputData(r.Surface);
+    quality->Update();
+    EXPECT_EQ(quality->GetNumberOfComponents(), 2) << "direction " << direction;
+    double bounds[6];
+    for (vtkIdType p = 0; p < r.Surface->GetNumberOfPoints(); ++p)
+    {
+      const double z = r.Surface->GetPoint(p)[2];
+      EXPECT_FALSE(z > 12.0 + 1.5 + 1e-9 && z < 27.0 - 1.5 - 1e-9)
+        << "a vertex at " << z << " mm, between the parts";
+    }
+    r.Surface->GetBounds(bounds);
+    EXPECT_NEAR(bounds[4], -1.5, 0.2) << "the bottom cap rises half a step";
+  }
+  // Without the grid's indices the slices are taken as consecutive (contours drawn by hand
+  // need not sit on every slice of a scan): one part.
+  auto r = ratest::Reconstruct(Stack(slices, heights), 1.0);
+  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+  vtkNew<vtkRAMeshQuality> quality;
+  quality->SetInputData(r.Surface);
+  quality->Update();
+  EXPECT_EQ(quality->GetNumberOfComponents(), 1);
 }
 
 TEST(PlanarContoursToSurface, RepairsClinicalDefects)
