@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -757,30 +758,33 @@ private:
     return it->second;
   }
 
-  /// Rounds of pushes (and crossing repairs) until nothing moves; \a meeting: the first, where
-  /// touching organs each go their share. Whether they settled.
+  /// Rounds of pushes (and crossing repairs) until nothing moves, or until StallRounds rounds
+  /// in a row leave no fewer vertices to push and pairs crossing than the best round did;
+  /// \a meeting: the first, where touching organs each go their share. Whether they settled.
   bool PushApart(bool meeting)
   {
-    for (int round = 0; round < Tuning.MaximumRounds; ++round)
+    size_t fewest = std::numeric_limits<size_t>::max();
+    for (int round = 0, stalled = 0; round < Tuning.MaximumRounds; ++round)
     {
       std::fill(MovedThisRound.begin(), MovedThisRound.end(), 0);
-      bool settled = true;
+      size_t left = 0; // vertices pushed and pairs crossing this round
       for (size_t x = 0; x < N; ++x)
       {
         for (size_t y : Partners[x])
         {
           // On the first meeting the earlier organ goes its share of the way and the later one
           // the rest, so the two meet between their surfaces, near the labels' shared boundary.
-          settled = !PushOut(x, y, meeting && round == 0 && x < y) && settled;
+          left += PushOut(x, y, meeting && round == 0 && x < y);
         }
       }
       for (size_t x = 0; x < N; ++x)
       {
         for (size_t y : Partners[x])
         {
-          settled = (y < x || !StepBackFromCrossings(x, y)) && settled;
+          left += y < x ? 0 : StepBackFromCrossings(x, y);
         }
       }
+      const bool settled = left == 0;
       // A push is never worth an organ crossing itself: once it does, inside and outside are
       // lost and the pushes that follow go astray.
       for (size_t x = 0; x < N; ++x)
@@ -794,13 +798,19 @@ private:
       {
         return true;
       }
+      stalled = left < fewest ? 0 : stalled + 1;
+      fewest = std::min(fewest, left);
+      if (stalled >= Tuning.StallRounds)
+      {
+        return false;
+      }
     }
     return false;
   }
 
   /// The vertices of x inside y, or nearer than half the clearance, pushed out to the
-  /// clearance (\a first: by x's share of the overlap); whether any moved.
-  bool PushOut(size_t x, size_t y, bool first)
+  /// clearance (\a first: by x's share of the overlap); how many moved.
+  size_t PushOut(size_t x, size_t y, bool first)
   {
     const SignedDistance& distance = DistanceTo(y);
     const Box reach = Grown(distance.Bounds(), Tuning.Clearance);
@@ -825,18 +835,19 @@ private:
       push[v] = target - p;
       pushed[v] = 1;
     }
-    if (std::find(pushed.begin(), pushed.end(), 1) == pushed.end())
+    const size_t count = static_cast<size_t>(std::count(pushed.begin(), pushed.end(), 1));
+    if (count == 0)
     {
-      return false;
+      return 0;
     }
     KeepRoundStart(x);
     Move(x, push, pushed);
-    return true;
+    return count;
   }
 
   /// Triangles can still cross where neither has a vertex inside the other (an edge through a
-  /// triangle): both step into their own organs by the clearance. Whether any crossed.
-  bool StepBackFromCrossings(size_t x, size_t y)
+  /// triangle): both step into their own organs by the clearance. How many pairs crossed.
+  size_t StepBackFromCrossings(size_t x, size_t y)
   {
     const auto crossing = CrossingPairs(Organs[x],
       Longest[x],
@@ -848,7 +859,7 @@ private:
       DistanceTo(y));
     if (crossing.empty())
     {
-      return false;
+      return 0;
     }
     for (size_t organ : { x, y })
     {
@@ -871,7 +882,7 @@ private:
       }
       Stale[organ] = 1;
     }
-    return true;
+    return crossing.size();
   }
 
   /// Where the labels touch, the surfaces are drawn together across their gap, each by its

@@ -123,6 +123,10 @@ struct SeparationTuning
   /// Rounds of pushes and crossing repairs before giving up; each round settles most of what is
   /// left, so a handful do.
   int MaximumRounds = 30;
+  /// Rounds in a row that leave no fewer vertices to push and pairs crossing than the best
+  /// round so far end the pushes: a separation that converges gains nearly every round, and
+  /// one that does not would spend the rest of its rounds moving vertices back and forth.
+  int StallRounds = 6;
   /// Rings of neighbours a push fades over (halving each ring), so a contact patch moves as one
   /// piece and its triangles keep their shape.
   int FadeRings = 2;
