@@ -3,7 +3,7 @@
 // label, one after another, as Slicer's segmentation export runs) on the same label maps, in one
 // run. Each side runs in a child process so that its time and peak memory are its own; the
 // recipe's meshes are then measured for crossings between organs with vtkRAOrganContacts.
-//   ra-benchmark-scene [--keep DIR]
+//   ra-benchmark-scene [--keep DIR] [--frog]   (--frog adds the frog's 23 labels, 500 x 470 x 136)
 #include "RABenchmarkRun.h"
 #include "RASlicerRecipe.h"
 #include "vtkRAAbdominalPhantomSource.h"
@@ -115,11 +115,16 @@ long long RecipeCrossings(const std::string& path, int& pairs)
 int main(int argc, char** argv)
 {
   std::string keep;
-  for (int i = 1; i + 1 < argc; ++i)
+  bool frog = false; // the frog's 23 labels take a quarter of an hour: only when asked
+  for (int i = 1; i < argc; ++i)
   {
-    if (std::string(argv[i]) == "--keep")
+    if (std::string(argv[i]) == "--keep" && i + 1 < argc)
     {
-      keep = argv[i + 1];
+      keep = argv[++i];
+    }
+    else if (std::string(argv[i]) == "--frog")
+    {
+      frog = true;
     }
   }
   const std::filesystem::path work = keep.empty()
@@ -151,6 +156,11 @@ int main(int argc, char** argv)
   if (std::filesystem::exists(ts))
   {
     cases.push_back({ "TotalSegmentator 122x101x30", ts, "totalsegmentator" });
+  }
+  const std::string frogMap = data + "/frog-tissue/frogtissue.mhd";
+  if (frog && std::filesystem::exists(frogMap))
+  {
+    cases.push_back({ "frog 500x470x136", frogMap, "" });
   }
 
   std::printf("Scenes: every organ of a label map. Ours: rapid-anatomy scene (organs on %u cores, "
