@@ -430,8 +430,7 @@ int vtkRAOrganContacts::RequestData(vtkInformation*,
   this->Separated = separated;
   if (this->Separate && !separated)
   {
-    vtkWarningMacro(<< "some organs still cross after " << this->MaximumRounds
-                    << " rounds of separation (see the contacts table)");
+    vtkWarningMacro(<< "some organs still cross after the separation (see the contacts table)");
   }
   this->UpdateProgress(0.95);
 

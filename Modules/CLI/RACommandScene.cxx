@@ -459,7 +459,8 @@ public:
   {
   }
 
-  int Run()
+  /// The scene, written; what it falls short of (empty: nothing).
+  std::string Run()
   {
     CheckOptions();
     // Everything is read and checked before anything is written.
@@ -468,7 +469,8 @@ public:
     BuildOrgans();
     SeparateOrgans();
     WriteOrgansAndScene();
-    return WriteReport();
+    WriteReport();
+    return Shortfall();
   }
 
 private:
@@ -731,14 +733,30 @@ private:
   }
 
   /// report.json (also printed) and report.html; returns the exit status.
-  int WriteReport()
+  /// Organs that failed, or organs of a label map that still cross: either makes the scene
+  /// partial.
+  std::string Shortfall() const
+  {
+    std::vector<std::string> said;
+    if (!Failures.empty())
+    {
+      said.push_back("some organs could not be built");
+    }
+    if (!Separated)
+    {
+      said.push_back("some organs still cross each other");
+    }
+    return said.empty() ? "" : said.size() == 1 ? said[0] : said[0] + " and " + said[1];
+  }
+
+  void WriteReport()
   {
     nlohmann::json organs = nlohmann::json::array();
     for (const OrganJob& job : Jobs)
     {
       organs.push_back(OrganRow(job));
     }
-    const int status = Failures.empty() ? 0 : PartialResult::ExitStatus;
+    const int status = Shortfall().empty() ? 0 : PartialResult::ExitStatus;
     nlohmann::json report = { { "coordinate_system", "LPS" },
       { "input", Source },
       { "kind", FromLabels ? "labels" : "rtstruct" },
@@ -763,7 +781,6 @@ private:
     report["seconds"]["total"] = Since(Start);
     WriteJSON(report, O.Output + "/report.json");
     std::cout << report.dump(2) << std::endl;
-    return status;
   }
 
   /// report.html: the scene's picture and contacts table before each organ's section.
@@ -810,7 +827,7 @@ private:
   double BuildSeconds = 0, ContactSeconds = 0, ExportSeconds = 0;
 };
 
-int BuildScene(const SceneOptions& o)
+std::string BuildScene(const SceneOptions& o)
 {
   return SceneBuild(o).Run();
 }
@@ -822,7 +839,8 @@ void AddSceneCommand(CLI::App& app)
     "Build every organ of a label map or RT Structure Set as one patient: organs side by side "
     "on every core, moved apart where they interpenetrate; writes a folder per organ, "
     "scene.glb, scene.obj, report.json and report.html. Exit status 3: the scene is written "
-    "but some organs failed (named in report.json)");
+    "but some organs failed or, from a label map, still cross each other (named in "
+    "report.json)");
   auto o = std::make_shared<SceneOptions>();
   auto* labels =
     cmd->add_option("--labels", o->Labels, "Label map (NIfTI, NRRD, MetaImage, DICOM)");
@@ -860,10 +878,11 @@ void AddSceneCommand(CLI::App& app)
   cmd->callback(
     [o]()
     {
-      if (BuildScene(*o) != 0)
+      const std::string shortfall = BuildScene(*o);
+      if (!shortfall.empty())
       {
-        throw PartialResult("the scene is written, but some organs could not be built (see " +
-          o->Output + "/report.json)");
+        throw PartialResult(
+          "the scene is written, but " + shortfall + " (see " + o->Output + "/report.json)");
       }
     });
 }
