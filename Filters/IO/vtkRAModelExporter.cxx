@@ -78,7 +78,10 @@ int AddAccessor(tinygltf::Model& model,
 
 /// An image's PNG bytes, encoded once per image and modification: organs of one look share their
 /// textures, and PNG's deflate is most of an export's time. Keyed by the image and its MTime
-/// (unique across objects, so a new image at a freed one's address never matches).
+/// (unique across objects, so a new image at a freed one's address never matches). Encoded
+/// under the lock: organs exported side by side share one image, and a writer connects it to
+/// its pipeline (writing the image's pipeline information), which two threads must not do at
+/// once; each look is encoded once, so the lock costs little.
 std::shared_ptr<const std::vector<unsigned char>> EncodePNG(vtkImageData* image)
 {
   static std::mutex mutex;
@@ -87,13 +90,11 @@ std::shared_ptr<const std::vector<unsigned char>> EncodePNG(vtkImageData* image)
     encoded;
   constexpr std::size_t Kept = 64; // a scene's looks, a few times over
   const auto key = std::make_pair(static_cast<const void*>(image), image->GetMTime());
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto it = encoded.find(key);
+  if (it != encoded.end())
   {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = encoded.find(key);
-    if (it != encoded.end())
-    {
-      return it->second;
-    }
+    return it->second;
   }
   vtkNew<vtkPNGWriter> png;
   png->SetInputData(image);
@@ -102,7 +103,6 @@ std::shared_ptr<const std::vector<unsigned char>> EncodePNG(vtkImageData* image)
   vtkUnsignedCharArray* result = png->GetResult();
   auto bytes = std::make_shared<const std::vector<unsigned char>>(
     result->GetPointer(0), result->GetPointer(0) + result->GetNumberOfValues());
-  std::lock_guard<std::mutex> lock(mutex);
   if (encoded.size() >= Kept)
   {
     encoded.clear();

@@ -21,10 +21,7 @@ namespace ra
 namespace
 {
 /// A look's colour and normal textures, made once per process: they depend on the look alone
-/// (same seed, same bytes), and a scene's organs and exports share their pixels. Each caller
-/// gets images of its own over them: organs exported side by side hand their textures to
-/// writers, which connect an image to a pipeline of their own, and two threads must never do
-/// that to one image (its pipeline information is not theirs to share).
+/// (same seed, same bytes), and a scene's organs and exports share them.
 std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> LookTextures(
   const std::string& look)
 {
@@ -44,12 +41,7 @@ std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> LookText
     textures.second = vtkSmartPointer<vtkImageData>::New();
     textures.second->DeepCopy(source->GetNormalOutput());
   }
-  std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> own = {
-    vtkSmartPointer<vtkImageData>::New(), vtkSmartPointer<vtkImageData>::New()
-  };
-  own.first->ShallowCopy(textures.first);
-  own.second->ShallowCopy(textures.second);
-  return own;
+  return textures;
 }
 } // namespace
 
