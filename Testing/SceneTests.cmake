@@ -44,6 +44,16 @@ ra_cli_test(SceneKeepIslands
   --json "d['islands_dropped'] == [] and d['min_island_ml'] == 0 and d['organs'][0]['status'] == 'built'"
   -- ${ra} scene --labels "${scene}/inputs/specks.nii.gz" --keep-islands --organs 5
      --output "${scene}/keep-islands-out")
+# A sheet one voxel thick through a ball is thinner than the ball's edges: the separation moves
+# vertices, not edges, and leaves crossings there. The scene must say so: exit 3, "separated"
+# false, the pair in the contacts table. (When the separation learns to split such edges, this
+# test asserts the opposite.) One organ at a time: written side by side, this scene's two
+# organs crash the tool in about half the runs (heap corruption in the parallel writes, open;
+# README, known limits).
+ra_cli_test(SceneOrgansThatStillCross --exit 3 --stderr "some organs still cross each other"
+  --json "not d['separated'] and not d['failures'] and d['exit_status'] == 3 and any(c['after']['crossing_pairs'] > 0 for c in d['contacts'])"
+  -- ${ra} scene --labels "${scene}/inputs/sheet.nii.gz" --edge-length 3 --jobs 1
+     --output "${scene}/sheet-out")
 ra_cli_test(Bad.SceneEmptyMap --fail --stderr "empty.nii.gz: the label map holds no organ"
   --absent "${scene}/empty-out"
   -- ${ra} scene --labels "${scene}/inputs/empty.nii.gz" --output "${scene}/empty-out")
@@ -53,7 +63,8 @@ ra_cli_test(Bad.SceneNames --fail --stderr "bad-names.json: entry \"one\" is not
      --output "${scene}/bad-names-out")
 ra_cli_test(Bad.SceneTwoSources --fail --stderr "excludes"
   -- ${ra} scene --labels "${scene}/phantom/labels.nii.gz" --rtstruct x.dcm --output "${scene}/x")
-set_tests_properties(CLI.SceneSpecksAndAnOrganTooSmall CLI.SceneKeepIslands CLI.Bad.SceneEmptyMap
+set_tests_properties(CLI.SceneSpecksAndAnOrganTooSmall CLI.SceneKeepIslands
+  CLI.SceneOrgansThatStillCross CLI.Bad.SceneEmptyMap
   CLI.Bad.SceneNames PROPERTIES FIXTURES_REQUIRED scene_inputs)
 
 # Engines take every .glb: the Khronos validator reports no error and no warning.
