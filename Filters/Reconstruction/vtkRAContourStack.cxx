@@ -576,7 +576,7 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
   struct Flat
   {
     double Height;
-    int Index; ///< in the contours' slice grid, where they say
+    int Index; ///< in the contours' slice grid (0 where they do not say)
     std::vector<P2> Points;
   };
   std::vector<Flat> flats;
@@ -622,12 +622,16 @@ bool vtkRAContourStack::Build(vtkPolyData* contours,
     {
       this->Slices.push_back(Slice());
       this->Slices.back().Height = f.Height;
-      this->Slices.back().Index =
-        sliceIndices.empty() ? static_cast<int>(this->Slices.size()) - 1 : f.Index;
+      this->Slices.back().Index = f.Index;
     }
     Loop loop;
     loop.Points = std::move(f.Points);
     this->Slices.back().Loops.push_back(std::move(loop));
+  }
+  // Without the contours' indices, the slices are taken as consecutive.
+  for (size_t s = 0; sliceIndices.empty() && s < this->Slices.size(); ++s)
+  {
+    this->Slices[s].Index = static_cast<int>(s);
   }
   return true;
 }

@@ -96,10 +96,10 @@ public:
   double GetMedianEdgeLength() const { return this->MedianEdgeLength; }
 
   /// Whether slices \a lower and \a upper (of Slices) are neighbours in their grid, with no
-  /// empty slice between them.
+  /// empty slice between them (slices whose contours give one index are taken as neighbours).
   bool Adjacent(size_t lower, size_t upper) const
   {
-    return std::abs(this->Slices[upper].Index - this->Slices[lower].Index) == 1;
+    return std::abs(this->Slices[upper].Index - this->Slices[lower].Index) <= 1;
   }
 
   /// The grid's step between slices \a lower and \a upper: their gap over the slices it spans.

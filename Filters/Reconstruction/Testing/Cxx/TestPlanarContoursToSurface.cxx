@@ -287,13 +287,20 @@ TEST(PlanarContoursToSurface, EmptySlicesBetweenPartsAreNotBridged)
     EXPECT_NEAR(bounds[4], -1.5, 0.2) << "the bottom cap rises half a step";
   }
   // Without the grid's indices the slices are taken as consecutive (contours drawn by hand
-  // need not sit on every slice of a scan): one part.
-  auto r = ratest::Reconstruct(Stack(slices, heights), 1.0);
-  ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
-  vtkNew<vtkRAMeshQuality> quality;
-  quality->SetInputData(r.Surface);
-  quality->Update();
-  EXPECT_EQ(quality->GetNumberOfComponents(), 1);
+  // need not sit on every slice of a scan), and so are slices whose contours give one index:
+  // one part.
+  const std::vector<int> same(indices.size(), 7);
+  const std::vector<vtkSmartPointer<vtkPolyData>> unindexed = { Stack(slices, heights),
+    Indexed(Stack(slices, heights), slices, same) };
+  for (vtkPolyData* contours : unindexed)
+  {
+    auto r = ratest::Reconstruct(contours, 1.0);
+    ASSERT_TRUE(r.Errors.empty()) << r.Errors[0];
+    vtkNew<vtkRAMeshQuality> quality;
+    quality->SetInputData(r.Surface);
+    quality->Update();
+    EXPECT_EQ(quality->GetNumberOfComponents(), 1);
+  }
 }
 
 TEST(PlanarContoursToSurface, RepairsClinicalDefects)
