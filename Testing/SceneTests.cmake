@@ -47,12 +47,11 @@ ra_cli_test(SceneKeepIslands
 # A sheet one voxel thick through a ball is thinner than the ball's edges: the separation moves
 # vertices, not edges, and leaves crossings there. The scene must say so: exit 3, "separated"
 # false, the pair in the contacts table. (When the separation learns to split such edges, this
-# test asserts the opposite.) One organ at a time: written side by side, this scene's two
-# organs crash the tool in about half the runs (heap corruption in the parallel writes, open;
-# README, known limits).
+# test asserts the opposite.) Two organs side by side, one much slower than the other: each
+# core's loops start and end under the other's.
 ra_cli_test(SceneOrgansThatStillCross --exit 3 --stderr "some organs still cross each other"
   --json "not d['separated'] and not d['failures'] and d['exit_status'] == 3 and any(c['after']['crossing_pairs'] > 0 for c in d['contacts'])"
-  -- ${ra} scene --labels "${scene}/inputs/sheet.nii.gz" --edge-length 3 --jobs 1
+  -- ${ra} scene --labels "${scene}/inputs/sheet.nii.gz" --edge-length 3 --jobs 2
      --output "${scene}/sheet-out")
 ra_cli_test(Bad.SceneEmptyMap --fail --stderr "empty.nii.gz: the label map holds no organ"
   --absent "${scene}/empty-out"

@@ -89,8 +89,8 @@ std::shared_ptr<const std::vector<unsigned char>> EncodePNG(vtkImageData* image)
     std::shared_ptr<const std::vector<unsigned char>>>
     encoded;
   constexpr std::size_t Kept = 64; // a scene's looks, a few times over
-  const auto key = std::make_pair(static_cast<const void*>(image), image->GetMTime());
   std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(static_cast<const void*>(image), image->GetMTime());
   const auto it = encoded.find(key);
   if (it != encoded.end())
   {

@@ -19,12 +19,14 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <exception>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -194,28 +196,57 @@ std::map<int, long long> LabelsPresent(vtkImageData* labels)
   return present;
 }
 
-/// Runs \a work(i) for i in [0, n) on \a threads threads, in order of \a order.
+/// Runs \a work(i) for each i of \a order, in that order as cores come free, on up to
+/// \a threads cores; the first exception a work throws is rethrown once all have ended. The
+/// cores are the tasks of one vtkSMPTools loop, not threads of our own: VTK's SMP keeps one
+/// process-wide "inside a parallel loop" flag, which loops started on threads of our own clear
+/// under each other, so that loops nested in theirs run in parallel and their per-thread scratch
+/// is overwritten (heap corruption). Inside the loop, each organ's own loops run on its core.
 void RunInParallel(const std::vector<std::size_t>& order,
   int threads,
   const std::function<void(std::size_t)>& work)
 {
   std::atomic<std::size_t> next{ 0 };
-  auto worker = [&]()
+  std::mutex failing;
+  std::exception_ptr failure;
+  auto drain = [&]()
   {
     for (std::size_t k = next++; k < order.size(); k = next++)
     {
-      work(order[k]);
+      try
+      {
+        work(order[k]);
+      }
+      catch (...)
+      {
+        const std::lock_guard<std::mutex> lock(failing);
+        if (!failure)
+        {
+          failure = std::current_exception();
+        }
+      }
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
+  if (threads <= 1)
   {
-    pool.emplace_back(worker);
+    drain(); // one core: each organ's loops keep the cores to themselves
   }
-  worker();
-  for (std::thread& t : pool)
+  else
   {
-    t.join();
+    vtkSMPTools::For(0,
+      threads,
+      1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType core = begin; core < end; ++core)
+        {
+          drain();
+        }
+      });
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
   }
 }
 
@@ -589,7 +620,10 @@ private:
       in.TextureMapping = O.TextureMapping;
       if (FromLabels)
       {
-        in.LabelMap = Labels;
+        // Each organ's own image object over the shared voxels: a pipeline writes into its
+        // input's information, which organs built side by side must not do to one object.
+        in.LabelMap = vtkSmartPointer<vtkImageData>::New();
+        in.LabelMap->ShallowCopy(Labels);
         in.Label = job.Label;
         in.LabelSource = O.Labels;
       }
