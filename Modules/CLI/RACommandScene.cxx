@@ -26,8 +26,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <exception>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <functional>
