@@ -12,13 +12,20 @@ namespace ra
 {
 std::vector<int> EditableMesh::Grown(const std::vector<int>& region) const
 {
-  std::vector<int> out = region;
+  // The corners made distinct first: a corner is shared by about six triangles of a region, and
+  // its star would come as often.
+  std::vector<int> corners;
+  corners.reserve(3 * region.size());
   for (int t : region)
   {
-    for (int v : T[t])
-    {
-      out.insert(out.end(), Star[v].begin(), Star[v].end());
-    }
+    corners.insert(corners.end(), T[t].begin(), T[t].end());
+  }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<int> out = region;
+  for (int v : corners)
+  {
+    out.insert(out.end(), Star[v].begin(), Star[v].end());
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

@@ -148,13 +148,111 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
   this->Blocks.clear();
   this->BlockUsed = 0;
 
-  // Spatial index of the flat triangles, for locating without a hint (every point a front
-  // makes). Cells of two mean edges list a triangle about twice, not eight times, and a search
-  // still finds the nearest triangle (a cell lists every triangle whose box meets it).
-  this->Grid.Reset(2 * this->MeanEdge, nt);
-  for (size_t f = 0; f < nt; ++f)
+  this->BuildTree();
+}
+
+void VirtualGeometry::BuildTree()
+{
+  // Leaves of a few triangles; each node splits its run at the median centroid along the
+  // longest side of the centroids' box, so the tree is balanced whatever the mesh.
+  constexpr int LeafSize = 4;
+  const int nt = static_cast<int>(T.size());
+  std::vector<Vec3> centroid(nt);
+  this->Order.resize(nt);
+  for (int f = 0; f < nt; ++f)
   {
-    this->Grid.Insert(static_cast<int>(f), TriangleBox({ P[T[f][0]], P[T[f][1]], P[T[f][2]] }));
+    centroid[f] = (P[T[f][0]] + P[T[f][1]] + P[T[f][2]]) / 3.0;
+    this->Order[f] = f;
+  }
+  this->Tree.clear();
+  this->Tree.reserve(nt > 0 ? 2 * (nt / LeafSize + 1) : 0);
+  if (nt == 0)
+  {
+    return;
+  }
+  this->Tree.push_back({ Box(), 0, nt, -1 });
+  std::vector<int> open = { 0 };
+  while (!open.empty())
+  {
+    const int n = open.back();
+    open.pop_back();
+    const int first = this->Tree[n].First, count = this->Tree[n].Count;
+    Box bounds, centres;
+    for (int i = first; i < first + count; ++i)
+    {
+      const int f = this->Order[i];
+      for (int v : T[f])
+      {
+        bounds.Add(P[v]);
+      }
+      centres.Add(centroid[f]);
+    }
+    this->Tree[n].Bounds = bounds;
+    if (count <= LeafSize)
+    {
+      continue;
+    }
+    const Vec3 extent = centres.Max - centres.Min;
+    const int axis =
+      extent.X >= extent.Y && extent.X >= extent.Z ? 0 : (extent.Y >= extent.Z ? 1 : 2);
+    const auto begin = this->Order.begin() + first, end = begin + count, middle = begin + count / 2;
+    std::nth_element(begin,
+      middle,
+      end,
+      [&](int a, int b)
+      {
+        const double ca = axis == 0 ? centroid[a].X : axis == 1 ? centroid[a].Y : centroid[a].Z;
+        const double cb = axis == 0 ? centroid[b].X : axis == 1 ? centroid[b].Y : centroid[b].Z;
+        return ca < cb || (ca == cb && a < b);
+      });
+    const int child = static_cast<int>(this->Tree.size());
+    this->Tree[n].Child = child;
+    this->Tree.push_back({ Box(), first, count / 2, -1 });
+    this->Tree.push_back({ Box(), first + count / 2, count - count / 2, -1 });
+    open.push_back(child);
+    open.push_back(child + 1);
+  }
+}
+
+void VirtualGeometry::Nearest(const Vec3& x, Location& best, double& bestD2) const
+{
+  // A node is opened unless its box lies farther than the best triangle so far; ties stay open
+  // (the lowest id wins them), with a margin for the rounding of the closest-point arithmetic.
+  constexpr double Margin = 1e-9;
+  if (this->Tree.empty())
+  {
+    return;
+  }
+  std::vector<int> stack = { 0 };
+  while (!stack.empty())
+  {
+    const TreeNode& node = this->Tree[stack.back()];
+    stack.pop_back();
+    if (BoxDistance2(x, node.Bounds) > bestD2 * (1 + Margin))
+    {
+      continue;
+    }
+    if (node.Child < 0)
+    {
+      for (int i = node.First; i < node.First + node.Count; ++i)
+      {
+        const int t = this->Order[i];
+        double u, v, w;
+        const double d2 = this->ClosestOnTriangle(t, x, u, v, w);
+        if (d2 < bestD2 || (d2 == bestD2 && t < best.Triangle))
+        {
+          bestD2 = d2;
+          best = { t, u, v, w };
+        }
+      }
+      continue;
+    }
+    // The nearer child last, so that it is opened first.
+    const int a = node.Child, b = node.Child + 1;
+    const bool aNearer =
+      BoxDistance2(x, this->Tree[a].Bounds) <= BoxDistance2(x, this->Tree[b].Bounds);
+    stack.push_back(aNearer ? b : a);
+    stack.push_back(aNearer ? a : b);
   }
 }
 
@@ -277,36 +375,10 @@ VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
     }
     return false;
   };
-  const bool hintGiven = hint >= 0 && hint < static_cast<int>(T.size());
-  if (!hintGiven)
+  if (hint < 0 || hint >= static_cast<int>(T.size()))
   {
-    // Grid search in growing boxes until some triangle is found, then one more ring so that the
-    // closest one is inside the searched box. The candidates are gathered and made distinct
-    // here, so fronts growing on several threads search at once.
-    std::vector<int> candidates;
-    for (double r = this->MeanEdge; hint < 0 && r < 1e6 * this->MeanEdge; r *= 2)
-    {
-      Box box;
-      box.Add(x - Vec3(r, r, r));
-      box.Add(x + Vec3(r, r, r));
-      candidates.clear();
-      this->Grid.ForEachListed(box, [&](int t) { candidates.push_back(t); });
-      std::sort(candidates.begin(), candidates.end());
-      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-      for (int t : candidates)
-      {
-        consider(t);
-      }
-      if (best.Triangle >= 0 && std::sqrt(bestD2) <= r)
-      {
-        return best;
-      }
-    }
-    if (best.Triangle < 0)
-    {
-      consider(0);
-    }
-    hint = best.Triangle;
+    this->Nearest(x, best, bestD2);
+    return best;
   }
   // Walk: from the current triangle to a neighbour whenever the closest point lies on a shared
   // edge or corner and the neighbour is closer.
@@ -338,10 +410,11 @@ VirtualGeometry::Location VirtualGeometry::Locate(const Vec3& x, int hint) const
       break;
     }
   }
-  if (bestD2 > this->MeanEdge * this->MeanEdge && hintGiven)
+  if (bestD2 > this->MeanEdge * this->MeanEdge)
   {
-    // Far from where the hint pointed (or a local minimum of the walk): search from scratch.
-    return this->Locate(x, -1);
+    // Far from the surface, the walk may have stopped at a local minimum: the whole mesh, with
+    // the walk's triangle as the one to beat.
+    this->Nearest(x, best, bestD2);
   }
   return best;
 }

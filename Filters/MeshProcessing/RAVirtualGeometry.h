@@ -9,7 +9,7 @@
 // Points are addressed by (triangle, barycentric coordinates) of the underlying flat mesh: the
 // remesher moves points over the flat mesh and lifts them onto the patches. Projection of a
 // point in space walks from a hint triangle to the closest flat triangle (falling back to a
-// uniform grid when the walk fails), then evaluates the patch there.
+// bounding-box tree when the walk ends far from the surface), then evaluates the patch there.
 #ifndef RAVirtualGeometry_h
 #define RAVirtualGeometry_h
 
@@ -71,6 +71,20 @@ private:
   /// Closest point of triangle t to x, as barycentric coordinates, and its squared distance.
   double ClosestOnTriangle(int t, const Vec3& x, double& u, double& v, double& w) const;
 
+  /// The closest triangle to \a x over the whole flat mesh, starting from \a best (at squared
+  /// distance \a bestD2; none: HUGE_VAL): of equally close triangles, the lowest id, so the
+  /// answer does not depend on where the search starts.
+  void Nearest(const Vec3& x, Location& best, double& bestD2) const;
+
+  /// Bounding-box tree over the flat triangles: a node holds Order[First, First + Count) and,
+  /// unless it is a leaf, its children at Child and Child + 1.
+  struct TreeNode
+  {
+    Box Bounds;
+    int First = 0, Count = 0, Child = -1;
+  };
+  void BuildTree();
+
   struct Patch
   {
     // Quartic control net: corners and edge points shared with the neighbours, and two copies of
@@ -91,7 +105,8 @@ private:
   mutable std::vector<std::unique_ptr<Patch[]>> Blocks;
   mutable size_t BlockUsed = 0; ///< patches taken from the last block
   mutable std::mutex Building;
-  TriangleGrid Grid; ///< read by searches on several threads at once
+  std::vector<TreeNode> Tree; ///< read by searches on several threads at once
+  std::vector<int> Order;     ///< triangle ids, each node's a contiguous run
   double MeanEdge = 1;
 };
 }
