@@ -84,38 +84,67 @@ void ScanIntersectingPairs(const std::vector<Vec3>& points,
     }
   }
   runs.push_back(entries.size());
+  // A pair of overlapping boxes is tested in one cell, the low corner of their overlap. A cell
+  // crowded by a cluster of small triangles is swept along x (only boxes whose x ranges meet
+  // are paired), so its cost grows with the pairs that overlap, not with its count squared.
+  constexpr size_t SweepAbove = 32;
   vtkSMPTools::For(0,
     static_cast<vtkIdType>(runs.size() - 1),
     [&](vtkIdType first, vtkIdType last)
     {
+      std::vector<int> byX;
+      auto test = [&](int i, int j, uint64_t here)
+      {
+        const int64_t corner[3] = { std::max(low[i][0], low[j][0]),
+          std::max(low[i][1], low[j][1]),
+          std::max(low[i][2], low[j][2]) };
+        if (!boxes[i].Overlaps(boxes[j]) || CellKey(corner[0], corner[1], corner[2]) != here)
+        {
+          return;
+        }
+        const std::array<Vec3, 3> p = {
+          points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
+        };
+        const std::array<Vec3, 3> q = {
+          points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
+        };
+        if (TrianglesIntersect(triangles[i], p, planes[i], triangles[j], q, planes[j]))
+        {
+          f(i, j, corner);
+        }
+      };
       for (vtkIdType r = first; r < last; ++r)
       {
-        for (size_t e = runs[r]; e < runs[r + 1]; ++e)
+        const size_t begin = runs[r], end = runs[r + 1];
+        const uint64_t here = entries[begin].Cell;
+        if (end - begin <= SweepAbove)
         {
-          const int i = entries[e].Triangle;
-          for (size_t g = e + 1; g < runs[r + 1]; ++g)
+          for (size_t e = begin; e < end; ++e)
           {
-            const int j = entries[g].Triangle;
-            // Boxes that overlap share every cell from the low corner of their overlap on;
-            // the pair is tested in that one.
-            const int64_t corner[3] = { std::max(low[i][0], low[j][0]),
-              std::max(low[i][1], low[j][1]),
-              std::max(low[i][2], low[j][2]) };
-            if (!boxes[i].Overlaps(boxes[j]) ||
-              CellKey(corner[0], corner[1], corner[2]) != entries[e].Cell)
+            for (size_t g = e + 1; g < end; ++g)
             {
-              continue;
+              test(entries[e].Triangle, entries[g].Triangle, here);
             }
-            const std::array<Vec3, 3> p = {
-              points[triangles[i][0]], points[triangles[i][1]], points[triangles[i][2]]
-            };
-            const std::array<Vec3, 3> q = {
-              points[triangles[j][0]], points[triangles[j][1]], points[triangles[j][2]]
-            };
-            if (TrianglesIntersect(triangles[i], p, planes[i], triangles[j], q, planes[j]))
-            {
-              f(i, j, corner);
-            }
+          }
+          continue;
+        }
+        byX.clear();
+        for (size_t e = begin; e < end; ++e)
+        {
+          byX.push_back(entries[e].Triangle);
+        }
+        std::sort(byX.begin(),
+          byX.end(),
+          [&](int a, int b)
+          { return boxes[a].Min.X != boxes[b].Min.X ? boxes[a].Min.X < boxes[b].Min.X : a < b; });
+        for (size_t e = 0; e < byX.size(); ++e)
+        {
+          const int i = byX[e];
+          for (size_t g = e + 1; g < byX.size() && boxes[byX[g]].Min.X <= boxes[i].Max.X; ++g)
+          {
+            // The earlier triangle first, as in the cell's own order.
+            const int j = byX[g];
+            test(std::min(i, j), std::max(i, j), here);
           }
         }
       }
