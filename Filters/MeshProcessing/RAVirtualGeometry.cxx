@@ -4,6 +4,8 @@
 
 #include "vtkSMPTools.h"
 
+#include <utility>
+
 namespace ra
 {
 namespace
@@ -201,8 +203,7 @@ void VirtualGeometry::BuildTree()
       end,
       [&](int a, int b)
       {
-        const double ca = axis == 0 ? centroid[a].X : axis == 1 ? centroid[a].Y : centroid[a].Z;
-        const double cb = axis == 0 ? centroid[b].X : axis == 1 ? centroid[b].Y : centroid[b].Z;
+        const double ca = centroid[a][axis], cb = centroid[b][axis];
         return ca < cb || (ca == cb && a < b);
       });
     const int child = static_cast<int>(this->Tree.size());
@@ -218,20 +219,25 @@ void VirtualGeometry::Nearest(const Vec3& x, Location& best, double& bestD2) con
 {
   // A node is opened unless its box lies farther than the best triangle so far; ties stay open
   // (the lowest id wins them), with a margin for the rounding of the closest-point arithmetic.
+  // The stack holds at most one node per level above the current one, and a median split
+  // halves the run: 64 levels cover any mesh.
   constexpr double Margin = 1e-9;
+  constexpr size_t MaximumDepth = 64;
   if (this->Tree.empty())
   {
     return;
   }
-  std::vector<int> stack = { 0 };
-  while (!stack.empty())
+  std::array<std::pair<int, double>, MaximumDepth + 1> stack;
+  size_t size = 0;
+  stack[size++] = { 0, BoxDistance2(x, this->Tree[0].Bounds) };
+  while (size > 0)
   {
-    const TreeNode& node = this->Tree[stack.back()];
-    stack.pop_back();
-    if (BoxDistance2(x, node.Bounds) > bestD2 * (1 + Margin))
+    const auto [index, boxD2] = stack[--size];
+    if (boxD2 > bestD2 * (1 + Margin))
     {
       continue;
     }
+    const TreeNode& node = this->Tree[index];
     if (node.Child < 0)
     {
       for (int i = node.First; i < node.First + node.Count; ++i)
@@ -248,11 +254,11 @@ void VirtualGeometry::Nearest(const Vec3& x, Location& best, double& bestD2) con
       continue;
     }
     // The nearer child last, so that it is opened first.
-    const int a = node.Child, b = node.Child + 1;
-    const bool aNearer =
-      BoxDistance2(x, this->Tree[a].Bounds) <= BoxDistance2(x, this->Tree[b].Bounds);
-    stack.push_back(aNearer ? b : a);
-    stack.push_back(aNearer ? a : b);
+    const std::pair<int, double> a = { node.Child, BoxDistance2(x, this->Tree[node.Child].Bounds) };
+    const std::pair<int, double> b = { node.Child + 1,
+      BoxDistance2(x, this->Tree[node.Child + 1].Bounds) };
+    stack[size++] = a.second <= b.second ? b : a;
+    stack[size++] = a.second <= b.second ? a : b;
   }
 }
 

@@ -766,9 +766,8 @@ private:
     ExportSeconds = Since(t0);
   }
 
-  /// report.json (also printed) and report.html; returns the exit status.
-  /// Organs that failed, or organs of a label map that still cross: either makes the scene
-  /// partial.
+  /// What makes the scene partial (empty: nothing): organs that failed, or organs of a label
+  /// map that still cross.
   std::string Shortfall() const
   {
     std::vector<std::string> said;
@@ -783,6 +782,7 @@ private:
     return said.empty() ? "" : said.size() == 1 ? said[0] : said[0] + " and " + said[1];
   }
 
+  /// report.json (also printed) and report.html.
   void WriteReport()
   {
     nlohmann::json organs = nlohmann::json::array();
