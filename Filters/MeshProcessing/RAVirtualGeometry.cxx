@@ -155,63 +155,82 @@ void VirtualGeometry::Build(const std::vector<Vec3>& points,
 
 void VirtualGeometry::BuildTree()
 {
-  // Leaves of a few triangles; each node splits its run at the median centroid along the
-  // longest side of the centroids' box, so the tree is balanced whatever the mesh.
+  // The triangles in Morton order of their centroids (sorted once), then halved run by run down
+  // to leaves of a few: neighbours in the order are neighbours in space, so each half is a
+  // compact cluster. The boxes are made bottom-up once the tree stands.
   constexpr int LeafSize = 4;
+  constexpr int BitsPerAxis = 21; // three axes in a 64-bit code
   const int nt = static_cast<int>(T.size());
+  Box centres;
   std::vector<Vec3> centroid(nt);
-  this->Order.resize(nt);
   for (int f = 0; f < nt; ++f)
   {
     centroid[f] = (P[T[f][0]] + P[T[f][1]] + P[T[f][2]]) / 3.0;
-    this->Order[f] = f;
+    centres.Add(centroid[f]);
+  }
+  const double cells = static_cast<double>((1u << BitsPerAxis) - 1);
+  const double scale = cells / std::max(centres.Side(), 1e-12);
+  std::vector<std::pair<uint64_t, int>> coded(nt);
+  for (int f = 0; f < nt; ++f)
+  {
+    uint64_t code = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double offset = (centroid[f][axis] - centres.Min[axis]) * scale;
+      const uint64_t cell = static_cast<uint64_t>(std::clamp(offset, 0.0, cells));
+      for (int bit = 0; bit < BitsPerAxis; ++bit)
+      {
+        code |= ((cell >> bit) & 1u) << (3 * bit + axis);
+      }
+    }
+    coded[f] = { code, f };
+  }
+  std::sort(coded.begin(), coded.end());
+  this->Order.resize(nt);
+  for (int i = 0; i < nt; ++i)
+  {
+    this->Order[i] = coded[i].second;
   }
   this->Tree.clear();
   this->Tree.reserve(nt > 0 ? 2 * (nt / LeafSize + 1) : 0);
-  if (nt == 0)
+  if (nt > 0)
   {
-    return;
+    this->Tree.push_back({ Box(), 0, nt, -1 });
   }
-  this->Tree.push_back({ Box(), 0, nt, -1 });
-  std::vector<int> open = { 0 };
-  while (!open.empty())
+  for (size_t n = 0; n < this->Tree.size(); ++n)
   {
-    const int n = open.back();
-    open.pop_back();
     const int first = this->Tree[n].First, count = this->Tree[n].Count;
-    Box bounds, centres;
-    for (int i = first; i < first + count; ++i)
+    if (count > LeafSize)
     {
-      const int f = this->Order[i];
-      for (int v : T[f])
+      this->Tree[n].Child = static_cast<int>(this->Tree.size());
+      this->Tree.push_back({ Box(), first, count / 2, -1 });
+      this->Tree.push_back({ Box(), first + count / 2, count - count / 2, -1 });
+    }
+  }
+  // Children come after their parent: a pass from the end meets them first.
+  for (size_t n = this->Tree.size(); n-- > 0;)
+  {
+    TreeNode& node = this->Tree[n];
+    Box bounds;
+    if (node.Child < 0)
+    {
+      for (int i = node.First; i < node.First + node.Count; ++i)
       {
-        bounds.Add(P[v]);
+        for (int v : T[this->Order[i]])
+        {
+          bounds.Add(P[v]);
+        }
       }
-      centres.Add(centroid[f]);
     }
-    this->Tree[n].Bounds = bounds;
-    if (count <= LeafSize)
+    else
     {
-      continue;
-    }
-    const Vec3 extent = centres.Max - centres.Min;
-    const int axis =
-      extent.X >= extent.Y && extent.X >= extent.Z ? 0 : (extent.Y >= extent.Z ? 1 : 2);
-    const auto begin = this->Order.begin() + first, end = begin + count, middle = begin + count / 2;
-    std::nth_element(begin,
-      middle,
-      end,
-      [&](int a, int b)
+      for (int child : { node.Child, node.Child + 1 })
       {
-        const double ca = centroid[a][axis], cb = centroid[b][axis];
-        return ca < cb || (ca == cb && a < b);
-      });
-    const int child = static_cast<int>(this->Tree.size());
-    this->Tree[n].Child = child;
-    this->Tree.push_back({ Box(), first, count / 2, -1 });
-    this->Tree.push_back({ Box(), first + count / 2, count - count / 2, -1 });
-    open.push_back(child);
-    open.push_back(child + 1);
+        bounds.Add(this->Tree[child].Bounds.Min);
+        bounds.Add(this->Tree[child].Bounds.Max);
+      }
+    }
+    node.Bounds = bounds;
   }
 }
 
