@@ -372,6 +372,13 @@ bool Better(const PartRemesh& a, const PartRemesh& b)
   return a.Result < b.Result;
 }
 
+/// Whether a retry could replace \a r where it is kept by Better: a mesh with no intersecting,
+/// degenerate or bad triangles has none fewer to give, so retrying it is wasted work.
+bool CanBeBettered(const PartRemesh& r)
+{
+  return r.Triangles.empty() || ra::ImprovementResult() < r.Result;
+}
+
 /// RemeshPart's tries for one part, after RetryPlan.
 class PartRetries
 {
@@ -451,13 +458,14 @@ private:
       case Try::GradedAtSpots:
         return Asked.Graded && !Best.Triangles.empty() && (!IsClean(Best) || !Best.Far.empty());
       case Try::Uniform:
-        // Graded edges are kept where they come out clean.
-        return !(Asked.Graded && IsClean(Best));
+        // Graded edges are kept where they come out clean (or cannot be bettered).
+        return !Asked.Graded || (!IsClean(Best) && CanBeBettered(Best));
       case Try::Shorter:
       case Try::Longer:
         // Without the local fall-back, fronts that fail at the asked length hand the surface to
         // the part-by-part remeshing, which tries again part by part.
-        return Retry && !IsClean(Best) && !(!Local && Best.Triangles.empty());
+        return Retry && !IsClean(Best) && CanBeBettered(Best) &&
+          !(!Local && Best.Triangles.empty());
       case Try::AtTips:
         // Only where the fronts completed: a part they fail on would fall back again.
         return Retry && !Asked.Graded && IsClean(Best) && Best.FrontCompleted &&
@@ -545,9 +553,9 @@ private:
 /// keeps triangles outside the bounds, is remeshed with uniform edges too (graded fronts can
 /// close over a knife-edge rim into non-manifold vertices where uniform ones close clean). A
 /// part still not clean is remeshed at slightly shorter and then longer edges; the first clean
-/// mesh is kept, or else the best. Without \a retry, no tries at other edge lengths (a surface
-/// of several parts is then tried again part by part, so that one part's bad triangles do not
-/// send every part round again).
+/// mesh is kept, or else the best; a mesh with nothing left to mend is not tried again. Without \a
+/// retry, no tries at other edge lengths (a surface of several parts is then tried again part by
+/// part, so that one part's bad triangles do not send every part round again).
 PartRemesh RemeshPartAsAsked(const ra::IndexedMesh& mesh,
   const PartSettings& settings,
   bool local,
