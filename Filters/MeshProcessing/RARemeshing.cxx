@@ -343,18 +343,21 @@ enum class Try
   Graded,        ///< graded edges, as asked
   GradedAtSpots, ///< graded again, shorter edges where the graded try left bad or far spots
   Uniform,       ///< uniform edges at the asked length, where the graded ones fell short
+  Finer,         ///< uniform at FinerEdgeRatio of the asked length, where the fronts failed
   Shorter,       ///< uniform edges ShorterEdges of the asked length
   Longer,        ///< uniform edges LongerEdges of the asked length
   AtTips,        ///< uniform, shorter edges round the tips and fins the pulls left off
-  Finer,         ///< uniform at FinerEdgeRatio of the asked length, where the fronts failed
 };
+/// Fronts that fail at the asked length, with a local remesh that cannot bring every triangle
+/// within the bounds, say the part is thinner than its edges: half the length is tried before
+/// lengths a few percent off, which move where completed fronts meet but not how thin a part is.
 constexpr Try RetryPlan[] = { Try::Graded,
   Try::GradedAtSpots,
   Try::Uniform,
+  Try::Finer,
   Try::Shorter,
   Try::Longer,
-  Try::AtTips,
-  Try::Finer };
+  Try::AtTips };
 
 /// Where the fronts meet, and so what the repairs are left with, changes from one edge length
 /// to the next, and a mesh left with bad triangles at one length is usually clean at another a
