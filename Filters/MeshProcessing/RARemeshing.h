@@ -1,7 +1,7 @@
-// Remeshing of a closed surface (paper §5.2; private to the module): advancing fronts over its
-// virtual geometry and their improvement, the retries where a part falls short, and the
-// part-by-part remesh of a surface of several parts. vtkRAAdvancingFrontRemeshing imports the
-// surface, calls RemeshSurface and exports what it made.
+// Remeshing of a closed surface (paper §5.2; private to the module): the retries where a part
+// falls short (one try is RemeshPart, RARemeshPart.h: advancing fronts over the virtual geometry
+// and their improvement), and the part-by-part remesh of a surface of several parts.
+// vtkRAAdvancingFrontRemeshing imports the surface, calls RemeshSurface and exports what it made.
 #ifndef RARemeshing_h
 #define RARemeshing_h
 
