@@ -112,9 +112,16 @@ ra::ImprovementOptions ImprovementFor(const PartSurface& surface, const PartSett
 class FrontSearch
 {
 public:
-  FrontSearch(const PartSurface& surface, ra::ImprovementOptions& options, PartRemesh& out)
+  /// \a local: the part may fall back to local operations (FallBackToLocal).
+  FrontSearch(const PartSurface& surface,
+    const PartSettings& settings,
+    ra::ImprovementOptions& options,
+    bool local,
+    PartRemesh& out)
     : Surface(surface)
+    , Settings(settings)
     , Options(options)
+    , LocalAllowed(local)
     , Out(out)
   {
   }
@@ -166,7 +173,7 @@ public:
       {
         const auto next =
           std::find_if(Tangled.begin(), Tangled.end(), [](const Front& f) { return !f.Improved; });
-        if (next != Tangled.end())
+        if (next != Tangled.end() && TangledWorthImproving())
         {
           Improve(*next);
         }
@@ -180,6 +187,10 @@ public:
     {
       if (!Tangled[i].Improved)
       {
+        if (!TangledWorthImproving())
+        {
+          break;
+        }
         Improve(Tangled[i]);
       }
     }
@@ -187,6 +198,23 @@ public:
 
   /// An improved front's mesh that cuts through itself nowhere.
   bool Mended() const { return Editable && Result.Intersections == 0; }
+
+  /// The input remeshed by local operations (each keeps a mesh clear), made once; its result.
+  const ra::ImprovementResult& MakeLocal()
+  {
+    if (!Local)
+    {
+      ra::ImprovementOptions options = Options;
+      options.Iterations = std::max(Settings.ImprovementIterations, LocalIterations);
+      options.StartsClear = false; // the input may cut through itself
+      Local = std::make_unique<ra::EditableMesh>(
+        Surface.Geometry, Surface.Mesh.Points, Surface.Mesh.Triangles);
+      LocalResult = ra::ImproveMesh(*Local, options);
+    }
+    return LocalResult;
+  }
+  std::unique_ptr<ra::EditableMesh> Local; ///< MakeLocal's mesh, until taken
+  ra::ImprovementResult LocalResult;       ///< and its improvement's
 
   std::unique_ptr<ra::EditableMesh> Editable; ///< the best improved front's mesh
   ra::ImprovementResult Result;               ///< its improvement's
@@ -203,6 +231,19 @@ private:
   };
 
   bool Done() const { return Mended() && Result.BadTriangles == 0; }
+
+  /// Whether one more tangled front is worth improving. A front improved that still cuts
+  /// through itself hands the part to the local fall-back unless a later one is mended, which
+  /// seldom happens: the fall-back is made then, and one with nothing left to mend ends the
+  /// tangled fronts' improvement (it would take the part whenever none is mended).
+  bool TangledWorthImproving()
+  {
+    if (!LocalAllowed || !Editable || Mended())
+    {
+      return true;
+    }
+    return ra::ImprovementResult() < MakeLocal();
+  }
 
   /// A front from one seed, checked; false with the reason when it does not qualify.
   bool Grow(int seed, Front& front, std::string& reason) const
@@ -288,7 +329,9 @@ private:
   }
 
   const PartSurface& Surface;
+  const PartSettings& Settings;
   ra::ImprovementOptions& Options;
+  const bool LocalAllowed;
   PartRemesh& Out;
   std::vector<Front> Tangled;
   std::unique_ptr<Front> Clean;
@@ -296,17 +339,16 @@ private:
 
 /// No front completed, or every front's mesh still cuts through itself where the fronts met:
 /// the input remeshed by local operations (each keeps a mesh clear), kept if it does better.
-void FallBackToLocal(const PartSurface& surface,
-  const PartSettings& settings,
+void FallBackToLocal(const PartSettings& settings,
   ra::ImprovementOptions& options,
   FrontSearch& fronts,
   PartRemesh& out)
 {
+  const ra::ImprovementResult other = fronts.MakeLocal();
+  std::unique_ptr<ra::EditableMesh> local = std::move(fronts.Local);
+  // The options the local mesh was improved with, for what follows (FinishPart).
   options.Iterations = std::max(settings.ImprovementIterations, LocalIterations);
-  options.StartsClear = false; // the input may cut through itself
-  auto local = std::make_unique<ra::EditableMesh>(
-    surface.Geometry, surface.Mesh.Points, surface.Mesh.Triangles);
-  const ra::ImprovementResult other = ra::ImproveMesh(*local, options);
+  options.StartsClear = false;
   std::ostringstream message;
   if (!fronts.Editable)
   {
@@ -392,7 +434,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   PartRemesh out;
   const PartSurface surface(std::move(mesh), settings);
   ra::ImprovementOptions options = ImprovementFor(surface, settings);
-  FrontSearch fronts(surface, options, out);
+  FrontSearch fronts(surface, settings, options, local, out);
   fronts.Run(settings.Graded);
   out.FrontCompleted = fronts.Editable != nullptr;
   if (!fronts.Mended() && !local)
@@ -403,7 +445,7 @@ PartRemesh RemeshPart(ra::IndexedMesh mesh, const PartSettings& settings, bool l
   }
   if (!fronts.Mended())
   {
-    FallBackToLocal(surface, settings, options, fronts, out);
+    FallBackToLocal(settings, options, fronts, out);
   }
   FinishPart(surface, settings, options, *fronts.Editable, fronts.Result, out);
   return out;
