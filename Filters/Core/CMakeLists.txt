@@ -1,3 +1,3 @@
 vtk_module_add_module(RapidAnatomy::FiltersCore
   HEADER_ONLY
-  HEADERS vtkRAContourSchema.h)
+  HEADERS vtkRAContourSchema.h vtkRAParallel.h)

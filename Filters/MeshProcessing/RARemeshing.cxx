@@ -1,5 +1,6 @@
 #include "RARemeshing.h"
 #include "RARemeshPart.h"
+#include "vtkRAParallel.h"
 
 #include "RAAdvancingFront.h"
 #include "RAEditableMesh.h"
@@ -628,25 +629,17 @@ private:
       }
       partSettings.push_back(part);
     }
-    // Parts are independent (each has its own mesh and virtual geometry): on every core, one
-    // part a task, the largest first so that a big part does not start last. Taken in part
-    // order, the result is the one a part-by-part run gives.
+    // Parts are independent (each has its own mesh and virtual geometry): on every core, the
+    // largest first, each core taking the next as it comes free, so that the largest few do not
+    // queue on one core. Taken in part order, the result is the one a part-by-part run gives.
     byPart.resize(Parts.size());
     std::vector<size_t> order(Parts.size());
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(
       order.begin(), order.end(), [&](size_t a, size_t b) { return PartArea[a] > PartArea[b]; });
-    vtkSMPTools::For(0,
-      static_cast<vtkIdType>(order.size()),
-      1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType k = begin; k < end; ++k)
-        {
-          const size_t i = order[k];
-          byPart[i] = RemeshPartAsAsked(Parts[i], partSettings[i], true, true);
-        }
-      });
+    ra::RunLargestFirst(order,
+      vtkSMPTools::GetEstimatedNumberOfThreads(),
+      [&](size_t i) { byPart[i] = RemeshPartAsAsked(Parts[i], partSettings[i], true, true); });
     Progress(0.95);
     // The parts together, and their results summed.
     auto combine = [&]()

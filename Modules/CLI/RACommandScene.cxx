@@ -7,6 +7,7 @@
 #include "vtkRALabelMapIslands.h"
 #include "vtkRAModelExporter.h"
 #include "vtkRAOrganContacts.h"
+#include "vtkRAParallel.h"
 #include "vtkRARTStructReader.h"
 #include "vtkRATotalSegmentatorClasses.h"
 
@@ -194,60 +195,6 @@ std::map<int, long long> LabelsPresent(vtkImageData* labels)
   }
   present.erase(0);
   return present;
-}
-
-/// Runs \a work(i) for each i of \a order, in that order as cores come free, on up to
-/// \a threads cores; the first exception a work throws is rethrown once all have ended. The
-/// cores are the tasks of one vtkSMPTools loop, not threads of our own: VTK's SMP keeps one
-/// process-wide "inside a parallel loop" flag, which loops started on threads of our own clear
-/// under each other, so that loops nested in theirs run in parallel and their per-thread scratch
-/// is overwritten (heap corruption). Inside the loop, each organ's own loops run on its core.
-void RunInParallel(const std::vector<std::size_t>& order,
-  int threads,
-  const std::function<void(std::size_t)>& work)
-{
-  std::atomic<std::size_t> next{ 0 };
-  std::mutex failing;
-  std::exception_ptr failure;
-  auto drain = [&]()
-  {
-    for (std::size_t k = next++; k < order.size(); k = next++)
-    {
-      try
-      {
-        work(order[k]);
-      }
-      catch (...)
-      {
-        const std::lock_guard<std::mutex> lock(failing);
-        if (!failure)
-        {
-          failure = std::current_exception();
-        }
-      }
-    }
-  };
-  if (threads <= 1)
-  {
-    drain(); // one core: each organ's loops keep the cores to themselves
-  }
-  else
-  {
-    vtkSMPTools::For(0,
-      threads,
-      1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType core = begin; core < end; ++core)
-        {
-          drain();
-        }
-      });
-  }
-  if (failure)
-  {
-    std::rethrow_exception(failure);
-  }
 }
 
 /// Folder of an organ: its name, spaces (and anything a path cannot hold) as underscores.
@@ -649,7 +596,7 @@ private:
         static_cast<int>(Jobs.size())));
     std::mutex log;
     const auto t0 = Clock::now();
-    RunInParallel(order,
+    ra::RunLargestFirst(order,
       Threads,
       [&](std::size_t i)
       {
@@ -731,7 +678,7 @@ private:
   void WriteOrgansAndScene()
   {
     const auto t0 = Clock::now();
-    RunInParallel(Built,
+    ra::RunLargestFirst(Built,
       Threads,
       [&](std::size_t i)
       {
