@@ -60,3 +60,11 @@ target_compile_definitions(ra-benchmark-smoothness PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>"
   RA_TEST_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(ra-benchmark-smoothness rapid-anatomy)
+
+add_executable(ra-benchmark-build BenchmarkBuild.cxx)
+target_link_libraries(ra-benchmark-build PRIVATE
+  RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
+  VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
+target_compile_definitions(ra-benchmark-build PRIVATE
+  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
+add_dependencies(ra-benchmark-build rapid-anatomy)

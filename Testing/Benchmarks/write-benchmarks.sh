@@ -8,8 +8,8 @@ set -eu
 build=$1; out=${2:-$(dirname "$0")/../../docs/benchmarks.md}; shift $(( $# > 1 ? 2 : 1 ))
 programs=("$@")
 if [ ${#programs[@]} -eq 0 ]; then
-  programs=(ra-benchmark-reconstruction ra-benchmark-mesh-processing ra-benchmark-segmentation
-    ra-benchmark-smoothness ra-benchmark-scene web-frame-time.mjs)
+  programs=(ra-benchmark-build ra-benchmark-reconstruction ra-benchmark-mesh-processing
+    ra-benchmark-segmentation ra-benchmark-smoothness ra-benchmark-scene web-frame-time.mjs)
 fi
 tmp=$(mktemp); trap 'rm -f "$tmp"' EXIT
 {
