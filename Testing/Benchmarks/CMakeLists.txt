@@ -39,13 +39,18 @@ target_link_libraries(ra-benchmark-rendering PRIVATE
   RapidAnatomy::RenderingRealistic VTK::FiltersCore VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::CommonDataModel)
 
-add_executable(ra-benchmark-scene BenchmarkScene.cxx)
-target_link_libraries(ra-benchmark-scene PRIVATE
-  RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
-  VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
-target_compile_definitions(ra-benchmark-scene PRIVATE
-  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
-add_dependencies(ra-benchmark-scene rapid-anatomy)
+# Benchmarks that run the command-line tool in a child process (build, scene) and read its
+# reports, beside the Slicer recipe in the same run.
+foreach (kind IN ITEMS Build Scene)
+  string(TOLOWER "${kind}" name)
+  add_executable(ra-benchmark-${name} Benchmark${kind}.cxx)
+  target_link_libraries(ra-benchmark-${name} PRIVATE
+    RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
+    VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
+  target_compile_definitions(ra-benchmark-${name} PRIVATE
+    RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
+  add_dependencies(ra-benchmark-${name} rapid-anatomy)
+endforeach ()
 
 add_executable(ra-benchmark-smoothness BenchmarkSmoothness.cxx)
 target_link_libraries(ra-benchmark-smoothness PRIVATE
@@ -60,11 +65,3 @@ target_compile_definitions(ra-benchmark-smoothness PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>"
   RA_TEST_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(ra-benchmark-smoothness rapid-anatomy)
-
-add_executable(ra-benchmark-build BenchmarkBuild.cxx)
-target_link_libraries(ra-benchmark-build PRIVATE
-  RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
-  VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
-target_compile_definitions(ra-benchmark-build PRIVATE
-  RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
-add_dependencies(ra-benchmark-build rapid-anatomy)
