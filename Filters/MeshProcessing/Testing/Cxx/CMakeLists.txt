@@ -1,7 +1,9 @@
 rapidanatomy_add_gtest(TestFiltersMeshProcessing
   SOURCES TestQuadricSimplification.cxx TestVirtualGeometry.cxx TestAdvancingFrontRemeshing.cxx
     TestEditableMesh.cxx TestSurfaceFairing.cxx TestOrganContacts.cxx TestMeshQuality.cxx
-  LIBRARIES RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::CommonTransforms
+    TestParallel.cxx
+  LIBRARIES RapidAnatomy::FiltersMeshProcessing RapidAnatomy::FiltersCore VTK::CommonDataModel
+    VTK::CommonTransforms
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::FiltersSources)
 # The unit tests also exercise the module's private kernel (virtual geometry, mesh import).
 target_include_directories(TestFiltersMeshProcessing PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")
