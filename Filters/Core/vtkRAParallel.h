@@ -1,11 +1,11 @@
 /**
  * \file vtkRAParallel.h
  * \brief Independent pieces of work of very different sizes (organs of a scene, parts of a
- * surface) on every core, the largest first.
+ * surface) on every core, in the order the caller gives (the largest first).
  *
- * ra::RunLargestFirst(order, threads, work) runs work(i) for each i of \a order, each core
- * taking the next entry as it comes free, so that the first entries (the largest) start first,
- * on different cores. A vtkSMPTools loop over the indices would hand each core a contiguous
+ * ra::RunOnEveryCore(order, threads, work) runs work(i) for each i of \a order, each core
+ * taking the next entry as it comes free, so that the first entries start first, on different
+ * cores. A vtkSMPTools loop over the indices would hand each core a contiguous
  * range, one core the largest few one after another. The cores are the tasks of one
  * vtkSMPTools loop, not threads of our own: VTK's SMP keeps one process-wide "inside a parallel
  * loop" flag, which loops started on threads of our own clear under each other, so that loops
@@ -26,7 +26,7 @@
 
 namespace ra
 {
-inline void RunLargestFirst(const std::vector<std::size_t>& order,
+inline void RunOnEveryCore(const std::vector<std::size_t>& order,
   int threads,
   const std::function<void(std::size_t)>& work)
 {

@@ -88,6 +88,15 @@ constexpr int FrontSeeds = 4, SeedsTogether = 2;
 /// Rounds of refinement of a front's mesh, and of the input's where local operations take over.
 constexpr int FrontIterations = 3, LocalIterations = 8;
 
+/// The options of the local fall-back, from the part's \a options: more rounds of refinement,
+/// and an input that may cut through itself.
+ra::ImprovementOptions LocalOptions(ra::ImprovementOptions options, const PartSettings& settings)
+{
+  options.Iterations = std::max(settings.ImprovementIterations, LocalIterations);
+  options.StartsClear = false;
+  return options;
+}
+
 /// The improvement's options for a part.
 ra::ImprovementOptions ImprovementFor(const PartSurface& surface, const PartSettings& settings)
 {
@@ -204,12 +213,9 @@ public:
   {
     if (!Local)
     {
-      ra::ImprovementOptions options = Options;
-      options.Iterations = std::max(Settings.ImprovementIterations, LocalIterations);
-      options.StartsClear = false; // the input may cut through itself
       Local = std::make_unique<ra::EditableMesh>(
         Surface.Geometry, Surface.Mesh.Points, Surface.Mesh.Triangles);
-      LocalResult = ra::ImproveMesh(*Local, options);
+      LocalResult = ra::ImproveMesh(*Local, LocalOptions(Options, Settings));
     }
     return LocalResult;
   }
@@ -346,9 +352,7 @@ void FallBackToLocal(const PartSettings& settings,
 {
   const ra::ImprovementResult other = fronts.MakeLocal();
   std::unique_ptr<ra::EditableMesh> local = std::move(fronts.Local);
-  // The options the local mesh was improved with, for what follows (FinishPart).
-  options.Iterations = std::max(settings.ImprovementIterations, LocalIterations);
-  options.StartsClear = false;
+  options = LocalOptions(options, settings); // what the local mesh had, for FinishPart
   std::ostringstream message;
   if (!fronts.Editable)
   {

@@ -637,7 +637,7 @@ private:
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(
       order.begin(), order.end(), [&](size_t a, size_t b) { return PartArea[a] > PartArea[b]; });
-    ra::RunLargestFirst(order,
+    ra::RunOnEveryCore(order,
       vtkSMPTools::GetEstimatedNumberOfThreads(),
       [&](size_t i) { byPart[i] = RemeshPartAsAsked(Parts[i], partSettings[i], true, true); });
     Progress(0.95);

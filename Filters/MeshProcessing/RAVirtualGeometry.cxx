@@ -238,8 +238,8 @@ void VirtualGeometry::Nearest(const Vec3& x, Location& best, double& bestD2) con
 {
   // A node is opened unless its box lies farther than the best triangle so far; ties stay open
   // (the lowest id wins them), with a margin for the rounding of the closest-point arithmetic.
-  // The stack holds at most one node per level above the current one, and a median split
-  // halves the run: 64 levels cover any mesh.
+  // The stack holds at most one node per level above the current one, and each split halves
+  // the run: 64 levels cover any mesh.
   constexpr double Margin = 1e-9;
   constexpr size_t MaximumDepth = 64;
   if (this->Tree.empty())

@@ -25,7 +25,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <exception>
@@ -596,7 +595,7 @@ private:
         static_cast<int>(Jobs.size())));
     std::mutex log;
     const auto t0 = Clock::now();
-    ra::RunLargestFirst(order,
+    ra::RunOnEveryCore(order,
       Threads,
       [&](std::size_t i)
       {
@@ -678,7 +677,7 @@ private:
   void WriteOrgansAndScene()
   {
     const auto t0 = Clock::now();
-    ra::RunLargestFirst(Built,
+    ra::RunOnEveryCore(Built,
       Threads,
       [&](std::size_t i)
       {

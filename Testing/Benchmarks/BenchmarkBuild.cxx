@@ -3,11 +3,10 @@
 // (flying edges + windowed sinc) on the same label in the same run. Each side runs in a child
 // process so that its time and peak memory are its own.
 //   ra-benchmark-build [--keep DIR]
+#include "RABenchmarkInputs.h"
 #include "RABenchmarkRun.h"
 #include "RASlicerRecipe.h"
 #include "vtkRAAbdominalPhantomSource.h"
-#include "vtkRAMedicalImageReader.h"
-#include "vtkRAMedicalImageWriter.h"
 #include "vtkRAMeshQuality.h"
 
 #include "vtkImageData.h"
@@ -120,19 +119,11 @@ Stage StageOf(const nlohmann::json& report, const std::string& name)
   return s;
 }
 
-vtkSmartPointer<vtkImageData> Read(const std::string& path)
-{
-  vtkNew<vtkRAMedicalImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
 /// The recipe's mesh on \a label of \a path: faces and angle range (untimed).
 Stage RecipeMesh(const std::string& path, int label)
 {
   vtkNew<vtkRAMeshQuality> quality;
-  quality->SetInputData(SlicerRecipe(Read(path), label));
+  quality->SetInputData(SlicerRecipe(rabench::ReadImage(path), label));
   quality->SetComputeSelfIntersections(false);
   quality->Update();
   Stage s;
@@ -142,22 +133,6 @@ Stage RecipeMesh(const std::string& path, int label)
   return s;
 }
 
-/// The phantom's label map at \a slices slices \a gap mm apart (512 x 512, 0.75 mm pixels).
-std::string WritePhantom(const std::filesystem::path& work, int slices, double gap)
-{
-  vtkNew<vtkRAAbdominalPhantomSource> phantom;
-  phantom->SetDimensions(512, 512);
-  phantom->SetPixelSpacing(0.75);
-  phantom->SetNumberOfSlices(slices);
-  phantom->SetSliceSpacing(gap);
-  phantom->Update();
-  const std::string path = (work / ("phantom-" + std::to_string(slices) + ".nii.gz")).string();
-  vtkNew<vtkRAMedicalImageWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(phantom->GetOutput(1));
-  writer->Write();
-  return path;
-}
 } // namespace
 
 int main(int argc, char** argv)
@@ -190,7 +165,10 @@ int main(int argc, char** argv)
       cases.push_back({ std::string("TotalSegmentator ") + organ + ", 3 mm slices", path, 1 });
     }
   }
-  const std::string thick = WritePhantom(work, 60, 3.0), thin = WritePhantom(work, 300, 0.6);
+  const std::string thick =
+    rabench::WritePhantomLabels((work / "phantom-60.nii.gz").string(), 60, 3.0);
+  const std::string thin =
+    rabench::WritePhantomLabels((work / "phantom-300.nii.gz").string(), 300, 0.6);
   cases.push_back(
     { "phantom liver, 512x512 x 60 slices of 3 mm", thick, vtkRAAbdominalPhantomSource::Liver });
   cases.push_back(
@@ -262,7 +240,7 @@ int main(int argc, char** argv)
     }
     const std::string path = c.Path;
     const int label = c.Label;
-    const Run recipe = InChild([&]() { SlicerRecipe(Read(path), label); });
+    const Run recipe = InChild([&]() { SlicerRecipe(rabench::ReadImage(path), label); });
     Stage mesh = RecipeMesh(path, label);
     mesh.Seconds = recipe.Seconds;
     recipeTotal += recipe.Seconds;

@@ -4,11 +4,9 @@
 // run. Each side runs in a child process so that its time and peak memory are its own; the
 // recipe's meshes are then measured for crossings between organs with vtkRAOrganContacts.
 //   ra-benchmark-scene [--keep DIR] [--frog]   (--frog adds the frog's 23 labels, 500 x 470 x 136)
+#include "RABenchmarkInputs.h"
 #include "RABenchmarkRun.h"
 #include "RASlicerRecipe.h"
-#include "vtkRAAbdominalPhantomSource.h"
-#include "vtkRAMedicalImageReader.h"
-#include "vtkRAMedicalImageWriter.h"
 #include "vtkRAOrganContacts.h"
 
 #include "vtkCompositeDataSet.h"
@@ -59,14 +57,6 @@ std::set<int> Labels(vtkImageData* image)
   return present;
 }
 
-vtkSmartPointer<vtkImageData> Read(const std::string& path)
-{
-  vtkNew<vtkRAMedicalImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
 /// The recipe on every label, in a child: seconds and peak MB (the parent makes the meshes again,
 /// untimed, to count their crossings).
 Run RecipeChild(const std::string& path)
@@ -74,7 +64,7 @@ Run RecipeChild(const std::string& path)
   return InChild(
     [&]()
     {
-      vtkSmartPointer<vtkImageData> labels = Read(path);
+      vtkSmartPointer<vtkImageData> labels = rabench::ReadImage(path);
       for (int label : Labels(labels))
       {
         SlicerRecipe(labels, label);
@@ -84,7 +74,7 @@ Run RecipeChild(const std::string& path)
 
 long long RecipeCrossings(const std::string& path, int& pairs)
 {
-  vtkSmartPointer<vtkImageData> labels = Read(path);
+  vtkSmartPointer<vtkImageData> labels = rabench::ReadImage(path);
   vtkNew<vtkMultiBlockDataSet> blocks;
   for (int label : Labels(labels))
   {
@@ -132,25 +122,14 @@ int main(int argc, char** argv)
     : std::filesystem::path(keep);
   std::filesystem::create_directories(work);
 
-  // The phantom at a modern scanner's sampling: 512 x 512 x 200, 0.75 mm pixels, 1.5 mm slices.
   struct Case
   {
     std::string Name, Path, Names;
   };
-  std::vector<Case> cases;
-  {
-    vtkNew<vtkRAAbdominalPhantomSource> phantom;
-    phantom->SetDimensions(512, 512);
-    phantom->SetPixelSpacing(0.75);
-    phantom->SetNumberOfSlices(200);
-    phantom->SetSliceSpacing(1.5);
-    phantom->Update();
-    vtkNew<vtkRAMedicalImageWriter> writer;
-    writer->SetFileName((work / "phantom-512.nii.gz").c_str());
-    writer->SetInputData(phantom->GetOutput(1));
-    writer->Write();
-    cases.push_back({ "phantom 512x512x200", (work / "phantom-512.nii.gz").string(), "" });
-  }
+  // The phantom at a modern scanner's sampling: 512 x 512 x 200, 0.75 mm pixels, 1.5 mm slices.
+  std::vector<Case> cases = { { "phantom 512x512x200",
+    rabench::WritePhantomLabels((work / "phantom-512.nii.gz").string(), 200, 1.5),
+    "" } };
   const std::string data = RA_DATA_DIR;
   const std::string ts = data + "/totalseg-abdomen-3mm-small/labels.nii.gz";
   if (std::filesystem::exists(ts))
@@ -234,7 +213,7 @@ int main(int argc, char** argv)
     std::printf(
       "| %s | Slicer recipe (FE + sinc) | %zu | %.2f | %.0f | — | %lld (%d pairs of organs) |\n",
       c.Name.c_str(),
-      Labels(Read(c.Path)).size(),
+      Labels(rabench::ReadImage(c.Path)).size(),
       recipe.Seconds,
       recipe.PeakMB,
       crossing,

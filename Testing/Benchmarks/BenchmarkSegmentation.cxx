@@ -3,6 +3,7 @@
 // preset's window, keep the part connected to the seed: vtkImageThreshold +
 // vtkImageConnectivityFilter). The paper's figures: 14.75 min for a liver, 7 min for a
 // gallbladder (Matlab, plus manual fixes).
+#include "RABenchmarkInputs.h"
 #include "RASegmentationChecks.h"
 
 #include "vtkDataArray.h"
@@ -15,7 +16,6 @@
 #include "vtkPolyData.h"
 #include "vtkRAAbdominalPhantomSource.h"
 #include "vtkRAFlippingFreeDeformationSegmentation.h"
-#include "vtkRAMedicalImageReader.h"
 #include "vtkRAMixtureOfGaussiansSegmentation.h"
 #include "vtkRAOrganPreset.h"
 #include "vtkRAPropagationLearningSegmentation.h"
@@ -31,14 +31,6 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-vtkSmartPointer<vtkImageData> Read(const std::string& path)
-{
-  vtkNew<vtkRAMedicalImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
 }
 
 void Row(const char* organ, const char* method, double seconds, double dice)
@@ -122,7 +114,7 @@ int main(int argc, char* argv[])
 {
   const std::string data = argc > 1 ? argv[1] : RA_DATA_DIR;
   const std::string dir = data + "/totalseg-abdomen-3mm/";
-  auto ct = Read(dir + "ct.nii.gz");
+  auto ct = rabench::ReadImage(dir + "ct.nii.gz");
   if (!ct || !ct->GetPointData()->GetScalars())
   {
     std::fprintf(stderr, "ra-benchmark-segmentation: cannot read %sct.nii.gz\n", dir.c_str());
@@ -145,7 +137,7 @@ int main(int argc, char* argv[])
   std::printf("|---|---|---|---|\n");
   for (const Case& c : cases)
   {
-    RunCase(ct, Read(dir + c.Organ + ".nii.gz"), c.Organ, c.Seed);
+    RunCase(ct, rabench::ReadImage(dir + c.Organ + ".nii.gz"), c.Organ, c.Seed);
   }
   // A clinical-size scan: the phantom at 512 x 512 x 120, 0.75 x 0.75 x 1.5 mm (31 M voxels).
   vtkNew<vtkRAAbdominalPhantomSource> phantom;

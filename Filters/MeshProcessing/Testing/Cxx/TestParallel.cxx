@@ -1,4 +1,4 @@
-// ra::RunLargestFirst, which runs the parts of a surface and the organs of a scene: every piece
+// ra::RunOnEveryCore, which runs the parts of a surface and the organs of a scene: every piece
 // of work once, on one core in the order given, and a piece's exception rethrown only after
 // every other piece has run.
 #include "vtkRAParallel.h"
@@ -21,12 +21,12 @@ std::vector<std::size_t> Order(std::size_t n)
 }
 }
 
-TEST(RunLargestFirst, RunsEveryPieceOnce)
+TEST(RunOnEveryCore, RunsEveryPieceOnce)
 {
   for (int threads : { 1, 2, 4 })
   {
     std::vector<std::atomic<int>> runs(37);
-    ra::RunLargestFirst(Order(runs.size()), threads, [&](std::size_t i) { ++runs[i]; });
+    ra::RunOnEveryCore(Order(runs.size()), threads, [&](std::size_t i) { ++runs[i]; });
     for (std::size_t i = 0; i < runs.size(); ++i)
     {
       EXPECT_EQ(runs[i].load(), 1) << "piece " << i << " on " << threads << " threads";
@@ -34,22 +34,22 @@ TEST(RunLargestFirst, RunsEveryPieceOnce)
   }
 }
 
-TEST(RunLargestFirst, OneCoreTakesTheOrderGiven)
+TEST(RunOnEveryCore, OneCoreTakesTheOrderGiven)
 {
   std::vector<std::size_t> seen;
   const std::vector<std::size_t> order = Order(9);
-  ra::RunLargestFirst(order, 1, [&](std::size_t i) { seen.push_back(i); });
+  ra::RunOnEveryCore(order, 1, [&](std::size_t i) { seen.push_back(i); });
   EXPECT_EQ(seen, order);
 }
 
-TEST(RunLargestFirst, AnExceptionWaitsForTheOthers)
+TEST(RunOnEveryCore, AnExceptionWaitsForTheOthers)
 {
   for (int threads : { 1, 2 })
   {
     std::vector<std::atomic<int>> runs(12);
     try
     {
-      ra::RunLargestFirst(Order(runs.size()),
+      ra::RunOnEveryCore(Order(runs.size()),
         threads,
         [&](std::size_t i)
         {
