@@ -12,6 +12,8 @@
 #include "vtkSTLWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <mutex>
+
 vtkStandardNewMacro(vtkRAMeshWriter);
 
 bool vtkRAMeshWriter::IsSupportedExtension(const char* path)
@@ -71,6 +73,10 @@ void vtkRAMeshWriter::WriteData()
   }
   else if (ext == ".ply")
   {
+    // VTK 9.1's PLY code keeps one process-wide heap, which ply_close frees: two PLY files
+    // written at once (a scene's organs, side by side) free it twice. One at a time.
+    static std::mutex plyLock;
+    const std::lock_guard<std::mutex> lock(plyLock);
     vtkNew<vtkPLYWriter> w;
     w->SetFileTypeToBinary();
     run(w.Get());

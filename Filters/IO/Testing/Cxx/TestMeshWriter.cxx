@@ -1,4 +1,5 @@
-// vtkRAMeshWriter: every format is written, STL and PLY in binary, atomically.
+// vtkRAMeshWriter: every format is written, STL and PLY in binary, atomically, and from several
+// threads at once (a scene writes its organs side by side).
 #include "RATestSupport.h"
 
 #include "vtkRAMeshWriter.h"
@@ -9,6 +10,8 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <fstream>
+#include <thread>
+#include <vector>
 
 namespace
 {
@@ -84,4 +87,38 @@ TEST(MeshWriter, RefusesUnknownExtensionAndMissingFolder)
     EXPECT_NE(writer->GetErrorCode(), 0u);
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(MeshWriter, WritesPLYFromSeveralThreadsAtOnce)
+{
+  // VTK's PLY code keeps one process-wide heap that each file's close frees: unguarded, two
+  // threads writing PLY files free it twice.
+  const std::string dir = ratest::ScratchDir("mesh-writer-threads");
+  auto mesh = Tetrahedron();
+  constexpr int Threads = 4, FilesEach = 200;
+  std::vector<int> written(Threads, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < Threads; ++k)
+  {
+    threads.emplace_back(
+      [&, k]()
+      {
+        for (int i = 0; i < FilesEach; ++i)
+        {
+          vtkNew<vtkRAMeshWriter> writer;
+          writer->SetFileName(
+            (dir + "/t" + std::to_string(k) + "-" + std::to_string(i) + ".ply").c_str());
+          writer->SetInputData(mesh);
+          written[k] += writer->Write();
+        }
+      });
+  }
+  for (std::thread& t : threads)
+  {
+    t.join();
+  }
+  for (int k = 0; k < Threads; ++k)
+  {
+    EXPECT_EQ(written[k], FilesEach) << "thread " << k;
+  }
 }
