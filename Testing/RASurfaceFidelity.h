@@ -4,6 +4,7 @@
 #ifndef RASurfaceFidelity_h
 #define RASurfaceFidelity_h
 
+#include "RALabelBorder.h"
 #include "RATestSupport.h"
 
 #include "vtkRAMeshQuality.h"
@@ -49,7 +50,7 @@ struct Fidelity
 };
 
 /// Dice of the voxelised surface against the label, and mean symmetric distance (mm) to the
-/// label's voxel-boundary surface (discrete flying edges, no smoothing).
+/// label's voxel-boundary surface (discrete flying edges, no smoothing, closed at the border).
 inline Fidelity Compare(vtkPolyData* surface, vtkImageData* labels, int label)
 {
   vtkSmartPointer<vtkPolyData> local = ToImageFrame(surface, labels);
@@ -74,10 +75,11 @@ inline Fidelity Compare(vtkPolyData* surface, vtkImageData* labels, int label)
     a += inOurs;
     b += inRef;
   }
-  // Reference: the label's voxel surface. Flying edges maps through the direction matrix, so it
-  // is in patient space like the reconstruction.
+  // Reference: the label's voxel surface, closed where the label leaves the field of view as
+  // the model is. Flying edges maps through the direction matrix, so it is in patient space
+  // like the reconstruction.
   vtkNew<vtkDiscreteFlyingEdges3D> iso;
-  iso->SetInputData(labels);
+  iso->SetInputData(ClosedAtTheBorder(labels, label));
   iso->SetValue(0, label);
   vtkNew<vtkRAMeshQuality> quality;
   quality->SetInputData(surface);

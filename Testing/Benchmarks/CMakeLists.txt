@@ -1,10 +1,12 @@
 # Benchmark programs: they print figures for our filters and, in the same run, for the peers.
 # They are built with the project but are not tests (no timing is asserted anywhere).
+# The tests' label-map helpers (RALabelBorder.h) serve the peer recipe too.
+include_directories("${PROJECT_SOURCE_DIR}/Testing")
 add_executable(ra-benchmark-reconstruction BenchmarkReconstruction.cxx)
 target_link_libraries(ra-benchmark-reconstruction PRIVATE
   RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersReconstruction
   RapidAnatomy::FiltersMeshProcessing
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::CommonDataModel)
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::ImagingCore VTK::CommonDataModel)
 target_compile_definitions(ra-benchmark-reconstruction PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}")
 
@@ -46,7 +48,8 @@ foreach (kind IN ITEMS Build Scene)
   add_executable(ra-benchmark-${name} Benchmark${kind}.cxx)
   target_link_libraries(ra-benchmark-${name} PRIVATE
     RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom RapidAnatomy::FiltersMeshProcessing
-    VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel nlohmann_json::nlohmann_json)
+    VTK::FiltersCore VTK::FiltersGeneral VTK::ImagingCore VTK::CommonDataModel
+    nlohmann_json::nlohmann_json)
   target_compile_definitions(ra-benchmark-${name} PRIVATE
     RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>")
   add_dependencies(ra-benchmark-${name} rapid-anatomy)
@@ -56,7 +59,8 @@ add_executable(ra-benchmark-smoothness BenchmarkSmoothness.cxx)
 target_link_libraries(ra-benchmark-smoothness PRIVATE
   RapidAnatomy::FiltersCore RapidAnatomy::FiltersIO RapidAnatomy::FiltersPhantom
   RapidAnatomy::FiltersMeshProcessing RapidAnatomy::FiltersSegmentation
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::ImagingStencil VTK::IOXML
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::ImagingCore VTK::ImagingStencil
+  VTK::IOXML
   VTK::CommonDataModel VTK::CommonTransforms
   nlohmann_json::nlohmann_json)
 # The tests' fidelity measure (Dice and distance against a label), so test and benchmark agree.

@@ -6,4 +6,5 @@ rapidanatomy_add_gtest(TestFiltersReconstructionData NEEDS_DATA
   SOURCES TestLabelMapToContoursData.cxx TestPlanarContoursToSurfaceData.cxx
   LIBRARIES RapidAnatomy::FiltersReconstruction RapidAnatomy::FiltersIO
     RapidAnatomy::FiltersMeshProcessing VTK::CommonDataModel VTK::CommonTransforms
-    VTK::FiltersGeneral VTK::FiltersCore VTK::ImagingStencil VTK::CommonExecutionModel)
+    VTK::FiltersGeneral VTK::FiltersCore VTK::ImagingCore VTK::ImagingStencil
+    VTK::CommonExecutionModel)
