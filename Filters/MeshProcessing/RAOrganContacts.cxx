@@ -551,9 +551,11 @@ public:
     , Stale(N, 1)
     , RoundStart(N)
     , MovedThisRound(N, 0)
+    , Held(N)
   {
     for (size_t i = 0; i < N; ++i)
     {
+      Held[i].assign(Organs[i].Points.size(), 0);
       Cell[i] = CellsPerEdge * MeanEdge(Organs[i]);
       Longest[i] = MaxEdge(Organs[i]);
       Rings[i] = Neighbours(Organs[i]);
@@ -791,7 +793,7 @@ private:
       {
         if (MovedThisRound[x])
         {
-          PutBackCrossings(x, RoundStart[x]);
+          PutBackCrossings(x, RoundStart[x], &Held[x]);
         }
       }
       if (settled)
@@ -809,13 +811,17 @@ private:
   }
 
   /// The vertices of x inside y, or nearer than half the clearance, pushed out to the
-  /// clearance (\a first: by x's share of the overlap); how many moved.
+  /// clearance (\a first: by x's share of the overlap); how many moved. A vertex of x held
+  /// (its organ crossed itself when it moved: a thin part, a rim pushed along itself) stays,
+  /// and y's closest triangle gives way round it instead.
   size_t PushOut(size_t x, size_t y, bool first)
   {
     const SignedDistance& distance = DistanceTo(y);
     const Box reach = Grown(distance.Bounds(), Tuning.Clearance);
     std::vector<Vec3> push(Organs[x].Points.size());
     std::vector<char> pushed(Organs[x].Points.size(), 0);
+    std::vector<Vec3> dent;
+    std::vector<char> dented;
     for (int v : CandidatesOf(x, y))
     {
       const Vec3& p = Organs[x].Points[v];
@@ -830,19 +836,39 @@ private:
       {
         continue;
       }
+      if (!first && Held[x][v] && r.Distance < 0)
+      {
+        const Vec3 give = r.Outward * (r.Distance - Tuning.Clearance);
+        dent.resize(Organs[y].Points.size());
+        dented.resize(Organs[y].Points.size(), 0);
+        for (int c : Organs[y].Triangles[r.Triangle])
+        {
+          if (!dented[c] || Norm2(give) > Norm2(dent[c]))
+          {
+            dent[c] = give;
+            dented[c] = 1;
+          }
+        }
+        continue;
+      }
       const Vec3 target = first ? p + r.Outward * (Share(x, y) * std::max(0.0, -r.Distance))
                                 : r.Closest + r.Outward * Tuning.Clearance;
       push[v] = target - p;
       pushed[v] = 1;
     }
     const size_t count = static_cast<size_t>(std::count(pushed.begin(), pushed.end(), 1));
-    if (count == 0)
+    const size_t dents = static_cast<size_t>(std::count(dented.begin(), dented.end(), 1));
+    if (count > 0)
     {
-      return 0;
+      KeepRoundStart(x);
+      Move(x, push, pushed);
     }
-    KeepRoundStart(x);
-    Move(x, push, pushed);
-    return count;
+    if (dents > 0)
+    {
+      KeepRoundStart(y);
+      Move(y, dent, dented);
+    }
+    return count + dents;
   }
 
   /// Triangles can still cross where neither has a vertex inside the other (an edge through a
@@ -1049,8 +1075,8 @@ private:
 
   /// Organ x's triangles that came to cross each other put back, corners and their ring, to
   /// \a home, until none cross or all that cross are home (a crossing already there at home is
-  /// not this step's to mend).
-  void PutBackCrossings(size_t x, const std::vector<Vec3>& home)
+  /// not this step's to mend). The vertices put back are marked in \a held, when given.
+  void PutBackCrossings(size_t x, const std::vector<Vec3>& home, std::vector<char>* held = nullptr)
   {
     SurfaceMesh& mesh = Organs[x];
     for (bool moved = true; moved;)
@@ -1059,7 +1085,12 @@ private:
       auto putBack = [&](int v)
       {
         const Vec3& p = mesh.Points[v];
-        moved = moved || p.X != home[v].X || p.Y != home[v].Y || p.Z != home[v].Z;
+        const bool away = p.X != home[v].X || p.Y != home[v].Y || p.Z != home[v].Z;
+        moved = moved || away;
+        if (held && away)
+        {
+          (*held)[v] = 1;
+        }
         Stale[x] = Stale[x] || moved;
         mesh.Points[v] = home[v];
       };
@@ -1093,6 +1124,9 @@ private:
   /// The organs the current round of pushes moved, each as the round found it.
   std::vector<std::vector<Vec3>> RoundStart;
   std::vector<char> MovedThisRound;
+  /// Vertices a round of pushes had to put back (their organ crossed itself there): where one
+  /// lies inside another organ, that organ gives way instead.
+  std::vector<std::vector<char>> Held;
   std::map<std::pair<size_t, size_t>, std::vector<int>> Candidates;
 };
 }

@@ -2,7 +2,7 @@
 // as smoothing leaves them: the crack through the shared voxel faces closes to under half a
 // voxel, the boxes stay apart, closed and within the angle bounds, and each grows toward its
 // label; measured alone (Separate off), nothing moves. Organs pressed deep into a thin one never
-// make any of them cross itself.
+// make any of them cross itself, and a thick organ gives way to a sheet that cannot move.
 #include "RAMeshFixtures.h"
 
 #include "vtkRAOrganContacts.h"
@@ -135,5 +135,40 @@ TEST(OrganContacts, APlatePressedFromBothSidesNeverCrossesItself)
     q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
     q->Update();
     EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
+  }
+}
+
+// A sheet thinner than the clearance it needs, lying just under a thick organ's surface: pushed
+// out, its two faces would land on each other, so it cannot move; the thick organ gives way
+// under it instead, and the two end apart with neither crossing itself.
+TEST(OrganContacts, AThickOrganGivesWayToASheetThatCannotMove)
+{
+  const double sheet[6] = { -4, 4, -4, 4, -0.25, -0.15 };
+  const double thick[6] = { -9, 9, -9, 9, -10, 0 };
+  vtkNew<vtkMultiBlockDataSet> organs;
+  unsigned int block = 0;
+  for (const double* bounds : { sheet, thick })
+  {
+    organs->SetBlock(block, ratest::SubdividedBox(bounds));
+    organs->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), std::to_string(block).c_str());
+    ++block;
+  }
+  vtkNew<vtkRAOrganContacts> filter;
+  filter->SetInputData(0, organs);
+  filter->Update();
+  ASSERT_EQ(filter->GetContacts().size(), 1u);
+  const vtkRAOrganContacts::Contact c = filter->GetContacts().at(0);
+  EXPECT_GT(c.AInsideBBefore, 0);
+  EXPECT_EQ(c.CrossingAfter, 0);
+  EXPECT_EQ(c.AInsideBAfter + c.BInsideAAfter, 0);
+  EXPECT_TRUE(filter->GetSeparated());
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutput());
+  for (unsigned int b = 0; b < out->GetNumberOfBlocks(); ++b)
+  {
+    vtkNew<vtkRAMeshQuality> q;
+    q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
+    q->Update();
+    EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
+    EXPECT_TRUE(q->GetWatertight()) << "organ " << b;
   }
 }
