@@ -14,6 +14,9 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 
+#include <initializer_list>
+#include <string>
+
 namespace
 {
 // 3 mm voxels; label 1 fills x < 0, label 2 x > 0, over y, z in [-9, 9]; each box stops Short mm
@@ -75,6 +78,37 @@ Result Contacts(bool separate)
   r.B = vtkPolyData::SafeDownCast(out->GetBlock(1));
   return r;
 }
+
+/// One subdivided box per bounds, blocks named by their index, separated with no label map.
+vtkSmartPointer<vtkRAOrganContacts> SeparateBoxes(std::initializer_list<const double*> boxes)
+{
+  vtkNew<vtkMultiBlockDataSet> organs;
+  unsigned int block = 0;
+  for (const double* bounds : boxes)
+  {
+    organs->SetBlock(block, ratest::SubdividedBox(bounds));
+    organs->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), std::to_string(block).c_str());
+    ++block;
+  }
+  auto filter = vtkSmartPointer<vtkRAOrganContacts>::New();
+  filter->SetInputData(0, organs);
+  filter->Update();
+  return filter;
+}
+
+/// Every organ the filter wrote is closed and crosses itself nowhere.
+void ExpectEachClosedAndClear(vtkRAOrganContacts* filter)
+{
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutput());
+  for (unsigned int b = 0; b < out->GetNumberOfBlocks(); ++b)
+  {
+    vtkNew<vtkRAMeshQuality> q;
+    q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
+    q->Update();
+    EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
+    EXPECT_TRUE(q->GetWatertight()) << "organ " << b;
+  }
+}
 }
 
 TEST(OrganContacts, MeasuredAloneTheCrackIsTheBoxesDistance)
@@ -117,25 +151,7 @@ TEST(OrganContacts, APlatePressedFromBothSidesNeverCrossesItself)
   const double plate[6] = { -Half, Half, -Half, Half, -1, 1 };
   const double above[6] = { -6, 6, -5, 7, -0.5, 10 };
   const double below[6] = { -5, 7, -6, 6, -10, 0.5 };
-  vtkNew<vtkMultiBlockDataSet> organs;
-  unsigned int block = 0;
-  for (const double* bounds : { plate, above, below })
-  {
-    organs->SetBlock(block, ratest::SubdividedBox(bounds));
-    organs->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), std::to_string(block).c_str());
-    ++block;
-  }
-  vtkNew<vtkRAOrganContacts> filter;
-  filter->SetInputData(0, organs);
-  filter->Update();
-  auto* out = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutput());
-  for (unsigned int b = 0; b < out->GetNumberOfBlocks(); ++b)
-  {
-    vtkNew<vtkRAMeshQuality> q;
-    q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
-    q->Update();
-    EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
-  }
+  ExpectEachClosedAndClear(SeparateBoxes({ plate, above, below }));
 }
 
 // A sheet thinner than the clearance it needs, lying just under a thick organ's surface: pushed
@@ -145,30 +161,12 @@ TEST(OrganContacts, AThickOrganGivesWayToASheetThatCannotMove)
 {
   const double sheet[6] = { -4, 4, -4, 4, -0.25, -0.15 };
   const double thick[6] = { -9, 9, -9, 9, -10, 0 };
-  vtkNew<vtkMultiBlockDataSet> organs;
-  unsigned int block = 0;
-  for (const double* bounds : { sheet, thick })
-  {
-    organs->SetBlock(block, ratest::SubdividedBox(bounds));
-    organs->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), std::to_string(block).c_str());
-    ++block;
-  }
-  vtkNew<vtkRAOrganContacts> filter;
-  filter->SetInputData(0, organs);
-  filter->Update();
+  vtkSmartPointer<vtkRAOrganContacts> filter = SeparateBoxes({ sheet, thick });
   ASSERT_EQ(filter->GetContacts().size(), 1u);
   const vtkRAOrganContacts::Contact c = filter->GetContacts().at(0);
   EXPECT_GT(c.AInsideBBefore, 0);
   EXPECT_EQ(c.CrossingAfter, 0);
   EXPECT_EQ(c.AInsideBAfter + c.BInsideAAfter, 0);
   EXPECT_TRUE(filter->GetSeparated());
-  auto* out = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutput());
-  for (unsigned int b = 0; b < out->GetNumberOfBlocks(); ++b)
-  {
-    vtkNew<vtkRAMeshQuality> q;
-    q->SetInputData(vtkPolyData::SafeDownCast(out->GetBlock(b)));
-    q->Update();
-    EXPECT_EQ(q->GetSelfIntersections(), 0) << "organ " << b;
-    EXPECT_TRUE(q->GetWatertight()) << "organ " << b;
-  }
+  ExpectEachClosedAndClear(filter);
 }
