@@ -813,7 +813,7 @@ private:
   /// The vertices of x inside y, or nearer than half the clearance, pushed out to the
   /// clearance (\a first: by x's share of the overlap); how many moved. A vertex of x held
   /// (its organ crossed itself when it moved: a thin part, a rim pushed along itself) stays,
-  /// and y's closest triangle gives way round it instead.
+  /// and y's closest triangle gives way round it instead, unless y is held there too.
   size_t PushOut(size_t x, size_t y, bool first)
   {
     const SignedDistance& distance = DistanceTo(y);
@@ -836,12 +836,14 @@ private:
       {
         continue;
       }
-      if (!first && Held[x][v] && r.Distance < 0)
+      const auto& corners = Organs[y].Triangles[r.Triangle];
+      if (!first && Held[x][v] && r.Distance < 0 && !Held[y][corners[0]] && !Held[y][corners[1]] &&
+        !Held[y][corners[2]])
       {
         const Vec3 give = r.Outward * (r.Distance - Tuning.Clearance);
         dent.resize(Organs[y].Points.size());
         dented.resize(Organs[y].Points.size(), 0);
-        for (int c : Organs[y].Triangles[r.Triangle])
+        for (int c : corners)
         {
           if (!dented[c] || Norm2(give) > Norm2(dent[c]))
           {
