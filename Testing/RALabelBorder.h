@@ -12,8 +12,6 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
-#include <algorithm>
-
 namespace ratest
 {
 /// Whether a voxel of \a label lies on a face of the label map's extent.
@@ -22,20 +20,29 @@ inline bool LabelTouchesBorder(vtkImageData* labels, int label)
   int e[6];
   labels->GetExtent(e);
   vtkDataArray* scalars = labels->GetPointData()->GetScalars();
-  const vtkIdType nx = e[1] - e[0] + 1, ny = e[3] - e[2] + 1;
+  auto at = [&](int i, int j, int k)
+  {
+    const vtkIdType nx = e[1] - e[0] + 1, ny = e[3] - e[2] + 1;
+    const vtkIdType id = (k - e[4]) * nx * ny + (j - e[2]) * nx + (i - e[0]);
+    return scalars->GetComponent(id, 0) == label;
+  };
   for (int k = e[4]; k <= e[5]; ++k)
   {
     for (int j = e[2]; j <= e[3]; ++j)
     {
-      const bool face = k == e[4] || k == e[5] || j == e[2] || j == e[3];
-      const int step = face ? 1 : e[1] - e[0]; // inner rows: their two ends only
-      for (int i = e[0]; i <= e[1]; i += std::max(step, 1))
+      if (k == e[4] || k == e[5] || j == e[2] || j == e[3])
       {
-        const vtkIdType id = (k - e[4]) * nx * ny + (j - e[2]) * nx + (i - e[0]);
-        if (scalars->GetComponent(id, 0) == label)
+        for (int i = e[0]; i <= e[1]; ++i)
         {
-          return true;
+          if (at(i, j, k))
+          {
+            return true;
+          }
         }
+      }
+      else if (at(e[0], j, k) || at(e[1], j, k)) // an inner row: its two ends
+      {
+        return true;
       }
     }
   }

@@ -836,14 +836,12 @@ private:
       {
         continue;
       }
-      const auto& corners = Organs[y].Triangles[r.Triangle];
-      if (!first && Held[x][v] && r.Distance < 0 && !Held[y][corners[0]] && !Held[y][corners[1]] &&
-        !Held[y][corners[2]])
+      if (!first && GivesWay(x, v, y, r))
       {
         const Vec3 give = r.Outward * (r.Distance - Tuning.Clearance);
         dent.resize(Organs[y].Points.size());
         dented.resize(Organs[y].Points.size(), 0);
-        for (int c : corners)
+        for (int c : Organs[y].Triangles[r.Triangle])
         {
           if (!dented[c] || Norm2(give) > Norm2(dent[c]))
           {
@@ -871,6 +869,15 @@ private:
       Move(y, dent, dented);
     }
     return count + dents;
+  }
+
+  /// Whether organ y gives way to vertex v of x, inside it (\a r: v's query of y): v is held,
+  /// and y's closest triangle is not.
+  bool GivesWay(size_t x, int v, size_t y, const SignedDistance::Result& r) const
+  {
+    const auto& corners = Organs[y].Triangles[r.Triangle];
+    return Held[x][v] && r.Distance < 0 && !Held[y][corners[0]] && !Held[y][corners[1]] &&
+      !Held[y][corners[2]];
   }
 
   /// Triangles can still cross where neither has a vertex inside the other (an edge through a

@@ -1,6 +1,8 @@
 # Benchmark programs: they print figures for our filters and, in the same run, for the peers.
 # They are built with the project but are not tests (no timing is asserted anywhere).
-# The tests' label-map helpers (RALabelBorder.h) serve the peer recipe too.
+# The tests' helpers serve the benchmarks too, so that test and benchmark measure alike: the
+# label-map padding of the peer recipe (RALabelBorder.h), the fidelity measure (Dice and distance
+# against a label, RASurfaceFidelity.h).
 include_directories("${PROJECT_SOURCE_DIR}/Testing")
 add_executable(ra-benchmark-reconstruction BenchmarkReconstruction.cxx)
 target_link_libraries(ra-benchmark-reconstruction PRIVATE
@@ -63,8 +65,6 @@ target_link_libraries(ra-benchmark-smoothness PRIVATE
   VTK::IOXML
   VTK::CommonDataModel VTK::CommonTransforms
   nlohmann_json::nlohmann_json)
-# The tests' fidelity measure (Dice and distance against a label), so test and benchmark agree.
-target_include_directories(ra-benchmark-smoothness PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_compile_definitions(ra-benchmark-smoothness PRIVATE
   RA_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TOOL="$<TARGET_FILE:rapid-anatomy>"
   RA_TEST_DATA_DIR="${RAPIDANATOMY_DATA_DIR}" RA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
